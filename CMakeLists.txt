@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(pedilab VERSION 0.1.0 LANGUAGES CXX)
+
+# pedilab: planner-comparison framework around Sugihara & Nakamura's boundary condition relaxation
+# method. One library per folder; the dependency direction is core <- planners/baselines <- experiments.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PEDILAB_WERROR "Treat compiler warnings as errors" OFF)
+option(PEDILAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PEDILAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PEDILAB_BUILD_BENCHMARKS "Build pedilab-bench (Google Benchmark)" ON)
+option(PEDILAB_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+
+# The CLI and the benchmark land at the top of the build tree (build/pedilab, build/pedilab-bench).
+set(PEDILAB_TOP_BINARY_DIR ${PROJECT_BINARY_DIR})
+
+add_subdirectory(core)
+add_subdirectory(planners)
+add_subdirectory(baselines)
+add_subdirectory(reports)
+add_subdirectory(models)
+add_subdirectory(experiments)
+
+if(PEDILAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

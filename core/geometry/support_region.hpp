@@ -1,0 +1,47 @@
+#pragma once
+// Support regions on level ground: the sole rectangle of the support foot in single support, the
+// convex hull of both soles in double support. Fixed capacity, no allocation.
+
+#include <array>
+
+#include <Eigen/Core>
+
+namespace pedilab {
+
+// A sole rectangle around the sole centre, axis-aligned (the planner has no foot yaw).
+struct SoleGeometry {
+  double length = 0.096;  // extent along x [m]
+  double width = 0.069;   // extent along y [m]
+};
+
+// Closed interval [lower, upper] of one coordinate.
+struct Range {
+  double lower = 0.0;
+  double upper = 0.0;
+  bool contains(double v) const { return v >= lower && v <= upper; }
+};
+
+// Extent of a sole along axis (0 = x, 1 = y) for a sole centred at `centre`.
+Range sole_range(double centre, const SoleGeometry& sole, int axis);
+
+class SupportRegion {
+ public:
+  static constexpr int kMaxVertices = 8;
+
+  static SupportRegion sole(const Eigen::Vector2d& centre, const SoleGeometry& sole);
+  static SupportRegion hull_of_soles(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                     const SoleGeometry& sole);
+
+  // Signed distance to the boundary: positive inside, negative outside [m].
+  double signed_distance(const Eigen::Vector2d& p) const;
+  bool contains(const Eigen::Vector2d& p) const { return signed_distance(p) >= 0.0; }
+
+  int vertex_count() const { return count_; }
+  const Eigen::Vector2d& vertex(int i) const { return vertices_[static_cast<std::size_t>(i)]; }
+
+ private:
+  std::array<Eigen::Vector2d, kMaxVertices> vertices_{};  // counter-clockwise
+  int count_ = 0;
+};
+
+}  // namespace pedilab

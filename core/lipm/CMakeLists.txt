@@ -1,0 +1,6 @@
+target_sources(pedilab_core PRIVATE
+  axis_trajectory.cpp
+  boundary_map.cpp
+  interval_problem_check.cpp
+  relaxed_problem.cpp
+)

@@ -1,0 +1,6 @@
+target_sources(pedilab_core PRIVATE
+  interval_plan.cpp
+  plan_sequence.cpp
+  planner.cpp
+  step_command.cpp
+)

@@ -1,0 +1,76 @@
+#include "core/planning/interval_plan.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace pedilab {
+
+namespace {
+
+// The smooth 0 -> 1 profile u - sin(2 pi u) / (2 pi) of eq. (9), (27), (28) and its derivatives.
+Eigen::Vector3d smooth_step(double u) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  return {u - std::sin(two_pi * u) / two_pi, 1.0 - std::cos(two_pi * u),
+          two_pi * std::sin(two_pi * u)};
+}
+
+}  // namespace
+
+Eigen::Vector3d VerticalProfile::evaluate(double t) const {
+  const Eigen::Vector3d s = smooth_step(t / duration);
+  const double dz = end - start;
+  return {start + dz * s(0), dz * s(1) / duration, dz * s(2) / (duration * duration)};
+}
+
+Eigen::Vector3d SwingMotion::position(double t) const {
+  if (!active || t <= lift_off) return start;
+  if (t >= duration) return target;
+  const double u = (t - lift_off) / (duration - lift_off);
+  const double s = smooth_step(u)(0);
+  Eigen::Vector3d p = start + (target - start) * s;
+  p.z() += 0.5 * height * (1.0 - std::cos(2.0 * std::numbers::pi * u));
+  return p;
+}
+
+BoundaryValues trajectory_boundary(const AxisTrajectory& trajectory) {
+  const AxisSample begin = trajectory.evaluate(0.0);
+  const AxisSample end = trajectory.evaluate(trajectory.duration());
+  return {begin.zmp, end.zmp, end.position, end.velocity};
+}
+
+PlanSample IntervalPlan::sample(double t) const {
+  PlanSample out;
+  for (int a = 0; a < 2; ++a) {
+    const AxisSample s = axes[static_cast<std::size_t>(a)].trajectory.evaluate(t);
+    out.com(a) = s.position;
+    out.com_velocity(a) = s.velocity;
+    out.com_acceleration(a) = s.acceleration;
+    out.zmp(a) = s.zmp;
+  }
+  const Eigen::Vector3d z = vertical.evaluate(t);
+  out.com.z() = z(0);
+  out.com_velocity.z() = z(1);
+  out.com_acceleration.z() = z(2);
+  out.feet = start.feet;
+  if (swing.active) out.feet.of(swing.foot) = swing.position(t);
+  out.single_support = swing.active && t > lift_off_time;
+  return out;
+}
+
+SupportRegion IntervalPlan::support_region(double t, const SoleGeometry& sole) const {
+  if (swing.active && t > lift_off_time) {
+    return SupportRegion::sole(start.feet.of(other_foot(swing.foot)).head<2>(), sole);
+  }
+  return SupportRegion::hull_of_soles(start.feet.left.head<2>(), start.feet.right.head<2>(), sole);
+}
+
+PlannerState IntervalPlan::end_state() const {
+  const PlanSample s = sample(T);
+  PlannerState next;
+  next.com.position = s.com;
+  next.com.velocity = s.com_velocity;
+  next.feet = feet_end;
+  return next;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,93 @@
+#pragma once
+// The planned motion of one interval, whichever planner made it: horizontal COM/ZMP per axis, the
+// vertical COM (eq. (9)), both feet (eq. (27)-(28)) and the support region, evaluable at any t in
+// [0, T] (local time; every interval starts at t = 0).
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "core/geometry/support_region.hpp"
+#include "core/lipm/axis_trajectory.hpp"
+#include "core/lipm/axis_types.hpp"
+#include "core/lipm/interval_solution.hpp"
+#include "core/planning/state.hpp"
+#include "core/planning/step_command.hpp"
+
+namespace pedilab {
+
+// One horizontal axis: the relaxed problem as posed (initial state, desired values, weights) and
+// the boundary values the planned trajectory actually reaches.
+struct AxisPlan {
+  IntervalProblem problem;
+  // The boundary values the planner reached, as it defines them: xGT = x(T), vT = v(T) always;
+  // xZ0 = zmp(0); xZT is the ZMP's end value: zmp(T) for most planners, but for the paper's ZMP
+  // function (10) the parameter xZT it decays toward (zmp(T) = xZT + (xZ0 - xZT) e^{-beta w T}),
+  // which is what the paper's relaxation and its reported ZMP gaps refer to.
+  BoundaryValues planned;
+  AxisTrajectory trajectory;
+  double zmp_entry_time = -1.0;    // first time the ZMP lies in the support sole on this axis; < 0: never
+};
+
+// Eq. (9): zG(t) = zG0 + (zGT - zG0) (t/T - sin(2 pi t/T) / (2 pi)); zero velocity at both ends.
+struct VerticalProfile {
+  double start = 0.0;
+  double end = 0.0;
+  double duration = 0.0;
+  Eigen::Vector3d evaluate(double t) const;  // z, z', z''
+};
+
+// Eq. (27)-(28): the kicking foot rests until lift-off Ts, then swings to its target.
+struct SwingMotion {
+  bool active = false;              // false for S intervals
+  StepFoot foot = StepFoot::Stay;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double lift_off = 0.0;            // Ts
+  double duration = 0.0;            // T
+  double height = 0.0;              // hK
+  Eigen::Vector3d position(double t) const;
+  bool airborne(double t) const { return active && t > lift_off && t < duration; }
+};
+
+struct PlanDiagnostics {
+  SolveStatus status = SolveStatus::Solved;
+  int iterations = 0;               // summed over both axes where a solver iterates
+  double constraint_violation = 0.0;
+  const char* detail = "";
+  bool zmp_entered_support = true;  // false: the ZMP never entered the support sole before T and
+                                    // the foot lifted at the fallback time
+};
+
+struct PlanSample {
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
+  Feet feet;
+  bool single_support = false;
+};
+
+// Boundary values read off a trajectory: zmp(0), zmp(T), x(T), v(T).
+BoundaryValues trajectory_boundary(const AxisTrajectory& trajectory);
+
+struct IntervalPlan {
+  StepCommand command;
+  double T = 0.0;
+  double omega = 0.0;
+  PlannerState start;               // COM state and feet at t = 0
+  Feet feet_end;                    // feet at t = T (the kicking foot landed)
+  std::array<AxisPlan, 2> axes;     // x, y
+  VerticalProfile vertical;
+  SwingMotion swing;
+  double lift_off_time = 0.0;       // Ts (0 for S intervals)
+  PlanDiagnostics diagnostics;
+
+  PlanSample sample(double t) const;
+  // Double support (hull of both soles) until lift-off, the support sole while the foot swings.
+  SupportRegion support_region(double t, const SoleGeometry& sole) const;
+  // The COM state and feet the next interval starts from.
+  PlannerState end_state() const;
+};
+
+}  // namespace pedilab

@@ -1,0 +1,105 @@
+#include "core/planning/planner.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace pedilab {
+
+InvalidCommand::InvalidCommand(std::string key, const std::string& reason)
+    : std::invalid_argument(fmt::format("{}: {}", key, reason)), key_(std::move(key)) {}
+
+void Planner::plan(const PlanRequest& request, PlannerWorkspace& workspace, IntervalPlan& out) const {
+  begin_interval(request, settings_, out);
+  plan_horizontal(request, workspace, out);
+  finish_interval(settings_, out);
+}
+
+namespace {
+
+// Eq. (23)-(26) on one axis (0 = x, 1 = y).
+BoundaryValues desired_boundary(const StepCommand& c, const PlannerState& s, int axis) {
+  BoundaryValues d;
+  if (c.foot == StepFoot::Stay) {
+    d.com_end = d.zmp_start = d.zmp_end = c.target(axis);
+  } else {
+    const double support = s.feet.of(other_foot(c.foot))(axis);
+    d.com_end = 0.5 * (c.target(axis) + support);  // (23)
+    d.zmp_start = s.feet.of(c.foot)(axis);        // (25): kick from the kicking foot
+    d.zmp_end = support;                            // (26): carry the ZMP into the support sole
+  }
+  d.velocity_end = c.alpha(axis) * (d.com_end - s.com.position(axis)) / c.T;  // (24)
+  return d;
+}
+
+}  // namespace
+
+void begin_interval(const PlanRequest& request, const PlannerSettings& settings, IntervalPlan& out) {
+  if (request.commands.empty()) throw InvalidCommand("steps", "no command to plan");
+  const StepCommand& c = request.commands.front();
+  if (auto error = check_step_command(c)) throw InvalidCommand(error->key, error->reason);
+  const PlannerState& s = request.state;
+  if (!s.com.position.allFinite() || !s.com.velocity.allFinite()) {
+    throw InvalidCommand("com", "the COM state is not finite");
+  }
+  if (!s.feet.left.allFinite() || !s.feet.right.allFinite()) {
+    throw InvalidCommand("feet", "the foot positions are not finite");
+  }
+  const double height = s.com.position.z() - settings.ground_height;
+  if (!(height > 0.0)) {
+    throw InvalidCommand("com", fmt::format("the COM must be above the ground, height {}", height));
+  }
+  out.command = c;
+  out.T = c.T;
+  out.omega = std::sqrt(settings.gravity / height);  // (6) with zG''(0) = 0 by (9)
+  out.start = s;
+  out.feet_end = s.feet;
+  if (c.foot != StepFoot::Stay) out.feet_end.of(c.foot) = c.target;
+  out.vertical = {s.com.position.z(), c.com_height, c.T};
+  out.diagnostics = {};
+  for (int a = 0; a < 2; ++a) {
+    IntervalProblem& p = out.axes[static_cast<std::size_t>(a)].problem;
+    p.omega = out.omega;
+    p.T = c.T;
+    p.beta = c.beta;
+    p.initial = {s.com.position(a), s.com.velocity(a)};
+    p.desired = desired_boundary(c, s, a);
+    p.weights = c.weights[static_cast<std::size_t>(a)];
+  }
+}
+
+void finish_interval(const PlannerSettings& settings, IntervalPlan& out) {
+  const StepCommand& c = out.command;
+  const bool stepping = c.foot != StepFoot::Stay;
+  double lift_off = 0.0;
+  bool entered = true;
+  for (int a = 0; a < 2; ++a) {
+    AxisPlan& axis = out.axes[static_cast<std::size_t>(a)];
+    const BoundaryValues ends = trajectory_boundary(axis.trajectory);
+    const BoundaryValues& b = axis.planned;
+    if (!std::isfinite(b.zmp_start) || !std::isfinite(b.zmp_end) || !std::isfinite(b.com_end) ||
+        !std::isfinite(b.velocity_end) || !std::isfinite(ends.zmp_end) ||
+        !std::isfinite(ends.com_end) || !std::isfinite(ends.velocity_end)) {
+      throw NumericalError(fmt::format("the planned {} trajectory is not finite", a == 0 ? "x" : "y"));
+    }
+    axis.zmp_entry_time = -1.0;
+    if (stepping) {
+      const double support = out.start.feet.of(other_foot(c.foot))(a);
+      if (auto entry = axis.trajectory.first_entry(sole_range(support, settings.sole, a))) {
+        axis.zmp_entry_time = *entry;
+        lift_off = std::max(lift_off, *entry);
+      } else {
+        entered = false;
+      }
+    }
+  }
+  if (!entered) lift_off = settings.fallback_lift_off_share * out.T;
+  out.lift_off_time = stepping ? lift_off : 0.0;
+  out.diagnostics.zmp_entered_support = entered;
+  out.swing = {};
+  if (stepping) {
+    out.swing = {true, c.foot, out.start.feet.of(c.foot), c.target, lift_off, out.T, c.lift};
+  }
+}
+
+}  // namespace pedilab

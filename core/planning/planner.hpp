@@ -1,0 +1,97 @@
+#pragma once
+// The planner contract: "given the current COM state, the feet, and the queue of step commands
+// (the current one and those after it), plan the next interval and return its COM/ZMP trajectory
+// plus diagnostics". Every planner (the paper's relaxed solver and every baseline) implements it.
+//
+// A configured Planner is immutable and safe to share between threads; all scratch space lives in
+// the PlannerWorkspace it creates, one per thread. plan() is a template method: the shared steps
+// (command checks, the desired boundary values of eq. (23)-(26), omega, the vertical COM, the
+// swing foot, lift-off, NaN guard) run for every planner; a planner fills in only the horizontal
+// COM/ZMP trajectories.
+
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "core/planning/interval_plan.hpp"
+#include "core/planning/settings.hpp"
+#include "core/planning/state.hpp"
+#include "core/planning/step_command.hpp"
+
+namespace pedilab {
+
+// A command the planner cannot accept (thrown before any planning happens).
+class InvalidCommand : public std::invalid_argument {
+ public:
+  InvalidCommand(std::string key, const std::string& reason);
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// The planned motion is not finite: never passed on silently.
+class NumericalError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct PlanRequest {
+  PlannerState state;                     // reached or measured COM state and the feet, t = 0
+  std::span<const StepCommand> commands;  // front(): the interval to plan; the rest: look-ahead
+};
+
+class PlannerWorkspace {
+ public:
+  virtual ~PlannerWorkspace() = default;
+};
+
+class Planner {
+ public:
+  explicit Planner(const PlannerSettings& settings) : settings_(settings) {}
+  virtual ~Planner() = default;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  virtual std::unique_ptr<PlannerWorkspace> make_workspace() const = 0;
+
+  // Plans request.commands.front(). Throws InvalidCommand for a bad request, NumericalError if
+  // the result is not finite. A solver that did not converge is reported in out.diagnostics.
+  void plan(const PlanRequest& request, PlannerWorkspace& workspace, IntervalPlan& out) const;
+
+  const PlannerSettings& settings() const { return settings_; }
+
+ protected:
+  // Fill out.axes[a].trajectory and out.axes[a].planned (and out.diagnostics) for both axes. On
+  // entry out.axes[a].problem holds the interval problem of eq. (23)-(26), out.start and
+  // out.command are set.
+  virtual void plan_horizontal(const PlanRequest& request, PlannerWorkspace& workspace,
+                               IntervalPlan& out) const = 0;
+
+ private:
+  PlannerSettings settings_;
+};
+
+// A planner whose workspace is of type W: does the downcast once, in one place.
+template <class W>
+class PlannerWith : public Planner {
+ public:
+  using Planner::Planner;
+  std::unique_ptr<PlannerWorkspace> make_workspace() const override { return create_workspace(); }
+
+ protected:
+  virtual std::unique_ptr<W> create_workspace() const { return std::make_unique<W>(); }
+  virtual void plan_axes(const PlanRequest& request, W& workspace, IntervalPlan& out) const = 0;
+
+ private:
+  void plan_horizontal(const PlanRequest& request, PlannerWorkspace& workspace,
+                       IntervalPlan& out) const final {
+    plan_axes(request, static_cast<W&>(workspace), out);
+  }
+};
+
+// The shared first and last steps of plan(), exposed for tests and for planners that need them.
+void begin_interval(const PlanRequest& request, const PlannerSettings& settings, IntervalPlan& out);
+void finish_interval(const PlannerSettings& settings, IntervalPlan& out);
+
+}  // namespace pedilab

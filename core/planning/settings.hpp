@@ -1,0 +1,23 @@
+#pragma once
+// Settings of configured planners and interval solvers (values; a configured object keeps a copy).
+
+#include "core/geometry/support_region.hpp"
+
+namespace pedilab {
+
+struct SolverSettings {
+  double tolerance = 1e-12;  // convergence tolerance of iterative solvers
+  int max_iterations = 200;
+};
+
+struct PlannerSettings {
+  double gravity = 9.80665;      // [m/s^2]
+  double ground_height = 0.0;    // level ground zZ [m]
+  SoleGeometry sole;             // support regions and lift-off (a robot setting)
+  // When the ZMP never enters the support sole before T, the kicking foot lifts at this share of
+  // T (and the diagnostics say so): late enough to keep weight on it, early enough to swing.
+  double fallback_lift_off_share = 0.5;
+  SolverSettings solver;         // for planners built on an interval solver
+};
+
+}  // namespace pedilab

@@ -1,0 +1,37 @@
+#pragma once
+// 3-D COM state and foot placements shared by every planner, the robot driver and the runner.
+
+#include <Eigen/Core>
+
+namespace pedilab {
+
+struct ComState {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame, x forward, z up [m]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // [m/s]
+};
+
+enum class StepFoot { Left, Right, Stay };
+
+const char* to_string(StepFoot foot);  // "L", "R", "S"
+
+// Sole centres of both feet, world frame [m]. Feet keep the world orientation (no yaw).
+struct Feet {
+  Eigen::Vector3d left = Eigen::Vector3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+
+  const Eigen::Vector3d& of(StepFoot foot) const { return foot == StepFoot::Left ? left : right; }
+  Eigen::Vector3d& of(StepFoot foot) { return foot == StepFoot::Left ? left : right; }
+};
+
+// The foot that supports while `kicking` steps.
+inline StepFoot other_foot(StepFoot kicking) {
+  return kicking == StepFoot::Left ? StepFoot::Right : StepFoot::Left;
+}
+
+// What a planner starts an interval from: the reached (or measured) COM state and the feet.
+struct PlannerState {
+  ComState com;
+  Feet feet;
+};
+
+}  // namespace pedilab

@@ -1,0 +1,29 @@
+// The pedilab command-line front end. CLI11 is included here only (it is a heavy header).
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "experiments/cli/exit_codes.hpp"
+#include "experiments/cli/list_command.hpp"
+#include "experiments/cli/solve_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pedilab: biped walking pattern planning after Sugihara & Nakamura (T-RO 2009)"};
+  app.require_subcommand(1);
+
+  auto* solve = app.add_subcommand("solve", "solve one interval problem given as JSON on stdin");
+  std::string solver = "bcr";
+  solve->add_option("--planner", solver, "interval solver (see pedilab list)")->capture_default_str();
+
+  auto* list = app.add_subcommand("list", "list the registered interval solvers and planners");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? pedilab::kExitOk : pedilab::kExitBadInput;
+  }
+  if (*solve) return pedilab::run_solve(solver, std::cin, std::cout, std::cerr);
+  if (*list) return pedilab::run_list(std::cout);
+  return pedilab::kExitBadInput;
+}

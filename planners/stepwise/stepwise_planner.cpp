@@ -1,0 +1,48 @@
+#include "planners/stepwise/stepwise_planner.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace pedilab {
+
+StepwiseRelaxedPlanner::StepwiseRelaxedPlanner(std::unique_ptr<const IntervalSolver> solver,
+                                               const PlannerSettings& settings)
+    : PlannerWith(settings), solver_(std::move(solver)) {}
+
+std::unique_ptr<StepwiseWorkspace> StepwiseRelaxedPlanner::create_workspace() const {
+  auto ws = std::make_unique<StepwiseWorkspace>();
+  ws->solver = solver_->make_workspace();
+  return ws;
+}
+
+void StepwiseRelaxedPlanner::plan_axes(const PlanRequest&, StepwiseWorkspace& workspace,
+                                       IntervalPlan& out) const {
+  PlanDiagnostics& diagnostics = out.diagnostics;
+  for (AxisPlan& axis : out.axes) {
+    IntervalSolution solution;
+    solver_->solve(axis.problem, *workspace.solver, solution);
+    axis.trajectory.set_exponential(axis.problem, solution);
+    axis.planned = solution.boundary;
+    diagnostics.iterations += solution.diagnostics.iterations;
+    diagnostics.constraint_violation =
+        std::max(diagnostics.constraint_violation, solution.diagnostics.constraint_violation);
+    if (diagnostics.status == SolveStatus::Solved) {  // keep the first failure
+      diagnostics.status = solution.diagnostics.status;
+      diagnostics.detail = solution.diagnostics.detail;
+    }
+  }
+}
+
+void register_stepwise_planners(Registries& registries) {
+  for (const auto& entry : registries.solvers.entries()) {
+    registries.planners.add(
+        entry.name,
+        fmt::format("stepwise planner of the paper (Sec. III) on the {} interval solver", entry.name),
+        [make_solver = entry.factory](const PlannerSettings& settings) -> std::unique_ptr<const Planner> {
+          return std::make_unique<StepwiseRelaxedPlanner>(make_solver(settings.solver), settings);
+        });
+  }
+}
+
+}  // namespace pedilab

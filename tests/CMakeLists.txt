@@ -1,0 +1,34 @@
+# GoogleTest suite (registered with CTest) and the pedilab-bench benchmark executable. Each area
+# folder defines its test executable with pedilab_test() and adds its benchmarks to pedilab-bench.
+include(GoogleTest)
+
+add_library(pedilab_test_support INTERFACE)
+target_include_directories(pedilab_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(pedilab_test_support INTERFACE
+  PEDILAB_EXE="$<TARGET_FILE:pedilab>"
+  PEDILAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(pedilab_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE pedilab_experiments pedilab_test_support GTest::gtest_main
+    GTest::gmock pedilab_options)
+  add_dependencies(${name} pedilab)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# Benchmarks: each area adds its sources with pedilab_bench_sources().
+if(PEDILAB_BUILD_BENCHMARKS)
+  add_executable(pedilab-bench)
+  target_link_libraries(pedilab-bench PRIVATE pedilab_experiments pedilab_test_support
+    benchmark::benchmark_main pedilab_options)
+  set_target_properties(pedilab-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PEDILAB_TOP_BINARY_DIR})
+endif()
+function(pedilab_bench_sources)
+  if(TARGET pedilab-bench)
+    target_sources(pedilab-bench PRIVATE ${ARGN})
+  endif()
+endfunction()
+
+add_subdirectory(lipm)
+add_subdirectory(bcr)
+add_subdirectory(cli)

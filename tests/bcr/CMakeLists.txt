@@ -1,0 +1,5 @@
+pedilab_test(bcr_tests
+  bcr_allocation_test.cpp
+  bcr_solver_test.cpp
+)
+pedilab_bench_sources(interval_solve_bench.cpp)

@@ -1,0 +1,3 @@
+pedilab_test(cli_tests
+  solve_cli_test.cpp
+)

@@ -1,0 +1,6 @@
+pedilab_test(lipm_tests
+  axis_trajectory_test.cpp
+  boundary_map_test.cpp
+  relaxed_problem_test.cpp
+  support_region_test.cpp
+)

@@ -1,0 +1,83 @@
+// The piecewise LIPM trajectory representation: every kind of piece is an exact solution of (3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/lipm/axis_trajectory.hpp"
+#include "tests/support/lipm_integration.hpp"
+
+namespace pedilab {
+namespace {
+
+TEST(AxisTrajectory, CubicPieceFromStateStartsThereAndSolvesTheModel) {
+  const double w = 5.8;
+  const std::array<double, 4> poly{0.01, -0.2, 0.5, -0.3};
+  const LipmPiece piece = AxisTrajectory::piece_from_state(w, 0.0, 0.03, -0.1, poly);
+  const AxisSample start = evaluate_piece(piece, w, 0.0);
+  EXPECT_NEAR(start.position, 0.03, 1e-15);
+  EXPECT_NEAR(start.velocity, -0.1, 1e-15);
+  const double T = 0.7;
+  const auto reached = test::integrate_lipm(w, T, 0.03, -0.1, [&](double t) {
+    return evaluate_piece(piece, w, t).zmp;
+  });
+  const AxisSample end = evaluate_piece(piece, w, T);
+  EXPECT_NEAR(end.position, reached.position, 1e-10);
+  EXPECT_NEAR(end.velocity, reached.velocity, 1e-10);
+}
+
+TEST(AxisTrajectory, ChainedPiecesAreContinuousAndSolveTheModel) {
+  const double w = 6.0, T = 0.6;
+  AxisTrajectory trajectory;
+  trajectory.reset(w, T);
+  double x = 0.0, v = 0.2;
+  for (int k = 0; k < 3; ++k) {
+    const double t0 = 0.2 * k;
+    const std::array<double, 4> poly{0.02 * k, 0.1, -0.1 * k, 0.0};
+    LipmPiece piece = AxisTrajectory::piece_from_state(w, t0, x, v, poly);
+    trajectory.add_piece(piece);
+    const AxisSample end = evaluate_piece(piece, w, 0.2);
+    x = end.position;
+    v = end.velocity;
+  }
+  const auto reached = test::integrate_lipm(trajectory, 0.0, 0.2);
+  EXPECT_NEAR(trajectory.evaluate(T).position, reached.position, 1e-9);
+  EXPECT_NEAR(trajectory.evaluate(T).velocity, reached.velocity, 1e-9);
+}
+
+TEST(AxisTrajectory, FirstEntryOfTheExponentialZmpIsAnalytic) {
+  IntervalSolution s;
+  s.boundary = {0.047, -0.047, 0.0, 0.0};
+  IntervalProblem p;
+  p.omega = 5.8;
+  p.T = 0.7;
+  p.beta = 0.5;
+  AxisTrajectory trajectory;
+  trajectory.set_exponential(p, s);
+  const Range sole{-0.047 - 0.0345, -0.047 + 0.0345};
+  const auto entry = trajectory.first_entry(sole);
+  ASSERT_TRUE(entry.has_value());
+  EXPECT_NEAR(trajectory.zmp(*entry), sole.upper, 1e-12);
+  EXPECT_GT(trajectory.zmp(*entry - 1e-6), sole.upper);
+  EXPECT_FALSE(trajectory.first_entry(Range{0.2, 0.3}).has_value());
+  EXPECT_EQ(*trajectory.first_entry(Range{0.0, 0.1}), 0.0);
+}
+
+TEST(AxisTrajectory, FirstEntryOfAPolynomialPieceIsBisected) {
+  AxisTrajectory trajectory;
+  trajectory.reset(5.0, 1.0);
+  trajectory.add_piece(AxisTrajectory::piece_from_state(5.0, 0.0, 0.0, 0.0, {0.0, 1.0, 0.0, 0.0}));
+  const auto entry = trajectory.first_entry(Range{0.25, 0.5});
+  ASSERT_TRUE(entry.has_value());
+  EXPECT_NEAR(*entry, 0.25, 1e-12);
+}
+
+TEST(AxisTrajectory, RefusesUnorderedPieces) {
+  AxisTrajectory trajectory;
+  trajectory.reset(5.0, 1.0);
+  EXPECT_THROW(trajectory.add_piece(LipmPiece{.t0 = 0.1}), std::logic_error);
+  trajectory.add_piece(LipmPiece{.t0 = 0.0});
+  EXPECT_THROW(trajectory.add_piece(LipmPiece{.t0 = 0.0}), std::logic_error);
+}
+
+}  // namespace
+}  // namespace pedilab
