@@ -1,0 +1,1 @@
+# robot: sources are added to pedilab_core here.

@@ -1,0 +1,1 @@
+# wholebody: sources are added to pedilab_core here.

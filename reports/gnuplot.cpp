@@ -1,0 +1,48 @@
+#include "reports/gnuplot.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#ifndef PEDILAB_GNUPLOT
+#define PEDILAB_GNUPLOT "gnuplot"
+#endif
+
+namespace pedilab {
+
+void run_gnuplot(const std::filesystem::path& folder, const std::string& name,
+                 const std::string& script) {
+  const auto script_path = folder / (name + ".gp");
+  const auto log_path = folder / (name + ".gp.log");
+  {
+    std::ofstream out(script_path);
+    out << script;
+    if (!out) throw PlotError(fmt::format("{}: cannot write the plot script", script_path.string()));
+  }
+  const std::string command = fmt::format("cd '{}' && '{}' '{}.gp' > '{}.gp.log' 2>&1",
+                                          folder.string(), PEDILAB_GNUPLOT, name, name);
+  const int status = std::system(command.c_str());
+  std::string log;
+  {
+    std::ifstream in(log_path);
+    log.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::filesystem::remove(log_path);
+  if (status != 0) {
+    throw PlotError(fmt::format("gnuplot failed on {}: {}", script_path.string(), log));
+  }
+}
+
+std::string gnuplot_preamble(const std::string& output_png, int width, int height) {
+  return fmt::format(
+      "set terminal pngcairo size {},{} enhanced font 'Sans,11'\n"
+      "set output '{}'\n"
+      "set grid\n"
+      "set key outside right top\n"
+      "set datafile separator ','\n",
+      width, height, output_png);
+}
+
+}  // namespace pedilab

@@ -1,0 +1,23 @@
+#pragma once
+// Runs gnuplot headless (pngcairo) on a script, from a working folder holding the data files the
+// script reads. Every plot of pedilab goes through here.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace pedilab {
+
+class PlotError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `script` to <folder>/<name>.gp and runs gnuplot on it in `folder`. Throws PlotError with
+// gnuplot's own message if it fails. The script should `set output '<name>.png'`.
+void run_gnuplot(const std::filesystem::path& folder, const std::string& name,
+                 const std::string& script);
+
+// The common preamble: pngcairo terminal of the given size, grid, key placement.
+std::string gnuplot_preamble(const std::string& output_png, int width = 1100, int height = 700);
+
+}  // namespace pedilab

@@ -1,0 +1,1 @@
+# Baseline solver and planner tests.

@@ -1,0 +1,1 @@
+# Whole-body tests (robot model, IK, inverse dynamics).
