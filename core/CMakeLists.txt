@@ -7,8 +7,10 @@ target_link_libraries(pedilab_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE pedilab
 # tests use it to prove hot paths allocation-free. The check costs one branch per allocation.
 target_compile_definitions(pedilab_core PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
+add_subdirectory(config)
 add_subdirectory(geometry)
 add_subdirectory(lipm)
+add_subdirectory(metrics)
 add_subdirectory(planning)
 add_subdirectory(robot)
 add_subdirectory(wholebody)

@@ -1,8 +1,14 @@
 # pedilab_experiments: the registries' assembly and the command-line front end. Links everything.
 add_library(pedilab_experiments
   cli/list_command.cpp
+  cli/plan_command.cpp
   cli/solve_command.cpp
+  output/csv_writer.cpp
+  output/output_folder.cpp
+  output/plan_tables.cpp
+  plan/plan_runner.cpp
   registry/default_registries.cpp
+  scenario/scenario.cpp
 )
 target_link_libraries(pedilab_experiments
   PUBLIC pedilab_core pedilab_planners pedilab_baselines pedilab_reports

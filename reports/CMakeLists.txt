@@ -1,6 +1,7 @@
 # pedilab_reports: tables and plots (gnuplot), reused by `pedilab plan` and the experiment runner.
 add_library(pedilab_reports
   gnuplot.cpp
+  plan/plan_plots.cpp
 )
 target_link_libraries(pedilab_reports PUBLIC pedilab_core PRIVATE pedilab_options)
 target_compile_definitions(pedilab_reports PRIVATE PEDILAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")

@@ -3,4 +3,5 @@ target_sources(pedilab_core PRIVATE
   plan_sequence.cpp
   planner.cpp
   step_command.cpp
+  trajectory_sampling.cpp
 )

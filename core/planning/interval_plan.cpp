@@ -54,6 +54,7 @@ PlanSample IntervalPlan::sample(double t) const {
   out.feet = start.feet;
   if (swing.active) out.feet.of(swing.foot) = swing.position(t);
   out.single_support = swing.active && t > lift_off_time;
+  out.support = out.single_support ? other_foot(swing.foot) : StepFoot::Stay;
   return out;
 }
 

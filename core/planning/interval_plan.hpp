@@ -66,6 +66,7 @@ struct PlanSample {
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
   Feet feet;
   bool single_support = false;
+  StepFoot support = StepFoot::Stay;  // the supporting foot in single support; Stay in double
 };
 
 // Boundary values read off a trajectory: zmp(0), zmp(T), x(T), v(T).

@@ -61,6 +61,10 @@ class Planner {
 
   const PlannerSettings& settings() const { return settings_; }
 
+  // True for planners whose formulation holds the LIPM ZMP inside the support region as a hard
+  // constraint (the conformance suite then checks that it does).
+  virtual bool constrains_zmp_to_support() const { return false; }
+
  protected:
   // Fill out.axes[a].trajectory and out.axes[a].planned (and out.diagnostics) for both axes. On
   // entry out.axes[a].problem holds the interval problem of eq. (23)-(26), out.start and

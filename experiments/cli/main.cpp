@@ -5,6 +5,7 @@
 
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/cli/list_command.hpp"
+#include "experiments/cli/plan_command.hpp"
 #include "experiments/cli/solve_command.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,14 @@ int main(int argc, char** argv) {
 
   auto* list = app.add_subcommand("list", "list the registered interval solvers and planners");
 
+  auto* plan = app.add_subcommand("plan", "plan a scenario; write trajectory, intervals, metrics, plots");
+  pedilab::PlanOptions plan_options;
+  plan->add_option("scenario", plan_options.scenario, "scenario file (YAML)")->required();
+  plan->add_option("--planner", plan_options.planner, "planner (see pedilab list)")->capture_default_str();
+  plan->add_option("--out", plan_options.out, "output folder (replaced atomically)")->required();
+  plan->add_option("--dt", plan_options.dt, "sampling period of trajectory.csv [s]")->capture_default_str();
+  plan->add_flag("!--no-plots", plan_options.plots, "skip the gnuplot figures");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,5 +34,6 @@ int main(int argc, char** argv) {
   }
   if (*solve) return pedilab::run_solve(solver, std::cin, std::cout, std::cerr);
   if (*list) return pedilab::run_list(std::cout);
+  if (*plan) return pedilab::run_plan_command(plan_options, std::cout, std::cerr);
   return pedilab::kExitBadInput;
 }

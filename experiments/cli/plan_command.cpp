@@ -1,0 +1,82 @@
+#include "experiments/cli/plan_command.hpp"
+
+#include <fstream>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/metrics/plan_metrics.hpp"
+#include "experiments/cli/exit_codes.hpp"
+#include "experiments/output/output_folder.hpp"
+#include "experiments/output/plan_tables.hpp"
+#include "experiments/plan/plan_runner.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "reports/gnuplot.hpp"
+#include "reports/plan/plan_plots.hpp"
+
+namespace pedilab {
+
+int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err) {
+  if (!(o.dt > 0.0)) {
+    err << fmt::format("pedilab plan: --dt: must be > 0, got {}\n", o.dt);
+    return kExitBadInput;
+  }
+  const auto* entry = default_registries().planners.find(o.planner);
+  if (!entry) {
+    err << fmt::format("pedilab plan: --planner: unknown planner '{}' (known: {})\n", o.planner,
+                       fmt::join(default_registries().planners.names(), ", "));
+    return kExitBadInput;
+  }
+  Scenario scenario;
+  try {
+    scenario = load_scenario(o.scenario);
+  } catch (const ConfigError& e) {
+    err << "pedilab plan: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  PlannerSettings settings;
+  const auto planner = entry->factory(settings);
+  auto workspace = planner->make_workspace();
+  PlanRun run;
+  try {
+    run = run_plan(o.planner, *planner, *workspace, scenario);
+  } catch (const InvalidCommand& e) {
+    err << fmt::format("pedilab plan: {}: {}\n", o.scenario.string(), e.what());
+    return kExitBadInput;
+  } catch (const NumericalError& e) {
+    err << "pedilab plan: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  std::vector<TimedSample> samples;
+  sample_plans(run.plans, o.dt, settings.sole, samples);
+  const PlanMetrics metrics = compute_plan_metrics(run.plans, samples);
+  try {
+    StagedOutputFolder folder(o.out);
+    write_trajectory_csv(folder.path() / "trajectory.csv", samples);
+    write_intervals_csv(folder.path() / "intervals.csv", run);
+    nlohmann::json json = plan_metrics_json(metrics, run);
+    json["scenario"] = scenario.name;
+    json["planner"] = o.planner;
+    json["dt"] = o.dt;
+    write_file_atomically(folder.path() / "metrics.json", json.dump(2) + "\n");
+    if (o.plots) plot_plan_figures(folder.path(), run.plans, settings.sole, scenario.name + " / " + o.planner);
+    folder.commit();
+  } catch (const std::exception& e) {  // I/O and plotting failures
+    err << "pedilab plan: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  out << fmt::format("planned {} intervals ({:.3f} s) of {} with {} into {}\n", run.plans.size(),
+                     metrics.duration, scenario.name, o.planner, o.out.string());
+  out << fmt::format("  COM goal gap max: x {:.1f} mm, y {:.1f} mm; ZMP end gap max (L/R steps): x {:.1f} mm, y {:.1f} mm; least LIPM ZMP margin {:.1f} mm\n",
+                     1e3 * metrics.axes[0].com_goal_gap_max, 1e3 * metrics.axes[1].com_goal_gap_max,
+                     1e3 * metrics.axes[0].zmp_end_gap_max.step, 1e3 * metrics.axes[1].zmp_end_gap_max.step,
+                     1e3 * metrics.zmp_margin_min);
+  if (!metrics.unsolved_intervals.empty()) {
+    err << fmt::format("pedilab plan: warning: the solver did not converge in intervals {}\n",
+                       fmt::join(metrics.unsolved_intervals, ", "));
+  }
+  return kExitOk;
+}
+
+}  // namespace pedilab

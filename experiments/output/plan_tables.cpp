@@ -1,0 +1,97 @@
+#include "experiments/output/plan_tables.hpp"
+
+#include "core/metrics/timing.hpp"
+#include "experiments/output/csv_writer.hpp"
+
+namespace pedilab {
+
+namespace {
+
+const char* support_name(StepFoot support) {
+  switch (support) {
+    case StepFoot::Left: return "left";
+    case StepFoot::Right: return "right";
+    case StepFoot::Stay: return "double";
+  }
+  return "?";
+}
+
+}  // namespace
+
+void write_trajectory_csv(const std::filesystem::path& path, std::span<const TimedSample> samples) {
+  CsvWriter csv(path, {"t", "interval", "com_x", "com_y", "com_z", "com_vx", "com_vy", "zmp_x",
+                       "zmp_y", "lfoot_x", "lfoot_y", "lfoot_z", "rfoot_x", "rfoot_y", "rfoot_z",
+                       "com_vz", "com_ax", "com_ay", "support", "zmp_margin"});
+  for (const TimedSample& s : samples) {
+    const PlanSample& p = s.plan;
+    csv << s.t << s.interval << p.com.x() << p.com.y() << p.com.z() << p.com_velocity.x()
+        << p.com_velocity.y() << p.zmp.x() << p.zmp.y() << p.feet.left.x() << p.feet.left.y()
+        << p.feet.left.z() << p.feet.right.x() << p.feet.right.y() << p.feet.right.z()
+        << p.com_velocity.z() << p.com_acceleration.x() << p.com_acceleration.y() << support_name(p.support)
+        << s.zmp_margin;
+    csv.end_row();
+  }
+  csv.close();
+}
+
+void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run) {
+  std::vector<std::string> header{"k", "t0", "T", "foot", "omega", "beta", "Ts"};
+  for (const char* a : {"x", "y"}) {
+    for (const char* key : {"xG0", "vG0", "dxZ0", "dxZT", "dxGT", "dvT", "xZ0", "xZT", "xGT", "vT"}) {
+      header.push_back(std::string(a) + "." + key);
+    }
+  }
+  for (const char* key : {"status", "iterations", "constraint_violation", "zmp_entered_support",
+                          "detail", "plan_us"}) {
+    header.emplace_back(key);
+  }
+  CsvWriter csv(path, header);
+  const std::vector<double> t0 = interval_start_times(run.plans);
+  for (std::size_t k = 0; k < run.plans.size(); ++k) {
+    const IntervalPlan& plan = run.plans[k];
+    csv << static_cast<int>(k) << t0[k] << plan.T << to_string(plan.command.foot) << plan.omega
+        << plan.command.beta << plan.lift_off_time;
+    for (const AxisPlan& axis : plan.axes) {
+      const IntervalProblem& p = axis.problem;
+      csv << p.initial.position << p.initial.velocity << p.desired.zmp_start << p.desired.zmp_end
+          << p.desired.com_end << p.desired.velocity_end << axis.planned.zmp_start
+          << axis.planned.zmp_end << axis.planned.com_end << axis.planned.velocity_end;
+    }
+    const PlanDiagnostics& d = plan.diagnostics;
+    std::string detail = d.detail;
+    for (char& c : detail) c = c == ',' ? ';' : c;
+    csv << to_string(d.status) << d.iterations << d.constraint_violation
+        << (d.zmp_entered_support ? "true" : "false") << detail << run.plan_seconds[k] * 1e6;
+    csv.end_row();
+  }
+  csv.close();
+}
+
+nlohmann::json plan_metrics_json(const PlanMetrics& m, const PlanRun& run) {
+  nlohmann::json j;
+  const char* axes[2] = {"x", "y"};
+  for (std::size_t a = 0; a < 2; ++a) {
+    const AxisPlanMetrics& am = m.axes[a];
+    j[axes[a]] = {
+        {"com_goal_gap_max", am.com_goal_gap_max},
+        {"velocity_goal_gap_max", am.velocity_goal_gap_max},
+        {"zmp_start_gap_max", {{"step", am.zmp_start_gap_max.step}, {"stay", am.zmp_start_gap_max.stay}}},
+        {"zmp_end_gap_max", {{"step", am.zmp_end_gap_max.step}, {"stay", am.zmp_end_gap_max.stay}}},
+        {"zmp_seam_jump_max", am.zmp_seam_jump_max},
+    };
+  }
+  j["intervals"] = run.plans.size();
+  j["duration"] = m.duration;
+  j["lipm_zmp_margin_min"] = m.zmp_margin_min;
+  j["lipm_zmp_margin_min_time"] = m.zmp_margin_min_time;
+  j["lipm_time_outside_support"] = m.time_outside_support;
+  j["lift_off_fallbacks"] = m.lift_off_fallbacks;
+  j["unsolved_intervals"] = m.unsolved_intervals;
+  j["all_solved"] = m.unsolved_intervals.empty();
+  j["solver_iterations"] = m.solver_iterations;
+  const TimingSummary t = summarize_times(run.plan_seconds);
+  j["plan_time_us"] = {{"median", t.median * 1e6}, {"p99", t.p99 * 1e6}, {"max", t.max * 1e6}};
+  return j;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,24 @@
+#pragma once
+// Plans a scenario with a planner, interval by interval, timing each interval's plan() call.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "core/planning/interval_plan.hpp"
+#include "core/planning/planner.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace pedilab {
+
+struct PlanRun {
+  std::string planner;
+  std::vector<IntervalPlan> plans;
+  std::vector<double> plan_seconds;  // wall time of each interval's plan() call
+};
+
+// Throws InvalidCommand (with the step index in its message) or NumericalError.
+PlanRun run_plan(const std::string& planner_name, const Planner& planner, PlannerWorkspace& workspace,
+                 const Scenario& scenario);
+
+}  // namespace pedilab

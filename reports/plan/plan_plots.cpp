@@ -1,0 +1,83 @@
+#include "reports/plan/plan_plots.hpp"
+
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "reports/gnuplot.hpp"
+
+namespace pedilab {
+
+namespace {
+
+std::string fig6_script(const std::string& title) {
+  std::string s = gnuplot_preamble("fig6_time.png", 1200, 900);
+  s += "set key autotitle columnhead\n";
+  s += fmt::format("set multiplot layout 2,1 title '{} (cf. Fig. 6)'\n", title);
+  const char* axes[2] = {"x", "y"};
+  for (const char* a : axes) {
+    s += fmt::format("set title '{}-axis'\nset xlabel 't [s]'\nset ylabel '{} [m]'\n", a, a);
+    s += fmt::format(
+        "plot '../trajectory.csv' using 't':'com_{0}' with lines lw 2 lc rgb '#1f77b4' title 'COM', \\\n"
+        "     '../trajectory.csv' using 't':'zmp_{0}' with lines lw 1.5 lc rgb '#d62728' title 'ZMP', \\\n"
+        "     '../trajectory.csv' using 't':'lfoot_{0}' with lines dt 2 lc rgb '#2ca02c' title 'left foot', \\\n"
+        "     '../trajectory.csv' using 't':'rfoot_{0}' with lines dt 3 lc rgb '#9467bd' title 'right foot', \\\n"
+        "     '../intervals.csv' using (column('t0')+column('T')):'{0}.dxGT' with points pt 6 ps 2 lc rgb 'black' title 'desired COM goal'\n",
+        a);
+  }
+  s += "unset multiplot\n";
+  return s;
+}
+
+std::string fig12c_script(const std::string& title, std::span<const IntervalPlan> plans,
+                          const SoleGeometry& sole) {
+  // Every foot placement of the run: the initial stance and each landing.
+  std::vector<Eigen::Vector2d> footprints;
+  auto add = [&](const Eigen::Vector3d& p) {
+    for (const auto& f : footprints) {
+      if ((f - p.head<2>()).norm() < 1e-9) return;
+    }
+    footprints.push_back(p.head<2>());
+  };
+  if (!plans.empty()) {
+    add(plans.front().start.feet.left);
+    add(plans.front().start.feet.right);
+  }
+  for (const IntervalPlan& plan : plans) {
+    if (plan.swing.active) add(plan.swing.target);
+  }
+  std::string s = gnuplot_preamble("fig12c_xy.png", 900, 900);
+  s += fmt::format("set title '{} on the xy-plane (cf. Fig. 12c)'\n", title);
+  s += "set key autotitle columnhead\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
+  // gnuplot's autoscale ignores objects: frame the footprints explicitly.
+  Eigen::Vector2d lo = footprints.empty() ? Eigen::Vector2d::Zero() : footprints.front();
+  Eigen::Vector2d hi = lo;
+  for (const auto& f : footprints) {
+    lo = lo.cwiseMin(f);
+    hi = hi.cwiseMax(f);
+  }
+  const Eigen::Vector2d half(0.5 * sole.length + 0.02, 0.5 * sole.width + 0.02);
+  s += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", lo.x() - half.x(), hi.x() + half.x(),
+                   lo.y() - half.y(), hi.y() + half.y());
+  int id = 1;
+  for (const auto& f : footprints) {
+    s += fmt::format(
+        "set object {} rect center {},{} size {},{} fs empty border lc rgb '#555555' lw 1\n", id++,
+        f.x(), f.y(), sole.length, sole.width);
+  }
+  s += "plot '../trajectory.csv' using 'com_x':'com_y' with lines lw 2 lc rgb '#1f77b4' title 'COM', \\\n"
+       "     '../trajectory.csv' using 'zmp_x':'zmp_y' with lines lw 1 lc rgb '#d62728' title 'ZMP'\n";
+  return s;
+}
+
+}  // namespace
+
+void plot_plan_figures(const std::filesystem::path& run_folder, std::span<const IntervalPlan> plans,
+                       const SoleGeometry& sole, const std::string& title) {
+  const auto plots = run_folder / "plots";
+  std::filesystem::create_directories(plots);
+  run_gnuplot(plots, "fig6_time", fig6_script(title));
+  run_gnuplot(plots, "fig12c_xy", fig12c_script(title, plans, sole));
+}
+
+}  // namespace pedilab

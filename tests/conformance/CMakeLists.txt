@@ -1,0 +1,1 @@
+pedilab_test(conformance_tests planner_conformance_test.cpp)

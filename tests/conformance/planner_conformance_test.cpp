@@ -1,0 +1,161 @@
+// One conformance suite for every registered planner (instantiated over the registry, so a new
+// planner is tested the moment it registers) on every shipped scenario: no NaN, the initial state
+// of every interval met exactly, every interval an exact solution of eq. (3) with its own ZMP,
+// deterministic output, bad commands refused, and for planners that constrain it, the LIPM ZMP
+// inside the support region.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/planning/trajectory_sampling.hpp"
+#include "experiments/plan/plan_runner.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "tests/support/lipm_integration.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace pedilab {
+namespace {
+
+struct Case {
+  std::string planner;
+  std::filesystem::path scenario;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.planner << " on " << c.scenario.stem().string(); }
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cases;
+  for (const auto& name : default_registries().planners.names()) {
+    for (const auto& scenario : test::shipped_scenarios()) cases.push_back({name, scenario});
+  }
+  return cases;
+}
+
+class Conformance : public ::testing::TestWithParam<Case> {
+ protected:
+  void SetUp() override {
+    scenario_ = load_scenario(GetParam().scenario);
+    planner_ = default_registries().planners.create(GetParam().planner, settings_);
+    workspace_ = planner_->make_workspace();
+    run_ = run_plan(GetParam().planner, *planner_, *workspace_, scenario_);
+  }
+  PlannerSettings settings_;
+  Scenario scenario_;
+  std::unique_ptr<const Planner> planner_;
+  std::unique_ptr<PlannerWorkspace> workspace_;
+  PlanRun run_;
+};
+
+TEST_P(Conformance, EveryIntervalIsSolvedAndFinite) {
+  std::vector<TimedSample> samples;
+  sample_plans(run_.plans, 0.002, settings_.sole, samples);
+  for (const TimedSample& s : samples) {
+    ASSERT_TRUE(s.plan.com.allFinite() && s.plan.com_velocity.allFinite() && s.plan.zmp.allFinite() &&
+                s.plan.feet.left.allFinite() && s.plan.feet.right.allFinite())
+        << "t = " << s.t;
+  }
+  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
+    EXPECT_EQ(run_.plans[k].diagnostics.status, SolveStatus::Solved)
+        << "interval " << k << ": " << run_.plans[k].diagnostics.detail;
+  }
+}
+
+TEST_P(Conformance, MeetsTheInitialStateOfEveryIntervalExactly) {
+  PlannerState expected = scenario_.initial;
+  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
+    const IntervalPlan& plan = run_.plans[k];
+    for (std::size_t a = 0; a < 2; ++a) {
+      const AxisSample s = plan.axes[a].trajectory.evaluate(0.0);
+      EXPECT_NEAR(s.position, expected.com.position(a), 1e-12) << "interval " << k << " axis " << a;
+      EXPECT_NEAR(s.velocity, expected.com.velocity(a), 1e-11) << "interval " << k << " axis " << a;
+    }
+    expected = plan.end_state();
+  }
+}
+
+TEST_P(Conformance, EveryIntervalSatisfiesTheModelWithItsOwnZmp) {
+  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
+    const IntervalPlan& plan = run_.plans[k];
+    for (std::size_t a = 0; a < 2; ++a) {
+      const AxisTrajectory& trajectory = plan.axes[a].trajectory;
+      const auto reached = test::integrate_lipm(trajectory, plan.start.com.position(a),
+                                                plan.start.com.velocity(a));
+      const AxisSample end = trajectory.evaluate(plan.T);
+      EXPECT_NEAR(reached.position, end.position, 1e-7) << "interval " << k << " axis " << a;
+      EXPECT_NEAR(reached.velocity, end.velocity, 1e-7) << "interval " << k << " axis " << a;
+      EXPECT_NEAR(plan.axes[a].planned.com_end, end.position, 1e-12);
+      EXPECT_NEAR(plan.axes[a].planned.velocity_end, end.velocity, 1e-12);
+      EXPECT_NEAR(plan.axes[a].planned.zmp_start, trajectory.zmp(0.0), 1e-12);
+    }
+  }
+}
+
+TEST_P(Conformance, IsDeterministic) {
+  auto workspace = planner_->make_workspace();
+  const PlanRun again = run_plan(GetParam().planner, *planner_, *workspace, scenario_);
+  ASSERT_EQ(again.plans.size(), run_.plans.size());
+  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
+    for (std::size_t a = 0; a < 2; ++a) {
+      for (double t : {0.0, 0.3 * run_.plans[k].T, run_.plans[k].T}) {
+        const AxisSample x = run_.plans[k].axes[a].trajectory.evaluate(t);
+        const AxisSample y = again.plans[k].axes[a].trajectory.evaluate(t);
+        EXPECT_EQ(x.position, y.position);
+        EXPECT_EQ(x.velocity, y.velocity);
+        EXPECT_EQ(x.zmp, y.zmp);
+      }
+    }
+    EXPECT_EQ(run_.plans[k].lift_off_time, again.plans[k].lift_off_time);
+  }
+}
+
+TEST_P(Conformance, RefusesBadCommandsClearly) {
+  auto workspace = planner_->make_workspace();
+  IntervalPlan out;
+  std::vector<StepCommand> commands = scenario_.steps;
+  auto refused_key = [&](const PlannerState& state) -> std::string {
+    try {
+      planner_->plan({state, commands}, *workspace, out);
+    } catch (const InvalidCommand& e) {
+      return e.key();
+    }
+    return "(accepted)";
+  };
+  commands[0].T = -0.5;
+  EXPECT_EQ(refused_key(scenario_.initial), "T");
+  commands[0] = scenario_.steps[0];
+  commands[0].beta = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refused_key(scenario_.initial), "beta");
+  commands[0] = scenario_.steps[0];
+  commands[0].weights[1].q2 = 0.0;
+  EXPECT_EQ(refused_key(scenario_.initial), "weights.y");
+  commands[0] = scenario_.steps[0];
+  PlannerState nan_state = scenario_.initial;
+  nan_state.com.velocity.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refused_key(nan_state), "com");
+  PlannerState underground = scenario_.initial;
+  underground.com.position.z() = -0.1;
+  EXPECT_EQ(refused_key(underground), "com");
+  commands.clear();
+  EXPECT_EQ(refused_key(scenario_.initial), "steps");
+}
+
+TEST_P(Conformance, ConstrainedPlannersKeepTheLipmZmpInTheSupportRegion) {
+  if (!planner_->constrains_zmp_to_support()) GTEST_SKIP() << "the formulation does not constrain it";
+  std::vector<TimedSample> samples;
+  sample_plans(run_.plans, 0.002, settings_.sole, samples);
+  for (const TimedSample& s : samples) {
+    EXPECT_GE(s.zmp_margin, -1e-6) << "t = " << s.t << " interval " << s.interval;
+  }
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.planner + "_" + info.param.scenario.stem().string();
+  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(all_cases()), case_name);
+
+}  // namespace
+}  // namespace pedilab

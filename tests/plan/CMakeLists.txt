@@ -1,0 +1,7 @@
+pedilab_test(plan_tests
+  plan_cli_test.cpp
+  paper_walk_test.cpp
+  scenario_file_test.cpp
+  stepwise_rules_test.cpp
+)
+pedilab_bench_sources(plan_bench.cpp)
