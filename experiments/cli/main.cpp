@@ -6,9 +6,12 @@
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/cli/list_command.hpp"
 #include "experiments/cli/plan_command.hpp"
+#include "experiments/cli/run_command.hpp"
+#include "experiments/run/mpi_session.hpp"
 #include "experiments/cli/solve_command.hpp"
 
 int main(int argc, char** argv) {
+  const pedilab::MpiSession mpi(&argc, &argv);  // MPI only under mpirun
   CLI::App app{"pedilab: biped walking pattern planning after Sugihara & Nakamura (T-RO 2009)"};
   app.require_subcommand(1);
 
@@ -26,6 +29,12 @@ int main(int argc, char** argv) {
   plan->add_option("--dt", plan_options.dt, "sampling period of trajectory.csv [s]")->capture_default_str();
   plan->add_flag("!--no-plots", plan_options.plots, "skip the gnuplot figures");
 
+  auto* run = app.add_subcommand("run", "run an experiment: planners x scenarios x variations, report");
+  pedilab::RunOptions run_options;
+  run->add_option("experiment", run_options.experiment, "experiment file (YAML)")->required();
+  run->add_option("--out", run_options.out, "output folder (resumable: rerun to continue)")->required();
+  run->add_option("--threads", run_options.threads, "worker threads per rank (default: the file's, or all cores)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -35,5 +44,6 @@ int main(int argc, char** argv) {
   if (*solve) return pedilab::run_solve(solver, std::cin, std::cout, std::cerr);
   if (*list) return pedilab::run_list(std::cout);
   if (*plan) return pedilab::run_plan_command(plan_options, std::cout, std::cerr);
+  if (*run) return pedilab::run_experiment_command(run_options, mpi, std::cout, std::cerr);
   return pedilab::kExitBadInput;
 }

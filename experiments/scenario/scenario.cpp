@@ -4,7 +4,38 @@
 
 namespace pedilab {
 
+IntervalSettings IntervalOverrides::applied_to(IntervalSettings s) const {
+  if (T) s.T = *T;
+  if (beta) s.beta = *beta;
+  if (lift) s.lift = *lift;
+  if (com_height) s.com_height = *com_height;
+  if (alpha) s.alpha = *alpha;
+  for (std::size_t a = 0; a < 2; ++a) {
+    if (weights[a]) s.weights[a] = *weights[a];
+  }
+  return s;
+}
+
 namespace {
+
+StepCommand resolve(const StepSpec& spec, const IntervalSettings& defaults) {
+  const IntervalSettings s = spec.overrides.applied_to(defaults);
+  StepCommand c;
+  c.foot = spec.foot;
+  c.target = spec.target;
+  c.T = s.T;
+  c.beta = s.beta;
+  c.lift = s.lift;
+  c.alpha = s.alpha;
+  c.com_height = s.com_height;
+  c.weights = s.weights;
+  return c;
+}
+
+void resolve_steps(Scenario& s) {
+  s.steps.clear();
+  for (const StepSpec& spec : s.specs) s.steps.push_back(resolve(spec, s.defaults));
+}
 
 Eigen::Vector3d vector3(const YamlReader& r, const YAML::Node& node, const std::string& path) {
   const auto v = r.numbers(node, path, 3);
@@ -14,45 +45,44 @@ Eigen::Vector3d vector3(const YamlReader& r, const YAML::Node& node, const std::
 RelaxationWeights weights_of(const YamlReader& r, const YAML::Node& node, const std::string& path) {
   const auto q = r.numbers(node, path, 4);
   for (std::size_t i = 0; i < 4; ++i) {
-    if (!(q[i] > 0.0)) r.fail(node, path, fmt::format("must be four numbers > 0, got q{} = {}", i + 1, q[i]));
+    if (!(q[i] > 0.0)) {
+      r.fail(node, path, fmt::format("must be four numbers > 0, got q{} = {}", i + 1, q[i]));
+    }
   }
   return {q[0], q[1], q[2], q[3]};
 }
 
-// Reads `weights: {x: [...], y: [...]}` into `out`; with `partial`, either axis may be absent.
-void read_weights(const YamlReader& r, const YAML::Node& node, const std::string& path, bool partial,
-                  std::array<RelaxationWeights, 2>& out) {
+// Reads `weights: {x: [...], y: [...]}`; axes that are absent stay unset.
+std::array<std::optional<RelaxationWeights>, 2> read_weights(const YamlReader& r, const YAML::Node& node,
+                                                             const std::string& path) {
   r.expect_map(node, path, {"x", "y"});
+  std::array<std::optional<RelaxationWeights>, 2> out;
   const char* axes[2] = {"x", "y"};
   for (std::size_t a = 0; a < 2; ++a) {
-    const auto axis = r.optional(node, path, axes[a]);
-    if (axis) {
+    if (const auto axis = r.optional(node, path, axes[a])) {
       out[a] = weights_of(r, *axis, child_path(path, axes[a]));
-    } else if (!partial) {
-      r.fail(node, child_path(path, axes[a]), "missing");
     }
   }
+  return out;
 }
 
-// The interval settings shared by `defaults` and each step; with `partial` (a step) every key
-// is optional and overrides what `into` holds.
-void read_interval_settings(const YamlReader& r, const YAML::Node& map, const std::string& path,
-                            bool partial, StepCommand& into) {
-  auto get = [&](const char* key) -> std::optional<YAML::Node> {
-    auto node = r.optional(map, path, key);
-    if (!node && !partial) r.fail(map, child_path(path, key), "missing");
-    return node;
-  };
-  if (auto n = get("T")) into.T = r.positive(*n, child_path(path, "T"));
-  if (auto n = get("beta")) into.beta = r.positive(*n, child_path(path, "beta"));
-  if (auto n = get("lift")) into.lift = r.non_negative(*n, child_path(path, "lift"));
-  if (auto n = get("com_height")) into.com_height = r.positive(*n, child_path(path, "com_height"));
+// The interval settings present in `map` (the keys of `defaults`, also allowed in a step).
+IntervalOverrides read_overrides(const YamlReader& r, const YAML::Node& map, const std::string& path) {
+  IntervalOverrides o;
+  auto get = [&](const char* key) { return r.optional(map, path, key); };
+  if (auto n = get("T")) o.T = r.positive(*n, child_path(path, "T"));
+  if (auto n = get("beta")) o.beta = r.positive(*n, child_path(path, "beta"));
+  if (auto n = get("lift")) o.lift = r.non_negative(*n, child_path(path, "lift"));
+  if (auto n = get("com_height")) o.com_height = r.positive(*n, child_path(path, "com_height"));
   if (auto n = get("alpha")) {
     const std::string p = child_path(path, "alpha");
     const auto a = r.numbers(*n, p, 2);
-    if (a[0] < 0.0 || a[1] < 0.0) r.fail(*n, p, fmt::format("must be two numbers >= 0, got [{}, {}]", a[0], a[1]));
-    into.alpha = {a[0], a[1]};
+    if (a[0] < 0.0 || a[1] < 0.0) {
+      r.fail(*n, p, fmt::format("must be two numbers >= 0, got [{}, {}]", a[0], a[1]));
+    }
+    o.alpha = Eigen::Vector2d(a[0], a[1]);
   }
+  return o;
 }
 
 StepFoot foot_of(const YamlReader& r, const YAML::Node& node, const std::string& path) {
@@ -63,25 +93,38 @@ StepFoot foot_of(const YamlReader& r, const YAML::Node& node, const std::string&
   r.fail(node, path, fmt::format("must be L, R or S, got '{}'", foot));
 }
 
-StepCommand read_step(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                      const StepCommand& defaults) {
+StepSpec read_step(const YamlReader& r, const YAML::Node& node, const std::string& path) {
   r.expect_map(node, path, {"foot", "target", "T", "beta", "lift", "alpha", "com_height", "weights"});
-  StepCommand c = defaults;
-  c.foot = foot_of(r, r.required(node, path, "foot"), child_path(path, "foot"));
+  StepSpec spec;
+  spec.foot = foot_of(r, r.required(node, path, "foot"), child_path(path, "foot"));
   const YAML::Node target = r.required(node, path, "target");
   const std::string target_path = child_path(path, "target");
-  if (c.foot == StepFoot::Stay) {
+  if (spec.foot == StepFoot::Stay) {
     if (!target.IsSequence() || (target.size() != 2 && target.size() != 3)) {
       r.fail(target, target_path, "must be the horizontal COM target [x, y] (or [x, y, z])");
     }
     const auto v = r.numbers(target, target_path, target.size());
-    c.target = {v[0], v[1], 0.0};
+    spec.target = {v[0], v[1], 0.0};
   } else {
-    c.target = vector3(r, target, target_path);
+    spec.target = vector3(r, target, target_path);
   }
-  read_interval_settings(r, node, path, true, c);
-  if (auto w = r.optional(node, path, "weights")) read_weights(r, *w, child_path(path, "weights"), true, c.weights);
-  return c;
+  spec.overrides = read_overrides(r, node, path);
+  if (auto w = r.optional(node, path, "weights")) {
+    spec.overrides.weights = read_weights(r, *w, child_path(path, "weights"));
+  }
+  return spec;
+}
+
+IntervalSettings read_defaults(const YamlReader& r, const YAML::Node& root) {
+  const YAML::Node d = r.required(root, "", "defaults");
+  r.expect_map(d, "defaults", {"T", "beta", "lift", "alpha", "com_height"});
+  for (const char* key : {"T", "beta", "lift", "alpha", "com_height"}) r.required(d, "defaults", key);
+  const YAML::Node w = r.required(root, "", "weights");
+  const auto weights = read_weights(r, w, "weights");
+  for (const char* axis : {"x", "y"}) r.required(w, "weights", axis);
+  IntervalOverrides all = read_overrides(r, d, "defaults");
+  all.weights = weights;
+  return all.applied_to({});
 }
 
 Scenario read_scenario(const YamlReader& r) {
@@ -97,23 +140,26 @@ Scenario read_scenario(const YamlReader& r) {
   s.initial.feet.left = vector3(r, r.required(initial, "initial", "left_foot"), "initial.left_foot");
   const YAML::Node com = r.required(initial, "initial", "com");
   s.initial.com.position = vector3(r, com, "initial.com");
-  if (!(s.initial.com.position.z() > 0.0)) r.fail(com, "initial.com", "the COM must be above the ground (z > 0)");
+  if (!(s.initial.com.position.z() > 0.0)) {
+    r.fail(com, "initial.com", "the COM must be above the ground (z > 0)");
+  }
 
-  StepCommand defaults;
-  read_weights(r, r.required(root, "", "weights"), "weights", false, defaults.weights);
-  const YAML::Node d = r.required(root, "", "defaults");
-  r.expect_map(d, "defaults", {"T", "beta", "lift", "alpha", "com_height"});
-  read_interval_settings(r, d, "defaults", false, defaults);
-
+  s.defaults = read_defaults(r, root);
   const YAML::Node steps = r.required(root, "", "steps");
   if (!steps.IsSequence() || steps.size() == 0) r.fail(steps, "steps", "must be a non-empty list of steps");
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    s.steps.push_back(read_step(r, steps[i], index_path("steps", i), defaults));
-  }
+  for (std::size_t i = 0; i < steps.size(); ++i) s.specs.push_back(read_step(r, steps[i], index_path("steps", i)));
+  resolve_steps(s);
   return s;
 }
 
 }  // namespace
+
+Scenario Scenario::with_defaults(const IntervalOverrides& variation) const {
+  Scenario out = *this;
+  out.defaults = variation.applied_to(defaults);
+  resolve_steps(out);
+  return out;
+}
 
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   return read_scenario(YamlReader(file, text));

@@ -14,7 +14,9 @@
 //
 // Errors are ConfigError `file:line: key: reason`.
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,11 +26,42 @@
 
 namespace pedilab {
 
+// The interval settings a scenario's `defaults` give (all of them) and a step or an experiment's
+// variation may override (any of them).
+struct IntervalSettings {
+  double T = 0.0;
+  double beta = 0.0;
+  double lift = 0.0;
+  Eigen::Vector2d alpha = Eigen::Vector2d::Zero();
+  double com_height = 0.0;
+  std::array<RelaxationWeights, 2> weights{};  // x, y
+};
+
+struct IntervalOverrides {
+  std::optional<double> T, beta, lift, com_height;
+  std::optional<Eigen::Vector2d> alpha;
+  std::array<std::optional<RelaxationWeights>, 2> weights;  // x, y
+
+  IntervalSettings applied_to(IntervalSettings settings) const;
+};
+
+struct StepSpec {
+  StepFoot foot = StepFoot::Stay;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  IntervalOverrides overrides;  // the step's own values, over the defaults
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   PlannerState initial;  // COM at rest
-  std::vector<StepCommand> steps;
+  IntervalSettings defaults;
+  std::vector<StepSpec> specs;     // as written
+  std::vector<StepCommand> steps;  // resolved: defaults, then each step's overrides
+
+  // The same scenario with `variation` applied to its defaults (steps' own values still win),
+  // as an experiment's parameter variation does.
+  Scenario with_defaults(const IntervalOverrides& variation) const;
 };
 
 Scenario load_scenario(const std::filesystem::path& path);

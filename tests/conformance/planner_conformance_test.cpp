@@ -92,8 +92,9 @@ TEST_P(Conformance, EveryIntervalSatisfiesTheModelWithItsOwnZmp) {
 }
 
 TEST_P(Conformance, IsDeterministic) {
-  auto workspace = planner_->make_workspace();
-  const PlanRun again = run_plan(GetParam().planner, *planner_, *workspace, scenario_);
+  // Whatever the workspace planned before (the experiment runner reuses workspaces across
+  // points), the same request gives the same plan: replan with the used workspace.
+  const PlanRun again = run_plan(GetParam().planner, *planner_, *workspace_, scenario_);
   ASSERT_EQ(again.plans.size(), run_.plans.size());
   for (std::size_t k = 0; k < run_.plans.size(); ++k) {
     for (std::size_t a = 0; a < 2; ++a) {

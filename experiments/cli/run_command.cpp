@@ -1,0 +1,185 @@
+#include "experiments/cli/run_command.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "experiments/cli/exit_codes.hpp"
+#include "experiments/output/output_folder.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "experiments/run/default_stages.hpp"
+#include "experiments/run/environment.hpp"
+#include "experiments/run/executor.hpp"
+#include "experiments/run/figures/figure_registry.hpp"
+#include "experiments/run/report_columns.hpp"
+#include "experiments/run/study/study_analysis.hpp"
+#include "experiments/run/study/study_objective.hpp"
+#include "experiments/run/study/study_optimiser.hpp"
+
+namespace pedilab {
+
+namespace {
+
+// The line of the experiment file that mentions `word` (for messages about values the loader
+// could not check yet); 0 if none does.
+int line_mentioning(const std::string& text, const std::string& word) {
+  std::stringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.find(word) != std::string::npos) return n;
+  }
+  return 0;
+}
+
+EvaluationContext make_context(const ExperimentSpec& spec, const StageSettings& settings) {
+  EvaluationContext context;
+  context.spec = &spec;
+  std::vector<std::string> planners = spec.planners;
+  if (spec.study) planners.push_back(spec.study->planner);
+  for (const auto& [name, figure] : spec.figures) planners.push_back(figure.planner);
+  for (const auto& name : planners) {
+    if (!context.planners.count(name)) context.planners[name] = default_registries().planners.create(name, settings.planner);
+  }
+  for (const auto& stage : spec.stages) context.stages.push_back(default_stages().create(stage, settings));
+  return context;
+}
+
+std::string encode_indices(const std::vector<ExperimentPoint>& points) {
+  std::string out;
+  for (const auto& p : points) out += std::to_string(p.index) + " ";
+  return out;
+}
+
+std::vector<ExperimentPoint> decode_indices(const std::string& text, const std::vector<ExperimentPoint>& all) {
+  std::vector<ExperimentPoint> out;
+  std::stringstream in(text);
+  for (int i; in >> i;) out.push_back(all[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+int local_ranks() {
+  const char* v = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  return v ? std::max(1, std::atoi(v)) : 1;
+}
+
+}  // namespace
+
+int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostream& out, std::ostream& err) {
+  const bool root = mpi.rank() == 0;
+  ExperimentSpec spec;
+  std::vector<std::string> stage_names = default_stages().names();
+  try {
+    spec = load_experiment(o.experiment, default_registries(), stage_names);
+    for (const auto& [name, figure] : spec.figures) {
+      if (!figure_makers().count(name)) {
+        throw ConfigError(fmt::format("{}:{}: figures.{}: this build cannot draw it", o.experiment.string(),
+                                      line_mentioning(spec.text, name + ":"), name));
+      }
+    }
+  } catch (const ConfigError& e) {
+    if (root) err << "pedilab run: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  StageSettings settings;
+  settings.dt = spec.dt;
+  const EvaluationContext context = make_context(spec, settings);
+  const std::vector<std::string> header = context.header();
+  if (spec.study) {
+    const auto missing = missing_study_columns(*spec.study, header);
+    if (!missing.empty()) {
+      if (root) {
+        err << fmt::format("pedilab run: {}:{}: study: no result column '{}' with these stages (known: {})\n",
+                           o.experiment.string(), line_mentioning(spec.text, missing.front()), missing.front(),
+                           fmt::join(header, ", "));
+      }
+      return kExitBadInput;
+    }
+  }
+  std::vector<ExperimentPoint> points = expand_points(spec);
+
+  // Rank 0 owns the output folder and the journal; the others learn what is left to do.
+  std::unique_ptr<Journal> journal;
+  std::vector<ExperimentPoint> pending;
+  std::string failure;
+  if (root) {
+    try {
+      std::filesystem::create_directories(o.out);
+      std::string fingerprint_text = spec.text;
+      for (const auto& h : header) fingerprint_text += "," + h;
+      journal = std::make_unique<Journal>(o.out / "journal.csv", fingerprint_of(fingerprint_text), header);
+      for (const auto& p : points) {
+        if (!journal->done().count(p.key)) pending.push_back(p);
+      }
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+  }
+  if (!mpi.all_ok(failure.empty())) {
+    if (root) err << "pedilab run: " << failure << '\n';
+    return kExitBadInput;
+  }
+  pending = decode_indices(mpi.broadcast(encode_indices(pending)), points);
+  const int threads = thread_count(o.threads >= 0 ? o.threads : spec.threads == 0 ? 0 : spec.threads);
+  const int threads_per_rank = o.threads >= 0 || spec.threads > 0 ? threads : std::max(1, threads / local_ranks());
+  if (root && pending.size() < points.size()) {
+    err << fmt::format("pedilab run: resuming: {} of {} points already done\n", points.size() - pending.size(),
+                       points.size());
+  }
+  std::unique_ptr<Progress> progress;
+  if (root) progress = std::make_unique<Progress>("pedilab run", static_cast<long>(pending.size()));
+  try {
+    run_points(context, pending, threads_per_rank, mpi, journal.get(), progress.get());
+  } catch (const std::exception& e) {
+    err << "pedilab run: rank " << mpi.rank() << ": " << e.what() << '\n';
+    return kExitFailure;
+  }
+  if (progress) progress->finish();
+  if (!root) return kExitOk;
+
+  try {
+    if (spec.study && (spec.study->method == StudyMethod::Bobyqa || spec.study->method == StudyMethod::Sbplx)) {
+      const OptimiserOutcome outcome = run_study_optimiser(spec, context, *journal, points);
+      err << fmt::format("pedilab run: study optimiser: {} evaluations, {}\n", outcome.evaluations, outcome.status);
+    }
+    // results.csv: every point of this experiment, in point order.
+    ResultsTable results;
+    results.header = header;
+    std::map<int, const std::vector<std::string>*> ordered;
+    for (const auto& p : points) ordered[p.index] = &journal->done().at(p.key);
+    for (const auto& [index, cells] : ordered) results.rows.push_back(*cells);
+    write_file_atomically(o.out / "results.csv", results.to_csv());
+
+    ReportInput report;
+    report.title = "pedilab experiment: " + spec.name;
+    report.description = spec.description;
+    report.results = results;
+    report.comparison = comparison_columns();
+    FigureContext figure_context{&spec, &context, settings.planner, o.out};
+    for (const auto& [name, figure] : spec.figures) {
+      FigureSection section = figure_makers().at(name)(figure, figure_context);
+      report.sections.push_back({section.title, std::move(section.body)});
+    }
+    if (spec.study) {
+      FigureSection section = analyse_study(*spec.study, results, o.out);
+      report.sections.push_back({section.title, std::move(section.body)});
+    }
+    report.environment = describe_environment(mpi.size(), threads_per_rank);
+    report.experiment_file_name = o.experiment.filename().string();
+    report.experiment_text = spec.text;
+    const RenderedReport rendered = render_report(o.out, report);
+    write_file_atomically(o.out / "report.md", rendered.markdown);
+    write_file_atomically(o.out / "report.html", rendered.html);
+    out << fmt::format("pedilab run: {} points of {} -> {}\n", results.rows.size(), spec.name,
+                       (o.out / "report.html").string());
+  } catch (const std::exception& e) {
+    err << "pedilab run: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,10 @@
+#pragma once
+// The stages an experiment may name, built by name (lipm, whole-body, drive).
+
+#include "experiments/run/stage.hpp"
+
+namespace pedilab {
+
+const StageRegistry& default_stages();
+
+}  // namespace pedilab

@@ -1,0 +1,77 @@
+#pragma once
+// Experiment files: planners x scenarios x parameter variations, the stages to run for each, the
+// paper's figures to draw and an optional weight-tuning study. Schema (paths are relative to the
+// experiment file):
+//
+//   name: default
+//   description: one line                     # optional
+//   planners: [bcr, qp-ldlt]                  # or: all
+//   scenarios: [scenarios/walk-forward.yaml]
+//   stages: [lipm, whole-body, drive]         # lipm always runs first
+//   dt: 0.005                                 # optional, sampling period of the checks [s]
+//   threads: 0                                # optional, 0 = all cores
+//   variations:                               # optional; the cartesian product of the lists,
+//     T: [0.6, 0.7]                           # each applied to the scenario's defaults
+//     beta: [0.5, 1.0]                        # (T, beta, lift, com_height: numbers;
+//     weights.x: [[16, 0.1, 2, 18]]           #  alpha: [ax, ay] pairs; weights.x/.y: quadruples)
+//   figures:                                  # optional; the paper's figures for chosen cases
+//     fig6: {planner: bcr, scenario: walk-forward}
+//     fig7: {planner: bcr, scenario: walk-forward}
+//     fig10: {planner: bcr, scenario: walk-forward, T: [0.6, 0.7, 0.8, 0.9]}
+//     fig14: {planner: bcr, scenario: walk-forward}
+//     fig16: {planner: bcr, scenario: walk-forward, beta: [0.5, 0.6, ...]}
+//   study: {...}                              # optional, see study_spec.hpp
+//
+// Errors are ConfigError `file:line: key: reason`.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/run/study_spec.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace pedilab {
+
+struct Registries;
+
+// One axis of the variation grid: a key and its values, each as overrides of the defaults.
+struct VariationAxis {
+  std::string key;
+  std::vector<IntervalOverrides> values;
+  std::vector<std::string> labels;  // e.g. "T=0.6"
+};
+
+// A chosen case for one of the paper's figures; `sweep` holds the swept values (Fig. 10: T,
+// Fig. 16: beta), empty otherwise.
+struct FigureCase {
+  std::string planner;
+  std::string scenario;  // a scenario's `name` among the experiment's scenarios
+  std::vector<double> sweep;
+};
+
+struct ExperimentSpec {
+  std::filesystem::path file;
+  std::string text;  // the file itself, for the report and the resume check
+  std::string name;
+  std::string description;
+  std::vector<std::string> planners;
+  std::vector<Scenario> scenarios;
+  std::vector<std::filesystem::path> scenario_files;
+  std::vector<std::string> stages;
+  double dt = 0.005;
+  int threads = 0;
+  std::vector<VariationAxis> variations;
+  std::map<std::string, FigureCase> figures;  // fig6, fig7, fig10, fig14, fig16
+  std::optional<StudySpec> study;
+
+  const Scenario& scenario_named(const std::string& name) const;
+};
+
+// `stage_names` are the stages the runner knows (validated here so that a typo fails early).
+ExperimentSpec load_experiment(const std::filesystem::path& path, const Registries& registries,
+                               const std::vector<std::string>& stage_names);
+
+}  // namespace pedilab

@@ -1,0 +1,27 @@
+#include "experiments/run/report_columns.hpp"
+
+namespace pedilab {
+
+const std::vector<TableColumn>& comparison_columns() {
+  static const std::vector<TableColumn> columns{
+      {"lipm.x.com_goal_gap_max", "COM goal gap x", Aggregate::Max, 1e3, "mm"},
+      {"lipm.y.com_goal_gap_max", "COM goal gap y", Aggregate::Max, 1e3, "mm"},
+      {"lipm.x.zmp_end_gap_step", "ZMP end gap x", Aggregate::Max, 1e3, "mm"},
+      {"lipm.y.zmp_end_gap_step", "ZMP end gap y", Aggregate::Max, 1e3, "mm"},
+      {"lipm.y.zmp_start_gap_step", "kick ZMP gap y", Aggregate::Max, 1e3, "mm"},
+      {"lipm.zmp_margin_min", "LIPM ZMP margin", Aggregate::Min, 1e3, "mm"},
+      {"lipm.time_outside_support", "LIPM ZMP outside", Aggregate::Max, 1.0, "s"},
+      {"wb.zmp_error_rms", "ID ZMP error RMS", Aggregate::Max, 1e3, "mm"},
+      {"wb.zmp_margin_min", "ID ZMP margin", Aggregate::Min, 1e3, "mm"},
+      {"wb.time_outside_support", "ID ZMP outside", Aggregate::Max, 1.0, "s"},
+      {"wb.torque_ratio_max", "peak torque / rating", Aggregate::Max, 1.0, ""},
+      {"drive.fell", "falls", Aggregate::Sum, 1.0, ""},
+      {"drive.zmp_error_rms", "driven ZMP error RMS", Aggregate::Max, 1e3, "mm"},
+      {"lipm.unsolved_intervals", "unsolved intervals", Aggregate::Sum, 1.0, ""},
+      {"lipm.plan_time_median_us", "plan time per interval", Aggregate::Median, 1.0, "us"},
+      {"lipm.plan_time_p99_us", "plan time p99", Aggregate::Max, 1.0, "us"},
+  };
+  return columns;
+}
+
+}  // namespace pedilab

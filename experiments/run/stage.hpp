@@ -1,0 +1,65 @@
+#pragma once
+// A stage of an experiment point: lipm (the plan and its LIPM-level checks), whole-body (IK and
+// the inverse-dynamics check), drive (the simulated robot). Each stage owns a fixed list of
+// result columns; stages are built by name from the stage registry. Columns whose name ends in
+// `_us` are timings (the only values allowed to differ between identical runs).
+
+#include <memory>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/planning/planner.hpp"
+#include "core/planning/registry.hpp"
+#include "core/planning/trajectory_sampling.hpp"
+#include "experiments/plan/plan_runner.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace pedilab {
+
+// One cell of results.csv: empty (not available), a number, or a word.
+using Cell = std::variant<std::monostate, double, std::string>;
+
+std::string format_cell(const Cell& cell);  // shortest exact form for numbers; commas removed
+bool is_timing_column(const std::string& name);
+
+// What the stages of one point share: its inputs and what earlier stages produced.
+struct PointState {
+  std::string planner_name;
+  const Planner* planner = nullptr;
+  PlannerWorkspace* planner_workspace = nullptr;
+  Scenario scenario;  // with the point's variation applied
+  double dt = 0.005;
+  // Filled by the lipm stage:
+  PlanRun run;
+  std::vector<TimedSample> samples;
+  bool planned = false;
+  std::string failure;  // why the point could not be planned (empty when it was)
+};
+
+struct StageSettings {
+  double dt = 0.005;
+  PlannerSettings planner;
+};
+
+class StageWorkspace {
+ public:
+  virtual ~StageWorkspace() = default;
+};
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual const std::vector<std::string>& columns() const = 0;
+  virtual std::unique_ptr<StageWorkspace> make_workspace() const {
+    return std::make_unique<StageWorkspace>();
+  }
+  // Writes one cell per column into `cells` (which arrives empty). Throws only for bugs: a
+  // point's failure is a result, written into the cells.
+  virtual void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const = 0;
+};
+
+using StageRegistry = Registry<Stage, StageSettings>;
+
+}  // namespace pedilab

@@ -1,0 +1,24 @@
+#pragma once
+// results.csv in memory: a header and rows of formatted cells, with numeric lookup by column.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pedilab {
+
+struct ResultsTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  std::optional<std::size_t> column(const std::string& name) const;
+  // The cell as a number, if the column exists and the cell holds one.
+  std::optional<double> number(std::size_t row, const std::string& name) const;
+  const std::string& text(std::size_t row, const std::string& name) const;
+
+  std::string to_csv() const;
+  static ResultsTable from_csv(const std::string& text);
+};
+
+}  // namespace pedilab

@@ -1,0 +1,234 @@
+// `pedilab run` end to end through the real executable: content of results.csv and the report,
+// determinism, resuming after SIGKILL, MPI with two ranks against one process, and refused files.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "reports/report/results_table.hpp"
+#include "tests/support/cli_runner.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace pedilab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// results.csv without its timing columns (names ending in _us): what must be identical.
+std::string without_timings(const fs::path& results) {
+  const ResultsTable t = ResultsTable::from_csv(test::read_file(results));
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < t.header.size(); ++i) {
+    if (!(t.header[i].size() > 3 && t.header[i].ends_with("_us"))) keep.push_back(i);
+  }
+  std::string out;
+  auto line = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i : keep) out += cells[i] + ",";
+    out += "\n";
+  };
+  line(t.header);
+  for (const auto& r : t.rows) line(r);
+  return out;
+}
+
+class RunCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pedilab-run-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write_experiment(const std::string& name, const std::string& body) {
+    const fs::path p = dir_ / (name + ".yaml");
+    std::ofstream(p) << body;
+    return p;
+  }
+  std::string scenario(const char* name) const { return (test::scenario_folder() / (std::string(name) + ".yaml")).string(); }
+
+  std::string small_experiment() const {
+    return "name: small\nplanners: [bcr, qp-ldlt]\nscenarios: [" + scenario("walk-forward") + ", " +
+           scenario("side-step") + "]\nstages: [lipm]\nvariations:\n  T: [0.5, 0.6]\nfigures:\n"
+           "  fig6: {planner: bcr, scenario: walk-forward}\n"
+           "  fig16: {planner: bcr, scenario: walk-forward, beta: [0.8, 1.0, 1.2]}\n";
+  }
+  // A sweep long enough to be killed half-way.
+  std::string sweep_experiment(int count) const {
+    return "name: sweep\nplanners: [bcr]\nscenarios: [" + scenario("walk-forward") +
+           "]\nstages: [lipm]\nthreads: 1\nstudy:\n  planner: bcr\n  scenario: walk-forward\n  axis: y\n"
+           "  method: grid\n  bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}\n"
+           "  count: " + std::to_string(count) + "\n"
+           "  objective: {lipm.time_outside_support: 1.0, lipm.y.com_goal_gap_max: 10.0}\n"
+           "  pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]\n";
+  }
+  fs::path dir_;
+};
+
+TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
+  const fs::path file = write_experiment("small", small_experiment());
+  const fs::path out = dir_ / "out";
+  const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+  ASSERT_EQ(t.rows.size(), 2u * 2u * 2u);  // planners x scenarios x T values
+  for (const char* c : {"point", "planner", "scenario", "variation", "T", "qy4", "lipm.status",
+                        "lipm.x.com_goal_gap_max", "lipm.zmp_margin_min", "lipm.time_outside_support",
+                        "lipm.plan_time_median_us", "lipm.plan_time_p99_us"}) {
+    EXPECT_TRUE(t.column(c).has_value()) << c;
+  }
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    EXPECT_EQ(t.text(i, "point"), std::to_string(i));  // in point order
+    EXPECT_EQ(t.text(i, "lipm.status"), "ok");
+  }
+  // The variation reached the planner: T = 0.6 points plan 0.6 s steps.
+  EXPECT_EQ(t.text(1, "variation"), "T=0.6");
+  EXPECT_EQ(*t.number(1, "T"), 0.6);
+  EXPECT_GT(*t.number(1, "lipm.duration"), *t.number(0, "lipm.duration"));
+  // bcr and qp-ldlt pose the same problem: the same metrics.
+  EXPECT_NEAR(*t.number(0, "lipm.y.com_goal_gap_max"), *t.number(4, "lipm.y.com_goal_gap_max"), 1e-9);
+  const std::string md = test::read_file(out / "report.md");
+  for (const char* s : {"## Comparison", "| bcr |", "| qp-ldlt |", "Fig. 6", "Fig. 16", "pedilab commit",
+                        "dependencies", "name: small"}) {
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+  }
+  const std::string html = test::read_file(out / "report.html");
+  EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(html.find("src=\"figures/"), std::string::npos) << "the HTML must embed its images";
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig6" / "plots" / "fig6_time.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig16" / "fig16_beta.png"));
+}
+
+TEST_F(RunCli, SameInputsGiveTheSameResultsApartFromTimings) {
+  const fs::path file = write_experiment("small", small_experiment());
+  ASSERT_EQ(test::run_pedilab({"run", file.string(), "--out", (dir_ / "a").string()}, "").exit_code, 0);
+  ASSERT_EQ(test::run_pedilab({"run", file.string(), "--out", (dir_ / "b").string(), "--threads", "1"}, "").exit_code, 0);
+  EXPECT_EQ(without_timings(dir_ / "a" / "results.csv"), without_timings(dir_ / "b" / "results.csv"));
+}
+
+TEST_F(RunCli, ResumesAfterSigkillWithoutLosingOrChangingRows) {
+  const fs::path file = write_experiment("sweep", sweep_experiment(9));  // 6563 points
+  const fs::path whole = dir_ / "whole";
+  ASSERT_EQ(test::run_pedilab({"run", file.string(), "--out", whole.string()}, "").exit_code, 0);
+
+  const fs::path cut = dir_ / "cut";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const std::string out = cut.string();
+    ::freopen("/dev/null", "w", stderr);
+    ::execl(PEDILAB_EXE, PEDILAB_EXE, "run", file.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Kill it once a part of the journal is written.
+  const fs::path journal = cut / "journal.csv";
+  for (int i = 0; i < 2000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (fs::exists(journal) && fs::file_size(journal) > 200000) break;
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  EXPECT_FALSE(fs::exists(cut / "results.csv"));
+  const auto rows_before = std::count(std::istreambuf_iterator<char>(*std::make_unique<std::ifstream>(journal)), {}, '\n');
+  EXPECT_GT(rows_before, 10);
+
+  const auto r = test::run_pedilab({"run", file.string(), "--out", cut.string()}, "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming"), std::string::npos) << r.err;
+  EXPECT_EQ(without_timings(whole / "results.csv"), without_timings(cut / "results.csv"));
+  // Rerunning a finished run recomputes nothing and changes nothing.
+  const std::string before = test::read_file(cut / "results.csv");
+  ASSERT_EQ(test::run_pedilab({"run", file.string(), "--out", cut.string()}, "").exit_code, 0);
+  EXPECT_EQ(test::read_file(cut / "results.csv"), before);
+}
+
+TEST_F(RunCli, RefusesToResumeAnotherExperimentsFolder) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(test::run_pedilab({"run", write_experiment("a", sweep_experiment(2)).string(), "--out", out.string()}, "").exit_code, 0);
+  const auto r = test::run_pedilab({"run", write_experiment("b", sweep_experiment(3)).string(), "--out", out.string()}, "");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("another experiment"), std::string::npos) << r.err;
+}
+
+TEST_F(RunCli, TwoMpiRanksWriteWhatOneProcessWrites) {
+  const fs::path file = write_experiment("sweep", sweep_experiment(3));
+  ASSERT_EQ(test::run_pedilab({"run", file.string(), "--out", (dir_ / "single").string()}, "").exit_code, 0);
+  const std::string command = std::string(PEDILAB_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+                              PEDILAB_EXE + " run " + file.string() + " --out " + (dir_ / "mpi").string() +
+                              " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(without_timings(dir_ / "single" / "results.csv"), without_timings(dir_ / "mpi" / "results.csv"));
+  const std::string report = test::read_file(dir_ / "mpi" / "report.md");
+  EXPECT_NE(report.find("2 MPI rank(s)"), std::string::npos);
+}
+
+struct BadExperiment {
+  std::string name;
+  std::string body;   // {S} is replaced by a scenario path
+  std::string where;  // "line: key"
+  std::string why;
+};
+
+void PrintTo(const BadExperiment& b, std::ostream* os) { *os << b.name; }
+
+class RunCliBadFile : public RunCli, public ::testing::WithParamInterface<BadExperiment> {};
+
+TEST_P(RunCliBadFile, IsRefusedWithFileLineKeyAndNothingIsWritten) {
+  std::string body = GetParam().body;
+  for (std::size_t at; (at = body.find("{S}")) != std::string::npos;) body.replace(at, 3, scenario("walk-forward"));
+  const fs::path file = write_experiment("bad", body);
+  const fs::path out = dir_ / "out";
+  const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ":" + GetParam().where + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(GetParam().why), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+const char* kStudy = "study:\n  planner: bcr\n  scenario: walk-forward\n  axis: y\n  method: lhs\n"
+                     "  bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}\n  count: 4\n"
+                     "  objective: {lipm.time_outside_support: 1.0}\n  pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]\n";
+
+std::vector<BadExperiment> bad_experiments() {
+  const std::string head = "name: bad\nplanners: [bcr]\nscenarios: [{S}]\n";
+  return {
+      {"unknown_key", head + "stages: [lipm]\nstagse: [lipm]\n", "5: stagse", "unknown key"},
+      {"unknown_planner", "name: bad\nplanners: [bcr, nope]\nscenarios: [{S}]\nstages: [lipm]\n", "2: planners[1]",
+       "unknown planner 'nope'"},
+      {"unknown_stage", head + "stages: [lipm, wholebody]\n", "4: stages[1]", "unknown stage 'wholebody'"},
+      {"missing_scenario_file", "name: bad\nplanners: [bcr]\nscenarios: [nowhere.yaml]\nstages: [lipm]\n",
+       "3: scenarios[0]", "no such file"},
+      {"missing_stages", head, "1: stages", "missing"},
+      {"bad_dt", head + "stages: [lipm]\ndt: 0\n", "5: dt", "must be > 0"},
+      {"bad_variation_key", head + "stages: [lipm]\nvariations:\n  Tee: [0.5]\n", "6: variations.Tee", "unknown key"},
+      {"bad_variation_value", head + "stages: [lipm]\nvariations:\n  T: [0.5, -1]\n", "6: variations.T[1]", "must be > 0"},
+      {"bad_weights_variation", head + "stages: [lipm]\nvariations:\n  weights.y: [[1, 2, 3]]\n",
+       "6: variations.weights.y[0]", "list of 4 numbers"},
+      {"figure_unknown_scenario", head + "stages: [lipm]\nfigures:\n  fig6: {planner: bcr, scenario: nope}\n",
+       "6: figures.fig6.scenario", "not one of the experiment's scenarios"},
+      {"unknown_figure", head + "stages: [lipm]\nfigures:\n  fig99: {planner: bcr, scenario: walk-forward}\n",
+       "6: figures.fig99", "unknown key"},
+      {"study_bad_method", head + "stages: [lipm]\n" + std::string(kStudy).replace(std::string(kStudy).find("lhs"), 3, "annealing"),
+       "9: study.method", "must be grid, random, lhs, bobyqa or sbplx"},
+      {"study_unknown_column", head + "stages: [lipm]\n" +
+       std::string(kStudy).replace(std::string(kStudy).find("objective: {lipm.time_outside_support"), 34,
+                                   "objective: {lipm.time_outside_suport"),
+       "12: study", "no result column 'lipm.time_outside_suport'"},
+      {"not_yaml", "name: [bad\n", "2: (file)", "not valid YAML"},
+  };
+}
+
+std::string bad_name(const ::testing::TestParamInfo<BadExperiment>& info) { return info.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(Table, RunCliBadFile, ::testing::ValuesIn(bad_experiments()), bad_name);
+
+}  // namespace
+}  // namespace pedilab
