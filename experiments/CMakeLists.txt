@@ -43,3 +43,4 @@ add_executable(pedilab cli/main.cpp)
 # it, in link order, so libmpi must precede libdmumps_seq among the executable's libraries.
 target_link_libraries(pedilab PRIVATE MPI::MPI_CXX pedilab_experiments CLI11::CLI11 pedilab_options)
 set_target_properties(pedilab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PEDILAB_TOP_BINARY_DIR})
+add_subdirectory(whole_body)

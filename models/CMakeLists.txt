@@ -1,1 +1,27 @@
-# Robot descriptions (MJCF) and their per-robot settings.
+# Robot descriptions (MJCF) and their per-robot settings, and the ZTK -> MJCF converter that makes
+# the MJCF from the committed source model (so no number is hand-copied).
+add_library(pedilab_ztk STATIC
+  tools/mjcf_writer.cpp
+  tools/ztk_parser.cpp
+)
+target_include_directories(pedilab_ztk PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pedilab_ztk PUBLIC Eigen3::Eigen fmt::fmt PRIVATE pedilab_options)
+
+add_executable(pedilab-ztk2mjcf tools/ztk2mjcf.cpp)
+target_link_libraries(pedilab-ztk2mjcf PRIVATE pedilab_ztk pedilab_options)
+
+# The committed models and the converter arguments that make each one. The regeneration test
+# (tests/wholebody) runs the same arguments and compares byte for byte.
+set(PEDILAB_UT_MU2_DIR ${CMAKE_CURRENT_SOURCE_DIR}/ut-mu2)
+set(PEDILAB_UT_MU2_CONVERTER_ARGS
+  ${PEDILAB_UT_MU2_DIR}/magnum.ztk --model-name ut-mu2 --rated-torque 4.8
+  --licence ${PEDILAB_UT_MU2_DIR}/LICENSE
+  CACHE INTERNAL "pedilab-ztk2mjcf arguments for models/ut-mu2/ut-mu2.xml")
+set(PEDILAB_UT_MU2_MJCF ${PEDILAB_UT_MU2_DIR}/ut-mu2.xml CACHE INTERNAL "committed UT-mu2 MJCF")
+
+# `cmake --build <build> --target regenerate-models` rewrites the committed MJCF in the source tree.
+add_custom_target(regenerate-models
+  COMMAND pedilab-ztk2mjcf ${PEDILAB_UT_MU2_CONVERTER_ARGS} --output ${PEDILAB_UT_MU2_MJCF}
+  DEPENDS pedilab-ztk2mjcf
+  COMMENT "Regenerating models/ut-mu2/ut-mu2.xml from magnum.ztk"
+  VERBATIM)

@@ -1,1 +1,8 @@
-# robot: sources are added to pedilab_core here.
+# robot: the robot model (robot.yaml + MJCF through MuJoCo 2.2) and its per-thread data.
+target_sources(pedilab_core PRIVATE
+  robot_data.cpp
+  robot_model.cpp
+  robot_settings.cpp
+)
+# MuJoCo's types appear in the robot model's interface; yaml-cpp only inside robot_settings.cpp.
+target_link_libraries(pedilab_core PUBLIC mujoco::mujoco PRIVATE yaml-cpp)

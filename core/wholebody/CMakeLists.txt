@@ -1,1 +1,9 @@
-# wholebody: sources are added to pedilab_core here.
+# wholebody: IK including the COM, the inverse-dynamics checker and the pipeline running both.
+target_sources(pedilab_core PRIVATE
+  inverse_dynamics.cpp
+  joint_trajectory.cpp
+  whole_body_ik.cpp
+  whole_body_metrics.cpp
+  whole_body_pipeline.cpp
+  whole_body_target.cpp
+)

@@ -156,7 +156,11 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     ReportInput report;
     report.title = "pedilab experiment: " + spec.name;
     report.description = spec.description;
-    report.results = results;
+    // The comparison is over the experiment's grid; the study's points have their own section.
+    report.results.header = results.header;
+    for (std::size_t r = 0; r < results.rows.size(); ++r) {
+      if (results.text(r, "variation").rfind("study", 0) != 0) report.results.rows.push_back(results.rows[r]);
+    }
     report.comparison = comparison_columns();
     FigureContext figure_context{&spec, &context, settings.planner, o.out};
     for (const auto& [name, figure] : spec.figures) {

@@ -91,7 +91,8 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
   Document doc;
   doc.heading(1, in.title);
   if (!in.description.empty()) doc.paragraph(in.description);
-  doc.paragraph(fmt::format("{} points; the full table is results.csv beside this report.", in.results.rows.size()));
+  doc.paragraph(fmt::format("{} points compared; every point (with the study's) is in results.csv beside this "
+                            "report.", in.results.rows.size()));
   doc.heading(2, "Comparison");
   add_comparison_tables(doc, in.results, in.comparison);
   for (const ReportSection& section : in.sections) {

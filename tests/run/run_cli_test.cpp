@@ -197,6 +197,10 @@ const char* kStudy = "study:\n  planner: bcr\n  scenario: walk-forward\n  axis: 
                      "  bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}\n  count: 4\n"
                      "  objective: {lipm.time_outside_support: 1.0}\n  pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]\n";
 
+std::string with_typo(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
 std::vector<BadExperiment> bad_experiments() {
   const std::string head = "name: bad\nplanners: [bcr]\nscenarios: [{S}]\n";
   return {
@@ -216,11 +220,9 @@ std::vector<BadExperiment> bad_experiments() {
        "6: figures.fig6.scenario", "not one of the experiment's scenarios"},
       {"unknown_figure", head + "stages: [lipm]\nfigures:\n  fig99: {planner: bcr, scenario: walk-forward}\n",
        "6: figures.fig99", "unknown key"},
-      {"study_bad_method", head + "stages: [lipm]\n" + std::string(kStudy).replace(std::string(kStudy).find("lhs"), 3, "annealing"),
+      {"study_bad_method", head + "stages: [lipm]\n" + with_typo(kStudy, "lhs", "annealing"),
        "9: study.method", "must be grid, random, lhs, bobyqa or sbplx"},
-      {"study_unknown_column", head + "stages: [lipm]\n" +
-       std::string(kStudy).replace(std::string(kStudy).find("objective: {lipm.time_outside_support"), 34,
-                                   "objective: {lipm.time_outside_suport"),
+      {"study_unknown_column", head + "stages: [lipm]\n" + with_typo(kStudy, "{lipm.time_outside_support:", "{lipm.time_outside_suport:"),
        "12: study", "no result column 'lipm.time_outside_suport'"},
       {"not_yaml", "name: [bad\n", "2: (file)", "not valid YAML"},
   };

@@ -1,0 +1,134 @@
+// Loads the MJCF named by robot.yaml and checks that the two describe the same free-floating robot.
+#include "core/robot/robot_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace pedilab {
+
+std::shared_ptr<const RobotModel> RobotModel::load(const std::filesystem::path& robot_yaml) {
+  return std::make_shared<const RobotModel>(load_robot_settings(robot_yaml));
+}
+
+RobotModel::RobotModel(RobotSettings settings) : settings_(std::move(settings)) {
+  std::array<char, 1024> error{};
+  model_ = mj_loadXML(settings_.model.string().c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  if (!model_) {
+    throw ConfigError(fmt::format("{}: MuJoCo cannot load '{}': {}", settings_.where("model"),
+                                         settings_.model.string(), error.data()));
+  }
+  try {
+    check_and_index();
+  } catch (...) {
+    mj_deleteModel(model_);
+    throw;
+  }
+}
+
+RobotModel::~RobotModel() { mj_deleteModel(model_); }
+
+int RobotModel::joint_index(std::string_view name) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::span<const int> RobotModel::leg_joints(StepFoot foot) const {
+  return foot == StepFoot::Left ? std::span<const int>(left_leg_) : std::span<const int>(right_leg_);
+}
+
+void RobotModel::check_and_index() {
+  const mjModel* m = model_;
+  const std::string mjcf = settings_.model.filename().string();
+  const auto body_named = [&](const std::string& name, const std::string& key) {
+    const int id = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (id < 0) throw ConfigError(fmt::format("{}: no body '{}' in {}", settings_.where(key), name, mjcf));
+    return id;
+  };
+
+  trunk_body_ = body_named(settings_.trunk, "trunk");
+  if (m->body_parentid[trunk_body_] != 0 || m->body_jntnum[trunk_body_] != 1 ||
+      m->jnt_type[m->body_jntadr[trunk_body_]] != mjJNT_FREE) {
+    throw ConfigError(fmt::format("{}: body '{}' of {} must be a child of the world with a single free joint",
+                                         settings_.where("trunk"), settings_.trunk, mjcf));
+  }
+  base_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk_body_]];
+  base_dof_ = m->jnt_dofadr[m->body_jntadr[trunk_body_]];
+
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_rootid[b] != trunk_body_) {
+      throw ConfigError(fmt::format("{}: body '{}' is not part of the robot under '{}'", mjcf,
+                                           mj_id2name(m, mjOBJ_BODY, b), settings_.trunk));
+    }
+    total_mass_ += m->body_mass[b];
+  }
+
+  for (int j = 0; j < m->njnt; ++j) {
+    if (j == m->body_jntadr[trunk_body_]) continue;
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
+      throw ConfigError(fmt::format("{}: joint '{}': only hinge and slide joints are supported below the trunk",
+                                           mjcf, name ? name : "(unnamed)"));
+    }
+    if (!name || !*name) throw ConfigError(fmt::format("{}: joint {} has no name", mjcf, j));
+    RobotJoint joint;
+    joint.name = name;
+    joint.id = j;
+    joint.qpos = m->jnt_qposadr[j];
+    joint.dof = m->jnt_dofadr[j];
+    joint.limited = m->jnt_limited[j] != 0;
+    joint.range = {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]};
+    joint.rated_torque = settings_.rated_torque;
+    joints_.push_back(std::move(joint));
+  }
+
+  nominal_ = Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
+  for (const auto& [name, angle] : settings_.nominal_posture) {
+    const std::string key = "nominal_posture_deg." + name;
+    const int i = joint_index(name);
+    if (i < 0) throw ConfigError(fmt::format("{}: no joint '{}' in {}", settings_.where(key), name, mjcf));
+    RobotJoint& joint = joints_[static_cast<std::size_t>(i)];
+    if (joint.limited && !joint.range.contains(angle)) {
+      throw ConfigError(fmt::format("{}: {:.6g} rad is outside the joint range [{:.6g}, {:.6g}]",
+                                           settings_.where(key), angle, joint.range.lower, joint.range.upper));
+    }
+    joint.nominal = angle;
+    nominal_(joint.qpos) = angle;
+  }
+  for (const std::string& name : settings_.held_joints) {
+    const int i = joint_index(name);
+    if (i < 0) {
+      throw ConfigError(fmt::format("{}: no joint '{}' in {}", settings_.where("held_joints." + name), name, mjcf));
+    }
+    joints_[static_cast<std::size_t>(i)].held = true;
+  }
+
+  for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
+    const std::string side = foot == StepFoot::Left ? "left" : "right";
+    const std::string key = "feet." + side + ".body";
+    const int body = body_named(settings_.foot(foot).body, key);
+    if (body == trunk_body_) throw ConfigError(fmt::format("{}: the foot cannot be the trunk", settings_.where(key)));
+    std::vector<int>& leg = foot == StepFoot::Left ? left_leg_ : right_leg_;
+    for (int b = body; b != trunk_body_; b = m->body_parentid[b]) {
+      for (int k = m->body_jntnum[b] - 1; k >= 0; --k) {
+        leg.push_back(joint_index(mj_id2name(m, mjOBJ_JOINT, m->body_jntadr[b] + k)));
+      }
+    }
+    std::reverse(leg.begin(), leg.end());
+    (foot == StepFoot::Left ? left_foot_body_ : right_foot_body_) = body;
+  }
+
+  const SoleGeometry l = settings_.left.sole.geometry();
+  const SoleGeometry r = settings_.right.sole.geometry();
+  if (std::abs(l.length - r.length) > 1e-9 || std::abs(l.width - r.width) > 1e-9) {
+    throw ConfigError(fmt::format("{}: the right sole ({} x {} m) differs from the left ({} x {} m); support "
+                                         "regions assume one sole size",
+                                         settings_.where("feet.right.body"), r.length, r.width, l.length, l.width));
+  }
+}
+
+}  // namespace pedilab

@@ -1,0 +1,233 @@
+// Damped least-squares whole-body IK: residuals, the stacked Jacobian, the step and joint limits.
+#include "core/wholebody/whole_body_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+namespace pedilab {
+
+namespace {
+
+// Rotation vector taking `current` to the identity (the level / upright target), world frame.
+Eigen::Vector3d orientation_error(const Eigen::Matrix3d& current) {
+  const Eigen::AngleAxisd aa(Eigen::Matrix3d(current.transpose()));
+  return aa.angle() * aa.axis();
+}
+
+void check_finite(const Eigen::Ref<const Eigen::VectorXd>& v, const char* field, double t) {
+  if (!v.allFinite()) throw std::invalid_argument(fmt::format("t = {} s: whole-body target {} is not finite", t, field));
+}
+
+// First row of a task in the stacked error and Jacobian (IkTask order, three rows each).
+constexpr int row_of(IkTask task) { return 3 * static_cast<int>(task); }
+
+constexpr IkTask position_task(StepFoot foot) {
+  return foot == StepFoot::Left ? IkTask::LeftFootPosition : IkTask::RightFootPosition;
+}
+constexpr IkTask orientation_task(StepFoot foot) {
+  return foot == StepFoot::Left ? IkTask::LeftFootOrientation : IkTask::RightFootOrientation;
+}
+
+bool is_orientation(IkTask task) {
+  return task == IkTask::LeftFootOrientation || task == IkTask::RightFootOrientation ||
+         task == IkTask::TrunkOrientation;
+}
+
+}  // namespace
+
+IkWorkspace::IkWorkspace(std::shared_ptr<const RobotModel> model)
+    : data_(model),
+      q_(model->nominal_configuration()),
+      q_last_(model->nq()),
+      q_previous_(model->nq()),
+      com_jacobian_(3, model->nv()),
+      linear_(3, model->nv()),
+      angular_(3, model->nv()),
+      step_(Eigen::VectorXd::Zero(model->nv())) {
+  const auto joints = model->joints();
+  const auto moving = std::count_if(joints.begin(), joints.end(), [](const RobotJoint& j) { return !j.held; });
+  jacobian_.resize(kIkRows, 6 + static_cast<Eigen::Index>(moving));
+}
+
+WholeBodyIk::WholeBodyIk(std::shared_ptr<const RobotModel> model, IkSettings settings)
+    : model_(std::move(model)), settings_(settings) {
+  if (!(settings_.position_tolerance > 0.0) || !(settings_.orientation_tolerance > 0.0) ||
+      !(settings_.polish_tolerance > 0.0) || settings_.max_iterations < 1 || !(settings_.damping_bias > 0.0)) {
+    throw std::invalid_argument("IK settings: tolerances, damping bias and max_iterations must be positive");
+  }
+  for (int k = 0; k < 6; ++k) active_dofs_.push_back(model_->base_dof() + k);
+  const auto joints = model_->joints();
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].held) continue;
+    active_dofs_.push_back(joints[i].dof);
+    if (joints[i].limited) limited_joints_.push_back(static_cast<int>(i));
+  }
+}
+
+double WholeBodyIk::tolerance(IkTask task) const {
+  return is_orientation(task) ? settings_.orientation_tolerance : settings_.position_tolerance;
+}
+
+void WholeBodyIk::reset(IkWorkspace& ws) const {
+  ws.q_ = model_->nominal_configuration();
+  ws.warm_ = false;
+  ws.has_previous_ = false;
+}
+
+void WholeBodyIk::predict(double t, IkWorkspace& ws) const {
+  const double span = ws.t_ - ws.t_previous_;
+  const double ratio = (t - ws.t_) / span;
+  if (!ws.has_previous_ || !ws.converged_ || !(span > 0.0) || !(ratio > 0.0) || ratio > 2.0) return;
+  // The step buffer holds the velocity here; it is overwritten by the first iteration.
+  mj_differentiatePos(model_->mj(), ws.step_.data(), span, ws.q_previous_.data(), ws.q_last_.data());
+  mj_integratePos(model_->mj(), ws.q_.data(), ws.step_.data(), t - ws.t_);
+  clamp_to_limits(ws.q_);
+}
+
+void WholeBodyIk::evaluate_residuals(const WholeBodyTarget& target, IkWorkspace& ws, IkResult& result) const {
+  RobotData& d = ws.data_;
+  d.qpos() = ws.q_;
+  d.update_kinematics();
+  ws.error_.segment<3>(row_of(IkTask::Com)) = target.com - d.com();
+  for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
+    const int body = model_->foot_body(foot);
+    // A level foot frame is the world's orientation, so its origin sits at the sole centre minus
+    // the (foot-frame) sole offset.
+    const Eigen::Vector3d origin_target = target.feet.of(foot) - model_->sole_centre_in_foot(foot);
+    ws.error_.segment<3>(row_of(position_task(foot))) = origin_target - d.body_position(body);
+    ws.error_.segment<3>(row_of(orientation_task(foot))) = orientation_error(d.body_rotation(body));
+  }
+  ws.error_.segment<3>(row_of(IkTask::TrunkOrientation)) = orientation_error(d.body_rotation(model_->trunk_body()));
+
+  double worst_ratio = -1.0;
+  result.largest_residual = 0.0;
+  for (int k = 0; k < kIkTaskCount; ++k) {
+    const auto task = static_cast<IkTask>(k);
+    const double r = ws.error_.segment<3>(row_of(task)).norm();
+    result.residuals[static_cast<std::size_t>(k)] = r;
+    result.largest_residual = std::isfinite(r) ? std::max(result.largest_residual, r) : HUGE_VAL;
+    const double ratio = std::isfinite(r) ? r / tolerance(task) : HUGE_VAL;
+    if (ratio > worst_ratio) {
+      worst_ratio = ratio;
+      result.worst = task;
+    }
+  }
+  result.converged = worst_ratio <= 1.0;
+}
+
+void WholeBodyIk::build_jacobian(IkWorkspace& ws) const {
+  const mjModel* m = model_->mj();
+  const mjData* d = ws.data_.mj();
+  ws.data_.com_jacobian(ws.com_jacobian_);
+  const auto put = [&](int row, const RobotData::Jacobian3& source) {
+    for (std::size_t c = 0; c < active_dofs_.size(); ++c) {
+      ws.jacobian_.block<3, 1>(row, static_cast<Eigen::Index>(c)) = source.col(active_dofs_[c]);
+    }
+  };
+  put(row_of(IkTask::Com), ws.com_jacobian_);
+  for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
+    mj_jacBody(m, d, ws.linear_.data(), ws.angular_.data(), model_->foot_body(foot));
+    put(row_of(position_task(foot)), ws.linear_);
+    put(row_of(orientation_task(foot)), ws.angular_);
+  }
+  mj_jacBody(m, d, nullptr, ws.angular_.data(), model_->trunk_body());
+  put(row_of(IkTask::TrunkOrientation), ws.angular_);
+}
+
+void WholeBodyIk::clamp_to_limits(Eigen::VectorXd& q) const {
+  const auto joints = model_->joints();
+  for (int i : limited_joints_) {
+    const RobotJoint& j = joints[static_cast<std::size_t>(i)];
+    q(j.qpos) = std::clamp(q(j.qpos), j.range.lower, j.range.upper);
+  }
+}
+
+IkResult WholeBodyIk::solve(const WholeBodyTarget& target, IkWorkspace& ws) const {
+  if (!std::isfinite(target.t)) throw std::invalid_argument("whole-body target t is not finite");
+  check_finite(target.com, "com", target.t);
+  check_finite(target.feet.left, "feet.left", target.t);
+  check_finite(target.feet.right, "feet.right", target.t);
+  if (ws.jacobian_.cols() != static_cast<Eigen::Index>(active_dofs_.size()) || ws.q_.size() != model_->nq()) {
+    throw std::logic_error("IK workspace made for another robot model");
+  }
+  const bool warm = ws.warm_;
+  if (warm) {
+    ws.q_last_ = ws.q_;
+    predict(target.t, ws);
+  } else {
+    // Cold start: the nominal posture, shifted so that its COM is the target's.
+    ws.q_ = model_->nominal_configuration();
+    ws.data_.qpos() = ws.q_;
+    ws.data_.update_kinematics();
+    ws.q_.segment<3>(model_->base_qpos()) += target.com - ws.data_.com();
+    ws.warm_ = true;
+  }
+  const IkResult result = iterate(target, ws);
+  // The predictor's history: the last two solutions, if both converged.
+  ws.has_previous_ = warm && ws.converged_;
+  if (ws.has_previous_) {
+    ws.q_previous_.swap(ws.q_last_);
+    ws.t_previous_ = ws.t_;
+  }
+  ws.t_ = target.t;
+  ws.converged_ = result.converged;
+  return result;
+}
+
+IkResult WholeBodyIk::iterate(const WholeBodyTarget& target, IkWorkspace& ws) const {
+  IkResult result;
+  const mjModel* m = model_->mj();
+  double previous_largest = HUGE_VAL;
+  while (true) {
+    evaluate_residuals(target, ws, result);
+    const bool polished = result.largest_residual <= settings_.polish_tolerance ||
+                          result.largest_residual > 0.5 * previous_largest;  // at the rounding floor or a limit
+    if ((result.converged && polished) || result.iterations >= settings_.max_iterations) return result;
+    previous_largest = result.largest_residual;
+    build_jacobian(ws);
+    // dq = J^T (J J^T + lambda I)^-1 e: the singularity-robust inverse of eq. (34).
+    const double lambda = ws.error_.squaredNorm() + settings_.damping_bias;
+    ws.normal_.noalias() = ws.jacobian_.lazyProduct(ws.jacobian_.transpose());
+    ws.normal_.diagonal().array() += lambda;
+    ws.llt_.compute(ws.normal_);
+    ws.multiplier_ = ws.llt_.solve(ws.error_);
+    ws.step_.setZero();
+    for (std::size_t c = 0; c < active_dofs_.size(); ++c) {
+      ws.step_(active_dofs_[c]) = ws.jacobian_.col(static_cast<Eigen::Index>(c)).dot(ws.multiplier_);
+    }
+    if (!ws.step_.allFinite()) return result;  // keeps the last finite posture; reported as not converged
+    mj_integratePos(m, ws.q_.data(), ws.step_.data(), 1.0);
+    clamp_to_limits(ws.q_);
+    ++result.iterations;
+  }
+}
+
+std::string WholeBodyIk::task_name(IkTask task, const WholeBodyTarget& target) const {
+  const auto foot_name = [&](StepFoot foot) {
+    const char* role = target.phase == SupportPhase::Single && foot != target.support ? "swing" : "support";
+    return fmt::format("{} foot ({})", role, model_->settings().foot(foot).body);
+  };
+  switch (task) {
+    case IkTask::Com: return "COM position";
+    case IkTask::LeftFootPosition: return foot_name(StepFoot::Left) + " position";
+    case IkTask::LeftFootOrientation: return foot_name(StepFoot::Left) + " orientation";
+    case IkTask::RightFootPosition: return foot_name(StepFoot::Right) + " position";
+    case IkTask::RightFootOrientation: return foot_name(StepFoot::Right) + " orientation";
+    case IkTask::TrunkOrientation: return fmt::format("trunk ({}) orientation", model_->settings().trunk);
+  }
+  return "?";
+}
+
+std::string WholeBodyIk::describe_failure(const IkResult& result, const WholeBodyTarget& target) const {
+  const double scale = 1e3;
+  const char* unit = is_orientation(result.worst) ? "mrad" : "mm";
+  return fmt::format("t = {:.4f} s: IK did not reach the {}: residual {:.4g} {} > {:.4g} {} after {} iterations",
+                     target.t, task_name(result.worst, target), result.worst_residual() * scale, unit,
+                     tolerance(result.worst) * scale, unit, result.iterations);
+}
+
+}  // namespace pedilab

@@ -1,0 +1,85 @@
+// Run metrics from the inverse-dynamics series: ZMP error and margin, fz, torque peaks.
+#include "core/wholebody/whole_body_metrics.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace pedilab {
+
+void measure_dynamics(const RobotModel& model, std::span<const WholeBodyTarget> targets,
+                      const DynamicsSeries& dynamics, WholeBodyMetrics& metrics) {
+  const std::size_t n = targets.size();
+  metrics.samples = n;
+  metrics.duration = n > 1 ? targets.back().t - targets.front().t : 0.0;
+  const SoleGeometry sole = model.sole_geometry();
+  const auto weight = [&](std::size_t k) {
+    const double before = k > 0 ? targets[k].t - targets[k - 1].t : 0.0;
+    const double after = k + 1 < n ? targets[k + 1].t - targets[k].t : 0.0;
+    return 0.5 * (before + after);
+  };
+
+  double squared_sum = 0.0;
+  double defined_time = 0.0;
+  double outside_time = 0.0;
+  metrics.zmp_error_max = 0.0;
+  metrics.least_margin = std::numeric_limits<double>::infinity();
+  metrics.fz_min = std::numeric_limits<double>::infinity();
+  metrics.fz_nonpositive_samples = 0;
+  metrics.base_residual_max = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto c = static_cast<Eigen::Index>(k);
+    const double t = targets[k].t;
+    const double fz = dynamics.fz(c);
+    if (fz < metrics.fz_min) {
+      metrics.fz_min = fz;
+      metrics.fz_min_time = t;
+    }
+    metrics.base_residual_max = std::max(metrics.base_residual_max, dynamics.base_residual(c));
+    if (!dynamics.zmp_defined[k]) {
+      ++metrics.fz_nonpositive_samples;
+      outside_time += weight(k);
+      continue;
+    }
+    const Eigen::Vector2d zmp = dynamics.zmp.col(c);
+    const double error = (zmp - targets[k].zmp).norm();
+    squared_sum += weight(k) * error * error;
+    defined_time += weight(k);
+    if (error > metrics.zmp_error_max) {
+      metrics.zmp_error_max = error;
+      metrics.zmp_error_max_time = t;
+    }
+    const double margin = support_region(targets[k], sole).signed_distance(zmp);
+    if (margin < metrics.least_margin) {
+      metrics.least_margin = margin;
+      metrics.least_margin_time = t;
+    }
+    if (margin < 0.0) outside_time += weight(k);
+  }
+  metrics.zmp_error_rms = defined_time > 0.0 ? std::sqrt(squared_sum / defined_time) : 0.0;
+  metrics.time_outside = outside_time;
+
+  const auto joints = model.joints();
+  metrics.torque_peaks.assign(joints.size(), {});
+  metrics.torque_ratio_max = 0.0;
+  metrics.joints_over_rating = 0;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    JointTorquePeak& peak = metrics.torque_peaks[j];
+    peak.joint = joints[j].name;
+    peak.rated = joints[j].rated_torque;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double tau = std::abs(dynamics.torques(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k)));
+      if (tau > peak.peak) {
+        peak.peak = tau;
+        peak.time = targets[k].t;
+      }
+    }
+    const double ratio = peak.peak / peak.rated;
+    if (ratio > metrics.torque_ratio_max) {
+      metrics.torque_ratio_max = ratio;
+      metrics.torque_ratio_max_joint = peak.joint;
+    }
+    if (ratio > 1.0) ++metrics.joints_over_rating;
+  }
+}
+
+}  // namespace pedilab

@@ -1,0 +1,39 @@
+#pragma once
+// The whole-body check of a planned motion, whichever planner made it: IK over the whole series
+// (warm-started sample to sample), finite-difference velocities and accelerations, the
+// inverse-dynamics checker on every sample, and the run's metrics.
+//
+// Thread safety: the model is shared read-only; every call builds its own workspaces, so checks
+// of different motions may run in parallel threads.
+
+#include <memory>
+#include <span>
+
+#include "core/robot/robot_model.hpp"
+#include "core/wholebody/joint_trajectory.hpp"
+#include "core/wholebody/whole_body_ik.hpp"
+#include "core/wholebody/whole_body_metrics.hpp"
+#include "core/wholebody/whole_body_target.hpp"
+
+namespace pedilab {
+
+struct WholeBodyOptions {
+  IkSettings ik;
+  double ground_height = 0.0;  // h of eq. (8) [m]: the planner's ground
+};
+
+struct WholeBodyResult {
+  JointTrajectory joints;
+  DynamicsSeries dynamics;
+  WholeBodyMetrics metrics;
+  bool ik_ok() const { return metrics.ik_failures.empty(); }
+};
+
+// Targets in increasing time (as whole_body_targets makes them), at least 3. A sample the IK does
+// not reach is recorded in metrics.ik_failures (with time, task and residual) and the run goes on
+// from the best posture found; callers must treat a result with failures as failed. Throws
+// std::invalid_argument for non-finite targets or times that do not increase.
+WholeBodyResult run_whole_body(std::shared_ptr<const RobotModel> model, std::span<const WholeBodyTarget> targets,
+                               const WholeBodyOptions& options = {});
+
+}  // namespace pedilab

@@ -1,0 +1,104 @@
+// Writers of joints.csv, dynamics.csv and the whole-body metrics; the one-call check of a run.
+#include "experiments/whole_body/whole_body_output.hpp"
+
+#include <cmath>
+
+#include "experiments/output/csv_writer.hpp"
+#include "reports/whole_body/whole_body_plots.hpp"
+
+#ifndef PEDILAB_DEFAULT_ROBOT
+#error "PEDILAB_DEFAULT_ROBOT (the default robot.yaml) must be defined by the build"
+#endif
+
+namespace pedilab {
+
+std::filesystem::path default_robot_settings_path() { return PEDILAB_DEFAULT_ROBOT; }
+
+void write_joints_csv(const std::filesystem::path& path, const RobotModel& model, const JointTrajectory& joints) {
+  std::vector<std::string> header{"t", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz"};
+  for (const RobotJoint& j : model.joints()) header.push_back(j.name);
+  CsvWriter csv(path, header);
+  const int base = model.base_qpos();
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const auto q = joints.qpos.col(static_cast<Eigen::Index>(k));
+    csv << joints.t[k];
+    for (int i = 0; i < 7; ++i) csv << q(base + i);
+    for (const RobotJoint& j : model.joints()) csv << q(j.qpos);
+    csv.end_row();
+  }
+  csv.close();
+}
+
+void write_dynamics_csv(const std::filesystem::path& path, const RobotModel& model, const WholeBodyResult& result) {
+  std::vector<std::string> header{"t", "zmp_x", "zmp_y", "fz"};
+  for (const RobotJoint& j : model.joints()) header.push_back("tau_" + j.name);
+  CsvWriter csv(path, header);
+  const DynamicsSeries& d = result.dynamics;
+  for (std::size_t k = 0; k < result.joints.size(); ++k) {
+    const auto c = static_cast<Eigen::Index>(k);
+    csv << result.joints.t[k];
+    if (d.zmp_defined[k]) {
+      csv << d.zmp(0, c) << d.zmp(1, c);
+    } else {
+      csv << "nan" << "nan";
+    }
+    csv << d.fz(c);
+    for (Eigen::Index j = 0; j < d.torques.rows(); ++j) csv << d.torques(j, c);
+    csv.end_row();
+  }
+  csv.close();
+}
+
+nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyResult& result) {
+  const WholeBodyMetrics& m = result.metrics;
+  nlohmann::json peaks = nlohmann::json::object();
+  for (const JointTorquePeak& p : m.torque_peaks) {
+    peaks[p.joint] = {{"peak", p.peak}, {"time", p.time}, {"rated", p.rated}, {"ratio", p.peak / p.rated}};
+  }
+  nlohmann::json failures = nlohmann::json::array();
+  for (std::size_t i = 0; i < m.ik_failures.size() && i < 10; ++i) failures.push_back(m.ik_failures[i].message);
+  // A run without a single defined ZMP has no margin; JSON has no infinity.
+  const bool any_zmp = std::isfinite(m.least_margin);
+  return {
+      {"robot", model.settings().file.string()},
+      {"samples", m.samples},
+      {"duration", m.duration},
+      {"zmp_error_max", m.zmp_error_max},
+      {"zmp_error_max_time", m.zmp_error_max_time},
+      {"zmp_error_rms", m.zmp_error_rms},
+      {"zmp_margin_min", any_zmp ? nlohmann::json(m.least_margin) : nlohmann::json(nullptr)},
+      {"zmp_margin_min_time", m.least_margin_time},
+      {"time_outside_support", m.time_outside},
+      {"fz_min", m.fz_min},
+      {"fz_min_time", m.fz_min_time},
+      {"fz_nonpositive_samples", m.fz_nonpositive_samples},
+      {"fz_negative", m.fz_negative()},
+      {"torque_peaks", peaks},
+      {"torque_ratio_max", m.torque_ratio_max},
+      {"torque_ratio_max_joint", m.torque_ratio_max_joint},
+      {"joints_over_rating", m.joints_over_rating},
+      {"wrench_sharing_residual_max", m.base_residual_max},
+      {"ik", {{"ok", result.ik_ok()}, {"failures", m.ik_failures.size()}, {"first_failures", failures},
+              {"iterations_max", m.ik_iterations_max}}},
+  };
+}
+
+WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, const std::filesystem::path& robot_yaml,
+                                    std::span<const IntervalPlan> plans, std::span<const TimedSample> samples,
+                                    bool plots, const std::string& title, const WholeBodyOptions& options) {
+  const auto model = RobotModel::load(robot_yaml);
+  std::vector<WholeBodyTarget> targets;
+  whole_body_targets(plans, samples, targets);
+  WholeBodyCheck check{run_whole_body(model, targets, options), {}};
+  write_joints_csv(folder / "joints.csv", *model, check.result.joints);
+  write_dynamics_csv(folder / "dynamics.csv", *model, check.result);
+  check.metrics = whole_body_metrics_json(*model, check.result);
+  if (plots) {
+    plot_zmp_check(folder / "plots", targets, check.result, model->sole_geometry(), title);
+    const std::vector<double> seams = interval_start_times(plans);
+    plot_leg_torques(folder / "plots", *model, check.result, StepFoot::Left, seams, title);
+  }
+  return check;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,49 @@
+#pragma once
+// The whole-body files of a run folder (`pedilab plan ... --whole-body`, the experiment runner):
+// joints.csv, dynamics.csv, the metrics as JSON (merged by the caller under "whole_body") and the
+// Fig. 7 / Fig. 14 plots.
+//
+//   joints.csv:   t, base_x, base_y, base_z, base_qw, base_qx, base_qy, base_qz, then one column
+//                 per joint named as the MJCF joint [rad], MJCF order
+//   dynamics.csv: t, zmp_x, zmp_y, fz, then tau_<joint> for every joint [m, N, N m]; zmp_x and
+//                 zmp_y are "nan" where fz <= 0 (no ZMP exists; flagged in the metrics)
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/planning/interval_plan.hpp"
+#include "core/planning/trajectory_sampling.hpp"
+#include "core/robot/robot_model.hpp"
+#include "core/wholebody/whole_body_pipeline.hpp"
+
+namespace pedilab {
+
+// models/ut-mu2/robot.yaml of the source tree: the robot `--robot` selects by default.
+std::filesystem::path default_robot_settings_path();
+
+void write_joints_csv(const std::filesystem::path& path, const RobotModel& model, const JointTrajectory& joints);
+void write_dynamics_csv(const std::filesystem::path& path, const RobotModel& model, const WholeBodyResult& result);
+
+// The run's metrics (SI units): ZMP error and support margin of the inverse-dynamics ZMP, fz,
+// peak |tau| per joint against the rating, IK failures (count and the first messages).
+nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyResult& result);
+
+struct WholeBodyCheck {
+  WholeBodyResult result;
+  nlohmann::json metrics;  // whole_body_metrics_json
+};
+
+// The whole check of a planned run, for `pedilab plan --whole-body`: targets from the same samples
+// as trajectory.csv, the pipeline, joints.csv and dynamics.csv in `folder`, the plots in
+// `folder`/plots unless `plots` is false; options.ground_height should be the planner's. Throws
+// ConfigError for a bad robot (file:line: key), std::runtime_error for I/O, PlotError for plots.
+// IK failures are not thrown: they are in the metrics ("ik.failures" > 0, "ik.ok" false) and the
+// caller should fail the run on them.
+WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, const std::filesystem::path& robot_yaml,
+                                    std::span<const IntervalPlan> plans, std::span<const TimedSample> samples,
+                                    bool plots, const std::string& title, const WholeBodyOptions& options = {});
+
+}  // namespace pedilab

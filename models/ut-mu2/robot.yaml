@@ -1,0 +1,33 @@
+# pedilab's per-robot settings for UT-mu2 "magnum", the robot of Sugihara & Nakamura (T-RO 2009).
+# A robot is an MJCF model plus this file; nothing robot-specific lives in the code.
+# Conventions the code relies on: the trunk frame is upright (z up, x forward) when its orientation
+# is the identity, and each foot frame is level (z up, x forward) when its sole is flat on the ground.
+
+model: ut-mu2.xml            # MJCF, relative to this file (made by pedilab-ztk2mjcf from magnum.ztk)
+trunk: body                  # the free-floating body
+
+feet:
+  # Sole rectangle in the foot frame [m] (the sole polyhedra of magnum.ztk); z: the sole's bottom.
+  left:
+    body: left_foot
+    sole: {x: [-0.041586, 0.054586], y: [-0.034586, 0.034586], z: 0.0}
+  right:
+    body: right_foot
+    sole: {x: [-0.041586, 0.054586], y: [-0.034586, 0.034586], z: 0.0}
+
+rated_torque: 4.8            # actuator rating of every joint [N m]
+
+# Knees bent so that inverse kinematics starts away from the straight-leg singularity [deg].
+# Joints not listed are at 0.
+nominal_posture_deg:
+  left_hip_flexion: 20
+  left_knee_flexion: 45
+  left_ankle_flexion: 25
+  right_hip_flexion: 20
+  right_knee_flexion: 45
+  right_ankle_flexion: 25
+
+# Joints the walking IK keeps at the nominal posture (the paper guides only the COM, the feet and
+# the trunk; the arms are not used for balance).
+held_joints: [left_shoulder_flexion, left_shoulder_abduction, left_elbow_rotation, left_elbow_flexion,
+              right_shoulder_flexion, right_shoulder_abduction, right_elbow_rotation, right_elbow_flexion]

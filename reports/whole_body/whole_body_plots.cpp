@@ -1,0 +1,95 @@
+// gnuplot scripts of Fig. 7 (ZMP check) and Fig. 14 (leg torques), data inline as datablocks.
+#include "reports/whole_body/whole_body_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "reports/gnuplot.hpp"
+
+namespace pedilab {
+
+namespace {
+
+// NaN (an undefined ZMP) is written as gnuplot's NaN: a gap in the line.
+std::string value(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "NaN"; }
+
+std::string zmp_script(std::span<const WholeBodyTarget> targets, const WholeBodyResult& result,
+                       const SoleGeometry& sole, const std::string& title) {
+  std::string s = gnuplot_preamble("fig7_zmp_check.png", 1200, 900);
+  s += "$zmp << EOD\n# t, planned x, planned y, ID x, ID y, support x min, x max, y min, y max\n";
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const SupportRegion region = support_region(targets[k], sole);
+    Eigen::Vector2d lo = region.vertex(0), hi = lo;
+    for (int v = 1; v < region.vertex_count(); ++v) {
+      lo = lo.cwiseMin(region.vertex(v));
+      hi = hi.cwiseMax(region.vertex(v));
+    }
+    const auto c = static_cast<Eigen::Index>(k);
+    s += fmt::format("{},{},{},{},{},{},{},{},{}\n", value(targets[k].t), value(targets[k].zmp.x()),
+                     value(targets[k].zmp.y()), value(result.dynamics.zmp(0, c)), value(result.dynamics.zmp(1, c)),
+                     value(lo.x()), value(hi.x()), value(lo.y()), value(hi.y()));
+  }
+  s += "EOD\n";
+  s += fmt::format("set multiplot layout 2,1 title '{} (cf. Fig. 7)' noenhanced\n", title);
+  const char* axes[2] = {"x", "y"};
+  for (int a = 0; a < 2; ++a) {
+    s += fmt::format("set title '{}-axis'\nset xlabel 't [s]'\nset ylabel '{} [m]'\n", axes[a], axes[a]);
+    s += fmt::format(
+        "plot $zmp using 1:{0}:{1} with filledcurves fc rgb '#cfe2f3' fs solid 0.8 noborder title 'support region', \\\n"
+        "     $zmp using 1:{2} with lines lw 2 lc rgb '#d62728' title 'planned ZMP', \\\n"
+        "     $zmp using 1:{3} with lines lw 1.2 lc rgb 'black' title 'ZMP by inverse dynamics'\n",
+        6 + 2 * a, 7 + 2 * a, 2 + a, 4 + a);
+  }
+  s += "unset multiplot\n";
+  return s;
+}
+
+std::string torque_script(const RobotModel& model, const WholeBodyResult& result, StepFoot leg,
+                          std::span<const double> marks, const std::string& name, const std::string& title) {
+  const auto joints = model.leg_joints(leg);
+  const auto panels = static_cast<int>(joints.size());
+  const int rows = (panels + 1) / 2;
+  std::string s = gnuplot_preamble(name + ".png", 1200, 300 * std::max(rows, 1) + 100);
+  s += "$tau << EOD\n# t, then the torque of each joint from the trunk to the foot [N m]\n";
+  for (std::size_t k = 0; k < result.joints.size(); ++k) {
+    s += value(result.joints.t[k]);
+    for (int j : joints) s += "," + value(result.dynamics.torques(j, static_cast<Eigen::Index>(k)));
+    s += "\n";
+  }
+  s += "EOD\n";
+  for (std::size_t m = 0; m < marks.size(); ++m) {
+    s += fmt::format("set arrow {} from first {}, graph 0 to first {}, graph 1 nohead dt 3 lc rgb '#888888'\n", m + 1, marks[m], marks[m]);
+  }
+  s += fmt::format("set multiplot layout {},2 title '{}: {} leg joint torques (cf. Fig. 14)' noenhanced\n", rows, title,
+                   leg == StepFoot::Left ? "left" : "right");
+  s += "set xlabel 't [s]'\nset ylabel 'torque [N m]'\nset key off\n";
+  for (int p = 0; p < panels; ++p) {
+    const RobotJoint& joint = model.joints()[static_cast<std::size_t>(joints[static_cast<std::size_t>(p)])];
+    s += fmt::format("set title '{}' noenhanced\n", joint.name);
+    s += fmt::format(
+        "plot $tau using 1:{} with lines lw 1.5 lc rgb '#1f77b4', \\\n"
+        "     {} with lines dt 2 lc rgb '#d62728', -{} with lines dt 2 lc rgb '#d62728'\n",
+        2 + p, joint.rated_torque, joint.rated_torque);
+  }
+  s += "unset multiplot\n";
+  return s;
+}
+
+}  // namespace
+
+void plot_zmp_check(const std::filesystem::path& folder, std::span<const WholeBodyTarget> targets,
+                    const WholeBodyResult& result, const SoleGeometry& sole, const std::string& title) {
+  std::filesystem::create_directories(folder);
+  run_gnuplot(folder, "fig7_zmp_check", zmp_script(targets, result, sole, title));
+}
+
+void plot_leg_torques(const std::filesystem::path& folder, const RobotModel& model, const WholeBodyResult& result,
+                      StepFoot leg, std::span<const double> marks, const std::string& title) {
+  std::filesystem::create_directories(folder);
+  const std::string name = fmt::format("fig14_{}_leg_torques", leg == StepFoot::Left ? "left" : "right");
+  run_gnuplot(folder, name, torque_script(model, result, leg, marks, name, title));
+}
+
+}  // namespace pedilab
