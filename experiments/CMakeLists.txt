@@ -22,7 +22,9 @@ add_library(pedilab_experiments
   run/progress.cpp
   run/report_columns.cpp
   run/stage.cpp
+  run/figures/whole_body_figures.cpp
   run/stages/lipm_stage.cpp
+  run/stages/whole_body_stage.cpp
   run/study/study_analysis.cpp
   run/study/study_objective.cpp
   run/study/study_optimiser.cpp

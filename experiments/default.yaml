@@ -7,10 +7,13 @@ scenarios:
   - scenarios/step-variation.yaml
   - scenarios/start-stop.yaml
   - scenarios/side-step.yaml
-stages: [lipm]
+stages: [lipm, whole-body]
 dt: 0.005
 figures:
   fig6: {planner: bcr, scenario: walk-forward}
+  fig7: {planner: bcr, scenario: walk-forward}
+  fig10: {planner: bcr, scenario: walk-forward, T: [0.6, 0.7, 0.8, 0.9]}
+  fig14: {planner: bcr, scenario: walk-forward}
   fig16: {planner: bcr, scenario: walk-forward, beta: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5]}
 study:
   planner: bcr
@@ -20,5 +23,5 @@ study:
   bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}
   count: 64
   seed: 1
-  objective: {lipm.time_outside_support: 1.0, lipm.y.com_goal_gap_max: 10.0}
-  pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]
+  objective: {wb.time_outside_support: 1.0, lipm.y.com_goal_gap_max: 10.0}
+  pareto: [wb.time_outside_support, lipm.y.com_goal_gap_max]

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   plan->add_option("--out", plan_options.out, "output folder (replaced atomically)")->required();
   plan->add_option("--dt", plan_options.dt, "sampling period of trajectory.csv [s]")->capture_default_str();
   plan->add_flag("!--no-plots", plan_options.plots, "skip the gnuplot figures");
+  plan->add_flag("--whole-body", plan_options.whole_body, "also run IK and the inverse-dynamics check");
+  plan->add_option("--robot", plan_options.robot, "robot settings (default models/ut-mu2/robot.yaml)");
 
   auto* run = app.add_subcommand("run", "run an experiment: planners x scenarios x variations, report");
   pedilab::RunOptions run_options;

@@ -7,11 +7,14 @@
 
 #include "core/config/yaml_reader.hpp"
 #include "core/metrics/plan_metrics.hpp"
+#include "core/robot/planner_settings.hpp"
+#include "core/robot/robot_model.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/output/plan_tables.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/plan/plan_plots.hpp"
 
@@ -35,7 +38,14 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     err << "pedilab plan: " << e.what() << '\n';
     return kExitBadInput;
   }
-  PlannerSettings settings;
+  std::shared_ptr<const RobotModel> robot;
+  try {
+    robot = RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
+  } catch (const ConfigError& e) {
+    err << "pedilab plan: --robot: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  const PlannerSettings settings = planner_settings_for(*robot);
   const auto planner = entry->factory(settings);
   auto workspace = planner->make_workspace();
   PlanRun run;
@@ -59,8 +69,19 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     json["scenario"] = scenario.name;
     json["planner"] = o.planner;
     json["dt"] = o.dt;
+    const std::string title = scenario.name + " / " + o.planner;
+    if (o.whole_body) {
+      const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, samples, o.plots, title,
+                                                        {{}, settings.ground_height});
+      json["whole_body"] = check.metrics;
+      if (!check.result.ik_ok()) {
+        // The plan cannot be realised by this robot: a failure, with where and why.
+        err << "pedilab plan: --whole-body: " << check.result.metrics.ik_failures.front().message << '\n';
+        return kExitFailure;
+      }
+    }
     write_file_atomically(folder.path() / "metrics.json", json.dump(2) + "\n");
-    if (o.plots) plot_plan_figures(folder.path(), run.plans, settings.sole, scenario.name + " / " + o.planner);
+    if (o.plots) plot_plan_figures(folder.path(), run.plans, settings.sole, title);
     folder.commit();
   } catch (const std::exception& e) {  // I/O and plotting failures
     err << "pedilab plan: " << e.what() << '\n';

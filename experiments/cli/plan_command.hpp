@@ -1,6 +1,7 @@
 #pragma once
-// `pedilab plan SCENARIO.yaml --planner NAME --out DIR [--dt 0.005]`: plans a scenario and writes
-// trajectory.csv, intervals.csv, metrics.json and plots/ into DIR, atomically.
+// `pedilab plan SCENARIO.yaml --planner NAME --out DIR [--dt 0.005] [--whole-body] [--robot Y]`:
+// plans a scenario and writes trajectory.csv, intervals.csv, metrics.json and plots/ into DIR,
+// atomically; with --whole-body also joints.csv, dynamics.csv and the whole-body metrics/plots.
 
 #include <filesystem>
 #include <iosfwd>
@@ -14,6 +15,8 @@ struct PlanOptions {
   std::filesystem::path out;
   double dt = 0.005;
   bool plots = true;
+  bool whole_body = false;          // also IK + inverse-dynamics check (joints.csv, dynamics.csv)
+  std::filesystem::path robot;      // robot.yaml; empty: models/ut-mu2/robot.yaml
 };
 
 int run_plan_command(const PlanOptions& options, std::ostream& out, std::ostream& err);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/robot/planner_settings.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/registry/default_registries.hpp"
@@ -19,6 +20,7 @@
 #include "experiments/run/study/study_analysis.hpp"
 #include "experiments/run/study/study_objective.hpp"
 #include "experiments/run/study/study_optimiser.hpp"
+#include "experiments/whole_body/whole_body_output.hpp"
 
 namespace pedilab {
 
@@ -86,6 +88,13 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   }
   StageSettings settings;
   settings.dt = spec.dt;
+  try {
+    settings.robot = RobotModel::load(spec.robot.empty() ? default_robot_settings_path() : spec.robot);
+  } catch (const ConfigError& e) {
+    if (root) err << "pedilab run: robot: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  settings.planner = planner_settings_for(*settings.robot);
   const EvaluationContext context = make_context(spec, settings);
   const std::vector<std::string> header = context.header();
   if (spec.study) {
@@ -162,7 +171,7 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
       if (results.text(r, "variation").rfind("study", 0) != 0) report.results.rows.push_back(results.rows[r]);
     }
     report.comparison = comparison_columns();
-    FigureContext figure_context{&spec, &context, settings.planner, o.out};
+    FigureContext figure_context{&spec, &context, settings.planner, settings.robot, o.out};
     for (const auto& [name, figure] : spec.figures) {
       FigureSection section = figure_makers().at(name)(figure, figure_context);
       report.sections.push_back({section.title, std::move(section.body)});

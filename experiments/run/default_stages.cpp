@@ -1,6 +1,7 @@
 #include "experiments/run/default_stages.hpp"
 
 #include "experiments/run/stages/lipm_stage.hpp"
+#include "experiments/run/stages/whole_body_stage.hpp"
 
 namespace pedilab {
 
@@ -10,6 +11,8 @@ StageRegistry build() {
   StageRegistry r("stage");
   r.add("lipm", "the plan and its checks on the mass-concentrated model",
         [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<LipmStage>(s); });
+  r.add("whole-body", "IK of the plan on the robot and the inverse-dynamics ZMP and torque check",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<WholeBodyStage>(s); });
   return r;
 }
 

@@ -93,7 +93,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     ss << in.rdbuf();
     spec.text = ss.str();
   }
-  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "dt", "threads",
+  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "dt", "robot", "threads",
                           "variations", "figures", "study"});
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
@@ -145,6 +145,10 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   }
 
   if (auto dt = r.optional(root, "", "dt")) spec.dt = r.positive(*dt, "dt");
+  if (auto robot = r.optional(root, "", "robot")) {
+    spec.robot = path.parent_path() / r.string(*robot, "robot");
+    if (!std::filesystem::exists(spec.robot)) r.fail(*robot, "robot", fmt::format("no such file {}", spec.robot.string()));
+  }
   if (auto threads = r.optional(root, "", "threads")) {
     spec.threads = r.integer(*threads, "threads");
     if (spec.threads < 0) r.fail(*threads, "threads", "must be >= 0 (0: all cores)");

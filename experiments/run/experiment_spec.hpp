@@ -9,6 +9,7 @@
 //   scenarios: [scenarios/walk-forward.yaml]
 //   stages: [lipm, whole-body, drive]         # lipm always runs first
 //   dt: 0.005                                 # optional, sampling period of the checks [s]
+//   robot: ../models/ut-mu2/robot.yaml        # optional, the robot settings (default: UT-mu2)
 //   threads: 0                                # optional, 0 = all cores
 //   variations:                               # optional; the cartesian product of the lists,
 //     T: [0.6, 0.7]                           # each applied to the scenario's defaults
@@ -62,6 +63,7 @@ struct ExperimentSpec {
   std::vector<std::filesystem::path> scenario_files;
   std::vector<std::string> stages;
   double dt = 0.005;
+  std::filesystem::path robot;  // empty: the default robot
   int threads = 0;
   std::vector<VariationAxis> variations;
   std::map<std::string, FigureCase> figures;  // fig6, fig7, fig10, fig14, fig16

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/planning/planner.hpp"
+#include "core/robot/robot_model.hpp"
 #include "core/planning/registry.hpp"
 #include "core/planning/trajectory_sampling.hpp"
 #include "experiments/plan/plan_runner.hpp"
@@ -41,6 +42,7 @@ struct PointState {
 struct StageSettings {
   double dt = 0.005;
   PlannerSettings planner;
+  std::shared_ptr<const RobotModel> robot;  // shared read-only by every thread
 };
 
 class StageWorkspace {

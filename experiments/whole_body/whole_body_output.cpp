@@ -83,10 +83,9 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
   };
 }
 
-WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, const std::filesystem::path& robot_yaml,
+WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, std::shared_ptr<const RobotModel> model,
                                     std::span<const IntervalPlan> plans, std::span<const TimedSample> samples,
                                     bool plots, const std::string& title, const WholeBodyOptions& options) {
-  const auto model = RobotModel::load(robot_yaml);
   std::vector<WholeBodyTarget> targets;
   whole_body_targets(plans, samples, targets);
   WholeBodyCheck check{run_whole_body(model, targets, options), {}};

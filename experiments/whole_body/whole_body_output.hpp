@@ -39,10 +39,10 @@ struct WholeBodyCheck {
 // The whole check of a planned run, for `pedilab plan --whole-body`: targets from the same samples
 // as trajectory.csv, the pipeline, joints.csv and dynamics.csv in `folder`, the plots in
 // `folder`/plots unless `plots` is false; options.ground_height should be the planner's. Throws
-// ConfigError for a bad robot (file:line: key), std::runtime_error for I/O, PlotError for plots.
+// std::runtime_error for I/O, PlotError for plots.
 // IK failures are not thrown: they are in the metrics ("ik.failures" > 0, "ik.ok" false) and the
 // caller should fail the run on them.
-WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, const std::filesystem::path& robot_yaml,
+WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, std::shared_ptr<const RobotModel> model,
                                     std::span<const IntervalPlan> plans, std::span<const TimedSample> samples,
                                     bool plots, const std::string& title, const WholeBodyOptions& options = {});
 

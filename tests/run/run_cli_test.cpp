@@ -56,8 +56,10 @@ class RunCli : public ::testing::Test {
 
   std::string small_experiment() const {
     return "name: small\nplanners: [bcr, qp-ldlt]\nscenarios: [" + scenario("walk-forward") + ", " +
-           scenario("side-step") + "]\nstages: [lipm]\nvariations:\n  T: [0.5, 0.6]\nfigures:\n"
-           "  fig6: {planner: bcr, scenario: walk-forward}\n"
+           scenario("side-step") + "]\nstages: [lipm, whole-body]\nvariations:\n  T: [0.5, 0.6]\nfigures:\n"
+           "  fig6: {planner: bcr, scenario: walk-forward}\n  fig7: {planner: bcr, scenario: walk-forward}\n"
+           "  fig10: {planner: bcr, scenario: walk-forward, T: [0.6, 0.8]}\n"
+           "  fig14: {planner: bcr, scenario: walk-forward}\n"
            "  fig16: {planner: bcr, scenario: walk-forward, beta: [0.8, 1.0, 1.2]}\n";
   }
   // A sweep long enough to be killed half-way.
@@ -81,12 +83,18 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   ASSERT_EQ(t.rows.size(), 2u * 2u * 2u);  // planners x scenarios x T values
   for (const char* c : {"point", "planner", "scenario", "variation", "T", "qy4", "lipm.status",
                         "lipm.x.com_goal_gap_max", "lipm.zmp_margin_min", "lipm.time_outside_support",
-                        "lipm.plan_time_median_us", "lipm.plan_time_p99_us"}) {
+                        "lipm.plan_time_median_us", "lipm.plan_time_p99_us", "wb.status", "wb.zmp_error_rms",
+                        "wb.zmp_margin_min", "wb.time_outside_support", "wb.torque_ratio_max",
+                        "wb.tau_peak.left_knee_flexion"}) {
     EXPECT_TRUE(t.column(c).has_value()) << c;
   }
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     EXPECT_EQ(t.text(i, "point"), std::to_string(i));  // in point order
     EXPECT_EQ(t.text(i, "lipm.status"), "ok");
+    EXPECT_EQ(t.text(i, "wb.status"), "ok");
+    // The inverse-dynamics ZMP follows the plan within centimetres, and no joint exceeds 2x its rating.
+    EXPECT_LT(*t.number(i, "wb.zmp_error_rms"), 0.03);
+    EXPECT_LT(*t.number(i, "wb.torque_ratio_max"), 2.0);
   }
   // The variation reached the planner: T = 0.6 points plan 0.6 s steps.
   EXPECT_EQ(t.text(1, "variation"), "T=0.6");
@@ -95,7 +103,8 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   // bcr and qp-ldlt pose the same problem: the same metrics.
   EXPECT_NEAR(*t.number(0, "lipm.y.com_goal_gap_max"), *t.number(4, "lipm.y.com_goal_gap_max"), 1e-9);
   const std::string md = test::read_file(out / "report.md");
-  for (const char* s : {"## Comparison", "| bcr |", "| qp-ldlt |", "Fig. 6", "Fig. 16", "pedilab commit",
+  for (const char* s : {"## Comparison", "| bcr |", "| qp-ldlt |", "Fig. 6", "Fig. 7", "Fig. 10", "Fig. 14", "Fig. 16",
+                        "ID ZMP error RMS", "pedilab commit",
                         "dependencies", "name: small"}) {
     EXPECT_NE(md.find(s), std::string::npos) << s;
   }
@@ -104,6 +113,9 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   EXPECT_EQ(html.find("src=\"figures/"), std::string::npos) << "the HTML must embed its images";
   EXPECT_TRUE(fs::exists(out / "figures" / "fig6" / "plots" / "fig6_time.png"));
   EXPECT_TRUE(fs::exists(out / "figures" / "fig16" / "fig16_beta.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig7" / "fig7_zmp_check.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig10" / "fig10_T.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig14" / "fig14_left_leg_torques.png"));
 }
 
 TEST_F(RunCli, SameInputsGiveTheSameResultsApartFromTimings) {

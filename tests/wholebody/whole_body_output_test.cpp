@@ -59,7 +59,7 @@ class WholeBodyOutput : public ::testing::Test {
     std::vector<TimedSample> samples;
     sample_plans(motion_->plans, 0.005, test::robot()->sole_geometry(), samples);
     write_trajectory_csv(folder_ / "trajectory.csv", samples);
-    check_ = new WholeBodyCheck(run_whole_body_check(folder_, default_robot_settings_path(), motion_->plans, samples,
+    check_ = new WholeBodyCheck(run_whole_body_check(folder_, RobotModel::load(default_robot_settings_path()), motion_->plans, samples,
                                                      true, "walk-forward / bcr"));
   }
   static void TearDownTestSuite() {

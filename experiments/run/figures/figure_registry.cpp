@@ -5,6 +5,9 @@ namespace pedilab {
 const std::map<std::string, FigureMaker>& figure_makers() {
   static const std::map<std::string, FigureMaker> makers{
       {"fig6", make_fig6},
+      {"fig7", make_fig7},
+      {"fig10", make_fig10},
+      {"fig14", make_fig14},
       {"fig16", make_fig16},
   };
   return makers;

@@ -19,6 +19,7 @@ struct FigureContext {
   const ExperimentSpec* spec = nullptr;
   const EvaluationContext* evaluation = nullptr;  // shared planners
   PlannerSettings settings;
+  std::shared_ptr<const RobotModel> robot;
   std::filesystem::path report_folder;  // images are returned relative to it
 };
 
@@ -37,5 +38,8 @@ PlanRun plan_case(const FigureContext& context, const std::string& planner, cons
 
 FigureSection make_fig6(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig16(const FigureCase& c, const FigureContext& context);
+FigureSection make_fig7(const FigureCase& c, const FigureContext& context);
+FigureSection make_fig10(const FigureCase& c, const FigureContext& context);
+FigureSection make_fig14(const FigureCase& c, const FigureContext& context);
 
 }  // namespace pedilab

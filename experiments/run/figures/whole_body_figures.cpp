@@ -1,0 +1,130 @@
+// The figures of the whole-body check: Fig. 7 (planned against inverse-dynamics ZMP), Fig. 14
+// (left-leg torques) and Fig. 10 (the inverse-dynamics ZMP deviation as T sweeps 0.6 ... 0.9).
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "core/planning/trajectory_sampling.hpp"
+#include "core/wholebody/whole_body_pipeline.hpp"
+#include "core/wholebody/whole_body_target.hpp"
+#include "experiments/run/figures/figure_registry.hpp"
+#include "reports/gnuplot.hpp"
+#include "reports/whole_body/whole_body_plots.hpp"
+
+namespace pedilab {
+
+namespace {
+
+struct CheckedCase {
+  PlanRun run;
+  std::vector<WholeBodyTarget> targets;
+  WholeBodyResult result;
+};
+
+CheckedCase check_case(const FigureContext& context, const std::string& planner, const Scenario& scenario) {
+  CheckedCase c;
+  c.run = plan_case(context, planner, scenario);
+  std::vector<TimedSample> samples;
+  sample_plans(c.run.plans, context.spec->dt, context.settings.sole, samples);
+  whole_body_targets(c.run.plans, samples, c.targets);
+  c.result = run_whole_body(context.robot, c.targets, {{}, context.settings.ground_height});
+  return c;
+}
+
+std::string ik_note(const WholeBodyResult& r) {
+  return r.ik_ok() ? std::string() : " The IK did not reach every sample: " + r.metrics.ik_failures.front().message;
+}
+
+}  // namespace
+
+FigureSection make_fig7(const FigureCase& c, const FigureContext& context) {
+  const auto folder = context.report_folder / "figures" / "fig7";
+  std::filesystem::create_directories(folder);
+  const CheckedCase checked = check_case(context, c.planner, context.spec->scenario_named(c.scenario));
+  plot_zmp_check(folder, checked.targets, checked.result, context.settings.sole, c.scenario + " / " + c.planner);
+  const WholeBodyMetrics& m = checked.result.metrics;
+  FigureSection s;
+  s.title = fmt::format("Fig. 7: planned ZMP against the inverse-dynamics ZMP ({} on {})", c.planner, c.scenario);
+  s.body.paragraph(fmt::format(
+      "The ZMP of the full multibody motion (IK of the plan, inverse dynamics) against the planned ZMP, with the "
+      "support region shaded. Error max {:.1f} mm, RMS {:.1f} mm; least margin {:.1f} mm; {:.3f} s outside the "
+      "support region.{}",
+      1e3 * m.zmp_error_max, 1e3 * m.zmp_error_rms, 1e3 * m.least_margin, m.time_outside, ik_note(checked.result)));
+  s.body.image("figures/fig7/fig7_zmp_check.png", "planned and inverse-dynamics ZMP (cf. Fig. 7)");
+  return s;
+}
+
+FigureSection make_fig14(const FigureCase& c, const FigureContext& context) {
+  const auto folder = context.report_folder / "figures" / "fig14";
+  std::filesystem::create_directories(folder);
+  const CheckedCase checked = check_case(context, c.planner, context.spec->scenario_named(c.scenario));
+  const std::vector<double> seams = interval_start_times(checked.run.plans);
+  plot_leg_torques(folder, *context.robot, checked.result, StepFoot::Left, seams, c.scenario + " / " + c.planner);
+  const WholeBodyMetrics& m = checked.result.metrics;
+  FigureSection s;
+  s.title = fmt::format("Fig. 14: left-leg joint torques ({} on {})", c.planner, c.scenario);
+  s.body.paragraph(fmt::format("Largest peak / rating {:.2f} at {}; {} joint(s) over the rating. Dotted lines: the "
+                               "interval seams (the kicks).{}",
+                               m.torque_ratio_max, m.torque_ratio_max_joint, m.joints_over_rating,
+                               ik_note(checked.result)));
+  std::vector<std::vector<std::string>> rows;
+  for (const JointTorquePeak& p : m.torque_peaks) {
+    rows.push_back({p.joint, fmt::format("{:.2f}", p.peak), fmt::format("{:.3f}", p.time), fmt::format("{:.2f}", p.peak / p.rated)});
+  }
+  s.body.table({"joint", "peak |tau| [N m]", "at [s]", "peak / rating"}, rows);
+  s.body.image("figures/fig14/fig14_left_leg_torques.png", "left-leg torques (cf. Fig. 14)");
+  return s;
+}
+
+FigureSection make_fig10(const FigureCase& c, const FigureContext& context) {
+  const auto folder = context.report_folder / "figures" / "fig10";
+  std::filesystem::create_directories(folder);
+  const Scenario& base = context.spec->scenario_named(c.scenario);
+  std::string plots;
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < c.sweep.size(); ++i) {
+    IntervalOverrides o;
+    o.T = c.sweep[i];
+    const CheckedCase checked = check_case(context, c.planner, base.with_defaults(o));
+    // The paper normalises time by 4 T (its walk has four steps of T).
+    const double scale = 4.0 * c.sweep[i];
+    const std::string name = fmt::format("deviation_{:02d}.csv", i);
+    std::string csv = "s,dx,dy\n";
+    const auto& zmp = checked.result.dynamics.zmp;
+    for (std::size_t k = 0; k < checked.targets.size(); ++k) {
+      if (!checked.result.dynamics.zmp_defined[k]) continue;
+      const Eigen::Vector2d d = zmp.col(static_cast<Eigen::Index>(k)) - checked.targets[k].zmp;
+      csv += fmt::format("{},{},{}\n", checked.targets[k].t / scale, d.x(), d.y());
+    }
+    std::ofstream(folder / name) << csv;
+    const WholeBodyMetrics& m = checked.result.metrics;
+    rows.push_back({fmt::format("{}", c.sweep[i]), fmt::format("{:.1f}", 1e3 * m.zmp_error_max),
+                    fmt::format("{:.1f}", 1e3 * m.zmp_error_rms), fmt::format("{:.1f}", 1e3 * m.least_margin),
+                    fmt::format("{:.3f}", m.time_outside), checked.result.ik_ok() ? "yes" : "no"});
+    const double hue = c.sweep.size() > 1 ? static_cast<double>(i) / static_cast<double>(c.sweep.size() - 1) : 0.0;
+    plots += fmt::format("{}'{}' using 's':'{{AXIS}}' with lines lw 1.2 lc palette frac {} title 'T = {}'",
+                         plots.empty() ? "" : ", \\\n     ", name, hue, c.sweep[i]);
+  }
+  std::string script = gnuplot_preamble("fig10_T.png", 1200, 900);
+  script += "set key autotitle columnhead\nset palette defined (0 '#1f77b4', 1 '#d62728')\nunset colorbox\n"
+            "set xrange [0:1]\n";
+  script += fmt::format("set multiplot layout 2,1 title '{} / {}: inverse-dynamics ZMP minus planned ZMP (cf. Fig. 10)'\n",
+                        c.scenario, c.planner);
+  for (const char* axis : {"dx", "dy"}) {
+    std::string p = plots;
+    for (std::size_t at; (at = p.find("{AXIS}")) != std::string::npos;) p.replace(at, 6, axis);
+    script += fmt::format("set title '{}-axis'\nset xlabel 't / 4T'\nset ylabel '[m]'\nplot {}\n", axis[1], p);
+  }
+  script += "unset multiplot\n";
+  run_gnuplot(folder, "fig10_T", script);
+  FigureSection s;
+  s.title = fmt::format("Fig. 10: the ZMP deviation as T varies ({} on {})", c.planner, c.scenario);
+  s.body.paragraph("The inverse-dynamics ZMP minus the planned ZMP, with the time normalised by 4 T, for each interval "
+                   "length T of the sweep (the stop intervals keep their own T).");
+  s.body.table({"T [s]", "ZMP error max [mm]", "RMS [mm]", "least margin [mm]", "time outside [s]", "IK reached all"}, rows);
+  s.body.image("figures/fig10/fig10_T.png", "ZMP deviation against t / 4T (cf. Fig. 10)");
+  return s;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,43 @@
+#include "experiments/run/stages/whole_body_stage.hpp"
+
+#include <chrono>
+
+#include "core/wholebody/whole_body_pipeline.hpp"
+#include "core/wholebody/whole_body_target.hpp"
+
+namespace pedilab {
+
+WholeBodyStage::WholeBodyStage(const StageSettings& settings) : settings_(settings) {
+  if (!settings_.robot) throw std::invalid_argument("the whole-body stage needs a robot model");
+  columns_ = {"wb.status", "wb.ik_failures", "wb.zmp_error_max", "wb.zmp_error_rms", "wb.zmp_margin_min",
+              "wb.time_outside_support", "wb.fz_min", "wb.fz_nonpositive_samples", "wb.torque_ratio_max",
+              "wb.torque_ratio_max_joint", "wb.joints_over_rating", "wb.ik_iterations_max"};
+  for (const RobotJoint& j : settings_.robot->joints()) columns_.push_back("wb.tau_peak." + j.name);
+  columns_.emplace_back("wb.check_time_us");
+}
+
+void WholeBodyStage::run(PointState& point, StageWorkspace&, std::span<Cell> cells) const {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<WholeBodyTarget> targets;
+  whole_body_targets(point.run.plans, point.samples, targets);
+  const WholeBodyResult r = run_whole_body(settings_.robot, targets, {{}, settings_.planner.ground_height});
+  const WholeBodyMetrics& m = r.metrics;
+  std::size_t i = 0;
+  auto put = [&](Cell c) { cells[i++] = std::move(c); };
+  put(r.ik_ok() ? std::string("ok") : "ik failed: " + m.ik_failures.front().message);
+  put(static_cast<double>(m.ik_failures.size()));
+  put(m.zmp_error_max);
+  put(m.zmp_error_rms);
+  put(m.least_margin);
+  put(m.time_outside);
+  put(m.fz_min);
+  put(static_cast<double>(m.fz_nonpositive_samples));
+  put(m.torque_ratio_max);
+  put(m.torque_ratio_max_joint);
+  put(static_cast<double>(m.joints_over_rating));
+  put(static_cast<double>(m.ik_iterations_max));
+  for (const JointTorquePeak& peak : m.torque_peaks) put(peak.peak);
+  put(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace pedilab

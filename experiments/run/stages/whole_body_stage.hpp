@@ -1,0 +1,21 @@
+#pragma once
+// The whole-body stage: IK of the planned motion on the robot model (every sample of the lipm
+// stage) and the inverse-dynamics check (core/wholebody): ZMP error against the plan, margin to
+// the support region, fz, peak torques against the rating, IK failures.
+
+#include "experiments/run/stage.hpp"
+
+namespace pedilab {
+
+class WholeBodyStage final : public Stage {
+ public:
+  explicit WholeBodyStage(const StageSettings& settings);
+  const std::vector<std::string>& columns() const override { return columns_; }
+  void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
+
+ private:
+  StageSettings settings_;
+  std::vector<std::string> columns_;
+};
+
+}  // namespace pedilab
