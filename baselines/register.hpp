@@ -1,4 +1,5 @@
 #pragma once
+// Entry points that add the baselines to the registries (names and factories in register.cpp).
 #include "core/planning/registry.hpp"
 
 namespace pedilab {

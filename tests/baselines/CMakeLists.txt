@@ -1,1 +1,10 @@
 # Baseline solver and planner tests.
+pedilab_test(baselines_tests
+  allocation_test.cpp
+  box_qp_test.cpp
+  cross_check_solver_test.cpp
+  equality_qp_test.cpp
+  preview_test.cpp
+  spline_planner_test.cpp
+  walk_test.cpp
+)

@@ -141,8 +141,21 @@ TEST_P(Conformance, RefusesBadCommandsClearly) {
   EXPECT_EQ(refused_key(scenario_.initial), "steps");
 }
 
-TEST_P(Conformance, ConstrainedPlannersKeepTheLipmZmpInTheSupportRegion) {
-  if (!planner_->constrains_zmp_to_support()) GTEST_SKIP() << "the formulation does not constrain it";
+// The planners whose formulation holds the ZMP in the support region as a hard constraint.
+std::vector<Case> constrained_cases() {
+  std::vector<Case> cases;
+  for (const Case& c : all_cases()) {
+    if (default_registries().planners.create(c.planner, PlannerSettings{})->constrains_zmp_to_support()) {
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+class ConstrainedConformance : public Conformance {};
+
+TEST_P(ConstrainedConformance, KeepsTheLipmZmpInTheSupportRegion) {
+  ASSERT_TRUE(planner_->constrains_zmp_to_support());
   std::vector<TimedSample> samples;
   sample_plans(run_.plans, 0.002, settings_.sole, samples);
   for (const TimedSample& s : samples) {
@@ -157,6 +170,8 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(all_cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(Registry, ConstrainedConformance, ::testing::ValuesIn(constrained_cases()), case_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ConstrainedConformance);
 
 }  // namespace
 }  // namespace pedilab

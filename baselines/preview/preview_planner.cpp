@@ -1,0 +1,104 @@
+// preview: the cart-table preview controller run over one interval (see preview_planner.hpp).
+#include "baselines/preview/preview_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Core>
+
+#include "baselines/preview/footstep_reference.hpp"
+
+namespace pedilab {
+
+namespace {
+
+constexpr std::size_t kCachedHeights = 8;
+
+// Gains are a smooth function of zc: a relative difference of 1e-9 (reached COM heights carry
+// rounding) changes them far below the DARE's own accuracy.
+bool same_height(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(a, b); }
+
+}  // namespace
+
+PreviewPlanner::PreviewPlanner(const PlannerSettings& settings, const PreviewOptions& options)
+    : PlannerWith(settings), options_(options) {
+  if (!(options.dt > 0.0) || !(options.preview_time >= options.dt) || !(options.weights.error > 0.0) ||
+      !(options.weights.input > 0.0) || !(options.double_support_share > 0.0) ||
+      !(options.double_support_share <= 1.0)) {
+    throw std::invalid_argument("preview: dt, preview time and weights must be > 0, share in (0, 1]");
+  }
+}
+
+std::shared_ptr<const PreviewGains> PreviewPlanner::gains_for(double height) const {
+  const std::lock_guard<std::mutex> lock(cache_mutex_);
+  for (const auto& g : cache_) {
+    if (same_height(g->height, height)) return g;
+  }
+  auto g = std::make_shared<const PreviewGains>(compute_preview_gains(
+      options_.dt, height, settings().gravity, options_.preview_time, options_.weights));
+  if (cache_.size() == kCachedHeights) cache_.erase(cache_.begin());  // oldest first
+  cache_.push_back(g);
+  return g;
+}
+
+void PreviewPlanner::plan_axes(const PlanRequest& request, PreviewWorkspace& ws,
+                               IntervalPlan& out) const {
+  const double w = out.omega;
+  const double w2 = w * w;
+  const double height = settings().gravity / w2;
+  if (!ws.gains || !same_height(ws.gains->height, height)) ws.gains = gains_for(height);
+  const PreviewGains& g = *ws.gains;
+  const double dt = options_.dt;
+  const int full_steps = static_cast<int>(std::floor(out.T / dt + 1e-9));
+  const double remainder = out.T - full_steps * dt;
+  const bool partial = remainder > 1e-9;
+  const int steps = full_steps + (partial ? 1 : 0);
+  const int horizon = static_cast<int>(g.Gp.size());
+  sample_footstep_reference(request.state.feet, request.commands, dt, options_.double_support_share,
+                            steps + horizon + 1, ws.reference);
+  Eigen::Matrix3d A_last, A_back;
+  Eigen::Vector3d B_last, B_back;
+  cart_table_step(remainder, A_last, B_last);
+  cart_table_step(-dt, A_back, B_back);  // A^-1 of the triple integrator
+  const Eigen::Map<const Eigen::VectorXd> preview_gain(g.Gp.data(), horizon);
+
+  double mismatch = 0.0;
+  for (int a = 0; a < 2; ++a) {
+    AxisPlan& axis = out.axes[static_cast<std::size_t>(a)];
+    const std::vector<double>& r = ws.reference[static_cast<std::size_t>(a)];
+    Eigen::Vector3d X(axis.problem.initial.position, axis.problem.initial.velocity, 0.0);
+    X(2) = w2 * (X(0) - r[0]);  // the ZMP starts on its reference
+    // The law in its incremental (optimal) form, du_k = -Gi e_k - Gx dX_k - sum_j Gp(j) dr_{k+j},
+    // restarted bumplessly: as if the COM had moved with zero jerk before t = 0.
+    // (The summed form with a zero error sum instead assumes everything was at rest at the origin
+    // before t = 0: it threw the ZMP 16 cm out of the support region in the first step.)
+    Eigen::Vector3d previous = A_back * X;
+    double u = 0.0;
+    axis.trajectory.reset(w, out.T);
+    for (int k = 0; k < steps; ++k) {
+      const auto ahead = Eigen::Map<const Eigen::VectorXd>(r.data() + k + 1, horizon);
+      const auto before = Eigen::Map<const Eigen::VectorXd>(r.data() + k, horizon);
+      const double preview_step = preview_gain.dot(ahead - before);
+      u += -g.Gi * (g.C.dot(X) - r[static_cast<std::size_t>(k)]) - g.Gx.dot(X - previous) - preview_step;
+      // Cart-table COM within the step: x + v tau + a tau^2/2 + u tau^3/6; its ZMP x - x''/w^2.
+      const std::array<double, 4> zmp{X(0) - X(2) / w2, X(1) - u / w2, 0.5 * X(2), u / 6.0};
+      const LipmPiece piece = AxisTrajectory::piece_from_state(w, k * dt, X(0), X(1), zmp);
+      axis.trajectory.add_piece(piece);
+      const bool last_partial = partial && k + 1 == steps;
+      previous = X;
+      X = last_partial ? Eigen::Vector3d(A_last * X + B_last * u) : Eigen::Vector3d(g.A * X + g.B * u);
+      const AxisSample end = evaluate_piece(piece, w, last_partial ? remainder : dt);
+      const double gap = std::max(std::abs(end.position - X(0)), std::abs(end.velocity - X(1)) / w);
+      if (!(gap <= mismatch)) mismatch = gap;  // a NaN sticks
+    }
+    axis.planned = trajectory_boundary(axis.trajectory);
+  }
+  // The pieces are the discrete cart-table motion evaluated exactly; a mismatch means breakdown.
+  out.diagnostics.status = mismatch <= 1e-9 ? SolveStatus::Solved : SolveStatus::NumericalFailure;
+  out.diagnostics.iterations = steps;
+  out.diagnostics.constraint_violation = 0.0;
+  out.diagnostics.detail = "preview control (Kajita 2003)";
+}
+
+}  // namespace pedilab
