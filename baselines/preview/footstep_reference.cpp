@@ -5,11 +5,6 @@
 
 namespace pedilab {
 
-ZmpEnds desired_zmp_ends(const StepCommand& command, const Feet& feet) {
-  if (command.foot == StepFoot::Stay) return {command.target.head<2>(), command.target.head<2>()};
-  return {feet.of(command.foot).head<2>(), feet.of(other_foot(command.foot)).head<2>()};
-}
-
 void sample_footstep_reference(const Feet& start_feet, std::span<const StepCommand> commands,
                                double dt, double double_support_share, int count,
                                std::array<std::vector<double>, 2>& out) {
@@ -18,7 +13,7 @@ void sample_footstep_reference(const Feet& start_feet, std::span<const StepComma
   std::size_t index = 0;
   double begin = 0.0;  // start time of commands[index]
   bool past_end = false;
-  ZmpEnds ends = desired_zmp_ends(commands[0], feet);
+  DesiredZmpEnds ends = desired_zmp_ends(commands[0], feet);
   for (int k = 0; k < count; ++k) {
     const double t = k * dt;
     // Move on to the command containing t (times within 1 ns of a boundary belong to the next).

@@ -14,16 +14,9 @@
 
 #include "core/planning/state.hpp"
 #include "core/planning/step_command.hpp"
+#include "core/planning/step_targets.hpp"
 
 namespace pedilab {
-
-// Desired ZMP start and end of one command from the feet before it (eq. (25)-(26); for S both
-// are the COM target), as begin_interval poses them.
-struct ZmpEnds {
-  Eigen::Vector2d start;
-  Eigen::Vector2d end;
-};
-ZmpEnds desired_zmp_ends(const StepCommand& command, const Feet& feet);
 
 // Fills out[a][k], k = 0..count-1, with the reference of axis a at t = k dt (commands not empty,
 // double_support_share in (0, 1]). `out` keeps its capacity: repeated calls with the same count

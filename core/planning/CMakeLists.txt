@@ -3,5 +3,6 @@ target_sources(pedilab_core PRIVATE
   plan_sequence.cpp
   planner.cpp
   step_command.cpp
+  step_targets.cpp
   trajectory_sampling.cpp
 )

@@ -1,5 +1,7 @@
 #include "core/planning/planner.hpp"
 
+#include "core/planning/step_targets.hpp"
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -14,25 +16,6 @@ void Planner::plan(const PlanRequest& request, PlannerWorkspace& workspace, Inte
   plan_horizontal(request, workspace, out);
   finish_interval(settings_, out);
 }
-
-namespace {
-
-// Eq. (23)-(26) on one axis (0 = x, 1 = y).
-BoundaryValues desired_boundary(const StepCommand& c, const PlannerState& s, int axis) {
-  BoundaryValues d;
-  if (c.foot == StepFoot::Stay) {
-    d.com_end = d.zmp_start = d.zmp_end = c.target(axis);
-  } else {
-    const double support = s.feet.of(other_foot(c.foot))(axis);
-    d.com_end = 0.5 * (c.target(axis) + support);  // (23)
-    d.zmp_start = s.feet.of(c.foot)(axis);        // (25): kick from the kicking foot
-    d.zmp_end = support;                            // (26): carry the ZMP into the support sole
-  }
-  d.velocity_end = c.alpha(axis) * (d.com_end - s.com.position(axis)) / c.T;  // (24)
-  return d;
-}
-
-}  // namespace
 
 void begin_interval(const PlanRequest& request, const PlannerSettings& settings, IntervalPlan& out) {
   if (request.commands.empty()) throw InvalidCommand("steps", "no command to plan");
@@ -85,6 +68,9 @@ void finish_interval(const PlannerSettings& settings, IntervalPlan& out) {
     axis.zmp_entry_time = -1.0;
     if (stepping) {
       const double support = out.start.feet.of(other_foot(c.foot))(a);
+      // The and the paper's rule: lift off once the ZMP has entered the support sole (for
+      // the paper's monotone ZMP it then stays). A planner whose ZMP leaves the sole again shows
+      // it in the support-region margin after lift-off, which the metrics report.
       if (auto entry = axis.trajectory.first_entry(sole_range(support, settings.sole, a))) {
         axis.zmp_entry_time = *entry;
         lift_off = std::max(lift_off, *entry);

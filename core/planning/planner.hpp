@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "core/planning/interval_plan.hpp"
 #include "core/planning/settings.hpp"
@@ -84,7 +85,14 @@ class PlannerWith : public Planner {
   std::unique_ptr<PlannerWorkspace> make_workspace() const override { return create_workspace(); }
 
  protected:
-  virtual std::unique_ptr<W> create_workspace() const { return std::make_unique<W>(); }
+  // Planners whose workspace needs constructor arguments override this.
+  virtual std::unique_ptr<W> create_workspace() const {
+    if constexpr (std::is_default_constructible_v<W>) {
+      return std::make_unique<W>();
+    } else {
+      throw std::logic_error("PlannerWith: this planner must override create_workspace()");
+    }
+  }
   virtual void plan_axes(const PlanRequest& request, W& workspace, IntervalPlan& out) const = 0;
 
  private:
