@@ -98,18 +98,27 @@ AxisSample AxisTrajectory::evaluate(double t) const {
 
 double AxisTrajectory::zmp(double t) const { return evaluate(t).zmp; }
 
+bool AxisTrajectory::coefficients_finite() const {
+  for (const LipmPiece& p : pieces_) {
+    const double sum = p.t0 + p.zmp_poly[0] + p.zmp_poly[1] + p.zmp_poly[2] + p.zmp_poly[3] + p.exp_amplitude +
+                       p.exp_rate + p.C1 + p.C2;
+    if (!std::isfinite(sum)) return false;
+  }
+  return !pieces_.empty();
+}
+
 std::optional<double> AxisTrajectory::first_entry(const Range& range) const {
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
     const LipmPiece& piece = pieces_[i];
     const double end = i + 1 < pieces_.size() ? pieces_[i + 1].t0 : duration_;
     const double length = end - piece.t0;
     auto zmp_at = [&](double tau) { return evaluate_piece(piece, omega_, tau).zmp; };
-    if (range.contains(zmp_at(0.0))) return piece.t0;
+    const double z0 = piece.zmp_poly[0] + piece.exp_amplitude;  // the ZMP at tau = 0, without exp()
+    if (range.contains(z0)) return piece.t0;
     const bool pure_exponential = piece.zmp_poly[1] == 0.0 && piece.zmp_poly[2] == 0.0 &&
                                   piece.zmp_poly[3] == 0.0 && piece.exp_amplitude != 0.0;
     if (pure_exponential) {
       // Monotone: c0 + a e^{-r w tau} crosses the nearer bound once, if at all.
-      const double z0 = zmp_at(0.0);
       const double bound = z0 < range.lower ? range.lower : range.upper;
       const double ratio = (bound - piece.zmp_poly[0]) / piece.exp_amplitude;
       if (ratio > 0.0 && ratio <= 1.0) {

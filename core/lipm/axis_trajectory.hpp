@@ -58,6 +58,9 @@ class AxisTrajectory {
   double duration() const { return duration_; }
   const std::vector<LipmPiece>& pieces() const { return pieces_; }
 
+  // Whether every piece's coefficients are finite (then so is the trajectory at every t).
+  bool coefficients_finite() const;
+
   // First time in [0, duration] at which the ZMP lies in `range`, if it ever does.
   std::optional<double> first_entry(const Range& range) const;
 

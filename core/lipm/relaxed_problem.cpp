@@ -24,26 +24,24 @@ const char* to_string(SolveStatus status) {
 //   m1 = 1 + h e sh - (1 - beta h) e c,  m2 = h e c - (1 - beta h) e sh.
 // Every O(e^{2wT}) term is cancelled analytically (c^2 - sh^2 = 1), which numeric products of S^-1
 // and P A^-1 would lose (~e^{wT} eps). Checked in tests/lipm/relaxed_problem_test.cpp.
-void pose_relaxed_problem(const IntervalProblem& problem, RelaxedProblem& out) {
-  const double w = problem.omega;
-  const double beta = problem.beta;
-  out.omega = w;
+void compute_boundary_rows(double omega, double T, double beta, BoundaryRows& out) {
+  out.omega = omega;
+  out.T = T;
   out.beta = beta;
   out.form = solution_form_for(beta);
   // The transcendental calls and most divisions are independent of each other, so they overlap.
-  const double s = w * problem.T;
+  const double s = omega * T;
   const double L = std::exp(s);
   const double e = 1.0 / L;
   const double h = relative_decay(beta, s);
   const double r = 1.0 / (beta + 1.0);
-  const double inv_w = 1.0 / w;
   const double c = 0.5 * (L + e);
   const double sh = 0.5 * (L - e);
   // cosh s - 1 = (L - 1)(1 - e) / 2: each factor loses ~eps/s to cancellation, negligible for
   // intervals with w T > 1e-3.
   const double c_minus_1 = 0.5 * (L - 1.0) * (1.0 - e);
-  const double e_c = 0.5 * (1.0 + e * e);                // e cosh s
-  const double e_sh = 0.5 * (1.0 - e * e);               // e sinh s
+  const double e_c = 0.5 * (1.0 + e * e);   // e cosh s
+  const double e_sh = 0.5 * (1.0 - e * e);  // e sinh s
   const double k = 1.0 - beta * h;
   const double u = e * h - sh;
   const double v = e * k - c;
@@ -51,22 +49,42 @@ void pose_relaxed_problem(const IntervalProblem& problem, RelaxedProblem& out) {
   const double m1 = 1.0 + h * e_sh - k * e_c;
   const double m2 = h * e_c - k * e_sh;
   // d33 d34 / d43 d44 = S^-1 and d31 d32 / d41 d42 = -S^-1 P A^-1.
-  const double d33 = (-sh - r * v) * inv_det, d34 = (c - 1.0 + r * u) * inv_det;
-  const double d43 = -(r * v) * inv_det, d44 = (r * u) * inv_det;
-  const double d31 = (sh - r * m1) * inv_det, d32 = (c_minus_1 - r * m2) * inv_det;
-  const double d41 = -(r * m1) * inv_det, d42 = -(r * m2) * inv_det;
-  out.D << 1.0, 0.0, -d33, -d34,
-           0.0, 1.0, -d43, -d44;
+  out.d33 = (-sh - r * v) * inv_det;
+  out.d34 = (c - 1.0 + r * u) * inv_det;
+  out.d43 = -(r * v) * inv_det;
+  out.d44 = (r * u) * inv_det;
+  out.d31 = (sh - r * m1) * inv_det;
+  out.d32 = (c_minus_1 - r * m2) * inv_det;
+  out.d41 = -(r * m1) * inv_det;
+  out.d42 = -(r * m2) * inv_det;
+  out.inv_beta_plus_1 = r;
+  out.inv_beta_squared_minus_1 =
+      out.form == SolutionForm::General ? inverse_beta_squared_minus_1(beta) : 0.0;
+}
+
+void pose_relaxed_problem(const IntervalProblem& problem, const BoundaryRows& rows, RelaxedProblem& out) {
+  const double w = problem.omega;
+  const double inv_w = 1.0 / w;
+  out.omega = w;
+  out.beta = problem.beta;
+  out.form = rows.form;
+  out.D << 1.0, 0.0, -rows.d33, -rows.d34,
+           0.0, 1.0, -rows.d43, -rows.d44;
   out.initial_scaled << problem.initial.position, problem.initial.velocity * inv_w;
-  out.s << d31 * out.initial_scaled(0) + d32 * out.initial_scaled(1),
-           d41 * out.initial_scaled(0) + d42 * out.initial_scaled(1);
+  out.s << rows.d31 * out.initial_scaled(0) + rows.d32 * out.initial_scaled(1),
+           rows.d41 * out.initial_scaled(0) + rows.d42 * out.initial_scaled(1);
   const auto& d = problem.desired;
   out.xi_desired << d.zmp_start, d.zmp_end, d.com_end, d.velocity_end * inv_w;
   const auto& q = problem.weights;
   out.q << q.q1, q.q2, q.q3, q.q4;
-  out.inv_beta_plus_1 = r;
-  out.inv_beta_squared_minus_1 =
-      out.form == SolutionForm::General ? inverse_beta_squared_minus_1(beta) : 0.0;
+  out.inv_beta_plus_1 = rows.inv_beta_plus_1;
+  out.inv_beta_squared_minus_1 = rows.inv_beta_squared_minus_1;
+}
+
+void pose_relaxed_problem(const IntervalProblem& problem, RelaxedProblem& out) {
+  BoundaryRows rows;
+  compute_boundary_rows(problem.omega, problem.T, problem.beta, rows);
+  pose_relaxed_problem(problem, rows, out);
 }
 
 double relaxed_cost(const RelaxedProblem& problem, const Eigen::Vector4d& xi) {

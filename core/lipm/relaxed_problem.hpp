@@ -13,6 +13,24 @@
 
 namespace pedilab {
 
+// Rows 3-4 of C^-1 (the d_ij of eq. (15) that D and s need) and the form: they depend on omega, T
+// and beta only, so the two axes of an interval share them.
+struct BoundaryRows {
+  double omega = 0.0;
+  double T = 0.0;
+  double beta = 0.0;
+  SolutionForm form = SolutionForm::General;
+  double d31 = 0.0, d32 = 0.0, d33 = 0.0, d34 = 0.0;
+  double d41 = 0.0, d42 = 0.0, d43 = 0.0, d44 = 0.0;
+  double inv_beta_plus_1 = 0.0;           // 1 / (beta + 1)
+  double inv_beta_squared_minus_1 = 0.0;  // 1 / (beta^2 - 1) in the General form, 0 in Beta1
+
+  bool same_interval(double w, double t, double b) const { return w == omega && t == T && b == beta; }
+};
+
+// Two transcendental calls, no 4x4 inverse (see relaxed_problem.cpp).
+void compute_boundary_rows(double omega, double T, double beta, BoundaryRows& out);
+
 struct RelaxedProblem {
   double omega = 0.0;
   double beta = 0.0;
@@ -27,8 +45,9 @@ struct RelaxedProblem {
 };
 
 // Poses the problem; the caller has validated it (check_interval_problem). D and s are rows 3-4
-// of C^-1 in closed form (two transcendental calls, no 4x4 inverse; see relaxed_problem.cpp).
+// of C^-1 in closed form. The second form reuses rows already computed for the same omega, T, beta.
 void pose_relaxed_problem(const IntervalProblem& problem, RelaxedProblem& out);
+void pose_relaxed_problem(const IntervalProblem& problem, const BoundaryRows& rows, RelaxedProblem& out);
 
 // Cost and constraint residual of a candidate xi, for solvers and checks.
 double relaxed_cost(const RelaxedProblem& problem, const Eigen::Vector4d& xi);

@@ -66,10 +66,11 @@ SupportRegion IntervalPlan::support_region(double t, const SoleGeometry& sole) c
 }
 
 PlannerState IntervalPlan::end_state() const {
-  const PlanSample s = sample(T);
+  // The planned goal state is the trajectory's state at T (the conformance suite checks it to
+  // 1e-12), and eq. (9) ends at rest at com_height: no need to evaluate anything.
   PlannerState next;
-  next.com.position = s.com;
-  next.com.velocity = s.com_velocity;
+  next.com.position << axes[0].planned.com_end, axes[1].planned.com_end, vertical.end;
+  next.com.velocity << axes[0].planned.velocity_end, axes[1].planned.velocity_end, 0.0;
   next.feet = feet_end;
   return next;
 }

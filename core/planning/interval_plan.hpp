@@ -87,7 +87,8 @@ struct IntervalPlan {
   PlanSample sample(double t) const;
   // Double support (hull of both soles) until lift-off, the support sole while the foot swings.
   SupportRegion support_region(double t, const SoleGeometry& sole) const;
-  // The COM state and feet the next interval starts from.
+  // The COM state and feet the next interval starts from: the planned goal state (xGT, vT per
+  // axis, the vertical COM at rest at its end height) and the landed feet.
   PlannerState end_state() const;
 };
 

@@ -58,11 +58,9 @@ void finish_interval(const PlannerSettings& settings, IntervalPlan& out) {
   bool entered = true;
   for (int a = 0; a < 2; ++a) {
     AxisPlan& axis = out.axes[static_cast<std::size_t>(a)];
-    const BoundaryValues ends = trajectory_boundary(axis.trajectory);
     const BoundaryValues& b = axis.planned;
     if (!std::isfinite(b.zmp_start) || !std::isfinite(b.zmp_end) || !std::isfinite(b.com_end) ||
-        !std::isfinite(b.velocity_end) || !std::isfinite(ends.zmp_end) ||
-        !std::isfinite(ends.com_end) || !std::isfinite(ends.velocity_end)) {
+        !std::isfinite(b.velocity_end) || !axis.trajectory.coefficients_finite()) {
       throw NumericalError(fmt::format("the planned {} trajectory is not finite", a == 0 ? "x" : "y"));
     }
     axis.zmp_entry_time = -1.0;

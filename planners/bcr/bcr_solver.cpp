@@ -6,9 +6,9 @@
 
 namespace pedilab {
 
-void solve_bcr(const IntervalProblem& problem, IntervalSolution& out) {
+void solve_bcr(const IntervalProblem& problem, const BoundaryRows& rows, IntervalSolution& out) {
   RelaxedProblem relaxed;
-  pose_relaxed_problem(problem, relaxed);
+  pose_relaxed_problem(problem, rows, relaxed);
   // (21): xi = xi_d - Q D^T (D Q D^T)^-1 (D xi_d - s), written out for D = [I, N]:
   // D Q D^T = diag(q1, q2) + N diag(q3, q4) N^T is 2x2, so one division solves it.
   const Eigen::Vector4d& xd = relaxed.xi_desired;
@@ -32,9 +32,20 @@ void solve_bcr(const IntervalProblem& problem, IntervalSolution& out) {
   out.diagnostics.detail = "closed form (21)";
 }
 
-void BcrSolver::solve(const IntervalProblem& problem, IntervalSolverWorkspace&,
+void solve_bcr(const IntervalProblem& problem, IntervalSolution& out) {
+  BoundaryRows rows;
+  compute_boundary_rows(problem.omega, problem.T, problem.beta, rows);
+  solve_bcr(problem, rows, out);
+}
+
+void BcrSolver::solve(const IntervalProblem& problem, IntervalSolverWorkspace& workspace,
                       IntervalSolution& out) const {
-  solve_bcr(problem, out);
+  auto& ws = static_cast<BcrWorkspace&>(workspace);
+  if (!ws.has_rows || !ws.rows.same_interval(problem.omega, problem.T, problem.beta)) {
+    compute_boundary_rows(problem.omega, problem.T, problem.beta, ws.rows);
+    ws.has_rows = true;
+  }
+  solve_bcr(problem, ws.rows, out);
 }
 
 }  // namespace pedilab

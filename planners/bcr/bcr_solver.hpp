@@ -1,18 +1,29 @@
 #pragma once
 // The paper's interval solver: the closed-form answer (21) to the relaxed problem (16)-(20) and
-// C1, C2 from (22). Allocation-free, fixed-size Eigen, no iteration.
+// C1, C2 from (22). Allocation-free, fixed-size Eigen, no iteration. Its workspace keeps the
+// boundary rows of the last (omega, T, beta): the two axes of an interval share them.
 
+#include "core/lipm/relaxed_problem.hpp"
 #include "core/planning/interval_solver.hpp"
 
 namespace pedilab {
 
-class BcrSolver final : public StatelessIntervalSolver {
+struct BcrWorkspace : IntervalSolverWorkspace {
+  BoundaryRows rows;
+  bool has_rows = false;
+};
+
+class BcrSolver final : public IntervalSolver {
  public:
+  std::unique_ptr<IntervalSolverWorkspace> make_workspace() const override {
+    return std::make_unique<BcrWorkspace>();
+  }
   void solve(const IntervalProblem& problem, IntervalSolverWorkspace& workspace,
              IntervalSolution& out) const override;
 };
 
-// The same computation as a free function (what the solver and the benchmark call).
+// The same computation as free functions (what the solver, the tests and the benchmark call).
+void solve_bcr(const IntervalProblem& problem, const BoundaryRows& rows, IntervalSolution& out);
 void solve_bcr(const IntervalProblem& problem, IntervalSolution& out);
 
 }  // namespace pedilab

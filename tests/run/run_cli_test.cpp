@@ -173,7 +173,11 @@ TEST_F(RunCli, RefusesToResumeAnotherExperimentsFolder) {
 TEST_F(RunCli, TwoMpiRanksWriteWhatOneProcessWrites) {
   const fs::path file = write_experiment("sweep", sweep_experiment(3));
   ASSERT_EQ(test::run_pedilab({"run", file.string(), "--out", (dir_ / "single").string()}, "").exit_code, 0);
-  const std::string command = std::string(PEDILAB_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+  // OpenMPI's own start-up allocations are never freed (and its dlopen'ed components are gone by
+  // exit, so they cannot be suppressed by name): leak checking is off for the ranks only; the
+  // single-process runs of this suite check pedilab's own code for leaks.
+  const std::string command = "ASAN_OPTIONS=detect_leaks=0 " + std::string(PEDILAB_MPIEXEC) +
+                              " --allow-run-as-root --oversubscribe -np 2 " +
                               PEDILAB_EXE + " run " + file.string() + " --out " + (dir_ / "mpi").string() +
                               " > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
