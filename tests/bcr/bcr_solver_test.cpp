@@ -216,6 +216,27 @@ TEST(BcrSolver, LargerWeightLetsThatValueStrayMore) {
   EXPECT_GT(loose, tight);
 }
 
+TEST(BcrSolver, WorkspaceReuseOfTheBoundaryRowsChangesNothing) {
+  // The solver keeps the rows of the last (omega, T, beta) in its workspace; answers must be the
+  // same bits as a fresh solve, whether the next problem shares them or not.
+  test::ProblemGenerator gen(77);
+  const BcrSolver solver;
+  auto workspace = solver.make_workspace();
+  IntervalProblem p = gen.next(0.7);
+  for (int i = 0; i < 100; ++i) {
+    if (i % 3 == 0) p = gen.next(i % 2 ? 1.0 : gen.uniform(0.3, 2.0));  // new rows
+    else p.initial = {gen.uniform(-0.1, 0.1), gen.uniform(-0.5, 0.5)};   // same rows, new axis
+    IntervalSolution cached, fresh;
+    solver.solve(p, *workspace, cached);
+    solve_bcr(p, fresh);
+    EXPECT_EQ(cached.boundary.zmp_start, fresh.boundary.zmp_start);
+    EXPECT_EQ(cached.boundary.com_end, fresh.boundary.com_end);
+    EXPECT_EQ(cached.boundary.velocity_end, fresh.boundary.velocity_end);
+    EXPECT_EQ(cached.C1, fresh.C1);
+    EXPECT_EQ(cached.C2, fresh.C2);
+  }
+}
+
 TEST(BcrSolver, PaperExampleGoldenValues) {
   // Golden values of the example interval (the first lateral kick of the forward walk), from the
   // long-double reference; tolerance 1e-12 absolute (all values are below 1).
