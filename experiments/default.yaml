@@ -7,7 +7,8 @@ scenarios:
   - scenarios/step-variation.yaml
   - scenarios/start-stop.yaml
   - scenarios/side-step.yaml
-stages: [lipm, whole-body]
+  - scenarios/walk-long.yaml
+stages: [lipm, whole-body, drive]
 dt: 0.005
 figures:
   fig6: {planner: bcr, scenario: walk-forward}

@@ -9,3 +9,4 @@ add_library(pedilab_reports
 target_link_libraries(pedilab_reports PUBLIC pedilab_core PRIVATE pedilab_options)
 target_compile_definitions(pedilab_reports PRIVATE PEDILAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 add_subdirectory(whole_body)
+add_subdirectory(drive)

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "experiments/cli/drive_command.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/cli/list_command.hpp"
 #include "experiments/cli/plan_command.hpp"
@@ -37,6 +38,18 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_options.out, "output folder (resumable: rerun to continue)")->required();
   run->add_option("--threads", run_options.threads, "worker threads per rank (default: the file's, or all cores)");
 
+  auto* drive = app.add_subcommand("drive", "drive a scenario on the simulated robot (MuJoCo): sim.csv, metrics, plots");
+  pedilab::DriveOptions drive_options;
+  drive->add_option("scenario", drive_options.scenario, "scenario file (YAML)")->required();
+  drive->add_option("--planner", drive_options.planner, "planner (see pedilab list)")->capture_default_str();
+  drive->add_option("--out", drive_options.out, "output folder (replaced atomically)")->required();
+  drive->add_option("--mode", drive_options.mode, "playback (planned beforehand) or online (replanned from the measured COM)")
+      ->capture_default_str();
+  drive->add_option("--push", drive_options.pushes, "T,FX,FY,DUR: a force [N] on the trunk from T for DUR [s]; repeatable")
+      ->allow_extra_args(false);
+  drive->add_option("--robot", drive_options.robot, "robot settings (robot.yaml; default: models/ut-mu2)");
+  drive->add_flag("!--no-plots", drive_options.plots, "skip the gnuplot figures");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +59,7 @@ int main(int argc, char** argv) {
   if (*solve) return pedilab::run_solve(solver, std::cin, std::cout, std::cerr);
   if (*list) return pedilab::run_list(std::cout);
   if (*plan) return pedilab::run_plan_command(plan_options, std::cout, std::cerr);
+  if (*drive) return pedilab::run_drive_command(drive_options, std::cout, std::cerr);
   if (*run) return pedilab::run_experiment_command(run_options, mpi, std::cout, std::cerr);
   return pedilab::kExitBadInput;
 }

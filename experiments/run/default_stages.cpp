@@ -1,5 +1,6 @@
 #include "experiments/run/default_stages.hpp"
 
+#include "experiments/run/stages/drive_stage.hpp"
 #include "experiments/run/stages/lipm_stage.hpp"
 #include "experiments/run/stages/whole_body_stage.hpp"
 
@@ -13,6 +14,8 @@ StageRegistry build() {
         [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<LipmStage>(s); });
   r.add("whole-body", "IK of the plan on the robot and the inverse-dynamics ZMP and torque check",
         [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<WholeBodyStage>(s); });
+  r.add("drive", "the plan played back on the simulated robot (MuJoCo): fall, measured ZMP and COM errors",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<DriveStage>(s); });
   return r;
 }
 

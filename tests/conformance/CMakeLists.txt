@@ -1,1 +1,2 @@
 pedilab_test(conformance_tests planner_conformance_test.cpp)
+pedilab_test(conformance_drive_tests planner_drive_test.cpp)

@@ -1,0 +1,11 @@
+# driver: the robot driver contract, its MuJoCo implementation, fall detection, the drive loop
+# (playback and online replanning) and its metrics.
+target_sources(pedilab_core PRIVATE
+  drive.cpp
+  drive_metrics.cpp
+  drive_settings.cpp
+  fall_detector.cpp
+  joint_references.cpp
+  mujoco_robot.cpp
+  mujoco_robot_setup.cpp
+)

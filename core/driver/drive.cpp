@@ -1,0 +1,301 @@
+// The drive loop shared by playback and online mode; they differ only in where each interval's
+// plan comes from.
+#include "core/driver/drive.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace pedilab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+int steps_of(double duration, double dt) { return std::max(1, static_cast<int>(std::lround(duration / dt))); }
+
+}  // namespace
+
+struct Drive::Source {
+  virtual ~Source() = default;
+  virtual std::size_t size() const = 0;
+  virtual double duration(std::size_t k) const = 0;
+  virtual StepFoot first_pivot() const = 0;
+  virtual WholeBodyTarget first_target(StepFoot pivot) const = 0;
+  // The plan of interval k, started from the measurement `m`; nullptr (with `error` set) if the
+  // planner refuses it.
+  virtual const IntervalPlan* plan(std::size_t k, const RobotMeasurement& m, std::string& error, double& seconds) = 0;
+  virtual std::span<const IntervalPlan> plans() const = 0;
+};
+
+namespace {
+
+struct PlaybackSource final : Drive::Source {
+  explicit PlaybackSource(std::span<const IntervalPlan> p) : plans_(p) {}
+  std::size_t size() const override { return plans_.size(); }
+  double duration(std::size_t k) const override { return plans_[k].T; }
+  StepFoot first_pivot() const override { return interval_pivot(plans_[0], StepFoot::Left); }
+  WholeBodyTarget first_target(StepFoot pivot) const override { return plan_target(plans_[0], 0.0, 0.0, pivot); }
+  const IntervalPlan* plan(std::size_t k, const RobotMeasurement&, std::string&, double& seconds) override {
+    seconds = 0.0;
+    return &plans_[k];
+  }
+  std::span<const IntervalPlan> plans() const override { return plans_; }
+  std::span<const IntervalPlan> plans_;
+};
+
+struct OnlineSource final : Drive::Source {
+  OnlineSource(const Planner& planner, PlannerWorkspace& workspace, const PlannerState& initial,
+               std::span<const StepCommand> commands, std::vector<IntervalPlan>& plans)
+      : planner_(planner), workspace_(workspace), initial_(initial), commands_(commands), plans_(plans) {
+    plans_.resize(commands.size());
+  }
+  std::size_t size() const override { return commands_.size(); }
+  double duration(std::size_t k) const override { return commands_[k].T; }
+  StepFoot first_pivot() const override {
+    return commands_[0].foot == StepFoot::Stay ? StepFoot::Left : other_foot(commands_[0].foot);
+  }
+  WholeBodyTarget first_target(StepFoot pivot) const override {
+    WholeBodyTarget t;
+    t.com = initial_.com.position;
+    t.feet = initial_.feet;
+    t.zmp = initial_.com.position.head<2>();
+    t.phase = SupportPhase::Double;
+    t.support = pivot;
+    return t;
+  }
+  const IntervalPlan* plan(std::size_t k, const RobotMeasurement& m, std::string& error, double& seconds) override {
+    PlannerState state;
+    state.com = m.com;
+    // Measured sole centres on the floor: their heights are the plan's (the feet stand on it).
+    const Feet& planned = k == 0 ? initial_.feet : plans_[k - 1].feet_end;
+    state.feet.left << m.left.sole_centre.head<2>(), planned.left.z();
+    state.feet.right << m.right.sole_centre.head<2>(), planned.right.z();
+    const auto start = Clock::now();
+    try {
+      planner_.plan({state, commands_.subspan(k)}, workspace_, plans_[k]);
+    } catch (const std::exception& e) {  // InvalidCommand, NumericalError: the run's result
+      seconds = seconds_since(start);
+      error = fmt::format("steps[{}]: the planner refused the measured state: {}", k, e.what());
+      return nullptr;
+    }
+    seconds = seconds_since(start);
+    return &plans_[k];
+  }
+  std::span<const IntervalPlan> plans() const override { return plans_; }
+
+  const Planner& planner_;
+  PlannerWorkspace& workspace_;
+  PlannerState initial_;
+  std::span<const StepCommand> commands_;
+  std::vector<IntervalPlan>& plans_;
+};
+
+}  // namespace
+
+Drive::Drive(std::shared_ptr<const RobotModel> model, RobotDriver& driver, const IkSettings& ik)
+    : driver_(driver),
+      model_(std::move(model)),
+      ik_(model_, ik),
+      ik_workspace_(model_),
+      references_(ik_, ik_workspace_, driver.control_period()) {
+  if (&driver_.model() != model_.get()) throw std::invalid_argument("Drive: the driver runs another robot model");
+  const auto n = static_cast<Eigen::Index>(model_->joints().size());
+  hold_.setZero(n);
+  zero_.setZero(n);
+}
+
+const DriveResult& Drive::playback(std::span<const IntervalPlan> plans, const DriveSettings& settings) {
+  if (plans.empty()) throw std::invalid_argument("playback: no interval to drive");
+  PlaybackSource source(plans);
+  run(source, settings);
+  return result_;
+}
+
+const DriveResult& Drive::online(const Planner& planner, PlannerWorkspace& workspace, const PlannerState& initial,
+                                 std::span<const StepCommand> commands, const DriveSettings& settings) {
+  if (commands.empty()) throw std::invalid_argument("online: no command to drive");
+  OnlineSource source(planner, workspace, initial, commands, online_plans_);
+  run(source, settings);
+  return result_;
+}
+
+Eigen::Vector2d Drive::push_at(const DriveSettings& settings, double t) const {
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();
+  for (const Push& p : settings.pushes) {
+    if (t >= p.start && t < p.start + p.duration) force += p.force;
+  }
+  return force;
+}
+
+void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, const Eigen::Vector2d& push) {
+  const RobotMeasurement& m = driver_.measurement();
+  DriveSample& s = result_.samples.emplace_back();
+  s.planned = planned;
+  s.planned.t = time_;
+  s.interval = interval;
+  s.holding = holding;
+  s.com = m.com;
+  s.base_position = m.base_position;
+  s.base_orientation = m.base_orientation;
+  s.zmp = m.zmp;
+  s.zmp_defined = m.zmp_defined;
+  s.left_force = m.left.normal_force;
+  s.right_force = m.right.normal_force;
+  s.left_sole = m.left.sole_centre;
+  s.right_sole = m.right.sole_centre;
+  s.push = push;
+  s.self_contact = m.self_contact;
+  result_.torques.col(static_cast<Eigen::Index>(result_.samples.size() - 1)) = m.joint_torques;
+}
+
+bool Drive::check_fall() {
+  if (auto fall = fall_detector_->check(driver_.measurement(), time_)) {
+    result_.end = DriveEnd::Fell;
+    result_.fall = std::move(fall);
+    return true;
+  }
+  return false;
+}
+
+bool Drive::settle(const DriveSettings& settings, const WholeBodyTarget& first) {
+  ik_.reset(ik_workspace_);
+  const IkResult r = ik_.solve(first, ik_workspace_);
+  if (!r.converged) {
+    result_.end = DriveEnd::IkFailed;
+    result_.failure = "the first posture: " + ik_.describe_failure(r, first);
+    return false;
+  }
+  driver_.reset(ik_workspace_.configuration());
+  const auto joints = model_->joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    hold_(static_cast<Eigen::Index>(j)) = ik_workspace_.configuration()(joints[j].qpos);
+  }
+  driver_.command(hold_, zero_);
+  const double dt = driver_.control_period();
+  const int steps = static_cast<int>(std::lround(settings.settle_time / dt));
+  fall_detector_->start(driver_.measurement().com.position.z(), driver_.ground_height());
+  for (int k = 0; k < steps; ++k) {
+    driver_.step();
+    time_ = (k + 1 - steps) * dt;
+    if (check_fall()) return false;
+  }
+  time_ = 0.0;
+  fall_detector_->start(driver_.measurement().com.position.z(), driver_.ground_height());
+  return true;
+}
+
+void Drive::begin_result(const Source& source, const DriveSettings& settings) {
+  const double dt = driver_.control_period();
+  result_.end = DriveEnd::Completed;
+  result_.fall.reset();
+  result_.failure.clear();
+  result_.control_period = dt;
+  result_.timing = {};
+  result_.samples.clear();
+  result_.intervals.resize(source.size());
+  for (IntervalRecord& r : result_.intervals) r = {};
+  // Sized once for the whole run: the steps never allocate.
+  int total = static_cast<int>(std::lround(settings.hold_time / dt));
+  for (std::size_t k = 0; k < source.size(); ++k) total += steps_of(source.duration(k), dt);
+  result_.samples.reserve(static_cast<std::size_t>(total));
+  if (result_.torques.cols() < total || result_.torques.rows() != hold_.size()) result_.torques.resize(hold_.size(), total);
+}
+
+bool Drive::control_step(const DriveSettings& settings, int interval, bool holding) {
+  const Eigen::Vector2d push = push_at(settings, time_);
+  driver_.set_external_force({push.x(), push.y(), 0.0});
+  const auto start = Clock::now();
+  driver_.step();
+  result_.timing.simulation += seconds_since(start);
+  time_ = (++steps_done_) * driver_.control_period();
+  record(last_target_, interval, holding, push);
+  return !check_fall();
+}
+
+bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& settings, StepFoot& pivot) {
+  IntervalRecord& record_k = result_.intervals[k];
+  const RobotMeasurement& m = driver_.measurement();
+  double plan_seconds = 0.0;
+  const IntervalPlan* plan = source.plan(k, m, result_.failure, plan_seconds);
+  result_.timing.plan += plan_seconds;
+  if (!plan) {
+    result_.end = DriveEnd::PlanFailed;
+    return false;
+  }
+  if (k > 0) pivot = interval_pivot(*plan, pivot);
+  const int steps = steps_of(plan->T, driver_.control_period());
+  record_k.index = static_cast<int>(k);
+  record_k.start_time = time_;
+  record_k.T = steps * driver_.control_period();
+  record_k.foot = plan->command.foot;
+  record_k.planned_start = plan->start.com;
+  record_k.measured_start = m.com;
+  record_k.planned_end = plan->end_state().com;
+  record_k.plan_seconds = plan_seconds;
+  const auto ik_failed = [&] {
+    result_.end = DriveEnd::IkFailed;
+    result_.failure = ik_.describe_failure(references_.failure(), references_.failed_target());
+    return false;
+  };
+  auto ik_start = Clock::now();
+  const bool started = references_.begin(*plan, time_, pivot, steps);
+  result_.timing.ik += seconds_since(ik_start);
+  if (!started) return ik_failed();
+  for (int i = 0; i < steps; ++i) {
+    driver_.command(references_.position(), references_.velocity());
+    last_target_ = references_.step_end_target();
+    const bool standing = control_step(settings, static_cast<int>(k), false);
+    const DriveSample& s = result_.samples.back();
+    if (s.zmp_defined) record_k.zmp_error_max = std::max(record_k.zmp_error_max, (s.zmp - s.planned.zmp).norm());
+    record_k.com_error_max = std::max(record_k.com_error_max, (s.com.position - s.planned.com).norm());
+    record_k.measured_end = s.com;
+    if (!standing) return false;
+    if (i + 1 < steps) {
+      ik_start = Clock::now();
+      const bool ok = references_.advance();
+      result_.timing.ik += seconds_since(ik_start);
+      if (!ok) return ik_failed();
+    }
+  }
+  record_k.finished = true;
+  return true;
+}
+
+void Drive::hold(const DriveSettings& settings, int last_interval) {
+  // The posture the IK found for the plan's end, at rest.
+  const auto joints = model_->joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    hold_(static_cast<Eigen::Index>(j)) = references_.configuration()(joints[j].qpos);
+  }
+  driver_.command(hold_, zero_);
+  const int steps = static_cast<int>(std::lround(settings.hold_time / driver_.control_period()));
+  for (int i = 0; i < steps; ++i) {
+    if (!control_step(settings, last_interval, true)) return;
+  }
+}
+
+void Drive::run(Source& source, const DriveSettings& settings) {
+  check_drive_settings(settings);
+  const auto run_start = Clock::now();
+  fall_detector_.emplace(*model_, settings.fall);
+  begin_result(source, settings);
+  time_ = 0.0;
+  steps_done_ = 0;
+  StepFoot pivot = source.first_pivot();
+  last_target_ = source.first_target(pivot);
+  if (settle(settings, last_target_)) {
+    bool going = true;
+    for (std::size_t k = 0; k < source.size() && going; ++k) going = run_interval(source, k, settings, pivot);
+    if (going) hold(settings, static_cast<int>(source.size()) - 1);
+  }
+  result_.end_time = result_.samples.empty() ? time_ : result_.samples.back().planned.t;
+  result_.plans = source.plans();
+  result_.timing.total = seconds_since(run_start);
+}
+
+}  // namespace pedilab

@@ -1,0 +1,80 @@
+#pragma once
+// A drive: a planned motion run on a RobotDriver by joint servo tracking of the whole-body IK's
+// joint references, with nothing fed back but (online) the measured COM state at the interval
+// boundaries.
+//
+//   playback  the whole motion planned beforehand (each interval from the previous one's planned
+//             end state), then tracked: the paper's experiment.
+//   online    at each interval boundary the planner plans the next interval from the measured
+//             COM position and velocity and the measured sole centres (their heights from the
+//             plan: the feet stand on the floor), with a fresh time origin: the stepwise property.
+//
+// Before t = 0 the robot stands for settle_time in the IK posture of the first sample (a fall
+// there has a negative time); after the last interval it holds the last posture for hold_time.
+// Each interval runs for round(T / control period) control periods (exact for the shipped
+// scenarios). Every control step: the pushes active at its start, the references of the plan at
+// its start, one driver step, the recorded sample against the plan at its end, the fall check. A
+// fall, an IK failure and (online) a refused plan end the run as a result; a diverging
+// simulation throws SimulationDiverged.
+//
+// A Drive belongs to one thread; after the first run of a motion of a given length it runs the
+// same length again without allocating (planners permitting: online mode calls plan()).
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/driver/drive_result.hpp"
+#include "core/driver/drive_settings.hpp"
+#include "core/driver/joint_references.hpp"
+#include "core/driver/robot_driver.hpp"
+#include "core/planning/planner.hpp"
+
+namespace pedilab {
+
+class Drive {
+ public:
+  // `driver` is used, not owned, and must outlive the Drive; `model` is the driver's model; `ik`
+  // turns the plan into joint references.
+  Drive(std::shared_ptr<const RobotModel> model, RobotDriver& driver, const IkSettings& ik = {});
+
+  // Throws std::invalid_argument for bad settings or an empty plan, SimulationDiverged.
+  const DriveResult& playback(std::span<const IntervalPlan> plans, const DriveSettings& settings);
+  const DriveResult& online(const Planner& planner, PlannerWorkspace& workspace, const PlannerState& initial,
+                            std::span<const StepCommand> commands, const DriveSettings& settings);
+
+  const DriveResult& result() const { return result_; }
+  RobotDriver& driver() { return driver_; }
+
+  struct Source;  // where each interval's plan comes from (playback: the given plans; online: the planner)
+
+ private:
+  void run(Source& source, const DriveSettings& settings);
+  void begin_result(const Source& source, const DriveSettings& settings);
+  // Each returns false when the run ends there (a fall, an IK failure, a refused plan).
+  bool settle(const DriveSettings& settings, const WholeBodyTarget& first);
+  bool run_interval(Source& source, std::size_t k, const DriveSettings& settings, StepFoot& pivot);
+  void hold(const DriveSettings& settings, int last_interval);
+  // One driver step with the pushes of its start, recorded against last_target_.
+  bool control_step(const DriveSettings& settings, int interval, bool holding);
+  void record(const WholeBodyTarget& planned, int interval, bool holding, const Eigen::Vector2d& push);
+  Eigen::Vector2d push_at(const DriveSettings& settings, double t) const;
+  bool check_fall();
+
+  RobotDriver& driver_;
+  std::shared_ptr<const RobotModel> model_;
+  WholeBodyIk ik_;
+  IkWorkspace ik_workspace_;
+  JointReferences references_;
+  std::vector<IntervalPlan> online_plans_;
+  std::optional<FallDetector> fall_detector_;
+  DriveResult result_;
+  Eigen::VectorXd hold_;  // joint references while settling and holding
+  Eigen::VectorXd zero_;
+  double time_ = 0.0;     // from the motion's start
+  int steps_done_ = 0;    // control steps since the motion's start
+  WholeBodyTarget last_target_;  // the plan at the end of the current step
+};
+
+}  // namespace pedilab

@@ -1,0 +1,95 @@
+// Error, margin, slip and torque figures over a drive's recorded samples.
+#include "core/driver/drive_metrics.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace pedilab {
+
+namespace {
+
+// The slip of one sole: the horizontal distance from where its current loaded phase began.
+struct SlipTracker {
+  bool loaded = false;
+  Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
+  double update(bool now_loaded, const Eigen::Vector3d& sole) {
+    if (now_loaded && !loaded) anchor = sole.head<2>();
+    loaded = now_loaded;
+    return loaded ? (sole.head<2>() - anchor).norm() : 0.0;
+  }
+};
+
+}  // namespace
+
+DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, double contact_threshold) {
+  DriveMetrics m;
+  const double dt = result.control_period;
+  const SoleGeometry sole = model.sole_geometry();
+  const auto joints = model.joints();
+  m.torque_peaks.resize(joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) m.torque_peaks[j] = {joints[j].name, 0.0, 0.0, joints[j].rated_torque};
+  double zmp_square_sum = 0.0, com_square_sum = 0.0;
+  std::size_t zmp_count = 0;
+  m.zmp_margin_min = std::numeric_limits<double>::infinity();
+  SlipTracker left, right;
+  for (std::size_t k = 0; k < result.samples.size(); ++k) {
+    const DriveSample& s = result.samples[k];
+    if (s.holding) continue;
+    const double t = s.planned.t;
+    ++m.samples;
+    m.duration = t;
+    if (s.self_contact) m.self_contact_time += dt;
+    const double com_error = (s.com.position - s.planned.com).norm();
+    com_square_sum += com_error * com_error;
+    if (com_error > m.com_error_max) {
+      m.com_error_max = com_error;
+      m.com_error_max_time = t;
+    }
+    if (s.zmp_defined) {
+      const double e = (s.zmp - s.planned.zmp).norm();
+      zmp_square_sum += e * e;
+      ++zmp_count;
+      if (e > m.zmp_error_max) {
+        m.zmp_error_max = e;
+        m.zmp_error_max_time = t;
+      }
+    } else {
+      m.zmp_undefined_time += dt;
+    }
+    if (s.zmp_defined) {
+      const double margin = support_region(s.planned, sole).signed_distance(s.zmp);
+      if (margin < 0.0) m.time_outside_support += dt;
+      if (margin < m.zmp_margin_min) {
+        m.zmp_margin_min = margin;
+        m.zmp_margin_min_time = t;
+      }
+    } else {
+      m.time_outside_support += dt;  // the floor does not carry the robot
+    }
+    for (double slip : {left.update(s.left_force >= contact_threshold, s.left_sole),
+                        right.update(s.right_force >= contact_threshold, s.right_sole)}) {
+      if (slip > m.foot_slip_max) {
+        m.foot_slip_max = slip;
+        m.foot_slip_max_time = t;
+      }
+    }
+    const auto tau = result.torques.col(static_cast<Eigen::Index>(k));
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const double v = std::abs(tau(static_cast<Eigen::Index>(j)));
+      if (v > m.torque_peaks[j].peak) m.torque_peaks[j] = {joints[j].name, v, t, joints[j].rated_torque};
+    }
+  }
+  if (m.samples > 0) m.com_error_rms = std::sqrt(com_square_sum / static_cast<double>(m.samples));
+  if (zmp_count > 0) m.zmp_error_rms = std::sqrt(zmp_square_sum / static_cast<double>(zmp_count));
+  if (zmp_count == 0) m.zmp_margin_min = 0.0;
+  for (const DriveTorquePeak& p : m.torque_peaks) {
+    const double ratio = p.peak / p.rated;
+    if (ratio > m.torque_ratio_max) {
+      m.torque_ratio_max = ratio;
+      m.torque_ratio_max_joint = p.joint;
+    }
+  }
+  return m;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,52 @@
+#pragma once
+// The figures of a drive, whichever planner made the motion: measured against planned ZMP and COM,
+// the measured ZMP's margin to the planned support region, foot slip, peak joint torques against
+// the rating. Over the motion (t in (0, end]); the hold after it only counts for the fall.
+
+#include <string>
+#include <vector>
+
+#include "core/driver/drive_result.hpp"
+#include "core/robot/robot_model.hpp"
+
+namespace pedilab {
+
+struct DriveTorquePeak {
+  std::string joint;
+  double peak = 0.0;   // max |tau| applied [N m]
+  double time = 0.0;   // [s]
+  double rated = 0.0;  // [N m]
+};
+
+struct DriveMetrics {
+  double duration = 0.0;           // motion time recorded [s]
+  std::size_t samples = 0;         // motion samples
+  // Measured ZMP (centre of pressure of the floor contacts) minus planned ZMP, Euclidean [m],
+  // over the samples where the floor carries the robot.
+  double zmp_error_max = 0.0;
+  double zmp_error_max_time = 0.0;
+  double zmp_error_rms = 0.0;
+  double zmp_undefined_time = 0.0;  // motion time with the floor carrying less than the threshold [s]
+  // Signed distance of the measured ZMP to the planned support region (positive inside) [m], over
+  // the samples with a ZMP; time outside counts those without one too.
+  double zmp_margin_min = 0.0;
+  double zmp_margin_min_time = 0.0;
+  double time_outside_support = 0.0;  // [s]
+  // Measured COM minus planned COM, Euclidean in 3-D [m].
+  double com_error_max = 0.0;
+  double com_error_max_time = 0.0;
+  double com_error_rms = 0.0;
+  // Horizontal drift of a sole centre while that sole carries at least the contact threshold,
+  // from where it was when the load began [m].
+  double foot_slip_max = 0.0;
+  double foot_slip_max_time = 0.0;
+  std::vector<DriveTorquePeak> torque_peaks;  // every joint, model order
+  double torque_ratio_max = 0.0;              // max over joints of peak / rated
+  std::string torque_ratio_max_joint;
+  double self_contact_time = 0.0;             // time with two links of the robot touching [s]
+};
+
+// `contact_threshold`: the driver's (RobotDriver::contact_threshold()).
+DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, double contact_threshold);
+
+}  // namespace pedilab

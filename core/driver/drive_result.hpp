@@ -1,0 +1,79 @@
+#pragma once
+// What a drive records: per control step the planned target and the measurements, per interval
+// the planned and measured boundary states, and how the run ended.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/driver/fall_detector.hpp"
+#include "core/planning/interval_plan.hpp"
+#include "core/wholebody/whole_body_target.hpp"
+
+namespace pedilab {
+
+// One control step, recorded at its end (time t from the motion's start).
+struct DriveSample {
+  WholeBodyTarget planned;  // the plan at t (planned.t == t)
+  int interval = 0;         // the interval being executed; the last one while holding
+  bool holding = false;     // after the motion: holding the last posture
+  ComState com;             // measured
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();  // measured; meaningful when zmp_defined
+  bool zmp_defined = false;
+  double left_force = 0.0;  // floor's vertical force on each sole [N]
+  double right_force = 0.0;
+  Eigen::Vector3d left_sole = Eigen::Vector3d::Zero();  // measured sole centres
+  Eigen::Vector3d right_sole = Eigen::Vector3d::Zero();
+  Eigen::Vector2d push = Eigen::Vector2d::Zero();       // external force applied [N]
+  bool self_contact = false;
+};
+
+struct IntervalRecord {
+  int index = 0;
+  double start_time = 0.0;  // [s] from the motion's start
+  double T = 0.0;           // as executed: a whole number of control periods
+  StepFoot foot = StepFoot::Stay;
+  ComState planned_start;   // the state the interval was planned from
+  ComState measured_start;
+  ComState planned_end;
+  ComState measured_end;    // at the interval's end (its last recorded sample)
+  bool finished = false;    // false if the run ended inside it
+  double zmp_error_max = 0.0;  // over its samples with a measured ZMP [m]
+  double com_error_max = 0.0;  // [m]
+  double plan_seconds = 0.0;   // wall time of its plan() call (online mode; 0 in playback)
+};
+
+enum class DriveEnd { Completed, Fell, IkFailed, PlanFailed };
+const char* to_string(DriveEnd end);  // "completed", "fell", "ik_failed", "plan_failed"
+
+struct DriveTiming {  // wall time [s]
+  double plan = 0.0;
+  double ik = 0.0;
+  double simulation = 0.0;
+  double total = 0.0;
+};
+
+struct DriveResult {
+  DriveEnd end = DriveEnd::Completed;
+  double end_time = 0.0;       // time of the last recorded sample [s]
+  std::optional<Fall> fall;    // when end == Fell (time from the motion's start)
+  std::string failure;         // the IK's or the planner's message for IkFailed / PlanFailed
+  double control_period = 0.0;
+  std::vector<DriveSample> samples;
+  Eigen::MatrixXd torques;     // joints x samples.size() (columns beyond are unused capacity)
+  std::vector<IntervalRecord> intervals;
+  // What was executed: the caller's plans (playback) or the Drive's replanned ones (online); valid
+  // while those live and until the next run.
+  std::span<const IntervalPlan> plans;
+  DriveTiming timing;
+
+  bool fell() const { return end == DriveEnd::Fell; }
+};
+
+}  // namespace pedilab

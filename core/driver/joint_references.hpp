@@ -1,0 +1,62 @@
+#pragma once
+// Joint references of a planned interval at the control rate: the whole-body IK (warm-started
+// step to step) one control step ahead, so that the velocity reference is the central difference
+// of the neighbouring postures inside the interval (one-sided at its ends, where the plan of the
+// next interval may start from another state). No allocation per step.
+
+#include <Eigen/Core>
+
+#include "core/planning/interval_plan.hpp"
+#include "core/wholebody/whole_body_ik.hpp"
+#include "core/wholebody/whole_body_target.hpp"
+
+namespace pedilab {
+
+// The whole-body target of `plan` at local time `local_t`; `t` is the global time it stands for
+// and `pivot` the foot that supports the stance (as whole_body_targets chooses it).
+WholeBodyTarget plan_target(const IntervalPlan& plan, double local_t, double t, StepFoot pivot);
+
+// The pivot of an interval given the one before: its non-kicking foot; a stay interval keeps it.
+StepFoot interval_pivot(const IntervalPlan& plan, StepFoot previous);
+
+class JointReferences {
+ public:
+  JointReferences(const WholeBodyIk& ik, IkWorkspace& workspace, double control_period);
+
+  // Starts the interval at global time `start_time`, executed in `steps` control periods (the
+  // last one ending at local time T). False if the IK does not reach a posture (see failure()).
+  bool begin(const IntervalPlan& plan, double start_time, StepFoot pivot, int steps);
+  // Moves to the next control step. False on an IK failure.
+  bool advance();
+
+  // References for the current step (model().joints() order).
+  const Eigen::VectorXd& position() const { return position_; }
+  const Eigen::VectorXd& velocity() const { return velocity_; }
+  // The plan at the end of the current step.
+  const WholeBodyTarget& step_end_target() const { return next_target_; }
+  // The last IK posture solved (qpos: base pose, joints).
+  const Eigen::VectorXd& configuration() const { return workspace_.configuration(); }
+  // The failed solve, with its message.
+  const IkResult& failure() const { return failure_; }
+  const WholeBodyTarget& failed_target() const { return failed_target_; }
+
+ private:
+  bool solve(double local_t, Eigen::VectorXd& joints, WholeBodyTarget& target);
+  void update_velocity();
+
+  const WholeBodyIk& ik_;
+  IkWorkspace& workspace_;
+  double dt_;
+  const IntervalPlan* plan_ = nullptr;
+  double start_time_ = 0.0;
+  StepFoot pivot_ = StepFoot::Left;
+  int steps_ = 0;
+  int step_ = 0;
+  Eigen::VectorXd previous_, current_, next_;  // joint postures at steps k-1, k, k+1
+  Eigen::VectorXd position_, velocity_;
+  WholeBodyTarget current_target_, next_target_;
+  IkResult failure_;
+  WholeBodyTarget failed_target_;
+};
+
+}  // namespace pedilab

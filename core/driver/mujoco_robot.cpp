@@ -1,0 +1,222 @@
+// MujocoRobot: reset, the servo loop, the floor's wrench on the robot, the divergence guard and
+// the measurements.
+#include "core/driver/mujoco_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace pedilab {
+
+MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings)
+    : model_(std::move(model)), settings_(settings) {
+  check_mujoco_robot_settings(settings_);
+  m_ = mj_copyModel(nullptr, model_->mj());
+  if (!m_) throw std::bad_alloc();
+  d_ = mj_makeData(m_);
+  if (!d_) {
+    mj_deleteModel(m_);
+    throw std::bad_alloc();
+  }
+  try {
+    configure_contacts();
+    configure_servos();
+  } catch (...) {
+    mj_deleteData(d_);
+    mj_deleteModel(m_);
+    throw;
+  }
+  const auto n = static_cast<Eigen::Index>(model_->joints().size());
+  position_ref_ = Eigen::VectorXd::Zero(n);
+  velocity_ref_ = Eigen::VectorXd::Zero(n);
+  torque_sum_ = Eigen::VectorXd::Zero(n);
+  measurement_.joint_positions = Eigen::VectorXd::Zero(n);
+  measurement_.joint_velocities = Eigen::VectorXd::Zero(n);
+  measurement_.joint_torques = Eigen::VectorXd::Zero(n);
+  reset(model_->nominal_configuration());
+}
+
+MujocoRobot::~MujocoRobot() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void MujocoRobot::reset(const Eigen::Ref<const Eigen::VectorXd>& qpos) {
+  if (qpos.size() != m_->nq) {
+    throw std::invalid_argument(fmt::format("reset: qpos has {} entries, the model {}", qpos.size(), m_->nq));
+  }
+  if (!qpos.allFinite()) throw std::invalid_argument("reset: qpos is not finite");
+  mj_resetData(m_, d_);
+  Eigen::Map<Eigen::VectorXd>(d_->qpos, m_->nq) = qpos;
+  const auto joints = model_->joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) position_ref_(static_cast<Eigen::Index>(j)) = qpos(joints[j].qpos);
+  velocity_ref_.setZero();
+  command_time_ = 0.0;
+  mj_step1(m_, d_);
+  check_state();
+  clear_period_sums();
+  measure();
+}
+
+void MujocoRobot::clear_period_sums() {
+  force_sum_.setZero();
+  moment_sum_.setZero();
+  left_fz_sum_ = right_fz_sum_ = 0.0;
+  torque_sum_.setZero();
+  off_sole_body_ = -1;
+  self_contact_ = false;
+}
+
+void MujocoRobot::command(const Eigen::Ref<const Eigen::VectorXd>& position,
+                          const Eigen::Ref<const Eigen::VectorXd>& velocity) {
+  if (position.size() != position_ref_.size() || velocity.size() != velocity_ref_.size()) {
+    throw std::invalid_argument(fmt::format("command: {} joints expected, got {} positions and {} velocities",
+                                            position_ref_.size(), position.size(), velocity.size()));
+  }
+  if (!position.allFinite() || !velocity.allFinite()) {
+    throw std::invalid_argument(fmt::format("command at t = {} s: a joint reference is not finite", d_->time));
+  }
+  position_ref_ = position;
+  velocity_ref_ = velocity;
+  command_time_ = d_->time;
+}
+
+void MujocoRobot::set_external_force(const Eigen::Vector3d& force) {
+  if (!force.allFinite()) throw std::invalid_argument("external force: not finite");
+  mjtNum* f = d_->xfrc_applied + 6 * model_->trunk_body();
+  for (int i = 0; i < 3; ++i) f[i] = force(i);
+}
+
+void MujocoRobot::servo() {
+  const auto joints = model_->joints();
+  const double since_command = d_->time - command_time_;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    const double q = d_->qpos[joints[j].qpos];
+    const double qd = d_->qvel[joints[j].dof];
+    const double reference = position_ref_(i) + velocity_ref_(i) * since_command;
+    const double tau = std::clamp(kp_(i) * (reference - q) + kd_(i) * (velocity_ref_(i) - qd), tau_lower_(i),
+                                  tau_upper_(i));
+    const int a = actuator_of_joint_[j];
+    d_->ctrl[a] = tau / m_->actuator_gear[6 * a];
+    torque_sum_(i) += tau;
+  }
+}
+
+void MujocoRobot::accumulate_contacts() {
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const GeomRole role1 = geom_role_[static_cast<std::size_t>(c.geom1)];
+    const GeomRole role2 = geom_role_[static_cast<std::size_t>(c.geom2)];
+    if ((role1 == kFloorGeom) == (role2 == kFloorGeom)) {
+      if (role1 != kFloorGeom) self_contact_ = true;
+      continue;
+    }
+    mjtNum local[6];
+    mj_contactForce(m_, d_, i, local);
+    // The contact frame's rows are the normal (from geom1 to geom2) and two tangents; the force is
+    // the one geom1 exerts on geom2.
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    for (int r = 0; r < 3; ++r) force += local[r] * Eigen::Map<const Eigen::Vector3d>(c.frame + 3 * r);
+    const bool robot_is_second = role1 == kFloorGeom;
+    if (!robot_is_second) force = -force;
+    const GeomRole robot_role = robot_is_second ? role2 : role1;
+    const Eigen::Map<const Eigen::Vector3d> point(c.pos);
+    force_sum_ += force;
+    moment_sum_ += point.cross(force);
+    if (robot_role == kLeftSoleGeom) {
+      left_fz_sum_ += force.z();
+    } else if (robot_role == kRightSoleGeom) {
+      right_fz_sum_ += force.z();
+    } else if (off_sole_body_ < 0) {
+      off_sole_body_ = m_->geom_bodyid[robot_is_second ? c.geom2 : c.geom1];
+    }
+  }
+}
+
+void MujocoRobot::check_state() const {
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
+    if (d_->warning[w].number > 0) {
+      throw SimulationDiverged(fmt::format("the simulation diverged: MuJoCo found a bad {} at dof {} (and reset it)",
+                                           w == mjWARN_BADQPOS ? "qpos" : w == mjWARN_BADQVEL ? "qvel" : "qacc",
+                                           d_->warning[w].lastinfo));
+    }
+  }
+  for (int w : {mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
+    if (d_->warning[w].number > 0) {
+      throw SimulationDiverged(fmt::format("t = {:.4f} s: MuJoCo ran out of {} space", d_->time,
+                                           w == mjWARN_CONTACTFULL ? "contact" : "constraint"));
+    }
+  }
+  for (int i = 0; i < m_->nq; ++i) {
+    if (!std::isfinite(d_->qpos[i])) {
+      throw SimulationDiverged(fmt::format("t = {:.4f} s: the simulation diverged: qpos[{}] is {}", d_->time, i, d_->qpos[i]));
+    }
+  }
+  for (int i = 0; i < m_->nv; ++i) {
+    if (!(std::abs(d_->qvel[i]) <= settings_.max_speed)) {
+      throw SimulationDiverged(fmt::format("t = {:.4f} s: the simulation diverged: qvel[{}] = {} beyond max_speed {}",
+                                           d_->time, i, d_->qvel[i], settings_.max_speed));
+    }
+  }
+}
+
+void MujocoRobot::step() {
+  clear_period_sums();
+  for (int s = 0; s < settings_.substeps; ++s) {
+    servo();
+    mj_step2(m_, d_);
+    check_state();
+    accumulate_contacts();
+    mj_step1(m_, d_);  // the new state's kinematics and contacts, for the next servo step and the measurement
+    check_state();
+  }
+  measure();
+}
+
+void MujocoRobot::measure() {
+  RobotMeasurement& out = measurement_;
+  const int trunk = model_->trunk_body();
+  out.time = d_->time;
+  mj_subtreeVel(m_, d_);
+  out.com.position = Eigen::Map<const Eigen::Vector3d>(d_->subtree_com + 3 * trunk);
+  out.com.velocity = Eigen::Map<const Eigen::Vector3d>(d_->subtree_linvel + 3 * trunk);
+  const mjtNum* base = d_->qpos + model_->base_qpos();
+  out.base_position = Eigen::Map<const Eigen::Vector3d>(base);
+  out.base_orientation = Eigen::Quaterniond(base[3], base[4], base[5], base[6]);
+  for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
+    const int body = model_->foot_body(foot);
+    const Eigen::Map<const Eigen::Vector3d> origin(d_->xpos + 3 * body);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d_->xmat + 9 * body);
+    FootMeasurement& f = foot == StepFoot::Left ? out.left : out.right;
+    f.sole_centre = origin + rotation * model_->sole_centre_in_foot(foot);
+  }
+  const double share = 1.0 / settings_.substeps;
+  out.left.normal_force = share * left_fz_sum_;
+  out.right.normal_force = share * right_fz_sum_;
+  const Eigen::Vector3d force = share * force_sum_;
+  const Eigen::Vector3d moment = share * moment_sum_;
+  out.normal_force = force.z();
+  out.zmp_defined = force.z() > contact_threshold_;
+  if (out.zmp_defined) {
+    // The point on the floor (z = h) about which the floor's horizontal moment vanishes.
+    const double h = ground_height_;
+    out.zmp = {(h * force.x() - moment.y()) / force.z(), (moment.x() + h * force.y()) / force.z()};
+  } else {
+    out.zmp.setZero();
+  }
+  const auto joints = model_->joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    out.joint_positions(i) = d_->qpos[joints[j].qpos];
+    out.joint_velocities(i) = d_->qvel[joints[j].dof];
+  }
+  out.joint_torques = share * torque_sum_;
+  out.off_sole_contact_body = off_sole_body_;
+  out.self_contact = self_contact_;
+}
+
+}  // namespace pedilab

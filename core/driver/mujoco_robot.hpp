@@ -1,0 +1,92 @@
+#pragma once
+// RobotDriver on a MuJoCo 2.2 simulation of the robot model standing on the MJCF's floor plane.
+// Each instance owns its copy of the model (with the driver's timestep and foot friction) and its
+// mjData: one instance per run and thread; the RobotModel it starts from is shared read-only.
+//
+// Servos: per physics step, tau = kp (q_ref - q) + kd (qd_ref - qd) on each joint, saturated at
+// its motor's control range (the model's actuator limits), held for that step; within a control
+// period the position reference moves on with the velocity reference from the time it was given.
+// Contacts: the floor plane and both soles get the settings' friction and softness; every link
+// collides with the floor, and the two legs with each other (the links of one leg, the arms and
+// the trunk do not collide among themselves).
+// Measurements (simulation truth): the COM is the true multibody COM and its velocity
+// (mj_subtreeVel), the contact forces are MuJoCo's constraint forces of every floor contact,
+// averaged over the control period, and the ZMP is their centre of pressure on the floor plane;
+// the torques are the applied (saturated) ones, averaged over the control period.
+
+#include <memory>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "core/driver/mujoco_robot_settings.hpp"
+#include "core/driver/robot_driver.hpp"
+
+namespace pedilab {
+
+// Throws std::invalid_argument naming the first bad setting.
+void check_mujoco_robot_settings(const MujocoRobotSettings& settings);
+
+class MujocoRobot final : public RobotDriver {
+ public:
+  // Throws ConfigError if the MJCF has no floor plane or a joint has no limited motor, and
+  // std::invalid_argument for bad settings (naming the setting).
+  explicit MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings = {});
+  ~MujocoRobot() override;
+  MujocoRobot(const MujocoRobot&) = delete;
+  MujocoRobot& operator=(const MujocoRobot&) = delete;
+
+  const RobotModel& model() const override { return *model_; }
+  double control_period() const override { return settings_.timestep * settings_.substeps; }
+  double ground_height() const override { return ground_height_; }
+  double contact_threshold() const override { return contact_threshold_; }
+
+  void reset(const Eigen::Ref<const Eigen::VectorXd>& qpos) override;
+  void command(const Eigen::Ref<const Eigen::VectorXd>& position,
+               const Eigen::Ref<const Eigen::VectorXd>& velocity) override;
+  void set_external_force(const Eigen::Vector3d& force) override;
+  void step() override;
+  const RobotMeasurement& measurement() const override { return measurement_; }
+
+  const MujocoRobotSettings& settings() const { return settings_; }
+  // The gains each joint's servo uses after the stability reduction (model().joints() order).
+  const Eigen::VectorXd& stiffness() const { return kp_; }
+  const Eigen::VectorXd& damping() const { return kd_; }
+  // The saturation of each joint's torque [N m] (model().joints() order).
+  const Eigen::VectorXd& torque_lower() const { return tau_lower_; }
+  const Eigen::VectorXd& torque_upper() const { return tau_upper_; }
+  const mjModel* mj_model() const { return m_; }
+  const mjData* mj_data() const { return d_; }
+
+ private:
+  enum GeomRole : unsigned char { kFloorGeom, kLeftSoleGeom, kRightSoleGeom, kBodyGeom };
+  void configure_contacts();    // timestep, floor, friction, contact softness, collision filter
+  void configure_servos();      // motors, torque limits, gains
+  void clear_period_sums();
+  void servo();                 // writes ctrl from the references and the current state
+  void accumulate_contacts();   // the floor's wrench on the robot during the step just taken
+  void check_state() const;     // throws SimulationDiverged
+  void measure();               // fills measurement_ from the state (after mj_step1)
+
+  std::shared_ptr<const RobotModel> model_;
+  MujocoRobotSettings settings_;
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  double ground_height_ = 0.0;
+  double contact_threshold_ = 0.0;
+  std::vector<int> actuator_of_joint_;  // model().joints() order -> actuator id
+  std::vector<GeomRole> geom_role_;
+  Eigen::VectorXd kp_, kd_, tau_lower_, tau_upper_;
+  Eigen::VectorXd position_ref_, velocity_ref_;
+  double command_time_ = 0.0;           // when the references were given (they extrapolate from there)
+  // Sums over the substeps of the current control period.
+  Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment_sum_ = Eigen::Vector3d::Zero();  // about the world origin
+  double left_fz_sum_ = 0.0, right_fz_sum_ = 0.0;
+  Eigen::VectorXd torque_sum_;
+  int off_sole_body_ = -1;
+  bool self_contact_ = false;
+  RobotMeasurement measurement_;
+};
+
+}  // namespace pedilab

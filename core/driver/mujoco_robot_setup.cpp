@@ -1,0 +1,166 @@
+// MujocoRobot's simulation model: its copy of the robot's MJCF with the driver's timestep, the
+// floor, sole friction and contact softness, the collision filter, and each joint's motor and
+// servo gains.
+#include "core/driver/mujoco_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/config/yaml_reader.hpp"
+
+namespace pedilab {
+
+void check_mujoco_robot_settings(const MujocoRobotSettings& s) {
+  const auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument(fmt::format("driver setting {}: must be a positive number, got {}", name, v));
+    }
+  };
+  positive(s.timestep, "timestep");
+  positive(s.friction, "friction");
+  positive(s.contact_threshold_share, "contact_threshold_share");
+  positive(s.max_speed, "max_speed");
+  if (!(s.torsional_friction >= 0.0) || !std::isfinite(s.torsional_friction)) {
+    throw std::invalid_argument(fmt::format("driver setting torsional_friction: must be >= 0, got {}", s.torsional_friction));
+  }
+  if (!(s.contact_time_constant >= 2.0 * s.timestep) || !std::isfinite(s.contact_time_constant)) {
+    throw std::invalid_argument(fmt::format("driver setting contact_time_constant: must be at least two timesteps ({} s), got {}",
+                                            2.0 * s.timestep, s.contact_time_constant));
+  }
+  if (s.substeps < 1) throw std::invalid_argument(fmt::format("driver setting substeps: must be >= 1, got {}", s.substeps));
+  if (!(s.stiffness >= 0.0) || !std::isfinite(s.stiffness)) {
+    throw std::invalid_argument(fmt::format("driver setting stiffness: must be >= 0, got {}", s.stiffness));
+  }
+  if (!(s.damping >= 0.0) || !std::isfinite(s.damping)) {
+    throw std::invalid_argument(fmt::format("driver setting damping: must be >= 0, got {}", s.damping));
+  }
+  if (!(s.stability_share > 0.0 && s.stability_share < 1.0)) {
+    throw std::invalid_argument(fmt::format("driver setting stability_share: must be in (0, 1), got {}", s.stability_share));
+  }
+}
+
+void MujocoRobot::configure_contacts() {
+  const std::string mjcf = model_->settings().model.filename().string();
+  m_->opt.timestep = settings_.timestep;
+
+  // The limb (child of the trunk) each foot hangs from: its subtree is that leg.
+  const auto leg_root = [&](StepFoot foot) {
+    int b = model_->foot_body(foot);
+    while (m_->body_parentid[b] != model_->trunk_body()) b = m_->body_parentid[b];
+    return b;
+  };
+  const int left_leg = leg_root(StepFoot::Left), right_leg = leg_root(StepFoot::Right);
+  const auto in_subtree = [&](int body, int root) {
+    for (int b = body; b > 0; b = m_->body_parentid[b]) {
+      if (b == root) return true;
+    }
+    return false;
+  };
+  // Collision bits (MuJoCo collides two geoms if either's contype meets the other's conaffinity):
+  // everything touches the floor, and the legs touch each other (a swing foot striking the support
+  // leg); links of one leg, the arms and the trunk do not collide among themselves (the IK holds
+  // the arms and the trunk clear), which halves the collision cost.
+  constexpr int kFloorBit = 1, kLeftLegBit = 2, kRightLegBit = 4;
+
+  // The floor: the world body's plane, level. Its geoms and both soles get the foot friction.
+  int floor = -1;
+  geom_role_.assign(static_cast<std::size_t>(m_->ngeom), kBodyGeom);
+  for (int g = 0; g < m_->ngeom; ++g) {
+    const int body = m_->geom_bodyid[g];
+    if (body == 0) {
+      m_->geom_contype[g] = kFloorBit;
+      m_->geom_conaffinity[g] = kFloorBit;
+    } else if (in_subtree(body, left_leg)) {
+      m_->geom_contype[g] = kLeftLegBit;
+      m_->geom_conaffinity[g] = kFloorBit | kRightLegBit;
+    } else if (in_subtree(body, right_leg)) {
+      m_->geom_contype[g] = kRightLegBit;
+      m_->geom_conaffinity[g] = kFloorBit | kLeftLegBit;
+    } else {
+      m_->geom_contype[g] = 0;
+      m_->geom_conaffinity[g] = kFloorBit;
+    }
+    GeomRole role = kBodyGeom;
+    if (body == 0) {
+      role = kFloorGeom;
+      if (floor < 0 && m_->geom_type[g] == mjGEOM_PLANE) floor = g;
+    } else if (body == model_->foot_body(StepFoot::Left)) {
+      role = kLeftSoleGeom;
+    } else if (body == model_->foot_body(StepFoot::Right)) {
+      role = kRightSoleGeom;
+    }
+    geom_role_[static_cast<std::size_t>(g)] = role;
+    if (role != kBodyGeom) {
+      m_->geom_friction[3 * g] = settings_.friction;
+      m_->geom_friction[3 * g + 1] = settings_.torsional_friction;
+      m_->geom_condim[g] = settings_.torsional_friction > 0.0 ? 4 : 3;
+      m_->geom_solref[mjNREF * g] = settings_.contact_time_constant;
+      m_->geom_solref[mjNREF * g + 1] = 1.0;
+    }
+  }
+  if (floor < 0) throw ConfigError(fmt::format("{}: no floor: the robot driver needs a plane geom on the world body", mjcf));
+  const mjtNum* q = m_->geom_quat + 4 * floor;
+  if (std::abs(q[1]) > 1e-12 || std::abs(q[2]) > 1e-12) {
+    throw ConfigError(fmt::format("{}: the floor plane '{}' is not level", mjcf, mj_id2name(m_, mjOBJ_GEOM, floor)));
+  }
+  ground_height_ = m_->geom_pos[3 * floor + 2];
+  contact_threshold_ = settings_.contact_threshold_share * model_->total_mass() * model_->gravity();
+}
+
+void MujocoRobot::configure_servos() {
+  const std::string mjcf = model_->settings().model.filename().string();
+  // One torque motor per joint; its control range is the joint's torque saturation.
+  const auto joints = model_->joints();
+  const auto n = static_cast<Eigen::Index>(joints.size());
+  actuator_of_joint_.assign(joints.size(), -1);
+  tau_lower_.resize(n);
+  tau_upper_.resize(n);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    for (int a = 0; a < m_->nu; ++a) {
+      if (m_->actuator_trntype[a] != mjTRN_JOINT || m_->actuator_trnid[2 * a] != joints[j].id) continue;
+      if (actuator_of_joint_[j] >= 0) {
+        throw ConfigError(fmt::format("{}: joint '{}' has more than one actuator", mjcf, joints[j].name));
+      }
+      actuator_of_joint_[j] = a;
+    }
+    const int a = actuator_of_joint_[j];
+    if (a < 0) throw ConfigError(fmt::format("{}: joint '{}' has no actuator", mjcf, joints[j].name));
+    const char* name = mj_id2name(m_, mjOBJ_ACTUATOR, a);
+    const double gear = m_->actuator_gear[6 * a];
+    if (m_->actuator_dyntype[a] != mjDYN_NONE || m_->actuator_gaintype[a] != mjGAIN_FIXED ||
+        m_->actuator_gainprm[mjNGAIN * a] != 1.0 || m_->actuator_biastype[a] != mjBIAS_NONE || !(gear > 0.0)) {
+      throw ConfigError(fmt::format("{}: actuator '{}' of joint '{}' is not a torque motor (gain 1, no bias, gear > 0)",
+                                    mjcf, name ? name : "?", joints[j].name));
+    }
+    if (!m_->actuator_ctrllimited[a]) {
+      throw ConfigError(fmt::format("{}: actuator '{}' has no ctrlrange: the joint torque must saturate", mjcf,
+                                    name ? name : "?"));
+    }
+    const auto i = static_cast<Eigen::Index>(j);
+    tau_lower_(i) = gear * m_->actuator_ctrlrange[2 * a];
+    tau_upper_(i) = gear * m_->actuator_ctrlrange[2 * a + 1];
+  }
+
+  // Servo gains, reduced where the explicit loop would be unstable: h^2 kp / I + 2 h kd / I < 4.
+  mjData* nominal = mj_makeData(m_);
+  if (!nominal) throw std::bad_alloc();
+  Eigen::Map<Eigen::VectorXd>(nominal->qpos, m_->nq) = model_->nominal_configuration();
+  mj_fwdPosition(m_, nominal);
+  kp_.resize(n);
+  kd_.resize(n);
+  const double h = settings_.timestep;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const double inertia = nominal->qM[m_->dof_Madr[joints[j].dof]];
+    const double load = (h * h * settings_.stiffness + 2.0 * h * settings_.damping) / inertia;
+    const double scale = std::min(1.0, 4.0 * settings_.stability_share / load);
+    kp_(static_cast<Eigen::Index>(j)) = scale * settings_.stiffness;
+    kd_(static_cast<Eigen::Index>(j)) = scale * settings_.damping;
+  }
+  mj_deleteData(nominal);
+}
+
+}  // namespace pedilab

@@ -1,0 +1,144 @@
+// `pedilab drive`: options, planning, both drives, the output folder.
+#include "experiments/cli/drive_command.hpp"
+
+#include <numbers>
+#include <optional>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/driver/drive_metrics.hpp"
+#include "core/driver/simulated_drive.hpp"
+#include "core/robot/planner_settings.hpp"
+#include "experiments/cli/exit_codes.hpp"
+#include "experiments/drive/drive_mode.hpp"
+#include "experiments/drive/drive_output.hpp"
+#include "experiments/drive/push_option.hpp"
+#include "experiments/output/output_folder.hpp"
+#include "experiments/plan/plan_runner.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "experiments/whole_body/whole_body_output.hpp"
+#include "reports/drive/drive_plots.hpp"
+
+namespace pedilab {
+
+namespace {
+
+const DriveResult& drive_in(DriveMode mode, SimulatedDrive& sim, const Planner& planner, PlannerWorkspace& workspace,
+                            const Scenario& scenario, const PlanRun& run, const DriveSettings& settings) {
+  if (mode == DriveMode::Playback) return sim.drive.playback(run.plans, settings);
+  return sim.drive.online(planner, workspace, scenario.initial, scenario.steps, settings);
+}
+
+}  // namespace
+
+int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& err) {
+  const std::optional<DriveMode> mode = parse_drive_mode(o.mode);
+  if (!mode) {
+    err << fmt::format("pedilab drive: --mode: must be 'playback' or 'online', got '{}'\n", o.mode);
+    return kExitBadInput;
+  }
+  DriveSettings settings;
+  for (const std::string& text : o.pushes) {
+    try {
+      settings.pushes.push_back(parse_push(text));
+    } catch (const std::invalid_argument& e) {
+      err << "pedilab drive: --push: " << e.what() << '\n';
+      return kExitBadInput;
+    }
+  }
+  const auto* entry = default_registries().planners.find(o.planner);
+  if (!entry) {
+    err << fmt::format("pedilab drive: --planner: unknown planner '{}' (known: {})\n", o.planner,
+                       fmt::join(default_registries().planners.names(), ", "));
+    return kExitBadInput;
+  }
+  Scenario scenario;
+  std::shared_ptr<const RobotModel> model;
+  try {
+    scenario = load_scenario(o.scenario);
+    model = RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
+  } catch (const ConfigError& e) {
+    err << "pedilab drive: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  const PlannerSettings planner_settings = planner_settings_for(*model);  // as `pedilab plan` plans
+  const auto planner = entry->factory(planner_settings);
+  auto workspace = planner->make_workspace();
+  PlanRun run;
+  try {
+    run = run_plan(o.planner, *planner, *workspace, scenario);
+  } catch (const InvalidCommand& e) {
+    err << fmt::format("pedilab drive: {}: {}\n", o.scenario.string(), e.what());
+    return kExitBadInput;
+  } catch (const NumericalError& e) {
+    err << "pedilab drive: " << e.what() << '\n';
+    return kExitFailure;
+  }
+
+  // The other mode first, for the comparison; then the chosen one, whose samples are written.
+  const DriveMode other = *mode == DriveMode::Playback ? DriveMode::Online : DriveMode::Playback;
+  SimulatedDrive sim(model);
+  nlohmann::json comparison;
+  const DriveResult* result = nullptr;
+  DriveMetrics metrics;
+  try {
+    for (DriveMode m : {other, *mode}) {
+      result = &drive_in(m, sim, *planner, *workspace, scenario, run, settings);
+      metrics = measure_drive(*model, *result, sim.robot.contact_threshold());
+      comparison[to_string(m)] = drive_summary_json(*result, metrics);
+    }
+  } catch (const SimulationDiverged& e) {
+    err << "pedilab drive: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const DriveResult& r = *result;
+  const std::string title = fmt::format("{} / {} ({})", scenario.name, o.planner, to_string(*mode));
+  try {
+    StagedOutputFolder folder(o.out);
+    write_sim_csv(folder.path() / "sim.csv", *model, r);
+    write_drive_intervals_csv(folder.path() / "intervals.csv", r);
+    nlohmann::json json = drive_metrics_json(*model, r, metrics);
+    json["scenario"] = scenario.name;
+    json["planner"] = o.planner;
+    json["mode"] = to_string(*mode);
+    nlohmann::json pushes = nlohmann::json::array();
+    for (const Push& p : settings.pushes) {
+      pushes.push_back({{"start", p.start}, {"duration", p.duration}, {"force", {p.force.x(), p.force.y()}}});
+    }
+    json["pushes"] = pushes;
+    json["settle_time"] = settings.settle_time;
+    json["hold_time"] = settings.hold_time;
+    json["fall_criteria"] = {{"max_tilt_deg", settings.fall.max_tilt * 180.0 / std::numbers::pi},
+                             {"min_com_height_share", settings.fall.min_com_height_share},
+                             {"off_sole_contact", settings.fall.off_sole_contact}};
+    json["driver"] = driver_settings_json(sim.robot);
+    json["comparison"] = comparison;
+    write_file_atomically(folder.path() / "metrics.json", json.dump(2) + "\n");
+    if (o.plots) {
+      plot_drive_zmp(folder.path() / "plots", r, settings.pushes, model->sole_geometry(), title);
+      plot_drive_com(folder.path() / "plots", r, settings.pushes, title);
+    }
+    folder.commit();
+  } catch (const std::exception& e) {  // I/O and plotting failures
+    err << "pedilab drive: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const double simulated = static_cast<double>(r.samples.size()) * r.control_period;
+  out << fmt::format("drove {} with {} ({}) into {}: {}", scenario.name, o.planner, to_string(*mode), o.out.string(),
+                     to_string(r.end));
+  if (r.fall) out << fmt::format(" at t = {:.3f} s ({})", r.fall->time, r.fall->detail);
+  out << '\n';
+  out << fmt::format("  measured vs planned ZMP: max {:.1f} mm, RMS {:.1f} mm; COM: max {:.1f} mm, RMS {:.1f} mm; "
+                     "foot slip max {:.1f} mm; peak torque {:.0f} % of rating ({})\n",
+                     1e3 * metrics.zmp_error_max, 1e3 * metrics.zmp_error_rms, 1e3 * metrics.com_error_max,
+                     1e3 * metrics.com_error_rms, 1e3 * metrics.foot_slip_max, 100.0 * metrics.torque_ratio_max,
+                     metrics.torque_ratio_max_joint);
+  out << fmt::format("  {:.2f} s simulated in {:.3f} s of wall time ({:.1f}x real time)\n", simulated, r.timing.total,
+                     r.timing.total > 0.0 ? simulated / r.timing.total : 0.0);
+  if (!r.failure.empty()) err << "pedilab drive: warning: the run ended early: " << r.failure << '\n';
+  return kExitOk;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,31 @@
+#pragma once
+// `pedilab drive SCENARIO.yaml --planner NAME --out DIR [--mode playback|online]
+// [--push T,FX,FY,DUR]...`: the scenario planned and driven on the simulated robot (MuJoCo, joint
+// servos tracking the whole-body IK's references). Writes into DIR, atomically: sim.csv,
+// intervals.csv, metrics.json (with the playback / online comparison: both modes are driven, with
+// the same pushes) and plots/drive_zmp.png, plots/drive_com.png of the chosen mode.
+//
+// A fall, a posture the IK cannot reach and a plan the planner refuses end the run as a result
+// (metrics.json: "fell", "end"; exit 0). Bad input exits 2, a diverging simulation or an I/O
+// failure 1 (nothing written).
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace pedilab {
+
+struct DriveOptions {
+  std::filesystem::path scenario;
+  std::string planner = "bcr";
+  std::filesystem::path out;
+  std::string mode = "playback";
+  std::vector<std::string> pushes;  // each T,FX,FY,DUR
+  std::filesystem::path robot;      // robot.yaml; empty: the default robot
+  bool plots = true;
+};
+
+int run_drive_command(const DriveOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace pedilab

@@ -1,0 +1,178 @@
+// Writers of sim.csv and intervals.csv and the JSON of a drive's metrics.
+#include "experiments/drive/drive_output.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "experiments/output/csv_writer.hpp"
+
+namespace pedilab {
+
+namespace {
+
+nlohmann::json vector_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+nlohmann::json state_json(const ComState& s) {
+  return {{"position", vector_json(s.position)}, {"velocity", vector_json(s.velocity)}};
+}
+
+// The COM error at the end of the motion: where the motion left the robot against the plan.
+double final_com_error(const DriveResult& r) {
+  for (auto it = r.samples.rbegin(); it != r.samples.rend(); ++it) {
+    if (!it->holding) return (it->com.position - it->planned.com).norm();
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, const DriveResult& result) {
+  std::vector<std::string> header{"t", "interval", "holding", "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz",
+                                  "planned_com_x", "planned_com_y", "planned_com_z", "base_x", "base_y", "base_z",
+                                  "base_qw", "base_qx", "base_qy", "base_qz", "zmp_x", "zmp_y", "planned_zmp_x",
+                                  "planned_zmp_y", "fz_left", "fz_right", "push_x", "push_y"};
+  for (const RobotJoint& j : model.joints()) header.push_back("tau_" + j.name);
+  CsvWriter csv(path, header);
+  for (std::size_t k = 0; k < result.samples.size(); ++k) {
+    const DriveSample& s = result.samples[k];
+    csv << s.planned.t << s.interval << (s.holding ? 1 : 0);
+    for (int i = 0; i < 3; ++i) csv << s.com.position(i);
+    for (int i = 0; i < 3; ++i) csv << s.com.velocity(i);
+    for (int i = 0; i < 3; ++i) csv << s.planned.com(i);
+    for (int i = 0; i < 3; ++i) csv << s.base_position(i);
+    csv << s.base_orientation.w() << s.base_orientation.x() << s.base_orientation.y() << s.base_orientation.z();
+    if (s.zmp_defined) {
+      csv << s.zmp.x() << s.zmp.y();
+    } else {
+      csv << "nan" << "nan";
+    }
+    csv << s.planned.zmp.x() << s.planned.zmp.y() << s.left_force << s.right_force << s.push.x() << s.push.y();
+    const auto tau = result.torques.col(static_cast<Eigen::Index>(k));
+    for (Eigen::Index j = 0; j < tau.size(); ++j) csv << tau(j);
+    csv.end_row();
+  }
+  csv.close();
+}
+
+void write_drive_intervals_csv(const std::filesystem::path& path, const DriveResult& result) {
+  std::vector<std::string> header{"k", "t0", "T", "foot", "finished"};
+  for (const char* which : {"planned_start", "measured_start", "planned_end", "measured_end"}) {
+    for (const char* q : {"x", "y", "z", "vx", "vy", "vz"}) header.push_back(std::string(which) + "_" + q);
+  }
+  for (const char* c : {"start_com_error", "end_com_error", "end_velocity_error", "zmp_error_max", "com_error_max",
+                        "plan_us"}) {
+    header.emplace_back(c);
+  }
+  CsvWriter csv(path, header);
+  for (const IntervalRecord& r : result.intervals) {
+    if (r.T <= 0.0) continue;  // not reached
+    csv << r.index << r.start_time << r.T << to_string(r.foot) << (r.finished ? 1 : 0);
+    for (const ComState* s : {&r.planned_start, &r.measured_start, &r.planned_end, &r.measured_end}) {
+      for (int i = 0; i < 3; ++i) csv << s->position(i);
+      for (int i = 0; i < 3; ++i) csv << s->velocity(i);
+    }
+    csv << (r.measured_start.position - r.planned_start.position).norm()
+        << (r.measured_end.position - r.planned_end.position).norm()
+        << (r.measured_end.velocity - r.planned_end.velocity).norm() << r.zmp_error_max << r.com_error_max
+        << r.plan_seconds * 1e6;
+    csv.end_row();
+  }
+  csv.close();
+}
+
+nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
+  return {
+      {"fell", r.fell()},
+      {"end", to_string(r.end)},
+      {"end_time", r.end_time},
+      {"fall_time", r.fall ? nlohmann::json(r.fall->time) : nlohmann::json(nullptr)},
+      {"fall_cause", r.fall ? nlohmann::json(to_string(r.fall->cause)) : nlohmann::json(nullptr)},
+      {"zmp_error_max", m.zmp_error_max},
+      {"zmp_error_rms", m.zmp_error_rms},
+      {"com_error_max", m.com_error_max},
+      {"com_error_rms", m.com_error_rms},
+      {"final_com_error", final_com_error(r)},
+      {"foot_slip_max", m.foot_slip_max},
+      {"torque_ratio_max", m.torque_ratio_max},
+  };
+}
+
+nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r, const DriveMetrics& m) {
+  nlohmann::json peaks = nlohmann::json::object();
+  for (const DriveTorquePeak& p : m.torque_peaks) {
+    peaks[p.joint] = {{"peak", p.peak}, {"time", p.time}, {"rated", p.rated}, {"ratio", p.peak / p.rated}};
+  }
+  nlohmann::json intervals = nlohmann::json::array();
+  for (const IntervalRecord& i : r.intervals) {
+    if (i.T <= 0.0) continue;
+    intervals.push_back({{"k", i.index},
+                         {"t0", i.start_time},
+                         {"T", i.T},
+                         {"foot", to_string(i.foot)},
+                         {"finished", i.finished},
+                         {"planned_start", state_json(i.planned_start)},
+                         {"measured_start", state_json(i.measured_start)},
+                         {"planned_end", state_json(i.planned_end)},
+                         {"measured_end", state_json(i.measured_end)},
+                         {"end_com_error", (i.measured_end.position - i.planned_end.position).norm()},
+                         {"end_velocity_error", (i.measured_end.velocity - i.planned_end.velocity).norm()},
+                         {"zmp_error_max", i.zmp_error_max},
+                         {"com_error_max", i.com_error_max}});
+  }
+  nlohmann::json fall = nullptr;
+  if (r.fall) fall = {{"time", r.fall->time}, {"cause", to_string(r.fall->cause)}, {"detail", r.fall->detail}};
+  const double simulated = static_cast<double>(r.samples.size()) * r.control_period;
+  nlohmann::json j = drive_summary_json(r, m);
+  j.update({
+      {"robot", model.settings().file.string()},
+      {"fall", fall},
+      {"failure", r.failure},
+      {"duration", m.duration},
+      {"zmp_error_max_time", m.zmp_error_max_time},
+      {"zmp_undefined_time", m.zmp_undefined_time},
+      {"zmp_margin_min", m.zmp_margin_min},
+      {"zmp_margin_min_time", m.zmp_margin_min_time},
+      {"time_outside_support", m.time_outside_support},
+      {"com_error_max_time", m.com_error_max_time},
+      {"foot_slip_max_time", m.foot_slip_max_time},
+      {"torque_peaks", peaks},
+      {"torque_ratio_max_joint", m.torque_ratio_max_joint},
+      {"self_contact_time", m.self_contact_time},
+      {"intervals", intervals},
+      {"timing",
+       {{"plan_s", r.timing.plan},
+        {"ik_s", r.timing.ik},
+        {"simulation_s", r.timing.simulation},
+        {"total_s", r.timing.total},
+        {"simulated_s", simulated},
+        {"real_time_factor", r.timing.total > 0.0 ? simulated / r.timing.total : 0.0}}},
+  });
+  return j;
+}
+
+nlohmann::json driver_settings_json(const MujocoRobot& robot) {
+  const MujocoRobotSettings& s = robot.settings();
+  nlohmann::json gains = nlohmann::json::object();
+  const auto joints = robot.model().joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    gains[joints[j].name] = {{"kp", robot.stiffness()(i)}, {"kd", robot.damping()(i)},
+                             {"torque_limit", {robot.torque_lower()(i), robot.torque_upper()(i)}}};
+  }
+  return {{"timestep", s.timestep},
+          {"substeps", s.substeps},
+          {"control_period", robot.control_period()},
+          {"stiffness", s.stiffness},
+          {"damping", s.damping},
+          {"stability_share", s.stability_share},
+          {"friction", s.friction},
+          {"torsional_friction", s.torsional_friction},
+          {"contact_time_constant", s.contact_time_constant},
+          {"contact_threshold", robot.contact_threshold()},
+          {"ground_height", robot.ground_height()},
+          {"joint_servos", gains}};
+}
+
+}  // namespace pedilab

@@ -1,0 +1,30 @@
+#pragma once
+// The drive stage: the point's plan (the lipm stage's, reused) played back on the simulated robot
+// (MuJoCo, joint servos tracking the whole-body IK), with the experiment's robot (StageSettings;
+// the default robot.yaml of the source tree if none is given) and the default drive settings. Columns (prefix drive.): status (the run's end, or
+// "error: ..." if the simulation diverged), fell (1 / 0), fall_time, fall_cause, end_time, the
+// measured-vs-planned ZMP and COM errors, foot slip, peak |tau| / rating, and wall times (_us).
+// Deterministic apart from the _us columns; the robot model is shared, each thread's workspace
+// holds its own simulation.
+
+#include <memory>
+
+#include "core/robot/robot_model.hpp"
+#include "experiments/run/stage.hpp"
+
+namespace pedilab {
+
+class DriveStage final : public Stage {
+ public:
+  // Without settings.robot, loads the default robot; throws ConfigError if it cannot.
+  explicit DriveStage(const StageSettings& settings);
+  const std::vector<std::string>& columns() const override { return columns_; }
+  std::unique_ptr<StageWorkspace> make_workspace() const override;
+  void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
+
+ private:
+  std::shared_ptr<const RobotModel> model_;
+  std::vector<std::string> columns_;
+};
+
+}  // namespace pedilab

@@ -1,0 +1,11 @@
+# Robot driver tests: the simulated robot (standing, measurements, saturation, divergence), the
+# drive loop (the paper's walk in playback, online replanning under a push, falls, IK failures,
+# determinism, no allocation per step), `pedilab drive` and the drive stage.
+pedilab_test(drive_tests
+  drive_allocation_test.cpp
+  drive_cli_test.cpp
+  drive_test.cpp
+  mujoco_robot_test.cpp
+)
+pedilab_bench_sources(drive_bench.cpp)
+

@@ -1,0 +1,42 @@
+// Benchmarks of a whole drive on the simulated robot, planning and IK included (playback: the
+// scenario planned with bcr, then IK at 1 kHz and the MuJoCo simulation at 2 kHz, with the 0.5 s
+// settling before and the 0.5 s hold after the motion):
+//   Drive/bcr/walk-forward  the paper's forward walk (2.6 s of motion)
+//   Drive/bcr/walk-long     the shipped 10.2 s forward walk: the ">= 10x real time" figure
+// Counters: simulated seconds per wall second (real_time_factor) and the motion's duration.
+#include <benchmark/benchmark.h>
+
+#include "core/driver/simulated_drive.hpp"
+#include "core/planning/plan_sequence.hpp"
+#include "tests/drive/drive_fixtures.hpp"
+
+namespace pedilab {
+namespace {
+
+void drive_scenario(benchmark::State& state, const char* scenario) {
+  const auto model = test::drive_robot();
+  const Scenario s = test::shipped_scenario(scenario);
+  const auto planner = default_registries().planners.create("bcr", PlannerSettings{});
+  const auto workspace = planner->make_workspace();
+  SimulatedDrive sim(model);
+  const DriveSettings settings;
+  std::vector<IntervalPlan> plans;
+  double simulated = 0.0, motion = 0.0;
+  for (auto _ : state) {
+    plan_sequence(*planner, *workspace, s.initial, s.steps, plans);
+    const DriveResult& r = sim.drive.playback(plans, settings);
+    if (r.end != DriveEnd::Completed) state.SkipWithError(to_string(r.end));
+    simulated += static_cast<double>(r.samples.size()) * r.control_period + settings.settle_time;
+    motion = r.end_time - settings.hold_time;
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["motion_s"] = motion;
+}
+
+void walk_forward(benchmark::State& state) { drive_scenario(state, "walk-forward"); }
+void walk_long(benchmark::State& state) { drive_scenario(state, "walk-long"); }
+BENCHMARK(walk_forward)->Name("Drive/bcr/walk-forward")->Unit(benchmark::kMillisecond);
+BENCHMARK(walk_long)->Name("Drive/bcr/walk-long")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace pedilab

@@ -1,0 +1,180 @@
+// `pedilab drive` and the experiment runner's drive stage through the real executable: the files
+// and their columns, metrics.json (the checker's "fell" boolean, the playback / online
+// comparison), refused options (exit 2, naming the option, nothing written), and `pedilab run`
+// with the drive stage on two threads: the columns, and identical results (timings apart) twice.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/report/results_table.hpp"
+#include "tests/support/cli_runner.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace pedilab {
+namespace {
+
+namespace fs = std::filesystem;
+
+class DriveCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pedilab-drive-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static std::string scenario(const char* name) { return (test::scenario_folder() / (std::string(name) + ".yaml")).string(); }
+  fs::path dir_;
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+TEST_F(DriveCli, WritesSimulationMetricsComparisonAndPlots) {
+  const fs::path out = dir_ / "online";
+  const auto r = test::run_pedilab({"drive", scenario("walk-forward"), "--planner", "bcr", "--mode", "online",
+                                    "--push", "0.6,0,10,0.1", "--out", out.string()},
+                                   "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("drove walk-forward with bcr (online)"), std::string::npos) << r.out;
+  for (const char* f : {"sim.csv", "intervals.csv", "metrics.json", "plots/drive_zmp.png", "plots/drive_com.png"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  }
+  const nlohmann::json m = nlohmann::json::parse(test::read_file(out / "metrics.json"));
+  ASSERT_TRUE(m["fell"].is_boolean());
+  EXPECT_EQ(m["mode"], "online");
+  EXPECT_EQ(m["pushes"].size(), 1u);
+  for (const char* mode : {"playback", "online"}) {
+    ASSERT_TRUE(m["comparison"].contains(mode)) << mode;
+    for (const char* key : {"fell", "zmp_error_max", "zmp_error_rms", "com_error_max", "com_error_rms",
+                            "foot_slip_max", "torque_ratio_max", "final_com_error"}) {
+      EXPECT_TRUE(m["comparison"][mode].contains(key)) << mode << "." << key;
+    }
+  }
+  EXPECT_EQ(m["comparison"]["online"]["zmp_error_rms"], m["zmp_error_rms"]) << "the top level is the chosen mode";
+  EXPECT_EQ(m["torque_peaks"].size(), 20u);
+  EXPECT_GT(m["intervals"].size(), 0u);
+  EXPECT_GT(m["timing"]["real_time_factor"].get<double>(), 0.0);
+
+  std::ifstream sim(out / "sim.csv");
+  std::string line;
+  std::getline(sim, line);
+  const std::vector<std::string> header = split(line);
+  ASSERT_GE(header.size(), 27u);
+  EXPECT_EQ(header[0], "t");
+  EXPECT_EQ(header[19], "zmp_x");
+  EXPECT_EQ(header.back(), "tau_right_ankle_abduction");
+  std::size_t rows = 0;
+  double last_t = 0.0;
+  while (std::getline(sim, line)) {
+    const std::vector<std::string> cells = split(line);
+    ASSERT_EQ(cells.size(), header.size()) << line;
+    const double t = std::stod(cells[0]);
+    ASSERT_GT(t, last_t);
+    last_t = t;
+    ++rows;
+  }
+  EXPECT_NEAR(last_t, m["end_time"].get<double>(), 1e-12);
+  EXPECT_EQ(rows, static_cast<std::size_t>(std::lround(last_t / 1e-3))) << "one row per 1 ms control step";
+}
+
+TEST_F(DriveCli, PlaybackIsThePapersExperimentAndTheCheckerReadsIt) {
+  const fs::path out = dir_ / "playback";
+  const auto r = test::run_pedilab({"drive", scenario("walk-forward"), "--planner", "bcr", "--mode", "playback",
+                                    "--no-plots", "--out", out.string()},
+                                   "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(test::read_file(out / "metrics.json"));
+  ASSERT_TRUE(m["fell"].is_boolean());
+  EXPECT_FALSE(m["fell"].get<bool>()) << "the paper's result";
+  EXPECT_EQ(m["end"], "completed");
+  EXPECT_TRUE(fs::is_regular_file(out / "sim.csv"));
+  EXPECT_FALSE(fs::exists(out / "plots"));
+}
+
+TEST_F(DriveCli, RefusesBadOptionsNamingThemAndWritesNothing) {
+  const fs::path out = dir_ / "refused";
+  const auto refused = [&](std::vector<std::string> extra, const std::string& named) {
+    std::vector<std::string> args{"drive", scenario("walk-forward"), "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = test::run_pedilab(args, "");
+    EXPECT_EQ(r.exit_code, 2) << named << ": " << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << named;
+  };
+  refused({"--mode", "sideways"}, "--mode");
+  refused({"--push", "1,2,3"}, "--push");
+  refused({"--push", "1,2,x,0.1"}, "--push");
+  refused({"--push", "1,2,3,0"}, "--push");
+  refused({"--planner", "nope"}, "--planner");
+  const auto missing = test::run_pedilab({"drive", (dir_ / "none.yaml").string(), "--out", out.string()}, "");
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// results.csv without its timing columns (names ending in _us): what must be identical.
+std::string without_timings(const fs::path& results) {
+  const ResultsTable t = ResultsTable::from_csv(test::read_file(results));
+  std::string out;
+  const auto line = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (!t.header[i].ends_with("_us")) out += cells[i] + ",";
+    }
+    out += "\n";
+  };
+  line(t.header);
+  for (const auto& row : t.rows) line(row);
+  return out;
+}
+
+TEST_F(DriveCli, TheDriveStageRunsInParallelThreadsAndIsDeterministic) {
+  const fs::path file = dir_ / "drive.yaml";
+  std::ofstream(file) << "name: drive\nplanners: [bcr, qp-ldlt]\nscenarios: [" << scenario("walk-forward") << ", "
+                      << scenario("start-stop") << "]\nstages: [lipm, drive]\nthreads: 2\n";
+  std::string first;
+  for (const char* name : {"a", "b"}) {
+    const fs::path out = dir_ / name;
+    const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+    const auto column = [&](const std::string& c) {
+      for (std::size_t i = 0; i < t.header.size(); ++i) {
+        if (t.header[i] == c) return i;
+      }
+      ADD_FAILURE() << "no column " << c;
+      return std::size_t{0};
+    };
+    for (const char* c : {"drive.status", "drive.fell", "drive.fall_time", "drive.fall_cause", "drive.zmp_error_max",
+                          "drive.zmp_error_rms", "drive.com_error_max", "drive.com_error_rms", "drive.foot_slip_max",
+                          "drive.torque_ratio_max", "drive.wall_us"}) {
+      column(c);
+    }
+    ASSERT_EQ(t.rows.size(), 4u);
+    for (const auto& row : t.rows) {
+      if (row[column("planner")] == "bcr") {
+        EXPECT_EQ(row[column("drive.fell")], "0") << row[column("scenario")];
+        EXPECT_EQ(row[column("drive.status")], "completed");
+      }
+      EXPECT_FALSE(row[column("drive.zmp_error_rms")].empty());
+    }
+    const std::string now = without_timings(out / "results.csv");
+    if (first.empty()) {
+      first = now;
+    } else {
+      EXPECT_EQ(now, first) << "identical inputs, identical results apart from timings";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pedilab

@@ -1,0 +1,145 @@
+// The drive loop on the simulated robot: the paper's forward walk played back with bcr (no fall,
+// the measured ZMP and COM near the planned ones), online replanning from the measured COM state
+// under a push, falls and unreachable plans reported as results, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "core/driver/drive_metrics.hpp"
+#include "core/driver/simulated_drive.hpp"
+#include "core/planning/plan_sequence.hpp"
+#include "tests/drive/drive_fixtures.hpp"
+
+namespace pedilab {
+namespace {
+
+void print(const std::string& what, const DriveResult& r, const DriveMetrics& m) {
+  std::cout << fmt::format(
+      "{}: {} at {:.3f} s{}; ZMP error max {:.1f} mm (t = {:.3f} s), RMS {:.1f} mm; COM error max {:.1f} mm, RMS "
+      "{:.2f} mm; slip max {:.2f} mm; peak torque {:.0f} % ({})\n",
+      what, to_string(r.end), r.end_time, r.fall ? " (" + r.fall->detail + ")" : std::string(),
+      1e3 * m.zmp_error_max, m.zmp_error_max_time, 1e3 * m.zmp_error_rms, 1e3 * m.com_error_max, 1e3 * m.com_error_rms,
+      1e3 * m.foot_slip_max, 100 * m.torque_ratio_max, m.torque_ratio_max_joint);
+}
+
+TEST(Drive, PlaybackOfTheForwardWalkWithBcrCompletesAndTracksThePlan) {
+  const auto model = test::drive_robot();
+  const test::PlannedScenario walk = test::planned("walk-forward");
+  SimulatedDrive sim(model);
+  const DriveSettings settings;
+  const DriveResult& r = sim.drive.playback(walk.run.plans, settings);
+  const DriveMetrics m = measure_drive(*model, r, sim.robot.contact_threshold());
+  print("walk-forward / bcr playback", r, m);
+  ASSERT_EQ(r.end, DriveEnd::Completed) << (r.fall ? r.fall->detail : r.failure);
+  EXPECT_FALSE(r.fell());
+  double duration = 0.0;
+  for (const IntervalPlan& p : walk.run.plans) duration += p.T;
+  EXPECT_NEAR(m.duration, duration, 1e-9);
+  EXPECT_NEAR(r.end_time, duration + settings.hold_time, 1e-9);
+  // Reached on this model (2-core CI machine, deterministic): ZMP RMS 28.5 mm, max 122 mm at a
+  // landing; COM max 5.0 mm. The bounds leave some room; the planned ZMP jumps at every seam (the
+  // paper's kick) and the measured one cannot, and the LIPM ignores the legs' dynamics.
+  EXPECT_LT(m.zmp_error_rms, 0.035) << "measured ZMP against the planned ZMP, RMS [m]";
+  EXPECT_LT(m.com_error_max, 0.008) << "measured COM against the planned COM [m]";
+  EXPECT_LT(m.foot_slip_max, 0.004) << "[m]";
+  EXPECT_LE(m.torque_ratio_max, 1.0 + 1e-12) << "torques never exceed the rating: they saturate";
+  // The feet landed where the plan put them.
+  const DriveSample& last = r.samples.back();
+  const Feet& planned_feet = walk.run.plans.back().feet_end;
+  EXPECT_LT((last.left_sole - planned_feet.left).head<2>().norm(), 0.006);
+  EXPECT_LT((last.right_sole - planned_feet.right).head<2>().norm(), 0.006);
+}
+
+TEST(Drive, OnlineReplansEachIntervalFromTheMeasuredStateUnderAPush) {
+  const auto model = test::drive_robot();
+  test::PlannedScenario walk = test::planned("walk-forward");
+  DriveSettings settings;
+  // A moderate lateral push during the second step: 10 N for 0.1 s (1 N s on a 6.7 kg robot).
+  settings.pushes.push_back({0.6, 0.1, {0.0, 10.0}});
+  SimulatedDrive sim(model);
+  const DriveResult& online = sim.drive.online(*walk.planner, *walk.workspace, walk.scenario.initial,
+                                               walk.scenario.steps, settings);
+  const DriveMetrics online_metrics = measure_drive(*model, online, sim.robot.contact_threshold());
+  print("walk-forward / bcr online, 10 N push", online, online_metrics);
+  ASSERT_FALSE(online.samples.empty());
+  // The push was applied when asked, and only then.
+  for (const DriveSample& s : online.samples) {
+    const bool pushed = s.planned.t > 0.6 + 1e-9 && s.planned.t <= 0.7 + 1e-9;
+    EXPECT_EQ(s.push.y(), pushed ? 10.0 : 0.0) << "t = " << s.planned.t;
+  }
+  // Stepwise: every interval started from the measured COM state; bcr meets it exactly.
+  for (std::size_t k = 0; k < online.intervals.size() && k < online.plans.size(); ++k) {
+    const IntervalRecord& rec = online.intervals[k];
+    if (rec.T <= 0.0) break;
+    EXPECT_EQ(rec.planned_start.position, rec.measured_start.position) << "interval " << k;
+    EXPECT_EQ(rec.planned_start.velocity, rec.measured_start.velocity) << "interval " << k;
+    for (std::size_t a = 0; a < 2; ++a) {
+      const AxisSample s = online.plans[k].axes[a].trajectory.evaluate(0.0);
+      EXPECT_NEAR(s.position, rec.measured_start.position(static_cast<Eigen::Index>(a)), 1e-12);
+      EXPECT_NEAR(s.velocity, rec.measured_start.velocity(static_cast<Eigen::Index>(a)), 1e-11);
+    }
+  }
+  // The same push in playback, for the comparison (reported, whatever it shows).
+  const DriveResult& playback = sim.drive.playback(walk.run.plans, settings);
+  const DriveMetrics playback_metrics = measure_drive(*model, playback, sim.robot.contact_threshold());
+  print("walk-forward / bcr playback, 10 N push", playback, playback_metrics);
+  for (const DriveSample& s : playback.samples) ASSERT_TRUE(s.com.position.allFinite());
+}
+
+TEST(Drive, AHardPushIsAFallReportedWithItsTimeAndCause) {
+  const auto model = test::drive_robot();
+  const test::PlannedScenario walk = test::planned("walk-forward");
+  DriveSettings settings;
+  settings.pushes.push_back({0.3, 0.2, {0.0, 60.0}});  // 12 N s sideways
+  SimulatedDrive sim(model);
+  const DriveResult& r = sim.drive.playback(walk.run.plans, settings);
+  ASSERT_EQ(r.end, DriveEnd::Fell);
+  ASSERT_TRUE(r.fall.has_value());
+  EXPECT_GT(r.fall->time, 0.3);
+  EXPECT_NEAR(r.end_time, r.fall->time, 1e-12) << "the run ends at the fall";
+  EXPECT_FALSE(r.fall->detail.empty());
+  std::cout << "60 N push for 0.2 s at t = 0.3 s: fell at " << r.fall->time << " s: " << to_string(r.fall->cause)
+            << " (" << r.fall->detail << ")\n";
+  for (const DriveSample& s : r.samples) ASSERT_TRUE(s.com.position.allFinite() && s.base_position.allFinite());
+}
+
+TEST(Drive, APostureTheIkCannotReachEndsTheRunAsAResult) {
+  const auto model = test::drive_robot();
+  test::PlannedScenario walk = test::planned("walk-forward");
+  // Raise the COM beyond the straight-leg height in the second interval.
+  std::vector<StepCommand> commands = walk.scenario.steps;
+  commands[1].com_height = 0.40;
+  std::vector<IntervalPlan> plans;
+  plan_sequence(*walk.planner, *walk.workspace, walk.scenario.initial, commands, plans);
+  SimulatedDrive sim(model);
+  const DriveResult& r = sim.drive.playback(plans, DriveSettings{});
+  ASSERT_EQ(r.end, DriveEnd::IkFailed);
+  EXPECT_NE(r.failure.find("IK did not reach"), std::string::npos) << r.failure;
+  EXPECT_GT(r.end_time, plans[0].T) << "it ran until the IK gave up in the second interval";
+  EXPECT_LT(r.end_time, plans[0].T + plans[1].T);
+  EXPECT_FALSE(r.intervals[1].finished);
+  std::cout << "unreachable COM height: " << r.failure << "\n";
+}
+
+TEST(Drive, IsDeterministic) {
+  const auto model = test::drive_robot();
+  const test::PlannedScenario walk = test::planned("side-step");
+  SimulatedDrive a(model), b(model);
+  DriveSettings settings;
+  settings.pushes.push_back({0.5, 0.05, {3.0, 2.0}});
+  const DriveResult& first = a.drive.playback(walk.run.plans, settings);
+  b.drive.playback(walk.run.plans, DriveSettings{});  // a used workspace must not matter
+  const DriveResult& second = b.drive.playback(walk.run.plans, settings);
+  ASSERT_EQ(first.samples.size(), second.samples.size());
+  for (std::size_t k = 0; k < first.samples.size(); ++k) {
+    ASSERT_EQ(first.samples[k].com.position, second.samples[k].com.position) << k;
+    ASSERT_EQ(first.samples[k].zmp, second.samples[k].zmp) << k;
+    ASSERT_EQ(first.torques.col(static_cast<Eigen::Index>(k)), second.torques.col(static_cast<Eigen::Index>(k))) << k;
+  }
+}
+
+}  // namespace
+}  // namespace pedilab
