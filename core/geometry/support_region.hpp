@@ -8,10 +8,11 @@
 
 namespace pedilab {
 
-// A sole rectangle around the sole centre, axis-aligned (the planner has no foot yaw).
+// A sole rectangle around the sole centre, axis-aligned (the planner has no foot yaw). A robot
+// setting (robot.yaml): no default, zero until the robot's is set.
 struct SoleGeometry {
-  double length = 0.096;  // extent along x [m]
-  double width = 0.069;   // extent along y [m]
+  double length = 0.0;  // extent along x [m]
+  double width = 0.0;   // extent along y [m]
 };
 
 // Closed interval [lower, upper] of one coordinate.

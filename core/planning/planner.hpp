@@ -49,7 +49,8 @@ class PlannerWorkspace {
 
 class Planner {
  public:
-  explicit Planner(const PlannerSettings& settings) : settings_(settings) {}
+  // Throws std::invalid_argument for bad settings (check_planner_settings).
+  explicit Planner(const PlannerSettings& settings) : settings_(settings) { check_planner_settings(settings_); }
   virtual ~Planner() = default;
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;

@@ -13,11 +13,14 @@ struct SolverSettings {
 struct PlannerSettings {
   double gravity = 9.80665;      // [m/s^2]
   double ground_height = 0.0;    // level ground zZ [m]
-  SoleGeometry sole;             // support regions and lift-off (a robot setting)
+  SoleGeometry sole;             // support regions and lift-off: the robot's (planner_settings_for)
   // When the ZMP never enters the support sole before T, the kicking foot lifts at this share of
   // T (and the diagnostics say so): late enough to keep weight on it, early enough to swing.
   double fallback_lift_off_share = 0.5;
   SolverSettings solver;         // for planners built on an interval solver
 };
+
+// Throws std::invalid_argument naming the first bad setting (e.g. a sole left unset).
+void check_planner_settings(const PlannerSettings& settings);
 
 }  // namespace pedilab

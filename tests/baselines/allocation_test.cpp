@@ -11,6 +11,7 @@
 #include "experiments/registry/default_registries.hpp"
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/random_problems.hpp"
+#include "tests/support/robot_settings.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define PEDILAB_COUNT_ALLOCATIONS 0
@@ -54,7 +55,7 @@ class WarmReplan : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(WarmReplan, AllocatesNothing) {
   if (!PEDILAB_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocator owned by the sanitizer";
-  const auto planner = default_registries().planners.create(GetParam(), PlannerSettings{});
+  const auto planner = default_registries().planners.create(GetParam(), test::robot_planner_settings());
   auto workspace = planner->make_workspace();
   const auto commands = test::forward_walk();
   const PlanRequest request{test::standing_start(), commands};

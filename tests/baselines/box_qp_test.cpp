@@ -13,6 +13,7 @@
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/random_problems.hpp"
 #include "tests/support/reference_relaxed.hpp"
+#include "tests/support/robot_settings.hpp"
 
 namespace pedilab {
 namespace {
@@ -201,7 +202,7 @@ PlannerState pushed_state() {
 }
 
 TEST(BoxQpPlanner, KeepsTheZmpEndsInTheSupportRegionWhereTheRelaxedQpLeavesIt) {
-  const PlannerSettings settings;
+  const PlannerSettings& settings = test::robot_planner_settings();
   const auto commands = push_recovery();
   IntervalPlan relaxed, boxed;
   {
@@ -232,10 +233,10 @@ TEST(BoxQpPlanner, EqualsThePapersPlannerWhenItsZmpStaysInside) {
   // bound is active and qp-box must give the same motion.
   const auto commands = test::forward_walk();
   std::vector<IntervalPlan> reference, boxed;
-  const auto bcr = default_registries().planners.create("bcr", PlannerSettings{});
+  const auto bcr = default_registries().planners.create("bcr", test::robot_planner_settings());
   auto bcr_ws = bcr->make_workspace();
   plan_sequence(*bcr, *bcr_ws, test::standing_start(), commands, reference);
-  const auto planner = default_registries().planners.create("qp-box", PlannerSettings{});
+  const auto planner = default_registries().planners.create("qp-box", test::robot_planner_settings());
   auto ws = planner->make_workspace();
   plan_sequence(*planner, *ws, test::standing_start(), commands, boxed);
   for (std::size_t k = 0; k < commands.size(); ++k) {

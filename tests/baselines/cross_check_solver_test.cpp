@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,6 +22,9 @@ struct CrossCheck {
   const char* solver;
   double tolerance;  // against bcr; the figure for this solver
 };
+
+// For the test's name in CTest (without it, gtest prints the struct's bytes).
+void PrintTo(const CrossCheck& c, std::ostream* os) { *os << c.solver << " to " << c.tolerance; }
 
 double beta_for_case(int i, test::ProblemGenerator& gen) {
   switch (i % 6) {

@@ -12,6 +12,7 @@
 #include "experiments/registry/default_registries.hpp"
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/lipm_integration.hpp"
+#include "tests/support/robot_settings.hpp"
 
 namespace pedilab {
 namespace {
@@ -87,7 +88,7 @@ TEST(FootstepReference, FollowsTheDesiredZmpEndsThroughTheQueue) {
   EXPECT_DOUBLE_EQ(r[1][140 * 4], 0.0);
   EXPECT_DOUBLE_EQ(r[0][count - 1], 0.20);
   // Agrees with the desired ends begin_interval poses for interval 0.
-  const auto planner = default_registries().planners.create("bcr", PlannerSettings{});
+  const auto planner = default_registries().planners.create("bcr", test::robot_planner_settings());
   auto ws = planner->make_workspace();
   IntervalPlan plan;
   planner->plan({test::standing_start(), commands}, *ws, plan);
@@ -97,7 +98,7 @@ TEST(FootstepReference, FollowsTheDesiredZmpEndsThroughTheQueue) {
 }
 
 std::vector<IntervalPlan> run(const PlannerState& start, const std::vector<StepCommand>& commands) {
-  const auto planner = default_registries().planners.create("preview", PlannerSettings{});
+  const auto planner = default_registries().planners.create("preview", test::robot_planner_settings());
   auto ws = planner->make_workspace();
   std::vector<IntervalPlan> plans;
   plan_sequence(*planner, *ws, start, commands, plans);
@@ -170,17 +171,17 @@ TEST(PreviewPlanner, HandlesIntervalsThatAreNoMultipleOfTheControlPeriod) {
 }
 
 TEST(PreviewPlanner, ComputesGainsOncePerHeightAndRefusesBadOptions) {
-  const PreviewPlanner planner(PlannerSettings{}, PreviewOptions{});
+  const PreviewPlanner planner(test::robot_planner_settings(), PreviewOptions{});
   const auto a = planner.gains_for(0.29);
   EXPECT_EQ(planner.gains_for(0.29), a);
   EXPECT_EQ(planner.gains_for(0.29 * (1.0 + 1e-12)), a);
   EXPECT_NE(planner.gains_for(0.30), a);
   PreviewOptions bad;
   bad.double_support_share = 0.0;
-  EXPECT_THROW(PreviewPlanner(PlannerSettings{}, bad), std::invalid_argument);
+  EXPECT_THROW(PreviewPlanner(test::robot_planner_settings(), bad), std::invalid_argument);
   bad = PreviewOptions{};
   bad.dt = -0.005;
-  EXPECT_THROW(PreviewPlanner(PlannerSettings{}, bad), std::invalid_argument);
+  EXPECT_THROW(PreviewPlanner(test::robot_planner_settings(), bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -11,11 +11,12 @@
 #include "experiments/registry/default_registries.hpp"
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/lipm_integration.hpp"
+#include "tests/support/robot_settings.hpp"
 
 namespace pedilab {
 namespace {
 
-std::vector<IntervalPlan> walk(const char* planner_name, const PlannerSettings& settings = {}) {
+std::vector<IntervalPlan> walk(const char* planner_name, const PlannerSettings& settings = test::robot_planner_settings()) {
   const auto planner = default_registries().planners.create(planner_name, settings);
   auto ws = planner->make_workspace();
   std::vector<IntervalPlan> plans;
@@ -37,7 +38,7 @@ SplineVariables knots_of(const IntervalPlan& plan) {
 
 std::unique_ptr<SplineZmpProblem> problem_of(const IntervalPlan& plan) {
   auto problem = std::make_unique<SplineZmpProblem>();
-  pose_spline_problem(plan, PlannerSettings{}.sole, SplineZmpOptions{}, *problem);
+  pose_spline_problem(plan, test::robot_planner_settings().sole, SplineZmpOptions{}, *problem);
   return problem;
 }
 
@@ -45,7 +46,7 @@ class SplinePlanner : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SplinePlanner, ConstraintsHoldAtTheSamplesAndTheZmpStaysInTheSupportRegion) {
   const bool bounds_only = std::string(GetParam()) == "nls-ceres";
-  const PlannerSettings settings;
+  const PlannerSettings& settings = test::robot_planner_settings();
   for (const IntervalPlan& plan : walk(GetParam())) {
     ASSERT_EQ(plan.diagnostics.status, SolveStatus::Solved) << plan.diagnostics.detail;
     EXPECT_TRUE(plan.diagnostics.zmp_entered_support);
@@ -115,7 +116,7 @@ TEST_P(SplinePlanner, IsDeterministic) {
 }
 
 TEST_P(SplinePlanner, ReportsTheIterationLimit) {
-  PlannerSettings settings;
+  PlannerSettings settings = test::robot_planner_settings();
   settings.solver.max_iterations = 1;
   const auto planner = default_registries().planners.create(GetParam(), settings);
   auto ws = planner->make_workspace();
@@ -135,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(Baselines, SplinePlanner, ::testing::Values("nlp-ipopt"
 TEST(SplinePlanners, IpoptAndNloptAgreeOnTheirCommonProblem) {
   // Interval by interval from the same reached state: the same strictly convex QP, two solvers.
   const std::vector<IntervalPlan> ipopt = walk("nlp-ipopt");
-  const auto nlopt = default_registries().planners.create("nlp-nlopt", PlannerSettings{});
+  const auto nlopt = default_registries().planners.create("nlp-nlopt", test::robot_planner_settings());
   auto ws = nlopt->make_workspace();
   const auto commands = test::forward_walk();
   for (std::size_t k = 0; k < ipopt.size(); ++k) {
@@ -158,7 +159,7 @@ TEST(SplinePlanners, AllThreeAgreeWhereNoConstraintIsActive) {
   const std::vector<StepCommand> shift = {test::walk_command(StepFoot::Stay, 0.01, 0.004)};
   std::vector<SplineVariables> knots;
   for (const char* name : {"nlp-ipopt", "nlp-nlopt", "nls-ceres"}) {
-    const auto planner = default_registries().planners.create(name, PlannerSettings{});
+    const auto planner = default_registries().planners.create(name, test::robot_planner_settings());
     auto ws = planner->make_workspace();
     IntervalPlan plan;
     planner->plan({standing, shift}, *ws, plan);
@@ -181,7 +182,7 @@ TEST(SplineZmpProblem, ItsLinearEndStateMatchesTheChainedTrajectory) {
   // The affine map [x(T), v(T)] = free + gain p the cost is built on, against the trajectory the
   // planner outputs for arbitrary knots.
   const auto commands = test::forward_walk();
-  const auto planner = default_registries().planners.create("nls-ceres", PlannerSettings{});
+  const auto planner = default_registries().planners.create("nls-ceres", test::robot_planner_settings());
   auto ws = planner->make_workspace();
   IntervalPlan plan;
   planner->plan({test::standing_start(), commands}, *ws, plan);

@@ -3,10 +3,13 @@
 // each reached state, the stop reached, the ZMP in the support region.
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "core/planning/plan_sequence.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/lipm_integration.hpp"
+#include "tests/support/robot_settings.hpp"
 
 namespace pedilab {
 namespace {
@@ -16,11 +19,14 @@ struct WalkCase {
   double zmp_margin;  // how far the ZMP may cross the support region's edge [m] (dense check)
 };
 
+// For the test's name in CTest (without it, gtest prints the struct's bytes).
+void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.planner << ", ZMP within " << c.zmp_margin << " m"; }
+
 class ForwardWalk : public ::testing::TestWithParam<WalkCase> {};
 
 TEST_P(ForwardWalk, PlansTheWalkAndTheStop) {
   const WalkCase c = GetParam();
-  const PlannerSettings settings;
+  const PlannerSettings& settings = test::robot_planner_settings();
   const auto planner = default_registries().planners.create(c.planner, settings);
   auto ws = planner->make_workspace();
   const auto commands = test::forward_walk();
@@ -80,7 +86,7 @@ TEST(BaselineRegistry, EveryBaselineIsRegisteredByNameWithADescription) {
 
 TEST(BaselineRegistry, BaselinePlannersRefuseBadCommands) {
   for (const char* name : {"qp-box", "nlp-ipopt", "nlp-nlopt", "nls-ceres", "preview"}) {
-    const auto planner = default_registries().planners.create(name, PlannerSettings{});
+    const auto planner = default_registries().planners.create(name, test::robot_planner_settings());
     auto ws = planner->make_workspace();
     std::vector<StepCommand> commands = test::forward_walk();
     commands[0].T = std::nan("");

@@ -3,15 +3,19 @@
 // of every interval met exactly, every interval an exact solution of eq. (3) with its own ZMP,
 // deterministic output, bad commands refused, and for planners that constrain it, the LIPM ZMP
 // inside the support region.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "core/planning/trajectory_sampling.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/lipm_integration.hpp"
+#include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab {
@@ -40,7 +44,7 @@ class Conformance : public ::testing::TestWithParam<Case> {
     workspace_ = planner_->make_workspace();
     run_ = run_plan(GetParam().planner, *planner_, *workspace_, scenario_);
   }
-  PlannerSettings settings_;
+  PlannerSettings settings_ = test::robot_planner_settings();
   Scenario scenario_;
   std::unique_ptr<const Planner> planner_;
   std::unique_ptr<PlannerWorkspace> workspace_;
@@ -141,13 +145,36 @@ TEST_P(Conformance, RefusesBadCommandsClearly) {
   EXPECT_EQ(refused_key(scenario_.initial), "steps");
 }
 
+// The sole is the robot's: a planner configured without one (or with a bad setting) refuses at
+// construction, naming the setting, instead of planning against a zero-size support region.
+TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {
+  for (const std::string& name : default_registries().planners.names()) {
+    SCOPED_TRACE(name);
+    const auto refusal = [&](const PlannerSettings& settings) -> std::string {
+      try {
+        default_registries().planners.create(name, settings);
+      } catch (const std::invalid_argument& e) {
+        return e.what();
+      }
+      return "(accepted)";
+    };
+    EXPECT_THAT(refusal(PlannerSettings{}), ::testing::HasSubstr("sole.length"));
+    PlannerSettings narrow = test::robot_planner_settings();
+    narrow.sole.width = -0.01;
+    EXPECT_THAT(refusal(narrow), ::testing::HasSubstr("sole.width"));
+    PlannerSettings no_gravity = test::robot_planner_settings();
+    no_gravity.gravity = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THAT(refusal(no_gravity), ::testing::HasSubstr("gravity"));
+    EXPECT_EQ(refusal(test::robot_planner_settings()), "(accepted)");
+  }
+}
+
 // The planners whose formulation holds the ZMP in the support region as a hard constraint.
 std::vector<Case> constrained_cases() {
   std::vector<Case> cases;
   for (const Case& c : all_cases()) {
-    if (default_registries().planners.create(c.planner, PlannerSettings{})->constrains_zmp_to_support()) {
-      cases.push_back(c);
-    }
+    const auto planner = default_registries().planners.create(c.planner, test::robot_planner_settings());
+    if (planner->constrains_zmp_to_support()) cases.push_back(c);
   }
   return cases;
 }

@@ -16,21 +16,16 @@
 #include "core/robot/planner_settings.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab {
 namespace {
 
-std::shared_ptr<const RobotModel> robot() {
-  static const std::shared_ptr<const RobotModel> model =
-      RobotModel::load(std::string(PEDILAB_SOURCE_DIR) + "/models/ut-mu2/robot.yaml");
-  return model;
-}
-
 class PlannerDrive : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PlannerDrive, AShortDriveRunsToItsEndAndReportsHowItEnded) {
-  const auto model = robot();
+  const auto model = test::shipped_robot();
   const Scenario scenario = test::shipped_scenario("walk-forward");
   const auto planner = default_registries().planners.create(GetParam(), planner_settings_for(*model));
   const auto workspace = planner->make_workspace();

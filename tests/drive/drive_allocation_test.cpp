@@ -39,7 +39,7 @@ namespace pedilab {
 namespace {
 
 TEST(DriveAllocation, ASecondPlaybackAllocatesNothing) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   const test::PlannedScenario walk = test::planned("walk-forward");
   SimulatedDrive sim(model);
   DriveSettings settings;
@@ -55,7 +55,7 @@ TEST(DriveAllocation, ASecondPlaybackAllocatesNothing) {
 }
 
 TEST(DriveAllocation, ASecondOnlineDriveWithBcrAllocatesNothing) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   test::PlannedScenario walk = test::planned("walk-forward");
   SimulatedDrive sim(model);
   const DriveSettings settings;

@@ -9,14 +9,15 @@
 #include "core/driver/simulated_drive.hpp"
 #include "core/planning/plan_sequence.hpp"
 #include "tests/drive/drive_fixtures.hpp"
+#include "tests/support/robot_settings.hpp"
 
 namespace pedilab {
 namespace {
 
 void drive_scenario(benchmark::State& state, const char* scenario) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   const Scenario s = test::shipped_scenario(scenario);
-  const auto planner = default_registries().planners.create("bcr", PlannerSettings{});
+  const auto planner = default_registries().planners.create("bcr", test::robot_planner_settings());
   const auto workspace = planner->make_workspace();
   SimulatedDrive sim(model);
   const DriveSettings settings;

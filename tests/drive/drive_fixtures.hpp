@@ -1,6 +1,6 @@
 #pragma once
-// Shared inputs of the drive tests: the robot (loaded once per binary: it is immutable), a shipped
-// scenario planned by a registered planner, and the nominal posture standing on the floor.
+// Shared inputs of the drive tests: a shipped scenario planned by a registered planner (with the
+// shipped robot's settings), and the nominal posture standing on the floor.
 
 #include <memory>
 #include <string>
@@ -9,15 +9,10 @@
 #include "core/robot/robot_model.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab::test {
-
-inline std::shared_ptr<const RobotModel> drive_robot() {
-  static const std::shared_ptr<const RobotModel> model =
-      RobotModel::load(std::string(PEDILAB_SOURCE_DIR) + "/models/ut-mu2/robot.yaml");
-  return model;
-}
 
 struct PlannedScenario {
   Scenario scenario;
@@ -29,7 +24,7 @@ struct PlannedScenario {
 inline PlannedScenario planned(const std::string& scenario, const std::string& planner = "bcr") {
   PlannedScenario p;
   p.scenario = shipped_scenario(scenario);
-  p.planner = default_registries().planners.create(planner, PlannerSettings{});
+  p.planner = default_registries().planners.create(planner, test::robot_planner_settings());
   p.workspace = p.planner->make_workspace();
   p.run = run_plan(planner, *p.planner, *p.workspace, p.scenario);
   return p;

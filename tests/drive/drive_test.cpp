@@ -26,7 +26,7 @@ void print(const std::string& what, const DriveResult& r, const DriveMetrics& m)
 }
 
 TEST(Drive, PlaybackOfTheForwardWalkWithBcrCompletesAndTracksThePlan) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   const test::PlannedScenario walk = test::planned("walk-forward");
   SimulatedDrive sim(model);
   const DriveSettings settings;
@@ -54,7 +54,7 @@ TEST(Drive, PlaybackOfTheForwardWalkWithBcrCompletesAndTracksThePlan) {
 }
 
 TEST(Drive, OnlineReplansEachIntervalFromTheMeasuredStateUnderAPush) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   test::PlannedScenario walk = test::planned("walk-forward");
   DriveSettings settings;
   // A moderate lateral push during the second step: 10 N for 0.1 s (1 N s on a 6.7 kg robot).
@@ -90,7 +90,7 @@ TEST(Drive, OnlineReplansEachIntervalFromTheMeasuredStateUnderAPush) {
 }
 
 TEST(Drive, AHardPushIsAFallReportedWithItsTimeAndCause) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   const test::PlannedScenario walk = test::planned("walk-forward");
   DriveSettings settings;
   settings.pushes.push_back({0.3, 0.2, {0.0, 60.0}});  // 12 N s sideways
@@ -107,7 +107,7 @@ TEST(Drive, AHardPushIsAFallReportedWithItsTimeAndCause) {
 }
 
 TEST(Drive, APostureTheIkCannotReachEndsTheRunAsAResult) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   test::PlannedScenario walk = test::planned("walk-forward");
   // Raise the COM beyond the straight-leg height in the second interval.
   std::vector<StepCommand> commands = walk.scenario.steps;
@@ -125,7 +125,7 @@ TEST(Drive, APostureTheIkCannotReachEndsTheRunAsAResult) {
 }
 
 TEST(Drive, IsDeterministic) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   const test::PlannedScenario walk = test::planned("side-step");
   SimulatedDrive a(model), b(model);
   DriveSettings settings;

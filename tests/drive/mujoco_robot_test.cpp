@@ -25,7 +25,7 @@ Eigen::VectorXd joint_part(const RobotModel& model, const Eigen::VectorXd& qpos)
 }
 
 TEST(MujocoRobot, StandsStillOnTheNominalPostureForFiveSeconds) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   MujocoRobot robot(model);
   const Eigen::VectorXd q0 = test::nominal_on_floor(model);
   robot.reset(q0);
@@ -72,7 +72,7 @@ TEST(MujocoRobot, StandsStillOnTheNominalPostureForFiveSeconds) {
 }
 
 TEST(MujocoRobot, MeasuresTheTrueComAndItsVelocity) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   MujocoRobot robot(model);
   robot.reset(test::nominal_on_floor(model));
   RobotData check(model);
@@ -101,7 +101,7 @@ TEST(MujocoRobot, MeasuresTheTrueComAndItsVelocity) {
 }
 
 TEST(MujocoRobot, SaturatesJointTorquesAtTheActuatorLimits) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   MujocoRobot robot(model);
   const Eigen::VectorXd q0 = test::nominal_on_floor(model);
   robot.reset(q0);
@@ -138,7 +138,7 @@ TEST(MujocoRobot, SaturatesJointTorquesAtTheActuatorLimits) {
 }
 
 TEST(MujocoRobot, ADivergingSimulationStopsWithAnError) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   MujocoRobot robot(model);
   robot.reset(test::nominal_on_floor(model));
   // 1 MN throws the robot away faster than any joint can move: the speed guard stops it (before
@@ -154,7 +154,7 @@ TEST(MujocoRobot, ADivergingSimulationStopsWithAnError) {
 }
 
 TEST(MujocoRobot, RefusesBadReferencesAndSettings) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   MujocoRobot robot(model);
   const auto n = static_cast<Eigen::Index>(model->joints().size());
   Eigen::VectorXd position = Eigen::VectorXd::Zero(n);
@@ -185,7 +185,7 @@ TEST(MujocoRobot, RefusesBadReferencesAndSettings) {
 }
 
 TEST(MujocoRobot, ReducesServoGainsOnlyWhereTheExplicitLoopWouldBeUnstable) {
-  const auto model = test::drive_robot();
+  const auto model = test::shipped_robot();
   const MujocoRobotSettings settings;
   MujocoRobot robot(model, settings);
   // Every joint's loop h^2 kp / I + 2 h kd / I stays within the stated share of the limit 4, and

@@ -6,6 +6,7 @@
 #include "core/metrics/plan_metrics.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab {
@@ -22,7 +23,7 @@ class PaperWalk : public ::testing::Test {
     sample_plans(run_.plans, 0.005, settings_.sole, samples);
     metrics_ = compute_plan_metrics(run_.plans, samples);
   }
-  PlannerSettings settings_;
+  PlannerSettings settings_ = test::robot_planner_settings();
   PlanRun run_;
   PlanMetrics metrics_;
 };

@@ -4,6 +4,7 @@
 
 #include "core/planning/plan_sequence.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab {
@@ -11,7 +12,7 @@ namespace {
 
 void plan_walk(benchmark::State& state, const std::string& name) {
   const Scenario scenario = test::shipped_scenario("walk-forward");
-  const auto planner = default_registries().planners.create(name, PlannerSettings{});
+  const auto planner = default_registries().planners.create(name, test::robot_planner_settings());
   auto workspace = planner->make_workspace();
   std::vector<IntervalPlan> plans;
   plan_sequence(*planner, *workspace, scenario.initial, scenario.steps, plans);  // warm storage

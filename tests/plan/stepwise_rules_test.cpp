@@ -6,6 +6,7 @@
 
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab {
@@ -19,7 +20,7 @@ class StepwiseRules : public ::testing::TestWithParam<std::filesystem::path> {
     auto workspace = planner_->make_workspace();
     run_ = run_plan("bcr", *planner_, *workspace, scenario_);
   }
-  PlannerSettings settings_;
+  PlannerSettings settings_ = test::robot_planner_settings();
   Scenario scenario_;
   std::unique_ptr<const Planner> planner_;
   PlanRun run_;

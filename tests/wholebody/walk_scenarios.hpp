@@ -15,16 +15,12 @@
 #include "core/wholebody/whole_body_target.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/scenario/scenario.hpp"
+#include "tests/support/robot_settings.hpp"
 
 namespace pedilab::test {
 
-inline std::string robot_yaml() { return std::string(PEDILAB_SOURCE_DIR) + "/models/ut-mu2/robot.yaml"; }
-
 // One model for the whole test binary: loading it is the expensive part and it is immutable.
-inline std::shared_ptr<const RobotModel> robot() {
-  static const std::shared_ptr<const RobotModel> model = RobotModel::load(robot_yaml());
-  return model;
-}
+inline std::shared_ptr<const RobotModel> robot() { return shipped_robot(); }
 
 struct PlannedMotion {
   std::string name;
@@ -55,7 +51,7 @@ inline PlannerState standing_start() {
 }
 
 inline void plan(PlannedMotion& motion, const std::string& planner = "bcr") {
-  const auto p = default_registries().planners.create(planner, PlannerSettings{});
+  const auto p = default_registries().planners.create(planner, test::robot_planner_settings());
   const auto workspace = p->make_workspace();
   plan_sequence(*p, *workspace, motion.initial, motion.commands, motion.plans);
 }

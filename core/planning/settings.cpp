@@ -1,0 +1,40 @@
+// Validation of the planner settings every planner is configured with.
+#include "core/planning/settings.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace pedilab {
+
+namespace {
+
+void require_positive(double value, const char* name, const char* hint = "") {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(fmt::format("planner setting {}: must be a positive number, got {}{}", name, value, hint));
+  }
+}
+
+}  // namespace
+
+void check_planner_settings(const PlannerSettings& s) {
+  require_positive(s.gravity, "gravity");
+  if (!std::isfinite(s.ground_height)) {
+    throw std::invalid_argument(fmt::format("planner setting ground_height: must be finite, got {}", s.ground_height));
+  }
+  constexpr const char* kRobotSole = " (the robot's sole: planner_settings_for(robot) sets it from robot.yaml)";
+  require_positive(s.sole.length, "sole.length", kRobotSole);
+  require_positive(s.sole.width, "sole.width", kRobotSole);
+  if (!(s.fallback_lift_off_share > 0.0 && s.fallback_lift_off_share < 1.0)) {
+    throw std::invalid_argument(fmt::format("planner setting fallback_lift_off_share: must be in (0, 1), got {}",
+                                            s.fallback_lift_off_share));
+  }
+  require_positive(s.solver.tolerance, "solver.tolerance");
+  if (s.solver.max_iterations < 1) {
+    throw std::invalid_argument(
+        fmt::format("planner setting solver.max_iterations: must be >= 1, got {}", s.solver.max_iterations));
+  }
+}
+
+}  // namespace pedilab
