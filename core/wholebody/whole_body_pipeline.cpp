@@ -3,21 +3,28 @@
 
 #include <stdexcept>
 
-#include "core/wholebody/inverse_dynamics.hpp"
-
 namespace pedilab {
 
 WholeBodyResult run_whole_body(std::shared_ptr<const RobotModel> model, std::span<const WholeBodyTarget> targets,
                                const WholeBodyOptions& options) {
+  WholeBodyWorkspace workspace(model);
+  WholeBodyResult result;
+  run_whole_body(model, targets, options, workspace, result);
+  return result;
+}
+
+void run_whole_body(const std::shared_ptr<const RobotModel>& model, std::span<const WholeBodyTarget> targets,
+                    const WholeBodyOptions& options, WholeBodyWorkspace& workspace, WholeBodyResult& result) {
   const std::size_t n = targets.size();
   const auto columns = static_cast<Eigen::Index>(n);
-  WholeBodyResult result;
+  result.metrics = {};
   JointTrajectory& joints = result.joints;
   joints.t.resize(n);
   joints.qpos.resize(model->nq(), columns);
 
   const WholeBodyIk ik(model, options.ik);
-  IkWorkspace ik_workspace(model);
+  IkWorkspace& ik_workspace = workspace.ik;
+  ik.reset(ik_workspace);
   for (std::size_t k = 0; k < n; ++k) {
     const WholeBodyTarget& target = targets[k];
     const IkResult r = ik.solve(target, ik_workspace);
@@ -41,7 +48,7 @@ WholeBodyResult run_whole_body(std::shared_ptr<const RobotModel> model, std::spa
   dyn.zmp_defined.resize(n);
   dyn.base_residual.resize(columns);
   const InverseDynamics id(model, options.ground_height);
-  InverseDynamicsWorkspace id_workspace(model);
+  InverseDynamicsWorkspace& id_workspace = workspace.id;
   for (std::size_t k = 0; k < n; ++k) {
     const auto c = static_cast<Eigen::Index>(k);
     const InverseDynamicsSample s = id.evaluate(joints.qpos.col(c), joints.qvel.col(c), joints.qacc.col(c),
@@ -55,7 +62,6 @@ WholeBodyResult run_whole_body(std::shared_ptr<const RobotModel> model, std::spa
     dyn.base_residual(c) = s.base_residual;
   }
   measure_dynamics(*model, targets, dyn, result.metrics);
-  return result;
 }
 
 }  // namespace pedilab

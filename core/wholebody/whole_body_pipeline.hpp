@@ -3,13 +3,14 @@
 // (warm-started sample to sample), finite-difference velocities and accelerations, the
 // inverse-dynamics checker on every sample, and the run's metrics.
 //
-// Thread safety: the model is shared read-only; every call builds its own workspaces, so checks
-// of different motions may run in parallel threads.
+// Thread safety: the model is shared read-only; each thread checks with its own workspace (or lets
+// the call build one), so checks of different motions may run in parallel threads.
 
 #include <memory>
 #include <span>
 
 #include "core/robot/robot_model.hpp"
+#include "core/wholebody/inverse_dynamics.hpp"
 #include "core/wholebody/joint_trajectory.hpp"
 #include "core/wholebody/whole_body_ik.hpp"
 #include "core/wholebody/whole_body_metrics.hpp"
@@ -29,11 +30,23 @@ struct WholeBodyResult {
   bool ik_ok() const { return metrics.ik_failures.empty(); }
 };
 
+// What a thread's successive checks reuse: the IK's and the inverse dynamics' MuJoCo data, whose
+// allocation (a few MB each) would otherwise dominate the check of a short motion.
+struct WholeBodyWorkspace {
+  explicit WholeBodyWorkspace(const std::shared_ptr<const RobotModel>& model) : ik(model), id(model) {}
+  IkWorkspace ik;
+  InverseDynamicsWorkspace id;
+};
+
 // Targets in increasing time (as whole_body_targets makes them), at least 3. A sample the IK does
 // not reach is recorded in metrics.ik_failures (with time, task and residual) and the run goes on
 // from the best posture found; callers must treat a result with failures as failed. Throws
 // std::invalid_argument for non-finite targets or times that do not increase.
 WholeBodyResult run_whole_body(std::shared_ptr<const RobotModel> model, std::span<const WholeBodyTarget> targets,
                                const WholeBodyOptions& options = {});
+// The same into `result` (its storage reused), with `workspace` (of the same model). The IK
+// starts from the nominal posture every time: the result does not depend on earlier checks.
+void run_whole_body(const std::shared_ptr<const RobotModel>& model, std::span<const WholeBodyTarget> targets,
+                    const WholeBodyOptions& options, WholeBodyWorkspace& workspace, WholeBodyResult& result);
 
 }  // namespace pedilab

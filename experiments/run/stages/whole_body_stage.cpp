@@ -7,6 +7,17 @@
 
 namespace pedilab {
 
+namespace {
+
+struct WholeBodyStageWorkspace final : StageWorkspace {
+  explicit WholeBodyStageWorkspace(const std::shared_ptr<const RobotModel>& model) : check(model) {}
+  WholeBodyWorkspace check;
+  std::vector<WholeBodyTarget> targets;
+  WholeBodyResult result;
+};
+
+}  // namespace
+
 WholeBodyStage::WholeBodyStage(const StageSettings& settings) : settings_(settings) {
   if (!settings_.robot) throw std::invalid_argument("the whole-body stage needs a robot model");
   columns_ = {"wb.status", "wb.ik_failures", "wb.zmp_error_max", "wb.zmp_error_rms", "wb.zmp_margin_min",
@@ -16,11 +27,16 @@ WholeBodyStage::WholeBodyStage(const StageSettings& settings) : settings_(settin
   columns_.emplace_back("wb.check_time_us");
 }
 
-void WholeBodyStage::run(PointState& point, StageWorkspace&, std::span<Cell> cells) const {
+std::unique_ptr<StageWorkspace> WholeBodyStage::make_workspace() const {
+  return std::make_unique<WholeBodyStageWorkspace>(settings_.robot);
+}
+
+void WholeBodyStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<WholeBodyTarget> targets;
-  whole_body_targets(point.run.plans, point.samples, targets);
-  const WholeBodyResult r = run_whole_body(settings_.robot, targets, {{}, settings_.planner.ground_height});
+  auto& ws = static_cast<WholeBodyStageWorkspace&>(workspace);
+  whole_body_targets(point.run.plans, point.samples, ws.targets);
+  run_whole_body(settings_.robot, ws.targets, {{}, settings_.planner.ground_height}, ws.check, ws.result);
+  const WholeBodyResult& r = ws.result;
   const WholeBodyMetrics& m = r.metrics;
   std::size_t i = 0;
   auto put = [&](Cell c) { cells[i++] = std::move(c); };
