@@ -8,12 +8,22 @@ target_compile_definitions(pedilab_test_support INTERFACE
   PEDILAB_EXE="$<TARGET_FILE:pedilab>"
   PEDILAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# One CTest test per GoogleTest case by default. A sanitizer build, where starting a process costs
+# a quarter of a second, registers one CTest test per executable instead (the same cases, run in
+# one process each).
+option(PEDILAB_TEST_PER_CASE "Register every GoogleTest case as its own CTest test" ON)
+
 function(pedilab_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE pedilab_experiments pedilab_test_support GTest::gtest_main
     GTest::gmock pedilab_options)
   add_dependencies(${name} pedilab)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(PEDILAB_TEST_PER_CASE)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  else()
+    add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+  endif()
 endfunction()
 
 # Benchmarks: each area adds its sources with pedilab_bench_sources().
