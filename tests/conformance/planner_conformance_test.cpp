@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -36,18 +38,43 @@ std::vector<Case> all_cases() {
   return cases;
 }
 
+// One plan per (planner, scenario) and process, shared by the case's tests (run one process per
+// executable, the slow planners would otherwise plan each scenario five times). The tests read it;
+// IsDeterministic replans with its used workspace, which is what that test is about.
+struct PlannedCase {
+  Scenario scenario;
+  std::unique_ptr<const Planner> planner;
+  std::unique_ptr<PlannerWorkspace> workspace;
+  PlanRun run;
+};
+
+PlannedCase& planned_case(const Case& c) {
+  static std::map<std::string, std::unique_ptr<PlannedCase>> cache;
+  std::unique_ptr<PlannedCase>& slot = cache[c.planner + "|" + c.scenario.string()];
+  if (!slot) {
+    auto p = std::make_unique<PlannedCase>();
+    p->scenario = load_scenario(c.scenario);
+    p->planner = default_registries().planners.create(c.planner, test::robot_planner_settings());
+    p->workspace = p->planner->make_workspace();
+    p->run = run_plan(c.planner, *p->planner, *p->workspace, p->scenario);
+    slot = std::move(p);
+  }
+  return *slot;
+}
+
 class Conformance : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
-    scenario_ = load_scenario(GetParam().scenario);
-    planner_ = default_registries().planners.create(GetParam().planner, settings_);
-    workspace_ = planner_->make_workspace();
-    run_ = run_plan(GetParam().planner, *planner_, *workspace_, scenario_);
+    PlannedCase& planned = planned_case(GetParam());
+    scenario_ = planned.scenario;
+    planner_ = planned.planner.get();
+    workspace_ = planned.workspace.get();
+    run_ = planned.run;
   }
   PlannerSettings settings_ = test::robot_planner_settings();
   Scenario scenario_;
-  std::unique_ptr<const Planner> planner_;
-  std::unique_ptr<PlannerWorkspace> workspace_;
+  const Planner* planner_ = nullptr;
+  PlannerWorkspace* workspace_ = nullptr;
   PlanRun run_;
 };
 
