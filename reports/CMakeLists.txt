@@ -5,6 +5,7 @@ add_library(pedilab_reports
   report/document.cpp
   report/report_writer.cpp
   report/results_table.cpp
+  zmp_figure.cpp
 )
 target_link_libraries(pedilab_reports PUBLIC pedilab_core PRIVATE pedilab_options)
 target_compile_definitions(pedilab_reports PRIVATE PEDILAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")

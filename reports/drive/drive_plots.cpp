@@ -7,12 +7,11 @@
 
 #include "core/wholebody/whole_body_target.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/zmp_figure.hpp"
 
 namespace pedilab {
 
 namespace {
-
-std::string value(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "NaN"; }
 
 // Pushes as shaded bands and the fall as a dashed line, behind every panel.
 std::string marks(const DriveResult& result, std::span<const Push> pushes) {
@@ -34,32 +33,14 @@ std::string marks(const DriveResult& result, std::span<const Push> pushes) {
 std::string zmp_script(const DriveResult& result, std::span<const Push> pushes, const SoleGeometry& sole,
                        const std::string& title) {
   std::string s = gnuplot_preamble("drive_zmp.png", 1200, 900);
-  s += "$zmp << EOD\n# t, planned x, planned y, measured x, measured y, support x min, x max, y min, y max\n";
+  s += zmp_figure_begin("measured");
+  const Eigen::Vector2d undefined = Eigen::Vector2d::Constant(std::nan(""));
   for (const DriveSample& d : result.samples) {
-    const SupportRegion region = support_region(d.planned, sole);
-    Eigen::Vector2d lo = region.vertex(0), hi = lo;
-    for (int v = 1; v < region.vertex_count(); ++v) {
-      lo = lo.cwiseMin(region.vertex(v));
-      hi = hi.cwiseMax(region.vertex(v));
-    }
-    const double nan = std::nan("");
-    s += fmt::format("{},{},{},{},{},{},{},{},{}\n", value(d.planned.t), value(d.planned.zmp.x()), value(d.planned.zmp.y()),
-                     value(d.zmp_defined ? d.zmp.x() : nan), value(d.zmp_defined ? d.zmp.y() : nan), value(lo.x()),
-                     value(hi.x()), value(lo.y()), value(hi.y()));
+    s += zmp_figure_row(d.planned.t, d.planned.zmp, d.zmp_defined ? d.zmp : undefined, support_region(d.planned, sole));
   }
   s += "EOD\n";
   s += marks(result, pushes);
-  s += fmt::format("set multiplot layout 2,1 title '{} (cf. Fig. 7)' noenhanced\n", title);
-  const char* axes[2] = {"x", "y"};
-  for (int a = 0; a < 2; ++a) {
-    s += fmt::format("set title '{}-axis'\nset xlabel 't [s]'\nset ylabel '{} [m]'\n", axes[a], axes[a]);
-    s += fmt::format(
-        "plot $zmp using 1:{0}:{1} with filledcurves fc rgb '#cfe2f3' fs solid 0.8 noborder title 'planned support region', \\\n"
-        "     $zmp using 1:{2} with lines lw 2 lc rgb '#d62728' title 'planned ZMP', \\\n"
-        "     $zmp using 1:{3} with lines lw 1.2 lc rgb 'black' title 'measured ZMP (contact forces)'\n",
-        6 + 2 * a, 7 + 2 * a, 2 + a, 4 + a);
-  }
-  s += "unset multiplot\n";
+  s += zmp_figure_panels(title, "planned support region", "measured ZMP (contact forces)");
   return s;
 }
 
@@ -67,9 +48,9 @@ std::string com_script(const DriveResult& result, std::span<const Push> pushes, 
   std::string s = gnuplot_preamble("drive_com.png", 1200, 1000);
   s += "$com << EOD\n# t, planned x, y, z, measured x, y, z\n";
   for (const DriveSample& d : result.samples) {
-    s += fmt::format("{},{},{},{},{},{},{}\n", value(d.planned.t), value(d.planned.com.x()), value(d.planned.com.y()),
-                     value(d.planned.com.z()), value(d.com.position.x()), value(d.com.position.y()),
-                     value(d.com.position.z()));
+    s += fmt::format("{},{},{},{},{},{},{}\n", gnuplot_value(d.planned.t), gnuplot_value(d.planned.com.x()), gnuplot_value(d.planned.com.y()),
+                     gnuplot_value(d.planned.com.z()), gnuplot_value(d.com.position.x()), gnuplot_value(d.com.position.y()),
+                     gnuplot_value(d.com.position.z()));
   }
   s += "EOD\n";
   s += marks(result, pushes);

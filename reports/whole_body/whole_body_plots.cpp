@@ -7,42 +7,22 @@
 #include <fmt/format.h>
 
 #include "reports/gnuplot.hpp"
+#include "reports/zmp_figure.hpp"
 
 namespace pedilab {
 
 namespace {
 
-// NaN (an undefined ZMP) is written as gnuplot's NaN: a gap in the line.
-std::string value(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "NaN"; }
-
 std::string zmp_script(std::span<const WholeBodyTarget> targets, const WholeBodyResult& result,
                        const SoleGeometry& sole, const std::string& title) {
   std::string s = gnuplot_preamble("fig7_zmp_check.png", 1200, 900);
-  s += "$zmp << EOD\n# t, planned x, planned y, ID x, ID y, support x min, x max, y min, y max\n";
+  s += zmp_figure_begin("ID");
   for (std::size_t k = 0; k < targets.size(); ++k) {
-    const SupportRegion region = support_region(targets[k], sole);
-    Eigen::Vector2d lo = region.vertex(0), hi = lo;
-    for (int v = 1; v < region.vertex_count(); ++v) {
-      lo = lo.cwiseMin(region.vertex(v));
-      hi = hi.cwiseMax(region.vertex(v));
-    }
-    const auto c = static_cast<Eigen::Index>(k);
-    s += fmt::format("{},{},{},{},{},{},{},{},{}\n", value(targets[k].t), value(targets[k].zmp.x()),
-                     value(targets[k].zmp.y()), value(result.dynamics.zmp(0, c)), value(result.dynamics.zmp(1, c)),
-                     value(lo.x()), value(hi.x()), value(lo.y()), value(hi.y()));
+    s += zmp_figure_row(targets[k].t, targets[k].zmp, result.dynamics.zmp.col(static_cast<Eigen::Index>(k)),
+                        support_region(targets[k], sole));
   }
   s += "EOD\n";
-  s += fmt::format("set multiplot layout 2,1 title '{} (cf. Fig. 7)' noenhanced\n", title);
-  const char* axes[2] = {"x", "y"};
-  for (int a = 0; a < 2; ++a) {
-    s += fmt::format("set title '{}-axis'\nset xlabel 't [s]'\nset ylabel '{} [m]'\n", axes[a], axes[a]);
-    s += fmt::format(
-        "plot $zmp using 1:{0}:{1} with filledcurves fc rgb '#cfe2f3' fs solid 0.8 noborder title 'support region', \\\n"
-        "     $zmp using 1:{2} with lines lw 2 lc rgb '#d62728' title 'planned ZMP', \\\n"
-        "     $zmp using 1:{3} with lines lw 1.2 lc rgb 'black' title 'ZMP by inverse dynamics'\n",
-        6 + 2 * a, 7 + 2 * a, 2 + a, 4 + a);
-  }
-  s += "unset multiplot\n";
+  s += zmp_figure_panels(title, "support region", "ZMP by inverse dynamics");
   return s;
 }
 
@@ -54,8 +34,8 @@ std::string torque_script(const RobotModel& model, const WholeBodyResult& result
   std::string s = gnuplot_preamble(name + ".png", 1200, 300 * std::max(rows, 1) + 100);
   s += "$tau << EOD\n# t, then the torque of each joint from the trunk to the foot [N m]\n";
   for (std::size_t k = 0; k < result.joints.size(); ++k) {
-    s += value(result.joints.t[k]);
-    for (int j : joints) s += "," + value(result.dynamics.torques(j, static_cast<Eigen::Index>(k)));
+    s += gnuplot_value(result.joints.t[k]);
+    for (int j : joints) s += "," + gnuplot_value(result.dynamics.torques(j, static_cast<Eigen::Index>(k)));
     s += "\n";
   }
   s += "EOD\n";
