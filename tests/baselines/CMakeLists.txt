@@ -1,6 +1,7 @@
 # Baseline solver and planner tests.
 pedilab_test(baselines_tests
   allocation_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   box_qp_test.cpp
   cross_check_solver_test.cpp
   equality_qp_test.cpp

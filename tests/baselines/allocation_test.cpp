@@ -4,66 +4,41 @@
 // solves (documented in their files), so they are not counted.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "experiments/registry/default_registries.hpp"
 #include "tests/baselines/forward_walk.hpp"
+#include "tests/support/allocation_counter.hpp"
 #include "tests/support/random_problems.hpp"
 #include "tests/support/robot_settings.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define PEDILAB_COUNT_ALLOCATIONS 0
-#else
-#define PEDILAB_COUNT_ALLOCATIONS 1
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if PEDILAB_COUNT_ALLOCATIONS
-// The replaced operator new pairs with these deletes; GCC cannot see that across the replacement.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
 
 namespace pedilab {
 namespace {
 
 TEST(BaselineAllocation, QpLdltSolveAllocatesNothing) {
-  if (!PEDILAB_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocator owned by the sanitizer";
+  if (!test::allocations_counted()) GTEST_SKIP() << "allocator owned by the sanitizer";
   const auto solver = default_registries().solvers.create("qp-ldlt", SolverSettings{});
   auto workspace = solver->make_workspace();
   test::ProblemGenerator gen(1);
   std::vector<IntervalProblem> problems;
   for (int i = 0; i < 64; ++i) problems.push_back(gen.next());
   IntervalSolution solution;
-  const long before = g_allocations.load();
+  const long before = test::allocations();
   for (const auto& p : problems) solver->solve(p, *workspace, solution);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocations() - before, 0);
 }
 
 class WarmReplan : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(WarmReplan, AllocatesNothing) {
-  if (!PEDILAB_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocator owned by the sanitizer";
+  if (!test::allocations_counted()) GTEST_SKIP() << "allocator owned by the sanitizer";
   const auto planner = default_registries().planners.create(GetParam(), test::robot_planner_settings());
   auto workspace = planner->make_workspace();
   const auto commands = test::forward_walk();
   const PlanRequest request{test::standing_start(), commands};
   IntervalPlan plan;
   planner->plan(request, *workspace, plan);  // sizes the workspace and the trajectories
-  const long before = g_allocations.load();
+  const long before = test::allocations();
   planner->plan(request, *workspace, plan);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocations() - before, 0);
   EXPECT_EQ(plan.diagnostics.status, SolveStatus::Solved);
 }
 

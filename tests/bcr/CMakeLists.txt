@@ -1,5 +1,6 @@
 pedilab_test(bcr_tests
   bcr_allocation_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   bcr_solver_test.cpp
 )
 pedilab_bench_sources(interval_solve_bench.cpp)

@@ -2,36 +2,14 @@
 // AddressSanitizer builds (which own the allocator), with a count of every operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "planners/bcr/bcr_solver.hpp"
+#include "tests/support/allocation_counter.hpp"
 #include "tests/support/random_problems.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define PEDILAB_COUNT_ALLOCATIONS 0
-#else
-#define PEDILAB_COUNT_ALLOCATIONS 1
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if PEDILAB_COUNT_ALLOCATIONS
-// The replaced operator new pairs with these deletes; GCC cannot see that across the replacement.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
 
 namespace pedilab {
 namespace {
@@ -43,11 +21,20 @@ TEST(BcrAllocation, SolveAllocatesNothing) {
   const BcrSolver solver;
   auto workspace = solver.make_workspace();
   IntervalSolution solution;
-  const long before = g_allocations.load();
+  const long before = test::allocations();
   Eigen::internal::set_is_malloc_allowed(false);  // any Eigen heap allocation now aborts
   for (const auto& p : problems) solver.solve(p, *workspace, solution);
   Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocations() - before, 0);
+}
+
+// The counter the allocation tests rely on sees a heap allocation.
+TEST(BcrAllocation, TheCounterSeesAnAllocation) {
+  if (!test::allocations_counted()) GTEST_SKIP() << "allocator owned by the sanitizer";
+  const long before = test::allocations();
+  const auto buffer = std::make_unique<std::vector<double>>(16);
+  EXPECT_EQ(buffer->size(), 16u);
+  EXPECT_GE(test::allocations() - before, 2);  // the vector object and its elements
 }
 
 }  // namespace

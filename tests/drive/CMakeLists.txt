@@ -3,6 +3,7 @@
 # determinism, no allocation per step), `pedilab drive` and the drive stage.
 pedilab_test(drive_tests
   drive_allocation_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   drive_cli_test.cpp
   drive_test.cpp
   mujoco_robot_test.cpp
