@@ -18,6 +18,12 @@ function(pedilab_test name)
   target_link_libraries(${name} PRIVATE pedilab_experiments pedilab_test_support GTest::gtest_main
     GTest::gmock pedilab_options)
   add_dependencies(${name} pedilab)
+  # Under the sanitizers the test code itself is built unoptimised: it runs little of its own (the
+  # libraries under test keep their optimisation), and instrumented optimised builds of GoogleTest
+  # and Eigen-heavy test files cost twice the compile time.
+  if(PEDILAB_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   if(PEDILAB_TEST_PER_CASE)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   else()
