@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,16 @@
 #include "core/planning/registry.hpp"
 
 namespace pedilab {
+
+bool PaperFigureOrder::operator()(const std::string& a, const std::string& b) const {
+  const auto split = [](const std::string& key) {
+    const std::size_t digits = key.find_first_of("0123456789");
+    const std::string prefix = key.substr(0, digits);
+    const std::string number = digits == std::string::npos ? std::string() : key.substr(digits);
+    return std::tuple(prefix, number.size(), number);  // equal-length digit strings order as numbers
+  };
+  return split(a) < split(b);
+}
 
 const char* to_string(StudyMethod method) {
   switch (method) {

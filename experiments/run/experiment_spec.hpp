@@ -53,6 +53,12 @@ struct FigureCase {
   std::vector<double> sweep;
 };
 
+// Figure keys in the paper's order: fig6 < fig7 < fig10 (by their number, not as strings), so the
+// report's sections follow the paper.
+struct PaperFigureOrder {
+  bool operator()(const std::string& a, const std::string& b) const;
+};
+
 struct ExperimentSpec {
   std::filesystem::path file;
   std::string text;  // the file itself, for the report and the resume check
@@ -66,7 +72,7 @@ struct ExperimentSpec {
   std::filesystem::path robot;  // empty: the default robot
   int threads = 0;
   std::vector<VariationAxis> variations;
-  std::map<std::string, FigureCase> figures;  // fig6, fig7, fig10, fig14, fig16
+  std::map<std::string, FigureCase, PaperFigureOrder> figures;  // fig6, fig7, fig10, fig14, fig16
   std::optional<StudySpec> study;
 
   const Scenario& scenario_named(const std::string& name) const;

@@ -108,6 +108,14 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
                         "dependencies", "name: small"}) {
     EXPECT_NE(md.find(s), std::string::npos) << s;
   }
+  // The figures' sections follow the paper's numbering.
+  std::size_t previous = 0;
+  for (const char* heading : {"## Fig. 6", "## Fig. 7", "## Fig. 10", "## Fig. 14", "## Fig. 16"}) {
+    const std::size_t at = md.find(heading);
+    ASSERT_NE(at, std::string::npos) << heading;
+    EXPECT_GT(at, previous) << heading << " out of the paper's order";
+    previous = at;
+  }
   const std::string html = test::read_file(out / "report.html");
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
   EXPECT_EQ(html.find("src=\"figures/"), std::string::npos) << "the HTML must embed its images";
