@@ -10,7 +10,8 @@ namespace pedilab {
 std::string gnuplot_value(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "NaN"; }
 
 std::string zmp_figure_begin(const std::string& other) {
-  return fmt::format("$zmp << EOD\n# t, planned x, planned y, {0} x, {0} y, support x min, x max, y min, y max\n", other);
+  return fmt::format("$zmp << EOD\n# t, planned x, planned y, {0} x, {0} y, support x min, x max, y min, y max\n",
+                     other);
 }
 
 std::string zmp_figure_row(double t, const Eigen::Vector2d& planned, const Eigen::Vector2d& other,

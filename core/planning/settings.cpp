@@ -12,7 +12,8 @@ namespace {
 
 void require_positive(double value, const char* name, const char* hint = "") {
   if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(fmt::format("planner setting {}: must be a positive number, got {}{}", name, value, hint));
+    throw std::invalid_argument(
+        fmt::format("planner setting {}: must be a positive number, got {}{}", name, value, hint));
   }
 }
 

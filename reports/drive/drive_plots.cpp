@@ -48,8 +48,9 @@ std::string com_script(const DriveResult& result, std::span<const Push> pushes, 
   std::string s = gnuplot_preamble("drive_com.png", 1200, 1000);
   s += "$com << EOD\n# t, planned x, y, z, measured x, y, z\n";
   for (const DriveSample& d : result.samples) {
-    s += fmt::format("{},{},{},{},{},{},{}\n", gnuplot_value(d.planned.t), gnuplot_value(d.planned.com.x()), gnuplot_value(d.planned.com.y()),
-                     gnuplot_value(d.planned.com.z()), gnuplot_value(d.com.position.x()), gnuplot_value(d.com.position.y()),
+    s += fmt::format("{},{},{},{},{},{},{}\n", gnuplot_value(d.planned.t), gnuplot_value(d.planned.com.x()),
+                     gnuplot_value(d.planned.com.y()), gnuplot_value(d.planned.com.z()),
+                     gnuplot_value(d.com.position.x()), gnuplot_value(d.com.position.y()),
                      gnuplot_value(d.com.position.z()));
   }
   s += "EOD\n";
