@@ -12,6 +12,7 @@
 #include "core/lipm/interval_problem_check.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "planners/bcr/bcr_solver.hpp"
+#include "tests/support/paper_interval.hpp"
 #include "tests/support/random_problems.hpp"
 #include "tests/support/reference_relaxed.hpp"
 
@@ -111,17 +112,6 @@ INSTANTIATE_TEST_SUITE_P(Baselines, CrossCheckSolver,
                            return name;
                          });
 
-IntervalProblem lateral_kick() {
-  IntervalProblem p;
-  p.omega = std::sqrt(9.80665 / 0.29);
-  p.T = 0.7;
-  p.beta = 0.5;
-  p.initial = {0.0, 0.0};
-  p.desired = {0.047, -0.047, 0.0, 0.0};
-  p.weights = {20.0, 0.12, 1.0, 20.0};
-  return p;
-}
-
 IntervalSolution solve_once(const char* name, const SolverSettings& settings, const IntervalProblem& p) {
   const auto solver = default_registries().solvers.create(name, settings);
   auto ws = solver->make_workspace();
@@ -131,15 +121,15 @@ IntervalSolution solve_once(const char* name, const SolverSettings& settings, co
 TEST(CrossCheckStatus, IterationLimitIsReportedNotPassedAsSolved) {
   SolverSettings one;
   one.max_iterations = 1;
-  const IntervalSolution nlopt = solve_once("nlopt", one, lateral_kick());
+  const IntervalSolution nlopt = solve_once("nlopt", one, test::paper_example());
   EXPECT_EQ(nlopt.diagnostics.status, SolveStatus::IterationLimit) << nlopt.diagnostics.detail;
   EXPECT_STREQ(nlopt.diagnostics.detail, "MAXEVAL_REACHED");
   SolverSettings none;
   none.max_iterations = 0;
-  const IntervalSolution ipopt = solve_once("ipopt", none, lateral_kick());
+  const IntervalSolution ipopt = solve_once("ipopt", none, test::paper_example());
   EXPECT_EQ(ipopt.diagnostics.status, SolveStatus::IterationLimit) << ipopt.diagnostics.detail;
   EXPECT_STREQ(ipopt.diagnostics.detail, "Maximum_Iterations_Exceeded");
-  const IntervalSolution ceres = solve_once("ceres", none, lateral_kick());
+  const IntervalSolution ceres = solve_once("ceres", none, test::paper_example());
   EXPECT_EQ(ceres.diagnostics.status, SolveStatus::IterationLimit) << ceres.diagnostics.detail;
   EXPECT_STREQ(ceres.diagnostics.detail, "NO_CONVERGENCE");
 }

@@ -8,6 +8,7 @@
 #include "core/lipm/relaxed_problem.hpp"
 #include "planners/bcr/bcr_solver.hpp"
 #include "tests/support/lipm_integration.hpp"
+#include "tests/support/paper_interval.hpp"
 #include "tests/support/random_problems.hpp"
 #include "tests/support/reference_relaxed.hpp"
 
@@ -18,19 +19,6 @@ IntervalSolution solve(const IntervalProblem& p) {
   IntervalSolution s;
   solve_bcr(p, s);
   return s;
-}
-
-// The paper's example interval (README command (1), experiments/examples/paper-interval.json): the
-// lateral axis of the forward walk's first interval, kicking by the left foot from standing.
-IntervalProblem paper_example() {
-  IntervalProblem p;
-  p.omega = std::sqrt(9.80665 / 0.29);
-  p.T = 0.7;
-  p.beta = 0.5;
-  p.initial = {0.0, 0.0};
-  p.desired = {0.047, -0.047, 0.0, 0.0};
-  p.weights = {20.0, 0.12, 1.0, 20.0};
-  return p;
 }
 
 double beta_for_case(int i, test::ProblemGenerator& gen) {
@@ -168,7 +156,7 @@ TEST(BcrSolver, IsContinuousAcrossBetaOne) {
 TEST(BcrSolver, SmallQ1Q2DriveTheZmpEndsToTheirDesiredValues) {
   // Appendix III, eq. (66): q1, q2 -> 0 with q3, q4 fixed gives xZ0 -> dxZ0, xZT -> dxZT, and the
   // goal state becomes the free response (11) to that ZMP.
-  IntervalProblem p = paper_example();
+  IntervalProblem p = test::paper_example();
   double previous_gap = 1.0;
   for (double q : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) {
     p.weights = {q, q, 1.0, 20.0};
@@ -193,7 +181,7 @@ TEST(BcrSolver, SmallQ1Q2DriveTheZmpEndsToTheirDesiredValues) {
 }
 
 TEST(BcrSolver, SmallQ3Q4DriveTheGoalStateToItsDesiredValue) {
-  IntervalProblem p = paper_example();
+  IntervalProblem p = test::paper_example();
   double previous_gap = 1.0;
   for (double q : {1e-2, 1e-4, 1e-6, 1e-8}) {
     p.weights = {20.0, 0.12, q, q};
@@ -208,7 +196,7 @@ TEST(BcrSolver, SmallQ3Q4DriveTheGoalStateToItsDesiredValue) {
 
 TEST(BcrSolver, LargerWeightLetsThatValueStrayMore) {
   // Q^-1 weighs the cost: raising q3 relaxes the COM goal.
-  IntervalProblem p = paper_example();
+  IntervalProblem p = test::paper_example();
   p.weights = {20.0, 0.12, 0.1, 20.0};
   const double tight = std::abs(solve(p).boundary.com_end - p.desired.com_end);
   p.weights.q3 = 10.0;
@@ -240,7 +228,7 @@ TEST(BcrSolver, WorkspaceReuseOfTheBoundaryRowsChangesNothing) {
 TEST(BcrSolver, PaperExampleGoldenValues) {
   // Golden values of the example interval (the first lateral kick of the forward walk), from the
   // long-double reference; tolerance 1e-12 absolute (all values are below 1).
-  const IntervalProblem p = paper_example();
+  const IntervalProblem p = test::paper_example();
   const IntervalSolution s = solve(p);
   const auto r = test::reference_solve(p);
   EXPECT_NEAR(s.boundary.zmp_start, static_cast<double>(r.xZ0), 1e-12);
