@@ -19,6 +19,7 @@ add_library(pedilab_baselines
   preview/preview_planner.cpp
   qp/box_qp.cpp
   qp/box_qp_planner.cpp
+  spline/spline_zmp_options.cpp
   spline/spline_zmp_problem.cpp
 )
 target_link_libraries(pedilab_baselines

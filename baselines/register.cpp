@@ -1,4 +1,5 @@
-// Registration of every baseline by name: the only place that knows the baselines' names.
+// Registration of every baseline by name, with its traits and options: the only place that knows
+// the baselines' names.
 #include "baselines/register.hpp"
 
 #include "baselines/ceres/ceres_interval_solver.hpp"
@@ -13,49 +14,79 @@
 
 namespace pedilab {
 
+namespace {
+
+// The paper's relaxed QP (16)-(20) posed to a generic solver: must reproduce bcr.
+PlannerTraits cross_check(double agreement, bool allocation_free, std::string iterations) {
+  PlannerTraits t;
+  t.family = PlannerFamily::CrossCheck;
+  t.reference = "Sugihara & Nakamura 2009, the relaxed QP (16)-(20) solved generically";
+  t.agreement_with_bcr = agreement;
+  t.allocation_free_when_warm = allocation_free;
+  t.iterations = std::move(iterations);
+  return t;
+}
+
+PlannerTraits spline_nlp(std::string solver, std::string iterations) {
+  PlannerTraits t;
+  t.family = PlannerFamily::SplineNlp;
+  t.reference = "spline-ZMP optimisation with the exact LIPM COM (as in Nishiwaki & Kagami 2002), support polygon "
+                "at samples, the paper's goal terms; " + std::move(solver);
+  // The hull is imposed at 33 samples per interval; between them the ZMP may cross an edge by a
+  // fraction of a millimetre (the cubic's bulge over a quarter segment).
+  t.zmp_constraint = ZmpConstraintTrait{0.0, "", 5e-4};
+  t.iterations = std::move(iterations);
+  return t;
+}
+
+}  // namespace
+
 void register_baseline_solvers(Registries& registries) {
   auto& solvers = registries.solvers;
-  solvers.add("qp-ldlt", "relaxed QP (16)-(20) as a generic equality QP, KKT system by Eigen LDLT",
-              [](const SolverSettings&) -> std::unique_ptr<const IntervalSolver> {
-                return std::make_unique<KktLdltSolver>();
-              });
-  solvers.add("ipopt", "relaxed QP (16)-(20) posed to Ipopt (interior point, exact Hessian)",
-              [](const SolverSettings& s) -> std::unique_ptr<const IntervalSolver> {
-                return std::make_unique<IpoptIntervalSolver>(s);
-              });
-  solvers.add("nlopt", "relaxed QP (16)-(20) posed to NLopt SLSQP, analytic gradients",
-              [](const SolverSettings& s) -> std::unique_ptr<const IntervalSolver> {
-                return std::make_unique<NloptIntervalSolver>(s);
-              });
-  solvers.add("ceres", "relaxed QP (16)-(20) as least squares on D xi = s, solved by Ceres",
-              [](const SolverSettings& s) -> std::unique_ptr<const IntervalSolver> {
-                return std::make_unique<CeresIntervalSolver>(s);
-              });
+  solvers.add({"qp-ldlt", "relaxed QP (16)-(20) as a generic equality QP, KKT system by Eigen LDLT",
+               cross_check(1e-9, true, ""), {},
+               [](const SolverSettings&, const OptionValues&) -> std::unique_ptr<const IntervalSolver> {
+                 return std::make_unique<KktLdltSolver>();
+               }});
+  solvers.add({"ipopt", "relaxed QP (16)-(20) posed to Ipopt (interior point, exact Hessian)",
+               cross_check(1e-6, false, "Ipopt iterations"), {}, plain_factory<IpoptIntervalSolver>()});
+  solvers.add({"nlopt", "relaxed QP (16)-(20) posed to NLopt SLSQP, analytic gradients",
+               cross_check(1e-6, false, "SLSQP objective evaluations"), {}, plain_factory<NloptIntervalSolver>()});
+  solvers.add({"ceres", "relaxed QP (16)-(20) as least squares on D xi = s, solved by Ceres",
+               cross_check(1e-6, false, "Ceres trust-region steps"), {}, plain_factory<CeresIntervalSolver>()});
 }
 
 void register_baseline_planners(Registries& registries) {
-  using Made = std::unique_ptr<const Planner>;
   auto& planners = registries.planners;
-  planners.add("qp-box", "stepwise relaxed QP, ZMP ends held in the support region, active set on LDLT",
-               [](const PlannerSettings& s) -> Made {
-                 return std::make_unique<BoxQpPlanner>(s, BoxQpOptions{});
-               });
-  planners.add("nlp-ipopt", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, Ipopt",
-               [](const PlannerSettings& s) -> Made {
-                 return std::make_unique<IpoptSplinePlanner>(s, SplineZmpOptions{});
-               });
-  planners.add("nlp-nlopt", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, SLSQP",
-               [](const PlannerSettings& s) -> Made {
-                 return std::make_unique<NloptSplinePlanner>(s, SplineZmpOptions{});
-               });
-  planners.add("nls-ceres", "spline ZMP as bounded least squares (knots boxed in the support), Ceres",
-               [](const PlannerSettings& s) -> Made {
-                 return std::make_unique<CeresSplinePlanner>(s, SplineZmpOptions{});
-               });
-  planners.add("preview", "Kajita 2003 ZMP preview control, cart-table, dt 5 ms, preview 1.6 s",
-               [](const PlannerSettings& s) -> Made {
-                 return std::make_unique<PreviewPlanner>(s, PreviewOptions{});
-               });
+
+  PlannerTraits box;
+  box.family = PlannerFamily::ConstrainedQp;
+  box.reference = "Sugihara & Nakamura 2009's relaxed QP with the ZMP ends boxed into the support region (pedilab)";
+  box.zmp_constraint = ZmpConstraintTrait{BoxQpOptions{}.margin, "margin", 0.0};
+  box.allocation_free_when_warm = true;
+  box.iterations = "active-set iterations";
+  planners.add({"qp-box", "stepwise relaxed QP, ZMP ends held in the support region, active set on LDLT", box,
+                box_qp_options_schema().descriptors(), typed_factory<BoxQpPlanner>(box_qp_options_schema())});
+
+  planners.add({"nlp-ipopt", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, Ipopt",
+                spline_nlp("Ipopt (interior point)", "Ipopt iterations"), spline_zmp_options_schema().descriptors(),
+                typed_factory<IpoptSplinePlanner>(spline_zmp_options_schema())});
+  planners.add({"nlp-nlopt", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, SLSQP",
+                spline_nlp("NLopt SLSQP", "SLSQP objective evaluations"), spline_zmp_options_schema().descriptors(),
+                typed_factory<NloptSplinePlanner>(spline_zmp_options_schema())});
+
+  PlannerTraits ceres = spline_nlp("Ceres bounded least squares, knots boxed in the support", "Ceres trust-region steps");
+  ceres.zmp_constraint->between_samples = 4e-3;  // the knots only are bounded
+  planners.add({"nls-ceres", "spline ZMP as bounded least squares (knots boxed in the support), Ceres", ceres,
+                spline_zmp_options_schema().descriptors(),
+                typed_factory<CeresSplinePlanner>(spline_zmp_options_schema())});
+
+  PlannerTraits preview;
+  preview.family = PlannerFamily::Preview;
+  preview.reference = "Kajita et al. 2003, ZMP preview control of the cart-table model";
+  preview.allocation_free_when_warm = true;
+  planners.add({"preview", "Kajita 2003 ZMP preview control, cart-table, dt 5 ms, preview 1.6 s", preview,
+                preview_options_schema().descriptors(), typed_factory<PreviewPlanner>(preview_options_schema())});
 }
 
 }  // namespace pedilab

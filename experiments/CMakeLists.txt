@@ -4,9 +4,11 @@ add_library(pedilab_experiments
   cli/plan_command.cpp
   cli/solve_command.cpp
   output/csv_writer.cpp
+  output/options_json.cpp
   output/output_folder.cpp
   output/plan_tables.cpp
   plan/plan_runner.cpp
+  plan/planner_choice.cpp
   cli/run_command.cpp
   registry/default_registries.cpp
   run/default_stages.cpp

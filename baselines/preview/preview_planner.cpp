@@ -11,6 +11,19 @@
 
 namespace pedilab {
 
+OptionsSchema<PreviewOptions> preview_options_schema() {
+  OptionsSchema<PreviewOptions> s;
+  s.real("dt", &PreviewOptions::dt, {.lower = 1e-4, .upper = 0.05, .unit = "s", .doc = "control period"});
+  s.real("preview_time", &PreviewOptions::preview_time, {.lower = 0.1, .upper = 5.0, .unit = "s", .doc = "preview horizon"});
+  s.real("weights.qe", [](PreviewOptions& o) -> double& { return o.weights.error; },
+         {.lower = 0.0, .upper = 1e6, .lower_open = true, .doc = "Qe, weight of the ZMP tracking error", .log_scale = true});
+  s.real("weights.r", [](PreviewOptions& o) -> double& { return o.weights.input; },
+         {.lower = 0.0, .upper = 1e3, .lower_open = true, .doc = "R, weight of the jerk increment", .log_scale = true});
+  s.real("double_support_share", &PreviewOptions::double_support_share,
+         {.lower = 0.0, .upper = 1.0, .lower_open = true, .doc = "share of T in which the reference ZMP moves to the support sole"});
+  return s;
+}
+
 namespace {
 
 constexpr std::size_t kCachedHeights = 8;

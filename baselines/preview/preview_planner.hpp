@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "baselines/preview/preview_gains.hpp"
+#include "core/planning/options.hpp"
 #include "core/planning/planner.hpp"
 
 namespace pedilab {
@@ -26,6 +27,9 @@ struct PreviewOptions {
   PreviewControlWeights weights;    // Qe = 1, R = 1e-6
   double double_support_share = 0.2;  // share of T in which the reference moves to the support sole
 };
+
+// Keys, ranges and documentation of PreviewOptions (the defaults are the struct's).
+OptionsSchema<PreviewOptions> preview_options_schema();
 
 struct PreviewWorkspace final : PlannerWorkspace {
   std::shared_ptr<const PreviewGains> gains;  // of the last height planned for

@@ -12,6 +12,14 @@
 
 namespace pedilab {
 
+OptionsSchema<BoxQpOptions> box_qp_options_schema() {
+  OptionsSchema<BoxQpOptions> s;
+  s.real("margin", &BoxQpOptions::margin, {.lower = 0.0, .upper = 0.03, .unit = "m", .doc = "kept from every sole edge"});
+  s.real("lift_deadline_share", &BoxQpOptions::lift_deadline_share,
+         {.lower = 0.05, .upper = 1.0, .doc = "L/R steps: share of T by which the ZMP must be inside the support sole"});
+  return s;
+}
+
 namespace {
 
 // Whether some xZ0 in `start` and xZT in `end` put E xZ0 + (1 - E) xZT inside `end` as well.

@@ -21,6 +21,7 @@
 // forward walk diverge from the second step, and clipping it by 0.7 mm with a fixed box at the
 // staggered stop made the stop diverge.
 
+#include "core/planning/options.hpp"
 #include "core/planning/planner.hpp"
 
 namespace pedilab {
@@ -33,6 +34,9 @@ struct BoxQpOptions {
   // the step variation diverged, at 0.5 T from its second step.
   double lift_deadline_share = 0.8;
 };
+
+// Keys, ranges and documentation of BoxQpOptions (the defaults are the struct's).
+OptionsSchema<BoxQpOptions> box_qp_options_schema();
 
 class BoxQpPlanner final : public PlannerWith<PlannerWorkspace> {
  public:

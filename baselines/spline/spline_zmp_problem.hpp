@@ -30,6 +30,7 @@
 #include <Eigen/Core>
 
 #include "core/geometry/support_region.hpp"
+#include "baselines/spline/spline_zmp_options.hpp"
 #include "core/planning/interval_plan.hpp"
 
 namespace pedilab {
@@ -47,13 +48,6 @@ using KnotValues = Eigen::Matrix<double, kSplineKnots, 1>;
 using SplineVariables = Eigen::Matrix<double, kSplineVariables, 1>;
 using AxisHessian = Eigen::Matrix<double, kSplineKnots, kSplineKnots>;
 
-struct SplineZmpOptions {
-  // L/R: the ZMP in the support sole from this share of T on. With 0.2 T the step variation's
-  // outward step could not catch a COM moving away from the support foot and diverged; 0.35 and
-  // 0.5 plan all four scenarios to within 2 mm of their goals, 0.35 with the smaller excursions.
-  double single_support_share = 0.35;
-  double smoothness = 1e-4;           // weight of the normalised curvature term (dimensionless)
-};
 
 // Knot values -> the cubic coefficients (c0..c3 in local time) of every segment, and -> the ZMP
 // at every support sample. Depends on the knot spacing h only.

@@ -1,7 +1,9 @@
 target_sources(pedilab_core PRIVATE
   interval_plan.cpp
+  options.cpp
   plan_sequence.cpp
   planner.cpp
+  planner_traits.cpp
   settings.cpp
   step_command.cpp
   step_targets.cpp

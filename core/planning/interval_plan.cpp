@@ -67,11 +67,14 @@ SupportRegion IntervalPlan::support_region(double t, const SoleGeometry& sole) c
 
 PlannerState IntervalPlan::end_state() const {
   // The planned goal state is the trajectory's state at T (the conformance suite checks it to
-  // 1e-12), and eq. (9) ends at rest at com_height: no need to evaluate anything.
+  // 1e-12), and eq. (9) ends at rest at com_height: only the ZMP at T is evaluated.
   PlannerState next;
   next.com.position << axes[0].planned.com_end, axes[1].planned.com_end, vertical.end;
   next.com.velocity << axes[0].planned.velocity_end, axes[1].planned.velocity_end, 0.0;
   next.feet = feet_end;
+  // The LIPM acceleration w^2 (x - zmp) at T, for planners that continue it.
+  next.com_acceleration = Eigen::Vector2d(omega * omega * (axes[0].planned.com_end - axes[0].trajectory.zmp(T)),
+                                          omega * omega * (axes[1].planned.com_end - axes[1].trajectory.zmp(T)));
   return next;
 }
 

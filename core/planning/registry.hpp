@@ -1,7 +1,8 @@
 #pragma once
 // Name -> factory registries for interval solvers and planners. Everything that picks a planner
 // or a solver by name (the CLI, the experiment runner, the conformance suite) goes through these:
-// no dispatch on names anywhere else.
+// no dispatch on names anywhere else. Each entry declares its traits (planner_traits.hpp) and its
+// options (options.hpp); the suites and the report read them from here.
 
 #include <functional>
 #include <memory>
@@ -13,7 +14,9 @@
 #include <fmt/format.h>
 
 #include "core/planning/interval_solver.hpp"
+#include "core/planning/options.hpp"
 #include "core/planning/planner.hpp"
+#include "core/planning/planner_traits.hpp"
 
 namespace pedilab {
 
@@ -24,18 +27,32 @@ class UnknownName : public std::invalid_argument {
 template <class Product, class Settings>
 class Registry {
  public:
-  using Factory = std::function<std::unique_ptr<const Product>(const Settings&)>;
+  // Receives the entry's options resolved: every key present, each value checked.
+  using Factory = std::function<std::unique_ptr<const Product>(const Settings&, const OptionValues&)>;
   struct Entry {
     std::string name;
     std::string description;  // one line, shown by `pedilab list`
+    PlannerTraits traits;
+    OptionDescriptors options;
     Factory factory;
+
+    // Throws OptionError for a bad override, std::invalid_argument for bad settings.
+    std::unique_ptr<const Product> create(const Settings& settings, const OptionValues& overrides = {}) const {
+      return factory(settings, options.resolve(overrides));
+    }
   };
 
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
 
-  void add(std::string name, std::string description, Factory factory) {
-    if (find(name)) throw std::logic_error(fmt::format("{} '{}' registered twice", kind_, name));
-    entries_.push_back({std::move(name), std::move(description), std::move(factory)});
+  void add(Entry entry) {
+    if (find(entry.name)) throw std::logic_error(fmt::format("{} '{}' registered twice", kind_, entry.name));
+    entries_.push_back(std::move(entry));
+  }
+  // An entry without traits or options (the runner's stages).
+  template <class Make>
+  void add(std::string name, std::string description, Make make) {
+    add(Entry{std::move(name), std::move(description), {}, {},
+              [make = std::move(make)](const Settings& s, const OptionValues&) { return make(s); }});
   }
 
   const Entry* find(std::string_view name) const {
@@ -47,12 +64,12 @@ class Registry {
 
   const Entry& at(std::string_view name) const {
     if (const Entry* e = find(name)) return *e;
-    throw UnknownName(fmt::format("unknown {} '{}' (known: {})", kind_, name,
-                                  fmt::join(names(), ", ")));
+    throw UnknownName(fmt::format("unknown {} '{}' (known: {})", kind_, name, fmt::join(names(), ", ")));
   }
 
-  std::unique_ptr<const Product> create(std::string_view name, const Settings& settings) const {
-    return at(name).factory(settings);
+  std::unique_ptr<const Product> create(std::string_view name, const Settings& settings,
+                                        const OptionValues& overrides = {}) const {
+    return at(name).create(settings, overrides);
   }
 
   std::vector<std::string> names() const {
@@ -77,5 +94,19 @@ struct Registries {
   IntervalSolverRegistry solvers{"interval solver"};
   PlannerRegistry planners{"planner"};
 };
+
+// A factory for a class constructed as Concrete(settings, options) with its schema's typed options.
+template <class Concrete, class Options>
+auto typed_factory(OptionsSchema<Options> schema) {
+  return [schema = std::move(schema)](const auto& settings, const OptionValues& values) {
+    return std::make_unique<Concrete>(settings, schema.build(values));
+  };
+}
+
+// A factory for a class constructed as Concrete(settings) (no options).
+template <class Concrete>
+auto plain_factory() {
+  return [](const auto& settings, const OptionValues&) { return std::make_unique<Concrete>(settings); };
+}
 
 }  // namespace pedilab

@@ -1,6 +1,8 @@
 #pragma once
 // 3-D COM state and foot placements shared by every planner, the robot driver and the runner.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 namespace pedilab {
@@ -32,6 +34,9 @@ inline StepFoot other_foot(StepFoot kicking) {
 struct PlannerState {
   ComState com;
   Feet feet;
+  // Horizontal COM acceleration at t = 0 as the previous interval ended it: planners whose state
+  // includes it (preview control, MPC) carry it across the seam. Empty for the first interval.
+  std::optional<Eigen::Vector2d> com_acceleration;
 };
 
 }  // namespace pedilab

@@ -15,6 +15,7 @@
 #include "experiments/drive/drive_mode.hpp"
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/drive/push_option.hpp"
+#include "experiments/output/options_json.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
@@ -48,12 +49,6 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
       return kExitBadInput;
     }
   }
-  const auto* entry = default_registries().planners.find(o.planner);
-  if (!entry) {
-    err << fmt::format("pedilab drive: --planner: unknown planner '{}' (known: {})\n", o.planner,
-                       fmt::join(default_registries().planners.names(), ", "));
-    return kExitBadInput;
-  }
   Scenario scenario;
   std::shared_ptr<const RobotModel> model;
   try {
@@ -64,11 +59,19 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     return kExitBadInput;
   }
   const PlannerSettings planner_settings = planner_settings_for(*model);  // as `pedilab plan` plans
-  const auto planner = entry->factory(planner_settings);
-  auto workspace = planner->make_workspace();
+  ConfiguredPlanner configured;
+  try {
+    configured = configure_planner(o.planner, planner_settings, default_registries());
+  } catch (const ConfigError& e) {
+    err << "pedilab drive: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  const Planner& planner = *configured.planner;
+  const std::string& name = o.planner.name;
+  auto workspace = planner.make_workspace();
   PlanRun run;
   try {
-    run = run_plan(o.planner, *planner, *workspace, scenario);
+    run = run_plan(name, planner, *workspace, scenario);
   } catch (const InvalidCommand& e) {
     err << fmt::format("pedilab drive: {}: {}\n", o.scenario.string(), e.what());
     return kExitBadInput;
@@ -85,7 +88,7 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   DriveMetrics metrics;
   try {
     for (DriveMode m : {other, *mode}) {
-      result = &drive_in(m, sim, *planner, *workspace, scenario, run, settings);
+      result = &drive_in(m, sim, planner, *workspace, scenario, run, settings);
       metrics = measure_drive(*model, *result, sim.robot.contact_threshold());
       comparison[to_string(m)] = drive_summary_json(*result, metrics);
     }
@@ -94,14 +97,15 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     return kExitFailure;
   }
   const DriveResult& r = *result;
-  const std::string title = fmt::format("{} / {} ({})", scenario.name, o.planner, to_string(*mode));
+  const std::string title = fmt::format("{} / {} ({})", scenario.name, name, to_string(*mode));
   try {
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
     write_drive_intervals_csv(folder.path() / "intervals.csv", r);
     nlohmann::json json = drive_metrics_json(*model, r, metrics);
     json["scenario"] = scenario.name;
-    json["planner"] = o.planner;
+    json["planner"] = name;
+    json["planner_options"] = options_json(configured.entry->options, configured.options);
     json["mode"] = to_string(*mode);
     nlohmann::json pushes = nlohmann::json::array();
     for (const Push& p : settings.pushes) {
@@ -126,7 +130,7 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     return kExitFailure;
   }
   const double simulated = static_cast<double>(r.samples.size()) * r.control_period;
-  out << fmt::format("drove {} with {} ({}) into {}: {}", scenario.name, o.planner, to_string(*mode), o.out.string(),
+  out << fmt::format("drove {} with {} ({}) into {}: {}", scenario.name, name, to_string(*mode), o.out.string(),
                      to_string(r.end));
   if (r.fall) out << fmt::format(" at t = {:.3f} s ({})", r.fall->time, r.fall->detail);
   out << '\n';

@@ -12,13 +12,15 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+
+#include "experiments/plan/planner_choice.hpp"
 #include <vector>
 
 namespace pedilab {
 
 struct DriveOptions {
   std::filesystem::path scenario;
-  std::string planner = "bcr";
+  PlannerChoice planner;
   std::filesystem::path out;
   std::string mode = "playback";
   std::vector<std::string> pushes;  // each T,FX,FY,DUR

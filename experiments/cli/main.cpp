@@ -25,7 +25,10 @@ int main(int argc, char** argv) {
   auto* plan = app.add_subcommand("plan", "plan a scenario; write trajectory, intervals, metrics, plots");
   pedilab::PlanOptions plan_options;
   plan->add_option("scenario", plan_options.scenario, "scenario file (YAML)")->required();
-  plan->add_option("--planner", plan_options.planner, "planner (see pedilab list)")->capture_default_str();
+  plan->add_option("--planner", plan_options.planner.name, "planner (see pedilab list)")->capture_default_str();
+  plan->add_option("--planner-options", plan_options.planner.options_file, "the planner's options (YAML map)");
+  plan->add_option("--option", plan_options.planner.assignments, "KEY=VALUE: one planner option; repeatable")
+      ->allow_extra_args(false);
   plan->add_option("--out", plan_options.out, "output folder (replaced atomically)")->required();
   plan->add_option("--dt", plan_options.dt, "sampling period of trajectory.csv [s]")->capture_default_str();
   plan->add_flag("!--no-plots", plan_options.plots, "skip the gnuplot figures");
@@ -41,7 +44,10 @@ int main(int argc, char** argv) {
   auto* drive = app.add_subcommand("drive", "drive a scenario on the simulated robot (MuJoCo): sim.csv, metrics, plots");
   pedilab::DriveOptions drive_options;
   drive->add_option("scenario", drive_options.scenario, "scenario file (YAML)")->required();
-  drive->add_option("--planner", drive_options.planner, "planner (see pedilab list)")->capture_default_str();
+  drive->add_option("--planner", drive_options.planner.name, "planner (see pedilab list)")->capture_default_str();
+  drive->add_option("--planner-options", drive_options.planner.options_file, "the planner's options (YAML map)");
+  drive->add_option("--option", drive_options.planner.assignments, "KEY=VALUE: one planner option; repeatable")
+      ->allow_extra_args(false);
   drive->add_option("--out", drive_options.out, "output folder (replaced atomically)")->required();
   drive->add_option("--mode", drive_options.mode, "playback (planned beforehand) or online (replanned from the measured COM)")
       ->capture_default_str();

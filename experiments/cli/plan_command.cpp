@@ -10,6 +10,7 @@
 #include "core/robot/planner_settings.hpp"
 #include "core/robot/robot_model.hpp"
 #include "experiments/cli/exit_codes.hpp"
+#include "experiments/output/options_json.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/output/plan_tables.hpp"
 #include "experiments/plan/plan_runner.hpp"
@@ -23,12 +24,6 @@ namespace pedilab {
 int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   if (!(o.dt > 0.0)) {
     err << fmt::format("pedilab plan: --dt: must be > 0, got {}\n", o.dt);
-    return kExitBadInput;
-  }
-  const auto* entry = default_registries().planners.find(o.planner);
-  if (!entry) {
-    err << fmt::format("pedilab plan: --planner: unknown planner '{}' (known: {})\n", o.planner,
-                       fmt::join(default_registries().planners.names(), ", "));
     return kExitBadInput;
   }
   Scenario scenario;
@@ -46,11 +41,19 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     return kExitBadInput;
   }
   const PlannerSettings settings = planner_settings_for(*robot);
-  const auto planner = entry->factory(settings);
-  auto workspace = planner->make_workspace();
+  ConfiguredPlanner configured;
+  try {
+    configured = configure_planner(o.planner, settings, default_registries());
+  } catch (const ConfigError& e) {
+    err << "pedilab plan: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  const Planner& planner = *configured.planner;
+  const std::string& name = o.planner.name;
+  auto workspace = planner.make_workspace();
   PlanRun run;
   try {
-    run = run_plan(o.planner, *planner, *workspace, scenario);
+    run = run_plan(name, planner, *workspace, scenario);
   } catch (const InvalidCommand& e) {
     err << fmt::format("pedilab plan: {}: {}\n", o.scenario.string(), e.what());
     return kExitBadInput;
@@ -67,9 +70,10 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     write_intervals_csv(folder.path() / "intervals.csv", run);
     nlohmann::json json = plan_metrics_json(metrics, run);
     json["scenario"] = scenario.name;
-    json["planner"] = o.planner;
+    json["planner"] = name;
+    json["planner_options"] = options_json(configured.entry->options, configured.options);
     json["dt"] = o.dt;
-    const std::string title = scenario.name + " / " + o.planner;
+    const std::string title = scenario.name + " / " + name;
     if (o.whole_body) {
       const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, samples, o.plots, title,
                                                         {{}, settings.ground_height});
@@ -88,7 +92,7 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     return kExitFailure;
   }
   out << fmt::format("planned {} intervals ({:.3f} s) of {} with {} into {}\n", run.plans.size(),
-                     metrics.duration, scenario.name, o.planner, o.out.string());
+                     metrics.duration, scenario.name, name, o.out.string());
   out << fmt::format("  COM goal gap max: x {:.1f} mm, y {:.1f} mm; ZMP end gap max (L/R steps): x {:.1f} mm, y {:.1f} mm; least LIPM ZMP margin {:.1f} mm\n",
                      1e3 * metrics.axes[0].com_goal_gap_max, 1e3 * metrics.axes[1].com_goal_gap_max,
                      1e3 * metrics.axes[0].zmp_end_gap_max.step, 1e3 * metrics.axes[1].zmp_end_gap_max.step,

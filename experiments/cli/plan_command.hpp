@@ -7,11 +7,13 @@
 #include <iosfwd>
 #include <string>
 
+#include "experiments/plan/planner_choice.hpp"
+
 namespace pedilab {
 
 struct PlanOptions {
   std::filesystem::path scenario;
-  std::string planner = "bcr";
+  PlannerChoice planner;
   std::filesystem::path out;
   double dt = 0.005;
   bool plots = true;

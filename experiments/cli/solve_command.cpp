@@ -88,7 +88,7 @@ int run_solve(const std::string& solver_name, std::istream& in, std::ostream& ou
     err << "pedilab solve: " << e.message << '\n';
     return kExitBadInput;
   }
-  const auto solver = entry->factory(SolverSettings{});
+  const auto solver = entry->create(SolverSettings{});
   auto workspace = solver->make_workspace();
   IntervalSolution s;
   solver->solve(problem, *workspace, s);

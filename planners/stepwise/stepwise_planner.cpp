@@ -35,13 +35,16 @@ void StepwiseRelaxedPlanner::plan_axes(const PlanRequest&, StepwiseWorkspace& wo
 }
 
 void register_stepwise_planners(Registries& registries) {
+  // Each stepwise planner is its solver's: same traits, same options.
   for (const auto& entry : registries.solvers.entries()) {
     registries.planners.add(
-        entry.name,
-        fmt::format("stepwise planner of the paper (Sec. III) on the {} interval solver", entry.name),
-        [make_solver = entry.factory](const PlannerSettings& settings) -> std::unique_ptr<const Planner> {
-          return std::make_unique<StepwiseRelaxedPlanner>(make_solver(settings.solver), settings);
-        });
+        {entry.name,
+         fmt::format("stepwise planner of the paper (Sec. III) on the {} interval solver", entry.name), entry.traits,
+         entry.options,
+         [make_solver = entry.factory](const PlannerSettings& settings,
+                                       const OptionValues& options) -> std::unique_ptr<const Planner> {
+           return std::make_unique<StepwiseRelaxedPlanner>(make_solver(settings.solver, options), settings);
+         }});
   }
 }
 

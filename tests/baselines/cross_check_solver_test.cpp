@@ -15,14 +15,24 @@
 #include "tests/support/paper_interval.hpp"
 #include "tests/support/random_problems.hpp"
 #include "tests/support/reference_relaxed.hpp"
+#include "tests/support/registry_cases.hpp"
 
 namespace pedilab {
 namespace {
 
 struct CrossCheck {
-  const char* solver;
-  double tolerance;  // against bcr; the figure for this solver
+  std::string solver;
+  double tolerance;  // against bcr: the solver's declared PlannerTraits::agreement_with_bcr
 };
+
+// Every solver that declares an agreement with bcr, at the tolerance it declares.
+std::vector<CrossCheck> cross_checks() {
+  std::vector<CrossCheck> out;
+  for (const auto& e : default_registries().solvers.entries()) {
+    if (e.traits.agreement_with_bcr) out.push_back({e.name, *e.traits.agreement_with_bcr});
+  }
+  return out;
+}
 
 // For the test's name in CTest (without it, gtest prints the struct's bytes).
 void PrintTo(const CrossCheck& c, std::ostream* os) { *os << c.solver << " to " << c.tolerance; }
@@ -103,14 +113,8 @@ TEST_P(CrossCheckSolver, HoldsUpWithExtremeWeightRatios) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Baselines, CrossCheckSolver,
-                         ::testing::Values(CrossCheck{"qp-ldlt", 1e-9}, CrossCheck{"ipopt", 1e-6},
-                                           CrossCheck{"nlopt", 1e-6}, CrossCheck{"ceres", 1e-6}),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param.solver;
-                           std::erase(name, '-');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Baselines, CrossCheckSolver, ::testing::ValuesIn(cross_checks()),
+                         [](const auto& param_info) { return test::test_name(param_info.param.solver); });
 
 IntervalSolution solve_once(const char* name, const SolverSettings& settings, const IntervalProblem& p) {
   const auto solver = default_registries().solvers.create(name, settings);

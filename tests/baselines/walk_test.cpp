@@ -1,6 +1,6 @@
-// Every baseline planner, and the paper's stepwise planner on every cross-check solver, plans the
-// forward walk and its stop through the same contract: solved, finite, exact LIPM motion from
-// each reached state, the stop reached, the ZMP in the support region.
+// Every registered planner plans the forward walk and its stop through the same contract: solved,
+// finite, exact LIPM motion from each reached state, the stop reached, the ZMP in the support
+// region (up to what a sampled constraint declares it may lose between samples).
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -9,15 +9,24 @@
 #include "experiments/registry/default_registries.hpp"
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/lipm_integration.hpp"
+#include "tests/support/registry_cases.hpp"
 #include "tests/support/robot_settings.hpp"
 
 namespace pedilab {
 namespace {
 
 struct WalkCase {
-  const char* planner;
+  std::string planner;
   double zmp_margin;  // how far the ZMP may cross the support region's edge [m] (dense check)
 };
+
+std::vector<WalkCase> walk_cases() {
+  std::vector<WalkCase> out;
+  for (const auto& e : default_registries().planners.entries()) {
+    out.push_back({e.name, e.traits.zmp_constraint ? e.traits.zmp_constraint->between_samples : 0.0});
+  }
+  return out;
+}
 
 // For the test's name in CTest (without it, gtest prints the struct's bytes).
 void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.planner << ", ZMP within " << c.zmp_margin << " m"; }
@@ -59,33 +68,31 @@ TEST_P(ForwardWalk, PlansTheWalkAndTheStop) {
   EXPECT_LT(end.com.velocity.head<2>().norm(), 0.01) << c.planner;
 }
 
-INSTANTIATE_TEST_SUITE_P(Baselines, ForwardWalk,
-                         ::testing::Values(WalkCase{"qp-ldlt", 0.0}, WalkCase{"ipopt", 0.0},
-                                           WalkCase{"nlopt", 0.0}, WalkCase{"ceres", 0.0},
-                                           WalkCase{"qp-box", 0.0}, WalkCase{"nlp-ipopt", 5e-4},
-                                           WalkCase{"nlp-nlopt", 5e-4}, WalkCase{"nls-ceres", 0.004},
-                                           WalkCase{"preview", 0.0}),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param.planner;
-                           std::erase(name, '-');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Registry, ForwardWalk, ::testing::ValuesIn(walk_cases()),
+                         [](const auto& param_info) { return test::test_name(param_info.param.planner); });
 
-TEST(BaselineRegistry, EveryBaselineIsRegisteredByNameWithADescription) {
+TEST(Registry, EveryEntryDeclaresWhatItIsAndWhatItFollows) {
   const Registries& r = default_registries();
-  for (const char* name : {"qp-ldlt", "ipopt", "nlopt", "ceres"}) {
-    ASSERT_NE(r.solvers.find(name), nullptr) << name;
-    EXPECT_FALSE(r.solvers.find(name)->description.empty());
-    EXPECT_NE(r.planners.find(name), nullptr) << "no stepwise planner for " << name;
+  for (const auto& e : r.solvers.entries()) {
+    SCOPED_TRACE(e.name);
+    EXPECT_FALSE(e.description.empty());
+    EXPECT_FALSE(e.traits.reference.empty());
+    EXPECT_NE(r.planners.find(e.name), nullptr) << "no stepwise planner for the solver";
+    EXPECT_EQ(e.traits.family == PlannerFamily::CrossCheck, e.traits.agreement_with_bcr.has_value());
   }
-  for (const char* name : {"qp-box", "nlp-ipopt", "nlp-nlopt", "nls-ceres", "preview"}) {
-    ASSERT_NE(r.planners.find(name), nullptr) << name;
-    EXPECT_FALSE(r.planners.find(name)->description.empty());
+  for (const auto& e : r.planners.entries()) {
+    SCOPED_TRACE(e.name);
+    EXPECT_FALSE(e.description.empty());
+    EXPECT_FALSE(e.traits.reference.empty());
+    EXPECT_NE(e.traits.family, PlannerFamily::External) << "built-in planners name their family";
+    if (e.traits.zmp_constraint && !e.traits.zmp_constraint->margin_option.empty()) {
+      EXPECT_NE(e.options.find(e.traits.zmp_constraint->margin_option), nullptr) << "margin option not an option";
+    }
   }
 }
 
-TEST(BaselineRegistry, BaselinePlannersRefuseBadCommands) {
-  for (const char* name : {"qp-box", "nlp-ipopt", "nlp-nlopt", "nls-ceres", "preview"}) {
+TEST(Registry, EveryPlannerRefusesBadCommands) {
+  for (const std::string& name : default_registries().planners.names()) {
     const auto planner = default_registries().planners.create(name, test::robot_planner_settings());
     auto ws = planner->make_workspace();
     std::vector<StepCommand> commands = test::forward_walk();

@@ -1,2 +1,9 @@
-pedilab_test(conformance_tests planner_conformance_test.cpp)
+pedilab_test(conformance_tests planner_conformance_test.cpp cross_check_plan_test.cpp)
 pedilab_test(conformance_drive_tests planner_drive_test.cpp)
+
+# A suite instantiated over zero planners must fail (GoogleTest's uninstantiated-suite check; no
+# suite here may opt out of it with GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST).
+add_executable(empty_suite_probe empty_suite_probe.cpp)
+target_link_libraries(empty_suite_probe PRIVATE GTest::gtest_main pedilab_options)
+add_test(NAME EmptySuiteInstantiationFails COMMAND empty_suite_probe)
+set_tests_properties(EmptySuiteInstantiationFails PROPERTIES WILL_FAIL TRUE)

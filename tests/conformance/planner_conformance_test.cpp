@@ -1,8 +1,8 @@
 // One conformance suite for every registered planner (instantiated over the registry, so a new
 // planner is tested the moment it registers) on every shipped scenario: no NaN, the initial state
 // of every interval met exactly, every interval an exact solution of eq. (3) with its own ZMP,
-// deterministic output, bad commands refused, and for planners that constrain it, the LIPM ZMP
-// inside the support region.
+// deterministic output, bad commands refused, and for planners that declare the trait, the LIPM
+// ZMP inside the support region between samples too.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -17,6 +17,7 @@
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/lipm_integration.hpp"
+#include "tests/support/registry_cases.hpp"
 #include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
@@ -196,25 +197,46 @@ TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {
   }
 }
 
-// The planners whose formulation holds the ZMP in the support region as a hard constraint.
+// The planners that declare a hard support-region constraint (PlannerTraits::zmp_constraint).
 std::vector<Case> constrained_cases() {
   std::vector<Case> cases;
   for (const Case& c : all_cases()) {
-    const auto planner = default_registries().planners.create(c.planner, test::robot_planner_settings());
-    if (planner->constrains_zmp_to_support()) cases.push_back(c);
+    if (test::planner_traits(c.planner).zmp_constraint) cases.push_back(c);
   }
   return cases;
 }
 
 class ConstrainedConformance : public Conformance {};
 
-TEST_P(ConstrainedConformance, KeepsTheLipmZmpInTheSupportRegion) {
-  ASSERT_TRUE(planner_->constrains_zmp_to_support());
-  std::vector<TimedSample> samples;
-  sample_plans(run_.plans, 0.002, settings_.sole, samples);
-  for (const TimedSample& s : samples) {
-    EXPECT_GE(s.zmp_margin, -1e-6) << "t = " << s.t << " interval " << s.interval;
+// Between the samples too: the trajectory is evaluated every 0.1 ms, far finer than any
+// formulation's constraint samples (33 per interval for the spline planners, 2 ms apart at the
+// shortest), so a crossing between them shows.
+TEST_P(ConstrainedConformance, KeepsTheLipmZmpInTheSupportRegionBetweenSamplesToo) {
+  const ZmpConstraintTrait& trait = *test::planner_traits(GetParam().planner).zmp_constraint;
+  const double margin = trait.margin;  // the default options' margin
+  constexpr double kDense = 1e-4;
+  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
+    const IntervalPlan& plan = run_.plans[k];
+    const auto steps = static_cast<int>(std::ceil(plan.T / kDense));
+    double least = std::numeric_limits<double>::infinity(), least_t = 0.0;
+    for (int i = 0; i <= steps; ++i) {
+      const double t = plan.T * i / steps;
+      const double m = plan.support_region(t, settings_.sole).signed_distance(plan.sample(t).zmp);
+      if (m < least) least = m, least_t = t;
+    }
+    EXPECT_GE(least, -trait.between_samples - 1e-9) << "interval " << k << " at t = " << least_t;
+    // The formulation's end constraint: the ZMP ends the interval `margin` inside its region.
+    const double end = plan.support_region(plan.T, settings_.sole).signed_distance(plan.sample(plan.T).zmp);
+    EXPECT_GE(end, margin - trait.between_samples - 1e-9) << "interval " << k << " end";
   }
+}
+
+// The empty instantiation of a suite is a failure (GoogleTest reports a suite instantiated over
+// no values), so a trait no planner declares, or a registry that lost its planners, cannot pass
+// unnoticed.
+TEST(ConformanceCoverage, EverySuiteRunsOverTheRegisteredPlanners) {
+  EXPECT_FALSE(all_cases().empty());
+  EXPECT_FALSE(constrained_cases().empty()) << "no planner declares a hard ZMP constraint";
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
@@ -225,7 +247,6 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(all_cases()), case_name);
 INSTANTIATE_TEST_SUITE_P(Registry, ConstrainedConformance, ::testing::ValuesIn(constrained_cases()), case_name);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ConstrainedConformance);
 
 }  // namespace
 }  // namespace pedilab

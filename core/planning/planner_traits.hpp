@@ -1,0 +1,52 @@
+#pragma once
+// What a registered planner or interval solver declares about itself, in its registration: the
+// suites (conformance, cross-check, allocation, benchmarks) and the report read these traits, so a
+// new planner is tested for what it claims the moment it registers, with no list of names to edit.
+
+#include <optional>
+#include <string>
+
+namespace pedilab {
+
+// The planner's method, for grouping in the report and in the tuning studies.
+enum class PlannerFamily {
+  Paper,          // the paper's relaxed solver (bcr) and planners built on it
+  CrossCheck,     // the paper's problem solved by a generic solver: must agree with bcr
+  ConstrainedQp,  // the paper's problem with hard support-region inequalities
+  SplineNlp,      // spline-ZMP optimisation (Ipopt, NLopt, Ceres, dense QP)
+  Preview,        // Kajita's ZMP preview control
+  Mpc,            // linear MPC of the LIPM (Wieber 2006, Herdt et al. 2010)
+  Dcm,            // divergent component of motion (Englsberger et al. 2015)
+  Adaptive,       // the paper's solver with weights chosen per interval
+  External,       // registered by a plugin or from Python
+};
+
+const char* to_string(PlannerFamily family);  // "paper", "cross-check", ...
+
+// The LIPM ZMP is held inside the support region as a hard constraint.
+struct ZmpConstraintTrait {
+  double margin = 0.0;        // [m] kept from every edge, with the default options
+  std::string margin_option;  // the option that sets the margin ("" if fixed)
+  // [m] how much of the margin the continuous trajectory may lose between the formulation's
+  // constraint samples (0 for formulations constrained in closed form)
+  double between_samples = 0.0;
+};
+
+struct PlannerTraits {
+  PlannerFamily family = PlannerFamily::External;
+  // The publication the planner follows and, in a few words, where it differs.
+  std::string reference;
+  std::optional<ZmpConstraintTrait> zmp_constraint;
+  // Cross-checks: the largest difference from bcr's boundary values (m and m/s) it must keep.
+  std::optional<double> agreement_with_bcr;
+  // No heap allocation in plan() once the workspace has planned each interval shape once.
+  bool allocation_free_when_warm = false;
+  // What its iteration count counts; empty if it does not iterate.
+  std::string iterations;
+};
+
+// The margin a configured planner keeps: the margin option's value if it has one.
+class OptionValues;
+std::optional<double> zmp_margin(const PlannerTraits& traits, const OptionValues& options);
+
+}  // namespace pedilab
