@@ -7,6 +7,11 @@ target_compile_options(pedilab_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(pedilab_options INTERFACE -Wno-restrict)
 endif()
+# GCC's -Wextra also flags C++20 designated initializers that leave members at their defaults
+# (`{.lower = 0, .doc = "..."}` for an OptionRange), which is what they are for.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(pedilab_options INTERFACE -Wno-missing-field-initializers)
+endif()
 if(PEDILAB_WERROR)
   target_compile_options(pedilab_options INTERFACE -Werror)
 endif()

@@ -24,12 +24,17 @@ add_library(pedilab_experiments
   run/progress.cpp
   run/report_columns.cpp
   run/stage.cpp
+  run/study_spec.cpp
+  run/point_pool.cpp
   run/figures/whole_body_figures.cpp
   run/stages/lipm_stage.cpp
   run/stages/whole_body_stage.cpp
   run/study/study_analysis.cpp
   run/study/study_objective.cpp
-  run/study/study_optimiser.cpp
+  run/study/sobol.cpp
+  run/study/study_candidates.cpp
+  run/study/study_points.cpp
+  run/study/study_run.cpp
   scenario/scenario.cpp
 )
 target_link_libraries(pedilab_experiments

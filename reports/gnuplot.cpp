@@ -37,7 +37,7 @@ void run_gnuplot(const std::filesystem::path& folder, const std::string& name,
 
 std::string gnuplot_preamble(const std::string& output_png, int width, int height) {
   return fmt::format(
-      "set terminal pngcairo size {},{} enhanced font 'Sans,11'\n"
+      "set terminal pngcairo size {},{} noenhanced font 'Sans,11'\n"
       "set output '{}'\n"
       "set grid\n"
       "set key outside right top\n"

@@ -39,14 +39,19 @@ void read_into(const YamlReader& r, const YAML::Node& map, const std::string& pa
     }
     const OptionDescriptor* d = descriptors.find(key);
     if (!d) r.fail(item.first, key_path, fmt::format("unknown option ({})", known_keys(descriptors)));
-    if (!item.second.IsScalar()) r.fail(item.second, key_path, "must be a single value");
-    const auto [value, problem] = parse_value(*d, item.second.Scalar());
-    if (!problem.empty()) r.fail(item.second, key_path, problem);
-    out.set(key, value);
+    out.set(key, read_option_value(r, item.second, key_path, *d));
   }
 }
 
 }  // namespace
+
+double read_option_value(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                         const OptionDescriptor& d) {
+  if (!node.IsScalar()) r.fail(node, path, "must be a single value");
+  const auto [value, problem] = parse_value(d, node.Scalar());
+  if (!problem.empty()) r.fail(node, path, problem);
+  return value;
+}
 
 OptionValues read_option_values(const YamlReader& reader, const YAML::Node& map, const std::string& path,
                                 const OptionDescriptors& descriptors) {

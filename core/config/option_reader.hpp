@@ -18,6 +18,10 @@ namespace pedilab {
 OptionValues read_option_values(const YamlReader& reader, const YAML::Node& map, const std::string& path,
                                 const OptionDescriptors& descriptors);
 
+// One option's value at `node` (a scalar), checked; fails at the node's line naming `path`.
+double read_option_value(const YamlReader& reader, const YAML::Node& node, const std::string& path,
+                         const OptionDescriptor& descriptor);
+
 // An options file: a YAML map of options.
 OptionValues read_options_file(const std::filesystem::path& path, const OptionDescriptors& descriptors);
 

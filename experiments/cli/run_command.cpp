@@ -19,7 +19,7 @@
 #include "experiments/run/report_columns.hpp"
 #include "experiments/run/study/study_analysis.hpp"
 #include "experiments/run/study/study_objective.hpp"
-#include "experiments/run/study/study_optimiser.hpp"
+#include "experiments/run/study/study_run.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 
 namespace pedilab {
@@ -37,14 +37,21 @@ int line_mentioning(const std::string& text, const std::string& word) {
   return 0;
 }
 
-EvaluationContext make_context(const ExperimentSpec& spec, const StageSettings& settings) {
+EvaluationContext make_context(const ExperimentSpec& spec, const StageSettings& settings,
+                               const std::vector<ExperimentPoint>& points) {
   EvaluationContext context;
   context.spec = &spec;
-  std::vector<std::string> planners = spec.planners;
-  if (spec.study) planners.push_back(spec.study->planner);
-  for (const auto& [name, figure] : spec.figures) planners.push_back(figure.planner);
-  for (const auto& name : planners) {
-    if (!context.planners.count(name)) context.planners[name] = default_registries().planners.create(name, settings.planner);
+  context.registries = &default_registries();
+  context.planner_settings = settings.planner;
+  for (const ExperimentPoint& p : points) context.add_planner(p);
+  for (const auto* list : {&spec.planners, &spec.extra_planners}) {  // the figures' planners
+    for (const PlannerVariant& v : *list) {
+      ExperimentPoint p;
+      p.planner = v.name;
+      p.registered = v.planner;
+      p.options = v.options;
+      context.add_planner(p);
+    }
   }
   for (const auto& stage : spec.stages) context.stages.push_back(default_stages().create(stage, settings));
   return context;
@@ -95,7 +102,14 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     return kExitBadInput;
   }
   settings.planner = planner_settings_for(*settings.robot);
-  const EvaluationContext context = make_context(spec, settings);
+  std::vector<ExperimentPoint> points = expand_points(spec);
+  EvaluationContext context;
+  try {
+    context = make_context(spec, settings, points);
+  } catch (const std::invalid_argument& e) {  // a combination of options a planner refuses
+    if (root) err << "pedilab run: " << o.experiment.string() << ": planners: " << e.what() << '\n';
+    return kExitBadInput;
+  }
   const std::vector<std::string> header = context.header();
   if (spec.study) {
     const auto missing = missing_study_columns(*spec.study, header);
@@ -108,7 +122,6 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
       return kExitBadInput;
     }
   }
-  std::vector<ExperimentPoint> points = expand_points(spec);
 
   // Rank 0 owns the output folder and the journal; the others learn what is left to do.
   std::unique_ptr<Journal> journal;
@@ -150,9 +163,10 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   if (!root) return kExitOk;
 
   try {
-    if (spec.study && (spec.study->method == StudyMethod::Bobyqa || spec.study->method == StudyMethod::Sbplx)) {
-      const OptimiserOutcome outcome = run_study_optimiser(spec, context, *journal, points);
-      err << fmt::format("pedilab run: study optimiser: {} evaluations, {}\n", outcome.evaluations, outcome.status);
+    std::optional<StudyRun> study;
+    if (spec.study) {
+      study = run_study(spec, context, *journal, threads_per_rank, points);
+      err << fmt::format("pedilab run: study: {} candidates, {}\n", study->search_evaluations, study->search_status);
     }
     // results.csv: every point of this experiment, in point order.
     ResultsTable results;
@@ -177,7 +191,7 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
       report.sections.push_back({section.title, std::move(section.body)});
     }
     if (spec.study) {
-      FigureSection section = analyse_study(*spec.study, results, o.out);
+      FigureSection section = analyse_study(*spec.study, *study, results, o.out);
       report.sections.push_back({section.title, std::move(section.body)});
     }
     report.environment = describe_environment(mpi.size(), threads_per_rank);

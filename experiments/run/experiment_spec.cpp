@@ -7,8 +7,10 @@
 
 #include <fmt/format.h>
 
+#include "core/config/option_reader.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/registry.hpp"
+#include "experiments/run/study/sobol.hpp"
 
 namespace pedilab {
 
@@ -22,15 +24,13 @@ bool PaperFigureOrder::operator()(const std::string& a, const std::string& b) co
   return split(a) < split(b);
 }
 
-const char* to_string(StudyMethod method) {
-  switch (method) {
-    case StudyMethod::Grid: return "grid";
-    case StudyMethod::Random: return "random";
-    case StudyMethod::LatinHypercube: return "lhs";
-    case StudyMethod::Bobyqa: return "bobyqa";
-    case StudyMethod::Sbplx: return "sbplx";
+const PlannerVariant* ExperimentSpec::variant_named(const std::string& wanted) const {
+  for (const auto* list : {&planners, &extra_planners}) {
+    for (const PlannerVariant& v : *list) {
+      if (v.name == wanted) return &v;
+    }
   }
-  return "?";
+  return nullptr;
 }
 
 const Scenario& ExperimentSpec::scenario_named(const std::string& wanted) const {
@@ -79,6 +79,95 @@ VariationAxis read_variation(const YamlReader& r, const YAML::Node& node, const 
   return axis;
 }
 
+std::string known_planners(const Registries& registries) {
+  return fmt::format("{}", fmt::join(registries.planners.names(), ", "));
+}
+
+PlannerVariant read_variant(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                            const Registries& registries) {
+  PlannerVariant v;
+  if (node.IsScalar()) {
+    v.name = v.planner = r.string(node, path);
+    if (!registries.planners.find(v.planner)) {
+      r.fail(node, path, fmt::format("unknown planner '{}' (known: {})", v.planner, known_planners(registries)));
+    }
+    return v;
+  }
+  r.expect_map(node, path, {"name", "planner", "options"});
+  v.name = r.string(r.required(node, path, "name"), child_path(path, "name"));
+  const YAML::Node planner = r.required(node, path, "planner");
+  v.planner = r.string(planner, child_path(path, "planner"));
+  const auto* entry = registries.planners.find(v.planner);
+  if (!entry) {
+    r.fail(planner, child_path(path, "planner"),
+           fmt::format("unknown planner '{}' (known: {})", v.planner, known_planners(registries)));
+  }
+  if (v.name.empty() || v.name.find_first_of(" ,|.") != std::string::npos) {
+    r.fail(node, child_path(path, "name"), "must be a non-empty name without spaces, commas, '|' or '.'");
+  }
+  if (auto options = r.optional(node, path, "options")) {
+    v.options = read_option_values(r, *options, child_path(path, "options"), entry->options);
+  }
+  return v;
+}
+
+std::vector<PlannerVariant> read_planners(const YamlReader& r, const YAML::Node& node, const Registries& registries) {
+  std::vector<PlannerVariant> out;
+  if (node.IsScalar() && node.Scalar() == "all") {
+    for (const auto& name : registries.planners.names()) out.push_back({name, name, {}});
+    return out;
+  }
+  if (!node.IsSequence() || node.size() == 0) {
+    r.fail(node, "planners", "must be 'all' or a non-empty list of planners and variants");
+  }
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    PlannerVariant v = read_variant(r, node[i], index_path("planners", i), registries);
+    for (const PlannerVariant& earlier : out) {
+      if (earlier.name == v.name) r.fail(node[i], index_path("planners", i), fmt::format("'{}' is named twice", v.name));
+    }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+// `VARIANT.OPTION: [values]`: an option of one of the experiment's planner variants.
+VariationAxis read_option_variation(const YamlReader& r, const YAML::Node& node, const std::string& key,
+                                    const std::string& path, const ExperimentSpec& spec,
+                                    const Registries& registries) {
+  const std::size_t dot = key.find('.');
+  VariationAxis axis;
+  axis.key = key;
+  axis.variant = key.substr(0, dot);
+  const std::string option = key.substr(dot + 1);
+  const PlannerVariant* variant = nullptr;
+  for (const PlannerVariant& v : spec.planners) {
+    if (v.name == axis.variant) variant = &v;
+  }
+  if (!variant) {
+    std::vector<std::string> names;
+    for (const PlannerVariant& v : spec.planners) names.push_back(v.name);
+    r.fail(node, path, fmt::format("'{}' is not one of the experiment's planners ({}); keys are VARIANT.OPTION or "
+                                   "T, beta, lift, com_height, alpha, weights.x, weights.y",
+                                   axis.variant, fmt::join(names, ", ")));
+  }
+  const OptionDescriptors& descriptors = registries.planners.at(variant->planner).options;
+  const OptionDescriptor* d = descriptors.find(option);
+  if (!d) {
+    r.fail(node, path, fmt::format("{} has no option '{}' ({})", variant->planner, option,
+                                   descriptors.all().empty() ? std::string("it has none")
+                                                             : fmt::format("known: {}", fmt::join(descriptors.keys(), ", "))));
+  }
+  if (!node.IsSequence() || node.size() == 0) r.fail(node, path, "must be a non-empty list of values");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    OptionValues values;
+    values.set(option, read_option_value(r, node[i], index_path(path, i), *d));
+    axis.options.push_back(values);
+    axis.values.emplace_back();
+    axis.labels.push_back(fmt::format("{}={}", option, format_option_value(*d, values.at(option))));
+  }
+  return axis;
+}
+
 std::vector<double> read_sweep(const YamlReader& r, const YAML::Node& node, const std::string& path) {
   const auto values = r.numbers(node, path, 0);
   for (double v : values) {
@@ -87,8 +176,19 @@ std::vector<double> read_sweep(const YamlReader& r, const YAML::Node& node, cons
   return values;
 }
 
-StudySpec read_study(const YamlReader& r, const YAML::Node& node, const ExperimentSpec& spec,
+StudySpec read_study(const YamlReader& r, const YAML::Node& node, ExperimentSpec& spec,
                      const Registries& registries);
+
+// A figure's or the study's planner: one of the experiment's variants, or a registered planner
+// (then run with its defaults, as an extra planner of the experiment).
+void require_planner(const YamlReader& r, const YAML::Node& at, const std::string& path, const std::string& name,
+                     const Registries& registries, ExperimentSpec& spec) {
+  if (spec.variant_named(name)) return;
+  if (!registries.planners.find(name)) {
+    r.fail(at, path, fmt::format("'{}' is neither one of the experiment's planners nor a registered planner", name));
+  }
+  spec.extra_planners.push_back({name, name, {}});
+}
 
 }  // namespace
 
@@ -109,19 +209,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
 
-  const YAML::Node planners = r.required(root, "", "planners");
-  if (planners.IsScalar() && planners.Scalar() == "all") {
-    spec.planners = registries.planners.names();
-  } else {
-    spec.planners = r.strings(planners, "planners");
-    for (std::size_t i = 0; i < spec.planners.size(); ++i) {
-      if (!registries.planners.find(spec.planners[i])) {
-        r.fail(planners[i], index_path("planners", i),
-               fmt::format("unknown planner '{}' (known: {})", spec.planners[i],
-                           fmt::join(registries.planners.names(), ", ")));
-      }
-    }
-  }
+  spec.planners = read_planners(r, r.required(root, "", "planners"), registries);
 
   const YAML::Node scenarios = r.required(root, "", "scenarios");
   const auto scenario_paths = r.strings(scenarios, "scenarios");
@@ -166,11 +254,23 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   }
 
   if (auto variations = r.optional(root, "", "variations")) {
-    r.expect_map(*variations, "variations",
-                 {"T", "beta", "lift", "com_height", "alpha", "weights.x", "weights.y"});
+    if (!variations->IsMap()) r.fail(*variations, "variations", "must map keys to lists of values");
     for (const auto& item : *variations) {
       const std::string key = item.first.Scalar();
-      spec.variations.push_back(read_variation(r, item.second, key, child_path("variations", key)));
+      const std::string p = child_path("variations", key);
+      for (const VariationAxis& earlier : spec.variations) {
+        if (earlier.key == key) r.fail(item.first, p, "given twice");
+      }
+      static const std::vector<std::string> interval_keys{"T", "beta", "lift", "com_height", "alpha", "weights.x",
+                                                          "weights.y"};
+      if (std::find(interval_keys.begin(), interval_keys.end(), key) != interval_keys.end()) {
+        spec.variations.push_back(read_variation(r, item.second, key, p));
+      } else if (key.find('.') != std::string::npos) {
+        spec.variations.push_back(read_option_variation(r, item.second, key, p, spec, registries));
+      } else {
+        r.fail(item.first, p,
+               "unknown key (allowed: T, beta, lift, com_height, alpha, weights.x, weights.y, or VARIANT.OPTION)");
+      }
     }
   }
 
@@ -187,9 +287,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
       }
       FigureCase c;
       c.planner = r.string(r.required(item.second, p, "planner"), child_path(p, "planner"));
-      if (!registries.planners.find(c.planner)) {
-        r.fail(item.second, child_path(p, "planner"), fmt::format("unknown planner '{}'", c.planner));
-      }
+      require_planner(r, item.second, child_path(p, "planner"), c.planner, registries, spec);
       const YAML::Node scenario = r.required(item.second, p, "scenario");
       c.scenario = r.string(scenario, child_path(p, "scenario"));
       if (std::none_of(spec.scenarios.begin(), spec.scenarios.end(),
@@ -208,65 +306,184 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
 
 namespace {
 
-StudySpec read_study(const YamlReader& r, const YAML::Node& node, const ExperimentSpec& spec,
+bool is_scenario(const ExperimentSpec& spec, const std::string& name) {
+  return std::any_of(spec.scenarios.begin(), spec.scenarios.end(), [&](const Scenario& sc) { return sc.name == name; });
+}
+
+std::vector<std::string> read_scenario_names(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                                             const ExperimentSpec& spec) {
+  std::vector<std::string> names = r.strings(node, path);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!is_scenario(spec, names[i])) {
+      r.fail(node[i], index_path(path, i), fmt::format("'{}' is not one of the experiment's scenarios", names[i]));
+    }
+    if (std::count(names.begin(), names.end(), names[i]) > 1) r.fail(node[i], index_path(path, i), "given twice");
+  }
+  return names;
+}
+
+std::pair<double, double> read_bounds(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                                      bool positive) {
+  const auto v = r.numbers(node, path, 2);
+  if (!(v[1] > v[0])) r.fail(node, path, fmt::format("must be [lower, upper] with lower < upper, got [{}, {}]", v[0], v[1]));
+  if (positive && !(v[0] > 0.0)) r.fail(node, path, "a log-scale variable needs bounds > 0");
+  return {v[0], v[1]};
+}
+
+// One entry of `variables:`: weights.x/y, an interval setting, or an option of the planner.
+StudyVariable read_study_variable(const YamlReader& r, const YAML::Node& node, const std::string& key,
+                                  const std::string& path, const OptionDescriptors& options) {
+  StudyVariable v;
+  v.key = key;
+  static const std::pair<const char*, std::optional<double> IntervalOverrides::*> settings[] = {
+      {"T", &IntervalOverrides::T}, {"beta", &IntervalOverrides::beta}, {"lift", &IntervalOverrides::lift},
+      {"com_height", &IntervalOverrides::com_height}};
+  const OptionDescriptor* option = options.find(key);
+  if (key == "weights.x" || key == "weights.y") {
+    v.target = VariableTarget::Weights;
+    v.axis = key == "weights.x" ? 0 : 1;
+    v.reference = {10.0, 0.1, 1.0, 20.0};  // the paper's "applicable to most motions"
+  } else if (option) {
+    v.target = VariableTarget::PlannerOption;
+    v.integer = option->kind == OptionKind::Integer;
+    v.scale = option->range.log_scale ? VariableScale::Log : VariableScale::Linear;
+    v.reference = {option->default_value};
+    if (option->kind == OptionKind::Flag) r.fail(node, path, "a flag cannot be a study variable");
+  } else {
+    for (const auto& [name, member] : settings) {
+      if (key == name) {
+        v.target = VariableTarget::IntervalSetting;
+        v.setting = member;
+        v.scale = VariableScale::Linear;
+      }
+    }
+    if (!v.setting) {
+      r.fail(node, path, fmt::format("unknown variable (weights.x, weights.y, T, beta, lift, com_height{}{})",
+                                     options.all().empty() ? "" : ", or an option: ", fmt::join(options.keys(), ", ")));
+    }
+  }
+  r.expect_map(node, path, {"bounds", "scale"});
+  if (auto scale = r.optional(node, path, "scale")) {
+    const std::string text = r.string(*scale, child_path(path, "scale"));
+    if (text != "log" && text != "linear") r.fail(*scale, child_path(path, "scale"), "must be log or linear");
+    v.scale = text == "log" ? VariableScale::Log : VariableScale::Linear;
+  }
+  const bool log = v.scale == VariableScale::Log;
+  const YAML::Node bounds = r.required(node, path, "bounds");
+  const std::string bp = child_path(path, "bounds");
+  if (v.target == VariableTarget::Weights) {
+    if (!bounds.IsSequence() || bounds.size() != 4) r.fail(bounds, bp, "must be four [lower, upper] pairs, for q1..q4");
+    for (std::size_t i = 0; i < 4; ++i) v.bounds.push_back(read_bounds(r, bounds[i], index_path(bp, i), true));
+  } else {
+    v.bounds.push_back(read_bounds(r, bounds, bp, log));
+    if (option) {
+      for (double b : {v.bounds[0].first, v.bounds[0].second}) {
+        const std::string problem = option_value_problem(*option, v.integer ? std::round(b) : b);
+        if (!problem.empty()) r.fail(bounds, bp, problem);
+      }
+    } else if (!(v.bounds[0].first > 0.0) && v.key != "lift") {
+      r.fail(bounds, bp, "must be > 0");
+    }
+  }
+  return v;
+}
+
+StudySpec read_study(const YamlReader& r, const YAML::Node& node, ExperimentSpec& spec,
                      const Registries& registries) {
   const std::string p = "study";
-  r.expect_map(node, p, {"planner", "scenario", "axis", "method", "bounds", "count", "seed",
-                         "evaluations", "objective", "pareto"});
+  r.expect_map(node, p, {"planner", "train", "test", "variables", "scenario", "axis", "bounds", "method", "count",
+                         "evaluations", "seed", "objective", "pareto", "failure_penalty"});
   StudySpec s;
   s.planner = r.string(r.required(node, p, "planner"), "study.planner");
-  if (!registries.planners.find(s.planner)) {
-    r.fail(node, "study.planner", fmt::format("unknown planner '{}'", s.planner));
+  require_planner(r, node, "study.planner", s.planner, registries, spec);
+  const OptionDescriptors& options = registries.planners.at(spec.variant_named(s.planner)->planner).options;
+
+  const auto train = r.optional(node, p, "train");
+  const auto scenario = r.optional(node, p, "scenario");
+  if (train && scenario) r.fail(*scenario, "study.scenario", "give train or scenario, not both");
+  if (!train && !scenario) r.fail(node, "study.train", "missing (the scenarios the study tunes on)");
+  if (train) {
+    s.train = read_scenario_names(r, *train, "study.train", spec);
+  } else {
+    const std::string name = r.string(*scenario, "study.scenario");
+    if (!is_scenario(spec, name)) {
+      r.fail(*scenario, "study.scenario", fmt::format("'{}' is not one of the experiment's scenarios", name));
+    }
+    s.train = {name};
   }
-  const YAML::Node scenario = r.required(node, p, "scenario");
-  s.scenario = r.string(scenario, "study.scenario");
-  if (std::none_of(spec.scenarios.begin(), spec.scenarios.end(),
-                   [&](const Scenario& sc) { return sc.name == s.scenario; })) {
-    r.fail(scenario, "study.scenario", fmt::format("'{}' is not one of the experiment's scenarios", s.scenario));
+  if (auto test = r.optional(node, p, "test")) {
+    s.test = read_scenario_names(r, *test, "study.test", spec);
+    for (std::size_t i = 0; i < s.test.size(); ++i) {
+      if (std::count(s.train.begin(), s.train.end(), s.test[i])) {
+        r.fail((*test)[i], index_path("study.test", i), fmt::format("'{}' is also a training scenario", s.test[i]));
+      }
+    }
   }
-  const YAML::Node axis = r.required(node, p, "axis");
-  const std::string a = r.string(axis, "study.axis");
-  if (a != "x" && a != "y") r.fail(axis, "study.axis", "must be x or y");
-  s.axis = a == "x" ? 0 : 1;
+
+  const auto variables = r.optional(node, p, "variables");
+  const auto axis = r.optional(node, p, "axis");
+  const auto bounds = r.optional(node, p, "bounds");
+  if (variables && (axis || bounds)) r.fail(*variables, "study.variables", "give variables, or axis and bounds, not both");
+  if (variables) {
+    if (!variables->IsMap() || variables->size() == 0) r.fail(*variables, "study.variables", "must map variables to bounds");
+    for (const auto& item : *variables) {
+      const std::string key = item.first.Scalar();
+      const std::string vp = child_path("study.variables", key);
+      for (const StudyVariable& earlier : s.variables) {
+        if (earlier.key == key) r.fail(item.first, vp, "given twice");
+      }
+      s.variables.push_back(read_study_variable(r, item.second, key, vp, options));
+    }
+  } else {
+    if (!axis) r.fail(node, "study.variables", "missing (what the study varies)");
+    const std::string a = r.string(*axis, "study.axis");
+    if (a != "x" && a != "y") r.fail(*axis, "study.axis", "must be x or y");
+    if (!bounds) r.fail(node, "study.bounds", "missing (with axis: the bounds of q1..q4)");
+    r.expect_map(*bounds, "study.bounds", {"q1", "q2", "q3", "q4"});
+    StudyVariable v;
+    v.key = "weights." + a;
+    v.target = VariableTarget::Weights;
+    v.axis = a == "x" ? 0 : 1;
+    v.reference = {10.0, 0.1, 1.0, 20.0};
+    for (int i = 1; i <= 4; ++i) {
+      const std::string key = fmt::format("q{}", i);
+      v.bounds.push_back(read_bounds(r, r.required(*bounds, "study.bounds", key), child_path("study.bounds", key), true));
+    }
+    s.variables.push_back(v);
+  }
+
   const YAML::Node method = r.required(node, p, "method");
   const std::string m = r.string(method, "study.method");
-  const std::pair<const char*, StudyMethod> methods[] = {{"grid", StudyMethod::Grid},
-                                                         {"random", StudyMethod::Random},
-                                                         {"lhs", StudyMethod::LatinHypercube},
-                                                         {"bobyqa", StudyMethod::Bobyqa},
-                                                         {"sbplx", StudyMethod::Sbplx}};
   bool known = false;
-  for (const auto& [name, value] : methods) {
-    if (m == name) {
-      s.method = value;
+  for (StudyMethod candidate : {StudyMethod::Grid, StudyMethod::Random, StudyMethod::LatinHypercube, StudyMethod::Sobol,
+                                StudyMethod::Bobyqa, StudyMethod::Sbplx, StudyMethod::Crs2, StudyMethod::Isres,
+                                StudyMethod::DirectL, StudyMethod::Esch, StudyMethod::Mlsl}) {
+    if (m == to_string(candidate)) {
+      s.method = candidate;
       known = true;
     }
   }
-  if (!known) r.fail(method, "study.method", "must be grid, random, lhs, bobyqa or sbplx");
-
-  const YAML::Node bounds = r.required(node, p, "bounds");
-  r.expect_map(bounds, "study.bounds", {"q1", "q2", "q3", "q4"});
-  for (int i = 0; i < 4; ++i) {
-    const std::string key = fmt::format("q{}", i + 1);
-    const std::string bp = child_path("study.bounds", key);
-    const YAML::Node b = r.required(bounds, "study.bounds", key);
-    const auto v = r.numbers(b, bp, 2);
-    if (!(v[0] > 0.0) || !(v[1] > v[0])) r.fail(b, bp, "must be [lower, upper] with 0 < lower < upper");
-    s.bounds[static_cast<std::size_t>(i)] = {v[0], v[1]};
-  }
-  const bool sampled = s.method == StudyMethod::Grid || s.method == StudyMethod::Random ||
-                       s.method == StudyMethod::LatinHypercube;
-  if (sampled) {
-    const YAML::Node count = r.required(node, p, "count");
-    s.count = r.integer(count, "study.count");
-    if (s.count < (s.method == StudyMethod::Grid ? 2 : 1)) {
-      r.fail(count, "study.count", s.method == StudyMethod::Grid ? "must be >= 2" : "must be >= 1");
+  if (!known) r.fail(method, "study.method", "must be grid, random, lhs, sobol, bobyqa, sbplx, crs2, isres, direct-l, esch or mlsl");
+  const auto count = r.optional(node, p, "count");
+  const auto evaluations = r.optional(node, p, "evaluations");
+  if (s.method == StudyMethod::Grid) {
+    if (!count) r.fail(node, "study.count", "missing (a grid takes count values per dimension)");
+    s.count = r.integer(*count, "study.count");
+    if (s.count < 2) r.fail(*count, "study.count", "must be >= 2");
+    if (std::pow(static_cast<double>(s.count), static_cast<double>(s.dimensions())) > 1e5) {
+      r.fail(*count, "study.count", fmt::format("{}^{} grid points: at most 100000", s.count, s.dimensions()));
     }
-    if (s.method == StudyMethod::Grid && s.count > 40) r.fail(count, "study.count", "a grid takes at most 40 values per q");
   } else {
-    const YAML::Node evaluations = r.required(node, p, "evaluations");
-    s.evaluations = r.integer(evaluations, "study.evaluations");
-    if (s.evaluations < 10) r.fail(evaluations, "study.evaluations", "must be >= 10");
+    if (count && evaluations) r.fail(*count, "study.count", "give evaluations (or count), not both");
+    if (!count && !evaluations) r.fail(node, "study.evaluations", "missing (the number of candidates to evaluate)");
+    const YAML::Node n = evaluations ? *evaluations : *count;
+    const std::string np = evaluations ? "study.evaluations" : "study.count";
+    s.evaluations = r.integer(n, np);
+    const int least = is_sampler(s.method) ? 1 : 10;
+    if (s.evaluations < least) r.fail(n, np, fmt::format("must be >= {}", least));
+  }
+  if (s.method == StudyMethod::Sobol && s.dimensions() > static_cast<std::size_t>(kMaxSobolDimensions)) {
+    r.fail(method, "study.method", fmt::format("sobol handles at most {} dimensions", kMaxSobolDimensions));
   }
   if (auto seed = r.optional(node, p, "seed")) {
     const int v = r.integer(*seed, "study.seed");
@@ -285,6 +502,9 @@ StudySpec read_study(const YamlReader& r, const YAML::Node& node, const Experime
   const auto columns = r.strings(pareto, "study.pareto");
   if (columns.size() != 2) r.fail(pareto, "study.pareto", "must name two result columns");
   s.pareto = {columns[0], columns[1]};
+  if (auto penalty = r.optional(node, p, "failure_penalty")) {
+    s.failure_penalty = r.non_negative(*penalty, "study.failure_penalty");
+  }
   return s;
 }
 

@@ -5,7 +5,9 @@
 //
 //   name: default
 //   description: one line                     # optional
-//   planners: [bcr, qp-ldlt]                  # or: all
+//   planners:                                 # or: all (every registered planner, defaults)
+//     - bcr                                   # a registered planner with its default options
+//     - {name: nlp-ipopt-m8, planner: nlp-ipopt, options: {support_margin: 0.008}}   # a variant
 //   scenarios: [scenarios/walk-forward.yaml]
 //   stages: [lipm, whole-body, drive]         # lipm always runs first
 //   dt: 0.005                                 # optional, sampling period of the checks [s]
@@ -15,6 +17,8 @@
 //     T: [0.6, 0.7]                           # each applied to the scenario's defaults
 //     beta: [0.5, 1.0]                        # (T, beta, lift, com_height: numbers;
 //     weights.x: [[16, 0.1, 2, 18]]           #  alpha: [ax, ay] pairs; weights.x/.y: quadruples)
+//     nlp-ipopt.smoothness: [1.0e-4, 1.0e-2]  # VARIANT.OPTION: an option of one planner variant,
+//                                             # varied for that variant's points only
 //   figures:                                  # optional; the paper's figures for chosen cases
 //     fig6: {planner: bcr, scenario: walk-forward}
 //     fig7: {planner: bcr, scenario: walk-forward}
@@ -31,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "core/planning/options.hpp"
 #include "experiments/run/study_spec.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -38,11 +43,26 @@ namespace pedilab {
 
 struct Registries;
 
-// One axis of the variation grid: a key and its values, each as overrides of the defaults.
+// A planner as the experiment runs it: a registered planner with option overrides, under the
+// name its rows carry in results.csv's `planner` column.
+struct PlannerVariant {
+  std::string name;
+  std::string planner;   // the registered planner
+  OptionValues options;  // overrides of its defaults, each checked at load
+};
+
+// One axis of the variation grid: a key and its values. Interval-setting axes (T, beta, ...)
+// apply to every planner's points as overrides of the scenario's defaults; an option axis
+// (`VARIANT.OPTION`) applies to one variant's points only, as option overrides.
 struct VariationAxis {
   std::string key;
-  std::vector<IntervalOverrides> values;
-  std::vector<std::string> labels;  // e.g. "T=0.6"
+  std::string variant;  // empty: an interval-setting axis
+  std::vector<IntervalOverrides> values;  // interval-setting axes
+  std::vector<OptionValues> options;      // option axes
+  std::vector<std::string> labels;        // e.g. "T=0.6", "smoothness=0.01"
+
+  std::size_t size() const { return labels.size(); }
+  bool applies_to(const std::string& variant_name) const { return variant.empty() || variant == variant_name; }
 };
 
 // A chosen case for one of the paper's figures; `sweep` holds the swept values (Fig. 10: T,
@@ -64,7 +84,7 @@ struct ExperimentSpec {
   std::string text;  // the file itself, for the report and the resume check
   std::string name;
   std::string description;
-  std::vector<std::string> planners;
+  std::vector<PlannerVariant> planners;
   std::vector<Scenario> scenarios;
   std::vector<std::filesystem::path> scenario_files;
   std::vector<std::string> stages;
@@ -73,9 +93,14 @@ struct ExperimentSpec {
   int threads = 0;
   std::vector<VariationAxis> variations;
   std::map<std::string, FigureCase, PaperFigureOrder> figures;  // fig6, fig7, fig10, fig14, fig16
+  // Registered planners named by figures or the study but not among `planners` (default options).
+  std::vector<PlannerVariant> extra_planners;
   std::optional<StudySpec> study;
 
   const Scenario& scenario_named(const std::string& name) const;
+  // A variant of `planners`, or else a registered planner with its defaults (figures and studies
+  // may name either); nullptr if neither.
+  const PlannerVariant* variant_named(const std::string& name) const;
 };
 
 // `stage_names` are the stages the runner knows (validated here so that a typo fails early).

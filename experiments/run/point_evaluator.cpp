@@ -6,9 +6,22 @@ namespace pedilab {
 
 const std::vector<std::string>& point_columns() {
   static const std::vector<std::string> columns{
-      "point", "planner", "scenario", "variation", "T", "beta", "lift", "com_height", "alpha_x",
-      "alpha_y", "qx1", "qx2", "qx3", "qx4", "qy1", "qy2", "qy3", "qy4"};
+      "point", "planner", "family", "planner_options", "scenario", "variation", "T", "beta", "lift", "com_height",
+      "alpha_x", "alpha_y", "qx1", "qx2", "qx3", "qx4", "qy1", "qy2", "qy3", "qy4"};
   return columns;
+}
+
+void EvaluationContext::add_planner(const ExperimentPoint& point) {
+  const std::string instance = point.planner_instance();
+  if (!planners.count(instance)) planners[instance] = registries->planners.create(point.registered, planner_settings, point.options);
+}
+
+const Planner& EvaluationContext::variant_planner(const std::string& name) const {
+  const PlannerVariant& v = *spec->variant_named(name);
+  ExperimentPoint p;
+  p.planner = v.name;
+  p.options = v.options;
+  return *planners.at(p.planner_instance());
 }
 
 std::vector<std::string> EvaluationContext::header() const {
@@ -18,22 +31,44 @@ std::vector<std::string> EvaluationContext::header() const {
 }
 
 PointEvaluator::PointEvaluator(const EvaluationContext& context) : context_(context) {
-  for (const auto& [name, planner] : context.planners) planner_workspaces_[name] = planner->make_workspace();
   for (const auto& stage : context.stages) stage_workspaces_.push_back(stage->make_workspace());
+}
+
+const Planner& PointEvaluator::planner_of(const ExperimentPoint& point) {
+  const std::string instance = point.planner_instance();
+  if (const auto shared = context_.planners.find(instance); shared != context_.planners.end()) return *shared->second;
+  auto found = own_planners_.find(instance);
+  if (found == own_planners_.end()) {
+    // An optimiser's points rarely repeat an instance: keep few, so a long study stays small.
+    constexpr std::size_t kKept = 64;
+    if (own_planners_.size() >= kKept) {
+      for (const auto& [name, planner] : own_planners_) planner_workspaces_.erase(name);
+      own_planners_.clear();
+    }
+    found = own_planners_
+                .emplace(instance, context_.registries->planners.create(point.registered, context_.planner_settings,
+                                                                         point.options))
+                .first;
+  }
+  return *found->second;
 }
 
 std::vector<std::string> PointEvaluator::evaluate(const ExperimentPoint& point) {
   const ExperimentSpec& spec = *context_.spec;
   PointState state;
   state.planner_name = point.planner;
-  state.planner = context_.planners.at(point.planner).get();
-  state.planner_workspace = planner_workspaces_.at(point.planner).get();
+  state.planner = &planner_of(point);
+  auto& workspace = planner_workspaces_[point.planner_instance()];
+  if (!workspace) workspace = state.planner->make_workspace();
+  state.planner_workspace = workspace.get();
   state.scenario = spec.scenarios[static_cast<std::size_t>(point.scenario)].with_defaults(point.variation);
   state.dt = spec.dt;
 
   const IntervalSettings& d = state.scenario.defaults;
-  std::vector<Cell> cells{static_cast<double>(point.index), point.planner, state.scenario.name,
-                          point.label, d.T, d.beta, d.lift, d.com_height, d.alpha.x(), d.alpha.y()};
+  const auto& entry = context_.registries->planners.at(point.registered);
+  std::string options = entry.options.describe_changes(entry.options.resolve(point.options));
+  std::vector<Cell> cells{static_cast<double>(point.index), point.planner, std::string(to_string(entry.traits.family)),
+                          options, state.scenario.name, point.label, d.T, d.beta, d.lift, d.com_height, d.alpha.x(), d.alpha.y()};
   for (const RelaxationWeights& q : d.weights) {
     for (double v : {q.q1, q.q2, q.q3, q.q4}) cells.emplace_back(v);
   }

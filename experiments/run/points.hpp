@@ -1,6 +1,7 @@
 #pragma once
 // The points of an experiment: planners x scenarios x the cartesian product of the variations,
-// in file order (the last variation varies fastest), then the sampled points of a weight study.
+// in file order (the last variation varies fastest), then a study's points known before the run
+// (experiments/run/study/study_points.hpp).
 // A point's key names it stably for the resume journal.
 
 #include <string>
@@ -12,22 +13,18 @@ namespace pedilab {
 
 struct ExperimentPoint {
   int index = 0;
-  std::string planner;
+  std::string planner;           // the variant's name (results.csv's `planner`)
+  std::string registered;        // the registered planner it configures
+  OptionValues options;          // its option overrides: the variant's, then the variation's
   int scenario = 0;              // into ExperimentSpec::scenarios
   IntervalOverrides variation;   // applied to the scenario's defaults
-  std::string label;             // "T=0.6 beta=0.5", "study q=[...]", or "base"
+  std::string label;             // "T=0.6 beta=0.5", "study:s12 weights.y=[...]", or "base"
   std::string key;               // planner|scenario|label
+
+  // Names the configured planner (variant and options), so points that share it share it.
+  std::string planner_instance() const;
 };
 
 std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec);
-
-// The study's sampled weight vectors (grid, random, Latin hypercube), log-spaced within bounds.
-std::vector<RelaxationWeights> study_samples(const StudySpec& study);
-
-// A point of the study with the given weights on the study's axis.
-ExperimentPoint study_point(const ExperimentSpec& spec, const RelaxationWeights& q, int index,
-                            const std::string& tag);
-
-std::string weights_label(const RelaxationWeights& q);
 
 }  // namespace pedilab

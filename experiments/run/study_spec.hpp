@@ -1,43 +1,85 @@
 #pragma once
-// The weight-tuning study section of an experiment file:
+// The tuning study section of an experiment file: candidates for a planner's variables (the
+// relaxation weights, interval settings, any numeric option of the planner), each evaluated on
+// the training scenarios; the best and the Pareto-optimal candidates, and the reference, then on
+// the held-out test scenarios, which the search never sees.
 //
 //   study:
-//     planner: bcr
-//     scenario: walk-forward          # a scenario's `name` among the experiment's scenarios
-//     axis: y                         # whose q1..q4 vary: x or y
-//     method: lhs                     # grid | random | lhs | bobyqa | sbplx
-//     bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}   # sampled log-uniformly
-//     count: 200                      # grid: values per q (count^4 points); random, lhs: samples
-//     seed: 1                         # random, lhs
-//     evaluations: 150                # bobyqa, sbplx: the optimiser's budget
-//     objective: {lipm.time_outside_support: 1.0, lipm.y.com_goal_gap_max: 10.0}
-//                                     # a weighted sum of results.csv columns, minimised
-//     pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]   # feasibility vs accuracy
+//     planner: bcr                            # one of the experiment's planners (or a registered one)
+//     train: [walk-forward, side-step]        # scenario names among the experiment's scenarios
+//     test: [start-stop, walk-long]           # optional; evaluated only with the final candidates
+//     variables:                              # each sampled within its bounds
+//       weights.x: {bounds: [[1, 100], [0.01, 1], [0.1, 10], [1, 100]]}   # q1..q4, log-uniform
+//       weights.y: {bounds: [[1, 100], [0.01, 1], [0.1, 10], [1, 100]]}
+//       beta: {bounds: [0.4, 1.2], scale: linear}   # T, beta, lift, com_height (linear by default)
+//       smoothness: {bounds: [1.0e-5, 1.0]}   # an option of the planner (log if the option says so)
+//     method: sbplx        # grid | random | lhs | sobol | bobyqa | sbplx | crs2 | isres | direct-l | esch | mlsl
+//     evaluations: 400     # candidates evaluated (grid: count values per dimension instead)
+//     seed: 3
+//     objective: {wb.zmp_violation_integral: 1.0, lipm.com_goal_gap_max: 10.0}   # weighted sum, minimised
+//     pareto: [wb.zmp_violation_integral, lipm.com_goal_gap_max]                # two columns, minimised
+//     failure_penalty: 1000  # optional: a scenario's objective when its point failed
 //
-// The paper's weights (10, 0.1, 1, 20) are always evaluated too, as the reference.
+// A candidate's objective is the mean over the training scenarios of each scenario's weighted
+// sum; a scenario whose point failed (no plan, IK failure, a column left empty) counts as
+// failure_penalty. Falls count through the objective (e.g. `drive.fell: 100`).
+//
+// The reference candidate ("paper") is always evaluated: the paper's (10, 0.1, 1, 20) for the
+// weights, the planner's defaults for its options, the scenario's own values for interval settings.
+//
+// Earlier keys still work: `scenario: NAME` (train: [NAME]), `axis: x|y` with
+// `bounds: {q1: [lo, hi], ..., q4: [...]}` (variables: {weights.AXIS: ...}), and `count`.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "experiments/scenario/scenario.hpp"
+
 namespace pedilab {
 
-enum class StudyMethod { Grid, Random, LatinHypercube, Bobyqa, Sbplx };
+enum class StudyMethod { Grid, Random, LatinHypercube, Sobol, Bobyqa, Sbplx, Crs2, Isres, DirectL, Esch, Mlsl };
+
+const char* to_string(StudyMethod method);
+// Samplers choose every candidate up front (evaluated in parallel); the others are NLopt's.
+bool is_sampler(StudyMethod method);
+
+enum class VariableTarget { Weights, IntervalSetting, PlannerOption };
+enum class VariableScale { Log, Linear };
+
+struct StudyVariable {
+  std::string key;       // "weights.y", "beta", "smoothness"
+  VariableTarget target = VariableTarget::PlannerOption;
+  int axis = 0;          // weights: 0 = x, 1 = y
+  std::optional<double> IntervalOverrides::*setting = nullptr;  // interval settings: which one
+  bool integer = false;  // an integer option: values rounded
+  VariableScale scale = VariableScale::Log;
+  std::vector<std::pair<double, double>> bounds;  // per dimension: 4 for weights, else 1
+  // The reference candidate's values (empty for interval settings: the scenario's own).
+  std::vector<double> reference;
+
+  std::size_t dimensions() const { return bounds.size(); }
+  // "weights.y.q1" ..., or the key itself.
+  std::string dimension_name(std::size_t i) const;
+};
 
 struct StudySpec {
   std::string planner;
-  std::string scenario;
-  int axis = 1;  // 0 = x, 1 = y
+  std::vector<std::string> train;
+  std::vector<std::string> test;
+  std::vector<StudyVariable> variables;
   StudyMethod method = StudyMethod::LatinHypercube;
-  std::array<std::pair<double, double>, 4> bounds{};  // per q_i, lower < upper, both > 0
-  int count = 0;
+  int count = 0;        // grid: values per dimension
+  int evaluations = 0;  // every other method: candidates (the reference comes on top)
   unsigned seed = 1;
-  int evaluations = 0;
   std::vector<std::pair<std::string, double>> objective;  // column, weight
   std::array<std::string, 2> pareto;                      // columns minimised jointly
-};
+  double failure_penalty = 1e3;
 
-const char* to_string(StudyMethod method);
+  std::size_t dimensions() const;
+  std::vector<std::string> dimension_names() const;
+};
 
 }  // namespace pedilab

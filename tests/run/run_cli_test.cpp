@@ -245,7 +245,7 @@ std::vector<BadExperiment> bad_experiments() {
       {"unknown_figure", head + "stages: [lipm]\nfigures:\n  fig99: {planner: bcr, scenario: walk-forward}\n",
        "6: figures.fig99", "unknown key"},
       {"study_bad_method", head + "stages: [lipm]\n" + with_typo(kStudy, "lhs", "annealing"),
-       "9: study.method", "must be grid, random, lhs, bobyqa or sbplx"},
+       "9: study.method", "must be grid, random, lhs, sobol, bobyqa, sbplx, crs2, isres, direct-l, esch or mlsl"},
       {"study_unknown_column", head + "stages: [lipm]\n" + with_typo(kStudy, "{lipm.time_outside_support:", "{lipm.time_outside_suport:"),
        "12: study", "no result column 'lipm.time_outside_suport'"},
       {"not_yaml", "name: [bad\n", "2: (file)", "not valid YAML"},

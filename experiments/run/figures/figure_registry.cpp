@@ -14,7 +14,7 @@ const std::map<std::string, FigureMaker>& figure_makers() {
 }
 
 PlanRun plan_case(const FigureContext& context, const std::string& planner, const Scenario& scenario) {
-  const Planner& p = *context.evaluation->planners.at(planner);
+  const Planner& p = context.evaluation->variant_planner(planner);
   auto workspace = p.make_workspace();
   return run_plan(planner, p, *workspace, scenario);
 }

@@ -1,114 +1,198 @@
 #include "experiments/run/study/study_analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
-#include <limits>
 
 #include <fmt/format.h>
 
 #include "experiments/output/output_folder.hpp"
-#include "experiments/run/study/study_objective.hpp"
+#include "experiments/run/study/study_points.hpp"
 #include "reports/gnuplot.hpp"
 
 namespace pedilab {
 
 namespace {
 
-struct StudyRow {
-  std::size_t row;
-  std::array<double, 4> q;
-  std::optional<double> objective;
-  std::optional<double> a, b;  // the Pareto columns
-  bool front = false;
-};
+std::string number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+std::string shown(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : std::string("failed"); }
+
+const Candidate& candidate_of(const StudyRun& run, const std::string& id) {
+  return std::find_if(run.candidates.begin(), run.candidates.end(), [&](const auto& c) { return c.first == id; })->second;
+}
+
+// Each study search row's objective, by candidate id and scenario.
+std::map<std::string, std::map<std::string, double>> objectives_by_scenario(const StudySpec& study,
+                                                                          const ResultsTable& results) {
+  std::map<std::string, std::map<std::string, double>> out;
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    StudyPhase phase{};
+    std::string id;
+    if (!parse_study_label(results.text(r, "variation"), phase, id) || phase != StudyPhase::Search) continue;
+    out[id][results.text(r, "scenario")] = score_row(study, results.header, results.rows[r]).objective;
+  }
+  return out;
+}
+
+// The final candidates in report order: best, paper, then the Pareto members.
+std::vector<std::pair<std::string, std::string>> finals(const StudyRun& run) {
+  std::vector<std::pair<std::string, std::string>> out{{"best", run.best}, {"paper", "paper"}};
+  for (std::size_t i = 0; i < run.front.size(); ++i) out.emplace_back(fmt::format("pareto-{}", i + 1), run.front[i]);
+  return out;
+}
+
+void write_csvs(const StudySpec& study, const StudyRun& run, const ResultsTable& results,
+                const std::filesystem::path& folder) {
+  const auto names = study.dimension_names();
+  const auto per_scenario = objectives_by_scenario(study, results);
+  std::string csv = "candidate," + fmt::format("{}", fmt::join(names, ","));
+  for (const std::string& s : study.train) csv += ",objective." + s;
+  csv += fmt::format(",train_objective,{},{},on_front\n", study.pareto[0], study.pareto[1]);
+  for (const auto& [id, candidate] : run.candidates) {
+    const StudyScore& score = run.train.at(id);
+    std::vector<std::string> cells{id};
+    for (double v : candidate) cells.push_back(number(v));
+    for (const std::string& s : study.train) cells.push_back(number(per_scenario.at(id).at(s)));
+    cells.push_back(number(score.objective));
+    cells.push_back(number(score.pareto[0]));
+    cells.push_back(number(score.pareto[1]));
+    cells.emplace_back(std::count(run.front.begin(), run.front.end(), id) ? "1" : "0");
+    csv += fmt::format("{}\n", fmt::join(cells, ","));
+  }
+  write_file_atomically(folder / "study.csv", csv);
+
+  std::string summary = "candidate,id," + fmt::format("{}", fmt::join(names, ",")) + ",train_objective,test_objective";
+  for (const auto& [column, weight] : study.objective) summary += ",train." + column + ",test." + column;
+  summary += "\n";
+  for (const auto& [role, id] : finals(run)) {
+    std::vector<std::string> cells{role, id};
+    for (double v : candidate_of(run, id)) cells.push_back(number(v));
+    const StudyScore& train = run.train.at(id);
+    const auto test = run.test.find(id);
+    cells.push_back(number(train.objective));
+    cells.push_back(test == run.test.end() ? std::string() : number(test->second.objective));
+    for (std::size_t t = 0; t < study.objective.size(); ++t) {
+      cells.push_back(number(train.terms[t]));
+      cells.push_back(test == run.test.end() ? std::string() : number(test->second.terms[t]));
+    }
+    summary += fmt::format("{}\n", fmt::join(cells, ","));
+  }
+  write_file_atomically(folder / "study_summary.csv", summary);
+}
+
+// Main effects: the training objective against each variable, the paper's value and the best
+// candidate's marked; log axes where the variable is sampled log-uniformly.
+void plot_main_effects(const StudySpec& study, const StudyRun& run, const std::filesystem::path& folder) {
+  const auto names = study.dimension_names();
+  std::vector<bool> log_scale;
+  for (const StudyVariable& v : study.variables) {
+    for (std::size_t d = 0; d < v.dimensions(); ++d) log_scale.push_back(v.scale == VariableScale::Log);
+  }
+  const std::size_t n = names.size();
+  const std::size_t cols = std::min<std::size_t>(n, 4), rows = (n + cols - 1) / cols;
+  const Candidate paper = candidate_of(run, "paper");
+  const Candidate best = candidate_of(run, run.best);
+  std::string gp = gnuplot_preamble("main_effects.png", static_cast<int>(360 * cols + 80), static_cast<int>(300 * rows + 60));
+  gp += "set logscale y\nset key off\nset datafile missing ''\n";
+  gp += fmt::format("set multiplot layout {},{} title 'training objective against each variable (red: best, "
+                    "black line: the paper''s value)'\n", rows, cols);
+  for (std::size_t i = 0; i < n; ++i) {
+    gp += log_scale[i] ? "set logscale x\n" : "unset logscale x\n";
+    gp += fmt::format("set xlabel '{}'\nset ylabel 'objective'\nunset arrow\n", names[i]);
+    if (std::isfinite(paper[i])) {
+      gp += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead lc rgb 'black' dt 2\n", paper[i]);
+    }
+    gp += fmt::format("plot '../../study.csv' using '{0}':'train_objective' with points pt 7 ps 0.5 lc rgb '#1f77b4', "
+                      "'+' using ({1}):({2}) every ::0::0 with points pt 7 ps 1.6 lc rgb '#d62728'\n",
+                      names[i], best[i], run.train.at(run.best).objective);
+  }
+  gp += "unset multiplot\n";
+  run_gnuplot(folder, "main_effects", gp);
+}
+
+// The Pareto front: every candidate on the training scenarios, the front, and where the final
+// candidates land on the test scenarios; the paper's weights and the best marked.
+void plot_pareto(const StudySpec& study, const StudyRun& run, const std::filesystem::path& folder) {
+  std::string finals_csv = fmt::format("role,train_a,train_b,test_a,test_b\n");
+  for (const auto& [role, id] : finals(run)) {
+    const StudyScore& train = run.train.at(id);
+    const auto test = run.test.find(id);
+    finals_csv += fmt::format("{},{},{},{},{}\n", role, number(train.pareto[0]), number(train.pareto[1]),
+                              test == run.test.end() ? "" : number(test->second.pareto[0]),
+                              test == run.test.end() ? "" : number(test->second.pareto[1]));
+  }
+  std::ofstream(folder / "finals.csv") << finals_csv;
+  std::string gp = gnuplot_preamble("pareto.png", 1100, 750);
+  gp += fmt::format("set logscale xy\nset datafile missing ''\nset xlabel '{} (mean over scenarios)'\n"
+                    "set ylabel '{} (mean over scenarios)'\nset title 'Pareto front: training candidates and the "
+                    "final candidates on the test scenarios'\n", study.pareto[0], study.pareto[1]);
+  gp += fmt::format(
+      "plot '../../study.csv' using '{0}':'{1}' with points pt 7 ps 0.4 lc rgb '#bbbbbb' title 'candidates (train)', "
+      "'../../study.csv' using (column('on_front') > 0 ? column('{0}') : 1/0):'{1}' with points pt 7 ps 0.8 "
+      "lc rgb '#1f77b4' title 'Pareto front (train)', "
+      "'finals.csv' using 'test_a':'test_b' with points pt 5 ps 1.0 lc rgb '#2ca02c' title 'final candidates (test)', "
+      "'finals.csv' every ::1::1 using 'train_a':'train_b' with points pt 3 ps 2.5 lw 2 lc rgb 'black' title 'paper (train)', "
+      "'finals.csv' every ::1::1 using 'test_a':'test_b' with points pt 8 ps 2.5 lw 2 lc rgb 'black' title 'paper (test)', "
+      "'finals.csv' every ::0::0 using 'test_a':'test_b' with points pt 9 ps 2.5 lc rgb '#d62728' title 'best (test)'\n",
+      study.pareto[0], study.pareto[1]);
+  run_gnuplot(folder, "pareto", gp);
+}
 
 }  // namespace
 
-FigureSection analyse_study(const StudySpec& study, const ResultsTable& results,
+FigureSection analyse_study(const StudySpec& study, const StudyRun& run, const ResultsTable& results,
                             const std::filesystem::path& report_folder) {
-  const char axis = study.axis == 0 ? 'x' : 'y';
-  std::vector<StudyRow> rows;
-  for (std::size_t r = 0; r < results.rows.size(); ++r) {
-    if (results.text(r, "variation").rfind("study", 0) != 0) continue;
-    StudyRow s{r, {}, study_objective(study, results.header, results.rows[r]),
-               results.number(r, study.pareto[0]), results.number(r, study.pareto[1])};
-    for (int i = 0; i < 4; ++i) s.q[static_cast<std::size_t>(i)] = *results.number(r, fmt::format("q{}{}", axis, i + 1));
-    rows.push_back(s);
-  }
-  // Non-dominated points (both Pareto columns minimised).
-  for (auto& s : rows) {
-    if (!s.a || !s.b) continue;
-    s.front = std::none_of(rows.begin(), rows.end(), [&](const StudyRow& o) {
-      return o.a && o.b && *o.a <= *s.a && *o.b <= *s.b && (*o.a < *s.a || *o.b < *s.b);
-    });
-  }
   const auto folder = report_folder / "figures" / "study";
   std::filesystem::create_directories(folder);
-  std::string csv = fmt::format("point,q1,q2,q3,q4,objective,{},{},on_front\n", study.pareto[0], study.pareto[1]);
-  std::string front_csv = fmt::format("q1,q2,q3,q4,{},{}\n", study.pareto[0], study.pareto[1]);
-  std::vector<const StudyRow*> front;
-  for (const auto& s : rows) {
-    auto opt = [](const std::optional<double>& v) { return v ? fmt::format("{}", *v) : std::string(); };
-    csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", results.text(s.row, "point"), s.q[0], s.q[1], s.q[2], s.q[3],
-                       opt(s.objective), opt(s.a), opt(s.b), s.front ? 1 : 0);
-    if (s.front) front.push_back(&s);
-  }
-  std::sort(front.begin(), front.end(), [](const StudyRow* x, const StudyRow* y) { return *x->a < *y->a; });
-  for (const StudyRow* s : front) {
-    front_csv += fmt::format("{},{},{},{},{},{}\n", s->q[0], s->q[1], s->q[2], s->q[3], *s->a, *s->b);
-  }
-  write_file_atomically(report_folder / "study.csv", csv);
-  std::ofstream(folder / "study.csv") << csv;
-  std::ofstream(folder / "front.csv") << front_csv;
-
-  // Pairwise heat maps: each pair of weights, the points coloured by the objective.
-  std::string heat = gnuplot_preamble("heatmaps.png", 1500, 950);
-  heat += "set key autotitle columnhead\nset logscale xy\nset logscale cb\nset palette rgb 33,13,10\n"
-          "set datafile missing ''\nunset key\n";
-  heat += fmt::format("set multiplot layout 2,3 title 'objective over the weights of the {} axis'\n", axis);
-  for (int i = 1; i <= 4; ++i) {
-    for (int j = i + 1; j <= 4; ++j) {
-      heat += fmt::format("set xlabel 'q{0}'\nset ylabel 'q{1}'\nplot 'study.csv' using 'q{0}':'q{1}':'objective' "
-                          "with points pt 7 ps 0.7 lc palette\n", i, j);
-    }
-  }
-  heat += "unset multiplot\n";
-  run_gnuplot(folder, "heatmaps", heat);
-  std::string pareto = gnuplot_preamble("pareto.png", 1000, 750);
-  pareto += fmt::format(
-      "set key autotitle columnhead\nset xlabel '{0}'\nset ylabel '{1}'\nset title 'Pareto front: ZMP "
-      "feasibility against COM goal accuracy'\nplot 'study.csv' using '{0}':'{1}' with points pt 7 ps 0.5 lc rgb "
-      "'#999999' title 'all points', 'front.csv' using '{0}':'{1}' with linespoints pt 7 lc rgb '#d62728' title "
-      "'Pareto front'\n",
-      study.pareto[0], study.pareto[1]);
-  run_gnuplot(folder, "pareto", pareto);
+  write_csvs(study, run, results, report_folder);
+  plot_main_effects(study, run, folder);
+  plot_pareto(study, run, folder);
 
   FigureSection s;
-  s.title = fmt::format("Weight-tuning study ({} on {}, {} axis, {})", study.planner, study.scenario, axis,
-                        to_string(study.method));
+  s.title = fmt::format("Tuning study ({} on {}, {})", study.planner, fmt::join(study.train, ", "), to_string(study.method));
   std::vector<std::string> terms;
   for (const auto& [column, weight] : study.objective) terms.push_back(fmt::format("{} x {}", weight, column));
-  s.body.paragraph(fmt::format("{} points. Objective (minimised): {}. The table is study.csv.", rows.size(),
-                               fmt::join(terms, " + ")));
-  const StudyRow* best = nullptr;
-  const StudyRow* paper = nullptr;
-  for (const auto& r : rows) {
-    if (r.objective && (!best || *r.objective < *best->objective)) best = &r;
-    if (r.q == std::array<double, 4>{10.0, 0.1, 1.0, 20.0}) paper = &r;
+  s.body.paragraph(fmt::format(
+      "{} candidates searched ({}); objective (minimised, mean over the training scenarios, a failed scenario scores "
+      "{}): {}. Variables: {}. Training scenarios: {}; held-out test scenarios{}: {}. Every candidate is in "
+      "study.csv, the final ones in study_summary.csv.",
+      run.search_evaluations, run.search_status, study.failure_penalty, fmt::join(terms, " + "),
+      fmt::join(study.dimension_names(), ", "), fmt::join(study.train, ", "),
+      study.test.empty() ? "" : " (never seen by the search)", study.test.empty() ? "none" : fmt::format("{}", fmt::join(study.test, ", "))));
+  std::vector<std::string> header{"candidate", "variables", "train objective", "test objective"};
+  for (const auto& [column, weight] : study.objective) {
+    header.push_back(column + " (train)");
+    header.push_back(column + " (test)");
   }
   std::vector<std::vector<std::string>> table;
-  auto describe = [&](const char* name, const StudyRow* r) {
-    if (!r) return;
-    auto opt = [](const std::optional<double>& v) { return v ? fmt::format("{:.4g}", *v) : std::string("failed"); };
-    table.push_back({name, fmt::format("({:.3g}, {:.3g}, {:.3g}, {:.3g})", r->q[0], r->q[1], r->q[2], r->q[3]),
-                     opt(r->objective), opt(r->a), opt(r->b)});
-  };
-  describe("best found", best);
-  describe("paper (10, 0.1, 1, 20)", paper);
-  s.body.table({"weights", "q1..q4", "objective", study.pareto[0], study.pareto[1]}, table);
-  s.body.paragraph(fmt::format("{} points are on the Pareto front (front.csv).", front.size()));
-  s.body.image("figures/study/heatmaps.png", "the objective over each pair of weights");
-  s.body.image("figures/study/pareto.png", "Pareto front of ZMP feasibility against COM goal accuracy");
+  for (const auto& [role, id] : finals(run)) {
+    if (role != "best" && role != "paper") continue;
+    const StudyScore& train = run.train.at(id);
+    const auto test = run.test.find(id);
+    std::vector<std::string> row{role == "best" ? fmt::format("best ({})", id) : "paper",
+                                 describe_candidate(study, candidate_of(run, id)), shown(train.objective),
+                                 test == run.test.end() ? "-" : shown(test->second.objective)};
+    for (std::size_t t = 0; t < study.objective.size(); ++t) {
+      row.push_back(shown(train.terms[t]));
+      row.push_back(test == run.test.end() ? "-" : shown(test->second.terms[t]));
+    }
+    table.push_back(row);
+  }
+  s.body.table(header, table);
+  const double best_train = run.train.at(run.best).objective, paper_train = run.train.at("paper").objective;
+  std::string verdict = fmt::format("On the training scenarios the best candidate's objective is {:.3g} against the "
+                                    "paper's {:.3g} ({:.2f}x).", best_train, paper_train, paper_train / best_train);
+  if (run.test.count(run.best)) {
+    const double best_test = run.test.at(run.best).objective, paper_test = run.test.at("paper").objective;
+    verdict += fmt::format(" On the held-out scenarios: {:.3g} against {:.3g} ({:.2f}x); the generalisation gap "
+                           "(test minus train objective of the best) is {:+.3g}.",
+                           best_test, paper_test, paper_test / best_test, best_test - best_train);
+  }
+  s.body.paragraph(verdict);
+  s.body.paragraph(fmt::format("{} candidates are on the training Pareto front; {} of them were evaluated on the test "
+                               "scenarios (study_summary.csv).", run.front.size(), run.front.size()));
+  s.body.image("figures/study/pareto.png", "Pareto front: the training candidates and the final candidates on the test scenarios");
+  s.body.image("figures/study/main_effects.png", "the training objective against each variable");
   return s;
 }
 

@@ -1,11 +1,16 @@
 #include "experiments/run/study/study_objective.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <optional>
 
 namespace pedilab {
 
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::optional<double> cell_number(const std::vector<std::string>& header, const std::vector<std::string>& cells,
                                   const std::string& column) {
@@ -15,21 +20,45 @@ std::optional<double> cell_number(const std::vector<std::string>& header, const 
   if (cell.empty()) return std::nullopt;
   char* end = nullptr;
   const double v = std::strtod(cell.c_str(), &end);
-  if (end != cell.c_str() + cell.size()) return std::nullopt;
+  if (end != cell.c_str() + cell.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 
 }  // namespace
 
-std::optional<double> study_objective(const StudySpec& study, const std::vector<std::string>& header,
-                                      const std::vector<std::string>& cells) {
-  double sum = 0.0;
+StudyScore score_row(const StudySpec& study, const std::vector<std::string>& header,
+                     const std::vector<std::string>& cells) {
+  StudyScore s;
+  bool failed = false;
   for (const auto& [column, weight] : study.objective) {
     const auto v = cell_number(header, cells, column);
-    if (!v) return std::nullopt;
-    sum += weight * *v;
+    s.terms.push_back(v.value_or(kNaN));
+    if (v) {
+      s.objective += weight * *v;
+    } else {
+      failed = true;
+    }
   }
-  return sum;
+  for (std::size_t i = 0; i < 2; ++i) s.pareto[i] = cell_number(header, cells, study.pareto[i]).value_or(kNaN);
+  if (failed) {
+    s.objective = study.failure_penalty;
+    s.failures = 1;
+  }
+  return s;
+}
+
+StudyScore mean_score(std::span<const StudyScore> scores) {
+  StudyScore m;
+  if (scores.empty()) return m;
+  const double n = static_cast<double>(scores.size());
+  m.terms.assign(scores.front().terms.size(), 0.0);
+  for (const StudyScore& s : scores) {
+    m.objective += s.objective / n;
+    m.failures += s.failures;
+    for (std::size_t i = 0; i < m.terms.size(); ++i) m.terms[i] += s.terms[i] / n;  // NaN propagates
+    for (std::size_t i = 0; i < 2; ++i) m.pareto[i] += s.pareto[i] / n;
+  }
+  return m;
 }
 
 std::vector<std::string> missing_study_columns(const StudySpec& study, const std::vector<std::string>& header) {

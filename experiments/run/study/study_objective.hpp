@@ -1,7 +1,9 @@
 #pragma once
-// The study's objective: a weighted sum of result columns of one point, to be minimised.
+// The study's objective: per scenario a weighted sum of result columns, per candidate the mean
+// over scenarios; a scenario whose point failed (a column left empty) scores the failure penalty.
 
-#include <optional>
+#include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -9,9 +11,18 @@
 
 namespace pedilab {
 
-// Empty when a column the objective needs has no value (the point failed).
-std::optional<double> study_objective(const StudySpec& study, const std::vector<std::string>& header,
-                                      const std::vector<std::string>& cells);
+struct StudyScore {
+  double objective = 0.0;
+  std::vector<double> terms;          // each objective column's value (NaN where it failed)
+  std::array<double, 2> pareto{};     // the two Pareto columns (NaN where they failed)
+  int failures = 0;                   // scenarios that scored the penalty
+};
+
+// One results row.
+StudyScore score_row(const StudySpec& study, const std::vector<std::string>& header,
+                     const std::vector<std::string>& cells);
+// Several scenarios' scores: means (a failure makes a term's and the Pareto columns' mean NaN).
+StudyScore mean_score(std::span<const StudyScore> scores);
 
 // The columns the study refers to that `header` lacks (to refuse the file before running).
 std::vector<std::string> missing_study_columns(const StudySpec& study, const std::vector<std::string>& header);

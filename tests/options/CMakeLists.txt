@@ -1,0 +1,1 @@
+pedilab_test(options_tests planner_options_test.cpp)
