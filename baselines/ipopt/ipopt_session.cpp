@@ -1,6 +1,8 @@
 // The configured Ipopt application, its process-wide lock and its status mapping.
 #include "baselines/ipopt/ipopt_session.hpp"
 
+#include "core/metrics/lock_wait.hpp"
+
 #include <stdexcept>
 
 #include <IpSolveStatistics.hpp>
@@ -84,7 +86,7 @@ IpoptSession::~IpoptSession() {
 }
 
 IpoptSession::Result IpoptSession::optimize(const Ipopt::SmartPtr<Ipopt::TNLP>& problem) {
-  const std::lock_guard<std::mutex> lock(ipopt_mutex());
+  const auto lock = lock_excluding_wait(ipopt_mutex());  // waiting on other threads' solves is not plan time
   const Ipopt::ApplicationReturnStatus status = application_->OptimizeTNLP(problem);
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = application_->Statistics();
   return {status, Ipopt::IsValid(statistics) ? statistics->IterationCount() : 0};

@@ -1,1 +1,1 @@
-target_sources(pedilab_core PRIVATE plan_metrics.cpp timing.cpp)
+target_sources(pedilab_core PRIVATE lock_wait.cpp plan_metrics.cpp timing.cpp)

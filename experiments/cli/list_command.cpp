@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/registry/default_registries.hpp"
@@ -11,18 +12,67 @@ namespace pedilab {
 
 namespace {
 
+nlohmann::json traits_json(const PlannerTraits& t) {
+  nlohmann::json j{{"family", to_string(t.family)}, {"reference", t.reference},
+                   {"allocation_free_when_warm", t.allocation_free_when_warm}, {"iterations", t.iterations}};
+  if (t.zmp_constraint) {
+    j["zmp_constraint"] = {{"margin", t.zmp_constraint->margin},
+                           {"margin_option", t.zmp_constraint->margin_option},
+                           {"between_samples", t.zmp_constraint->between_samples}};
+  }
+  if (t.agreement_with_bcr) j["agreement_with_bcr"] = *t.agreement_with_bcr;
+  return j;
+}
+
+nlohmann::json options_json(const OptionDescriptors& options) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const OptionDescriptor& d : options.all()) {
+    out.push_back({{"key", d.key},
+                   {"kind", d.kind == OptionKind::Real ? "real" : d.kind == OptionKind::Integer ? "integer" : "flag"},
+                   {"default", d.default_value},
+                   {"range", format_option_range(d)},
+                   {"unit", d.range.unit},
+                   {"doc", d.range.doc}});
+  }
+  return out;
+}
+
 template <class R>
-void print(std::ostream& out, const char* title, const R& registry) {
+nlohmann::json registry_json(const R& registry) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& e : registry.entries()) {
+    out.push_back({{"name", e.name}, {"description", e.description}, {"traits", traits_json(e.traits)},
+                   {"options", options_json(e.options)}});
+  }
+  return out;
+}
+
+template <class R>
+void print(std::ostream& out, const char* title, const R& registry, bool with_options) {
   out << title << ":\n";
-  for (const auto& e : registry.entries()) out << fmt::format("  {:<12} {}\n", e.name, e.description);
+  for (const auto& e : registry.entries()) {
+    out << fmt::format("  {:<12} {:<15} {}\n", e.name, to_string(e.traits.family), e.description);
+    if (!with_options) continue;
+    for (const OptionDescriptor& d : e.options.all()) {
+      out << fmt::format("      {:<22} {:<10} {:<22} {}\n", d.key, format_option_value(d, d.default_value),
+                         format_option_range(d), d.range.doc);
+    }
+  }
 }
 
 }  // namespace
 
-int run_list(std::ostream& out) {
+int run_list(const ListOptions& o, std::ostream& out) {
   const Registries& r = default_registries();
-  print(out, "interval solvers (pedilab solve --planner NAME)", r.solvers);
-  print(out, "planners (pedilab plan --planner NAME)", r.planners);
+  if (o.json) {
+    out << nlohmann::json{{"interval_solvers", registry_json(r.solvers)}, {"planners", registry_json(r.planners)}}.dump(2)
+        << '\n';
+    return kExitOk;
+  }
+  print(out, "interval solvers (pedilab solve --planner NAME)", r.solvers, false);
+  print(out, o.options ? "planners (pedilab plan --planner NAME --option KEY=VALUE), options: key, default, range, meaning"
+                       : "planners (pedilab plan --planner NAME; --options shows their options)",
+        r.planners, o.options);
   return kExitOk;
 }
 

@@ -3,7 +3,12 @@
 
 namespace pedilab {
 
-// `pedilab list`: every registered interval solver and planner with its one-line description.
-int run_list(std::ostream& out);
+struct ListOptions {
+  bool options = false;  // each planner's options: key, default, range, meaning
+  bool json = false;     // everything as one JSON object (names, descriptions, traits, options)
+};
+
+// `pedilab list`: every registered interval solver and planner with its family and description.
+int run_list(const ListOptions& options, std::ostream& out);
 
 }  // namespace pedilab

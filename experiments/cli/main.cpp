@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   solve->add_option("--planner", solver, "interval solver (see pedilab list)")->capture_default_str();
 
   auto* list = app.add_subcommand("list", "list the registered interval solvers and planners");
+  pedilab::ListOptions list_options;
+  list->add_flag("--options", list_options.options, "also each planner's options (key, default, range, meaning)");
+  list->add_flag("--json", list_options.json, "everything as JSON: names, descriptions, traits, options");
 
   auto* plan = app.add_subcommand("plan", "plan a scenario; write trajectory, intervals, metrics, plots");
   pedilab::PlanOptions plan_options;
@@ -63,7 +66,7 @@ int main(int argc, char** argv) {
     return code == 0 ? pedilab::kExitOk : pedilab::kExitBadInput;
   }
   if (*solve) return pedilab::run_solve(solver, std::cin, std::cout, std::cerr);
-  if (*list) return pedilab::run_list(std::cout);
+  if (*list) return pedilab::run_list(list_options, std::cout);
   if (*plan) return pedilab::run_plan_command(plan_options, std::cout, std::cerr);
   if (*drive) return pedilab::run_drive_command(drive_options, std::cout, std::cerr);
   if (*run) return pedilab::run_experiment_command(run_options, mpi, std::cout, std::cerr);

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "core/metrics/lock_wait.hpp"
+
 namespace pedilab {
 
 PlanRun run_plan(const std::string& planner_name, const Planner& planner, PlannerWorkspace& workspace,
@@ -16,6 +18,7 @@ PlanRun run_plan(const std::string& planner_name, const Planner& planner, Planne
   PlannerState state = scenario.initial;
   for (std::size_t k = 0; k < commands.size(); ++k) {
     const auto start = std::chrono::steady_clock::now();
+    const double waited_before = lock_wait_seconds();
     try {
       planner.plan({state, commands.subspan(k)}, workspace, run.plans[k]);
     } catch (const InvalidCommand& e) {
@@ -23,7 +26,9 @@ PlanRun run_plan(const std::string& planner_name, const Planner& planner, Planne
     } catch (const NumericalError& e) {
       throw NumericalError(fmt::format("{} at steps[{}]: {}", planner_name, k, e.what()));
     }
-    run.plan_seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // Without the time spent waiting for another thread's Ipopt solve (the MUMPS lock).
+    run.plan_seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+                          (lock_wait_seconds() - waited_before);
     state = run.plans[k].end_state();
   }
   return run;

@@ -1,4 +1,5 @@
 pedilab_test(plan_tests
+  lock_wait_test.cpp
   plan_cli_test.cpp
   paper_walk_test.cpp
   scenario_file_test.cpp
