@@ -21,6 +21,7 @@ add_library(pedilab_baselines
   qp/box_qp_planner.cpp
   spline/spline_zmp_options.cpp
   spline/spline_zmp_problem.cpp
+  qp/dense_qp.cpp
 )
 target_link_libraries(pedilab_baselines
   PUBLIC pedilab_core
