@@ -22,6 +22,11 @@ add_library(pedilab_baselines
   spline/spline_zmp_options.cpp
   spline/spline_zmp_problem.cpp
   qp/dense_qp.cpp
+  mpc/cart_table_prediction.cpp
+  mpc/horizon_qp.cpp
+  mpc/mpc_options.cpp
+  mpc/mpc_planner.cpp
+  mpc/support_schedule.cpp
 )
 target_link_libraries(pedilab_baselines
   PUBLIC pedilab_core

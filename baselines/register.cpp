@@ -6,6 +6,7 @@
 #include "baselines/ceres/ceres_spline_planner.hpp"
 #include "baselines/ipopt/ipopt_interval_solver.hpp"
 #include "baselines/ipopt/ipopt_spline_planner.hpp"
+#include "baselines/mpc/mpc_planner.hpp"
 #include "baselines/nlopt/nlopt_interval_solver.hpp"
 #include "baselines/nlopt/nlopt_spline_planner.hpp"
 #include "baselines/preview/preview_planner.hpp"
@@ -87,6 +88,21 @@ void register_baseline_planners(Registries& registries) {
   preview.allocation_free_when_warm = true;
   planners.add({"preview", "Kajita 2003 ZMP preview control, cart-table, dt 5 ms, preview 1.6 s", preview,
                 preview_options_schema().descriptors(), typed_factory<PreviewPlanner>(preview_options_schema())});
+
+  // ---- mpc: linear MPC of the cart-table model (baselines/mpc) ----
+  PlannerTraits mpc;
+  mpc.family = PlannerFamily::Mpc;
+  mpc.reference = "Wieber 2006; Herdt et al. 2010: receding-horizon QP over piecewise-constant COM jerk, hard ZMP "
+                  "support-polygon constraints at the samples; footsteps given by the commands (not optimised), "
+                  "the horizon re-seeded at each interval's reached state";
+  // Between the 0.1 s samples the cubic ZMP may bulge toward an edge the samples respect: measured
+  // 0.17 mm at most on the shipped scenarios (0 with the defaults, whose polygons never bind; 0.17
+  // with Herdt's velocity tracking driving the ZMP onto the edges; mpc_planner_test).
+  mpc.zmp_constraint = ZmpConstraintTrait{MpcOptions{}.margin, "margin", 5e-4};
+  mpc.allocation_free_when_warm = true;
+  mpc.iterations = "active-set iterations (rows added or dropped), summed over the interval's horizon QPs";
+  planners.add({"mpc", "linear MPC (Wieber 2006, Herdt 2010), cart-table jerk, 16 x 0.1 s, ZMP in the support polygons",
+                mpc, mpc_options_schema().descriptors(), typed_factory<MpcPlanner>(mpc_options_schema())});
 }
 
 }  // namespace pedilab

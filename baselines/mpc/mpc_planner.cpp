@@ -1,0 +1,116 @@
+// mpc: the receding-horizon loop over one interval (see mpc_planner.hpp).
+#include "baselines/mpc/mpc_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "baselines/common/solve_outcome.hpp"
+
+namespace pedilab {
+
+MpcWorkspace::MpcWorkspace(const MpcOptions& options) : qp(options) {
+  const auto rows = static_cast<std::size_t>(SupportRegion::kMaxVertices * options.horizon_steps);
+  active.reserve(rows);
+  warm_rows.reserve(rows);
+}
+
+MpcPlanner::MpcPlanner(const PlannerSettings& settings, const MpcOptions& options)
+    : PlannerWith(settings), options_(options) {
+  const MpcWeights& w = options.weights;
+  if (options.horizon_steps < 1 || !(options.period > 0.0) || !(w.jerk > 0.0) || !(w.zmp >= 0.0) ||
+      !(w.velocity >= 0.0) || !(options.double_support_share >= 0.0) || !(options.double_support_share <= 1.0) ||
+      !(options.margin >= 0.0) || options.max_iterations < 1) {
+    throw std::invalid_argument(
+        "mpc: horizon_steps >= 1, period > 0, weights.jerk > 0, other weights >= 0, double_support_share in "
+        "[0, 1], margin >= 0, max_iterations >= 1");
+  }
+}
+
+namespace {
+
+// Whether the foot lifts at t = 0 by the contract's rule (finish_interval): the ZMP is in the
+// support sole's range on both axes already.
+bool starts_in_support_sole(const IntervalPlan& plan, const Eigen::RowVector2d& zmp, const SoleGeometry& sole) {
+  if (plan.command.foot == StepFoot::Stay) return false;
+  const Eigen::Vector3d& support = plan.start.feet.of(other_foot(plan.command.foot));
+  return sole_range(support.x(), sole, 0).contains(zmp.x()) && sole_range(support.y(), sole, 1).contains(zmp.y());
+}
+
+}  // namespace
+
+int MpcPlanner::periods_in(double T, double period) {
+  return std::max(1, static_cast<int>(std::lround(T / period)));
+}
+
+std::unique_ptr<MpcWorkspace> MpcPlanner::create_workspace() const { return std::make_unique<MpcWorkspace>(options_); }
+
+void MpcPlanner::plan_axes(const PlanRequest& request, MpcWorkspace& ws, IntervalPlan& out) const {
+  const double w = out.omega;
+  const double w2 = w * w;
+  const int N = options_.horizon_steps;
+  const int periods = periods_in(out.T, options_.period);
+  const double period = out.T / periods;
+  ws.qp.set_model(period, w);  // a failure shows in every solve's status
+  Eigen::Matrix<double, 3, 2> X;
+  X.row(0) = request.state.com.position.head<2>().transpose();
+  X.row(1) = request.state.com.velocity.head<2>().transpose();
+  X.row(2) = request.state.com_acceleration.value_or(Eigen::Vector2d::Zero()).transpose();
+  const bool lifts_at_start = starts_in_support_sole(out, X.row(0) - X.row(2) / w2, settings().sole);
+  sample_support_schedule(request.state.feet, request.commands, settings().sole, period, periods - 1 + N,
+                          options_.double_support_share, lifts_at_start, ws.schedule);
+  for (AxisPlan& axis : out.axes) axis.trajectory.reset(w, out.T);
+  PlanDiagnostics& diagnostics = out.diagnostics;
+  diagnostics.detail = "Goldfarb-Idnani dual active set";
+  ws.active.clear();
+  double mismatch = 0.0;
+  for (int j = 0; j < periods; ++j) {
+    const std::span<const SupportSample> window(ws.schedule.data() + j, static_cast<std::size_t>(N));
+    ws.qp.pose(X, window);
+    // The previous QP's active rows, one sample earlier (that of sample j - 1 has left).
+    ws.warm_rows.clear();
+    for (const MpcWorkspace::ActiveRow& r : ws.active) {
+      const int k = r.sample - j;
+      if (k >= 0 && r.edge < window[static_cast<std::size_t>(k)].polygon.count) {
+        ws.warm_rows.push_back(ws.qp.first_row(k) + r.edge);
+      }
+    }
+    const SolveStatus reported = ws.qp.solve(ws.warm_rows);
+    if (ws.observer) ws.observer->solved(ws.qp, window, j, ws.warm_rows);
+    const DenseQpSolver& solver = ws.qp.solver();
+    const bool finite = solver.solution().allFinite();
+    const SolveStatus status = classify_outcome(reported, finite, solver.violation(), kSupportConstraintTolerance);
+    diagnostics.iterations += solver.iterations();
+    if (finite) diagnostics.constraint_violation = std::max(diagnostics.constraint_violation, solver.violation());
+    if (diagnostics.status == SolveStatus::Solved && status != SolveStatus::Solved) {
+      diagnostics.status = status;  // keep the first failure
+      diagnostics.detail = to_string(status);
+    }
+    ws.active.clear();
+    for (const int row : solver.active_inequalities()) {
+      ws.active.push_back({j + ws.qp.row_sample(row), ws.qp.row_edge(row)});
+    }
+
+    const Eigen::Vector2d jerk = finite ? ws.qp.first_jerk() : Eigen::Vector2d::Zero();
+    const Eigen::Matrix<double, 3, 2> next = ws.qp.prediction().A * X + ws.qp.prediction().B * jerk.transpose();
+    for (int a = 0; a < 2; ++a) {
+      // Cart-table COM within the period: x + v tau + a tau^2/2 + u tau^3/6; its ZMP x - x''/w^2.
+      const double x = X(0, a), v = X(1, a), acc = X(2, a), u = jerk(a);
+      const std::array<double, 4> zmp{x - acc / w2, v - u / w2, 0.5 * acc, u / 6.0};
+      const LipmPiece piece = AxisTrajectory::piece_from_state(w, j * period, x, v, zmp);
+      out.axes[static_cast<std::size_t>(a)].trajectory.add_piece(piece);
+      const AxisSample end = evaluate_piece(piece, w, period);
+      const double gap = std::max(std::abs(end.position - next(0, a)), std::abs(end.velocity - next(1, a)) / w);
+      if (!(gap <= mismatch)) mismatch = gap;  // a NaN sticks
+    }
+    X = next;
+  }
+  for (AxisPlan& axis : out.axes) axis.planned = trajectory_boundary(axis.trajectory);
+  // The pieces are the discrete cart-table motion evaluated exactly; a mismatch means breakdown.
+  if (!(mismatch <= 1e-9) && diagnostics.status == SolveStatus::Solved) {
+    diagnostics.status = SolveStatus::NumericalFailure;
+    diagnostics.detail = "the LIPM pieces left the cart-table state";
+  }
+}
+
+}  // namespace pedilab

@@ -1,0 +1,93 @@
+// The mpc horizon's support polygons and references from the footstep queue (see support_schedule.hpp).
+#include "baselines/mpc/support_schedule.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/planning/step_targets.hpp"
+
+namespace pedilab {
+
+namespace {
+
+// Times within 1 ns of a phase boundary are on it (sample times are sums of periods).
+constexpr double kBoundary = 1e-9;
+
+Eigen::Vector2d midpoint(const Feet& feet) { return 0.5 * (feet.left.head<2>() + feet.right.head<2>()); }
+
+Feet feet_after(const StepCommand& c, Feet feet) {
+  if (c.foot != StepFoot::Stay) feet.of(c.foot) = c.target;
+  return feet;
+}
+
+}  // namespace
+
+HalfPlanes HalfPlanes::of(const SupportRegion& region) {
+  HalfPlanes h;
+  const int n = region.vertex_count();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = region.vertex(i);
+    const Eigen::Vector2d edge = region.vertex((i + 1) % n) - a;
+    const double length = edge.norm();
+    if (!(length > 0.0)) continue;
+    const Eigen::Vector2d outward(edge.y() / length, -edge.x() / length);  // counter-clockwise vertices
+    h.normal[static_cast<std::size_t>(h.count)] = outward;
+    h.offset[static_cast<std::size_t>(h.count)] = outward.dot(a);
+    ++h.count;
+  }
+  return h;
+}
+
+double HalfPlanes::depth(const Eigen::Vector2d& p) const {
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count; ++i) {
+    least = std::min(least, offset[static_cast<std::size_t>(i)] - normal[static_cast<std::size_t>(i)].dot(p));
+  }
+  return least;
+}
+
+void sample_support_schedule(const Feet& start_feet, std::span<const StepCommand> commands, const SoleGeometry& sole,
+                             double period, int count, double double_support_share, bool first_in_single_support,
+                             std::vector<SupportSample>& out) {
+  out.resize(static_cast<std::size_t>(count));
+  Feet feet = start_feet;  // before commands[index]
+  std::size_t index = 0;
+  double begin = 0.0;      // start time of commands[index]
+  bool past_end = false;
+  Eigen::Vector2d last_reference = desired_zmp_ends(commands[0], feet).end;
+  for (int i = 0; i < count; ++i) {
+    SupportSample& s = out[static_cast<std::size_t>(i)];
+    s.time = (i + 1) * period;
+    while (!past_end && s.time > begin + commands[index].T + kBoundary) {
+      last_reference = desired_zmp_ends(commands[index], feet).end;
+      begin += commands[index].T;
+      feet = feet_after(commands[index], feet);
+      if (++index == commands.size()) past_end = true;
+    }
+    const Eigen::Vector2d left = feet.left.head<2>(), right = feet.right.head<2>();
+    if (past_end) {
+      s.polygon = HalfPlanes::of(SupportRegion::hull_of_soles(left, right, sole));
+      s.zmp_reference = last_reference;
+      s.velocity_reference.setZero();
+      continue;
+    }
+    const StepCommand& c = commands[index];
+    const DesiredZmpEnds ends = desired_zmp_ends(c, feet);
+    const bool same_support_again = index == 0 ? first_in_single_support
+                                               : c.foot != StepFoot::Stay && commands[index - 1].foot == c.foot;
+    const double double_support = same_support_again ? 0.0 : double_support_share * c.T;
+    const double into = s.time - begin;
+    if (c.foot != StepFoot::Stay && into >= double_support - kBoundary) {
+      s.polygon = HalfPlanes::of(SupportRegion::sole(feet.of(other_foot(c.foot)).head<2>(), sole));
+      s.zmp_reference = ends.end;
+    } else {
+      s.polygon = HalfPlanes::of(SupportRegion::hull_of_soles(left, right, sole));
+      const double u = c.foot == StepFoot::Stay ? 1.0 : std::min(1.0, into / double_support);
+      s.zmp_reference = ends.start + u * (ends.end - ends.start);
+    }
+    s.velocity_reference.setZero();
+    if (c.foot != StepFoot::Stay) s.velocity_reference = (midpoint(feet_after(c, feet)) - midpoint(feet)) / c.T;
+  }
+}
+
+}  // namespace pedilab
