@@ -6,3 +6,4 @@ pedilab_test(mpc_tests
   mpc_planner_test.cpp
 )
 target_link_libraries(mpc_tests PRIVATE PkgConfig::IPOPT)
+pedilab_bench_sources(mpc_bench.cpp)
