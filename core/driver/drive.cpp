@@ -75,6 +75,9 @@ struct OnlineSource final : Drive::Source {
     const Feet& planned = k == 0 ? initial_.feet : plans_[k - 1].feet_end;
     state.feet.left << m.left.sole_centre.head<2>(), planned.left.z();
     state.feet.right << m.right.sole_centre.head<2>(), planned.right.z();
+    // The acceleration is the controller's own state, as a real robot's planner keeps it: the
+    // previous plan's at its end (the measured one is a second difference of noisy positions).
+    if (k > 0) state.com_acceleration = plans_[k - 1].end_state().com_acceleration;
     const auto start = Clock::now();
     try {
       planner_.plan({state, commands_.subspan(k)}, workspace_, plans_[k]);
