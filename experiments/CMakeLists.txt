@@ -24,6 +24,13 @@ add_library(pedilab_experiments
   run/progress.cpp
   run/report_columns.cpp
   run/stage.cpp
+  run/robustness/fall_statistics.cpp
+  run/robustness/robustness_report.cpp
+  run/robustness/robustness_run.cpp
+  run/robustness/robustness_spec.cpp
+  run/robustness/trial_conditions.cpp
+  run/robustness/trial_draw.cpp
+  run/robustness/trial_runner.cpp
   run/study_spec.cpp
   run/point_pool.cpp
   run/figures/whole_body_figures.cpp

@@ -17,6 +17,8 @@
 #include "experiments/run/executor.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
 #include "experiments/run/report_columns.hpp"
+#include "experiments/run/robustness/robustness_report.hpp"
+#include "experiments/run/robustness/robustness_run.hpp"
 #include "experiments/run/study/study_analysis.hpp"
 #include "experiments/run/study/study_objective.hpp"
 #include "experiments/run/study/study_run.hpp"
@@ -160,6 +162,15 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     return kExitFailure;
   }
   if (progress) progress->finish();
+  std::optional<RobustnessTables> robustness;
+  if (spec.robustness) {
+    try {
+      robustness = run_robustness(spec, context, settings.robot, o.out, threads_per_rank, mpi, spec.text);
+    } catch (const std::exception& e) {
+      err << "pedilab run: rank " << mpi.rank() << ": robustness: " << e.what() << '\n';
+      return kExitFailure;
+    }
+  }
   if (!root) return kExitOk;
 
   try {
@@ -188,6 +199,10 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     FigureContext figure_context{&spec, &context, settings.planner, settings.robot, o.out};
     for (const auto& [name, figure] : spec.figures) {
       FigureSection section = figure_makers().at(name)(figure, figure_context);
+      report.sections.push_back({section.title, std::move(section.body)});
+    }
+    if (robustness) {
+      FigureSection section = report_robustness(*spec.robustness, *robustness, o.out);
       report.sections.push_back({section.title, std::move(section.body)});
     }
     if (spec.study) {

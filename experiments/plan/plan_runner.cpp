@@ -8,6 +8,14 @@
 
 namespace pedilab {
 
+std::vector<int> PlanRun::unsolved() const {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < plans.size(); ++k) {
+    if (plans[k].diagnostics.status != SolveStatus::Solved) out.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+
 PlanRun run_plan(const std::string& planner_name, const Planner& planner, PlannerWorkspace& workspace,
                  const Scenario& scenario) {
   PlanRun run;

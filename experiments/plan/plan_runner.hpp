@@ -15,6 +15,10 @@ struct PlanRun {
   std::string planner;
   std::vector<IntervalPlan> plans;
   std::vector<double> plan_seconds;  // wall time of each interval's plan() call
+
+  // The intervals whose solver did not report Solved: such a plan is never driven or checked as
+  // if it were valid.
+  std::vector<int> unsolved() const;
 };
 
 // Throws InvalidCommand (with the step index in its message) or NumericalError.

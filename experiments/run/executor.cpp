@@ -83,9 +83,23 @@ int thread_count(int requested) {
 
 void run_points(const EvaluationContext& context, const std::vector<ExperimentPoint>& pending,
                 int threads, const MpiSession& mpi, Journal* journal, Progress* progress) {
-  std::vector<const ExperimentPoint*> mine;
-  for (std::size_t i = 0; i < pending.size(); ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(mpi.size())) == mpi.rank()) mine.push_back(&pending[i]);
+  struct PointWorker final : JobWorker {
+    PointWorker(const EvaluationContext& context, const std::vector<ExperimentPoint>& points)
+        : evaluator(context), points(points) {}
+    std::vector<std::string> run(std::size_t index) override { return evaluator.evaluate(points[index]); }
+    PointEvaluator evaluator;
+    const std::vector<ExperimentPoint>& points;
+  };
+  std::vector<std::string> keys;
+  for (const ExperimentPoint& p : pending) keys.push_back(p.key);
+  run_jobs(keys, [&] { return std::make_unique<PointWorker>(context, pending); }, threads, mpi, journal, progress);
+}
+
+void run_jobs(const std::vector<std::string>& keys, const WorkerFactory& make_worker, int threads,
+              const MpiSession& mpi, Journal* journal, Progress* progress) {
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(mpi.size())) == mpi.rank()) mine.push_back(i);
   }
   const int workers = std::max(1, std::min<int>(threads, static_cast<int>(mine.size())));
   RowQueue queue;
@@ -95,9 +109,9 @@ void run_points(const EvaluationContext& context, const std::vector<ExperimentPo
   for (int w = 0; w < (mine.empty() ? 0 : workers); ++w) {
     pool.emplace_back([&] {
       try {
-        PointEvaluator evaluator(context);
+        const std::unique_ptr<JobWorker> worker = make_worker();
         for (std::size_t i = next++; i < mine.size() && !stop; i = next++) {
-          queue.push(mine[i]->key, evaluator.evaluate(*mine[i]));
+          queue.push(keys[mine[i]], worker->run(mine[i]));
         }
       } catch (...) {
         queue.fail(std::current_exception());

@@ -1,9 +1,11 @@
 #pragma once
-// Runs experiment points on all cores (each thread its own workspaces) and, under mpirun, across
-// ranks: rank r takes every size-th pending point, rows travel to rank 0, which appends each to
-// the journal as it arrives.
+// Runs jobs (experiment points, robustness trials) on all cores (each thread its own worker and
+// workspaces) and, under mpirun, across ranks: rank r takes every size-th pending job, rows
+// travel to rank 0, which appends each to the journal as it arrives.
 
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "experiments/run/journal.hpp"
@@ -13,8 +15,20 @@
 
 namespace pedilab {
 
-// `pending`: the points not in the journal, identical on every rank. On rank 0 `journal` and
+// One thread's worker: evaluates job `index` of the pending list into its formatted cells.
+class JobWorker {
+ public:
+  virtual ~JobWorker() = default;
+  virtual std::vector<std::string> run(std::size_t index) = 0;
+};
+using WorkerFactory = std::function<std::unique_ptr<JobWorker>()>;
+
+// `keys`: the journal keys of the pending jobs, identical on every rank. On rank 0 `journal` and
 // `progress` are used; on the other ranks they may be null.
+void run_jobs(const std::vector<std::string>& keys, const WorkerFactory& make_worker, int threads,
+              const MpiSession& mpi, Journal* journal, Progress* progress);
+
+// The experiment's points: run_jobs with a PointEvaluator per thread.
 void run_points(const EvaluationContext& context, const std::vector<ExperimentPoint>& pending,
                 int threads, const MpiSession& mpi, Journal* journal, Progress* progress);
 

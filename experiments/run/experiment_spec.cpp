@@ -205,7 +205,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     spec.text = ss.str();
   }
   r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "dt", "robot", "threads",
-                          "variations", "figures", "study"});
+                          "variations", "figures", "study", "robustness"});
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
 
@@ -301,6 +301,9 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   }
 
   if (auto study = r.optional(root, "", "study")) spec.study = read_study(r, *study, spec, registries);
+  if (auto robustness = r.optional(root, "", "robustness")) {
+    spec.robustness = read_robustness(r, *robustness, spec, registries);
+  }
   return spec;
 }
 

@@ -26,6 +26,7 @@
 //     fig14: {planner: bcr, scenario: walk-forward}
 //     fig16: {planner: bcr, scenario: walk-forward, beta: [0.5, 0.6, ...]}
 //   study: {...}                              # optional, see study_spec.hpp
+//   robustness: {...}                         # optional, see robustness/robustness_spec.hpp
 //
 // Errors are ConfigError `file:line: key: reason`.
 
@@ -36,6 +37,7 @@
 #include <vector>
 
 #include "core/planning/options.hpp"
+#include "experiments/run/robustness/robustness_spec.hpp"
 #include "experiments/run/study_spec.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -96,6 +98,7 @@ struct ExperimentSpec {
   // Registered planners named by figures or the study but not among `planners` (default options).
   std::vector<PlannerVariant> extra_planners;
   std::optional<StudySpec> study;
+  std::optional<RobustnessSpec> robustness;
 
   const Scenario& scenario_named(const std::string& name) const;
   // A variant of `planners`, or else a registered planner with its defaults (figures and studies

@@ -1,0 +1,28 @@
+#include "experiments/run/robustness/fall_statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pedilab {
+
+std::pair<double, double> wilson_interval(int successes, int trials, double z) {
+  if (trials <= 0) return {0.0, 1.0};
+  const double n = trials, p = successes / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+double mcnemar_exact_p(int a_only, int b_only) {
+  const int n = a_only + b_only;
+  if (n == 0) return 1.0;
+  const int k = std::min(a_only, b_only);
+  // 2 P(X <= k), X ~ Binomial(n, 1/2), summed in logs (n may be large).
+  double tail = 0.0;
+  for (int i = 0; i <= k; ++i) {
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * std::log(2.0));
+  }
+  return std::min(1.0, 2.0 * tail);
+}
+
+}  // namespace pedilab

@@ -1,0 +1,16 @@
+#pragma once
+// Fall rates as statistics: the Wilson score interval of a binomial proportion, and the exact
+// McNemar test of two planners on the same (paired) trials.
+
+#include <utility>
+
+namespace pedilab {
+
+// Wilson's 95 % (z = 1.96) score interval for `successes` of `trials`; {0, 1} for no trials.
+std::pair<double, double> wilson_interval(int successes, int trials, double z = 1.959963984540054);
+
+// Two-sided exact McNemar p-value: `a_only` trials where only the first fell, `b_only` where only
+// the second did (the concordant pairs carry no information). 1 when there is no discordant pair.
+double mcnemar_exact_p(int a_only, int b_only);
+
+}  // namespace pedilab

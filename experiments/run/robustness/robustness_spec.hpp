@@ -1,0 +1,84 @@
+#pragma once
+// The `robustness:` section of an experiment file: randomised trials of driving the robot, the
+// same disturbances for every planner (paired), per planner x scenario x mode.
+//
+//   robustness:
+//     trials: 200                  # per planner x scenario x mode
+//     seed: 7
+//     modes: [playback, online]
+//     planners: [bcr, mpc]         # optional: the experiment's planners that are not cross-checks
+//     scenarios: [walk-forward]    # optional: the experiment's scenarios
+//     estimator: simulator         # optional: simulator (truth) or kinematic (encoders + IMU)
+//     push:                        # one push per trial, on the trunk
+//       impulse: [0.0, 3.0]        # N s, uniform
+//       duration: 0.1              # s (force = impulse / duration)
+//       direction_deg: [0, 360]    # horizontal direction, uniform
+//       time: [0.5, 0.9]           # share of the scenario's duration, uniform
+//     perturb:                     # all optional; each drawn per trial
+//       mass_scale: 0.1            # every link mass x U[1 - 0.1, 1 + 0.1] (inertia scaled alike)
+//       trunk_com_offset: 0.005    # m, uniform in a horizontal disc
+//       friction: [0.6, 1.0]       # floor-sole friction, uniform
+//       servo_gain_scale: 0.2      # kp and kd x U[1 - 0.2, 1 + 0.2]
+//       latency: [0.0, 0.002]      # s, delay of the joint references
+//       com_noise: 0.001           # m, sd of the measured COM position given to online replanning
+//     capacity:                    # optional: the largest push the robot survives, by bisection
+//       directions: 8
+//       tolerance: 0.1             # N s
+//       time: 0.6                  # share of the duration
+//       max_impulse: 20            # N s, optional: the bracket's upper end
+//
+// A number where a range is allowed means a fixed value ([v, v]).
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/config/yaml_reader.hpp"
+
+namespace pedilab {
+
+struct ExperimentSpec;
+struct Registries;
+
+using UniformRange = std::pair<double, double>;  // lower <= upper
+
+struct PushDistribution {
+  UniformRange impulse{0.0, 0.0};        // [N s]
+  double duration = 0.1;                 // [s]
+  UniformRange direction_deg{0.0, 360.0};
+  UniformRange time_share{0.5, 0.9};     // of the scenario's duration
+};
+
+struct PerturbationDistribution {
+  double mass_scale = 0.0;               // half-width of the factor's range
+  double trunk_com_offset = 0.0;         // [m] disc radius
+  std::optional<UniformRange> friction;  // empty: the robot's own
+  double servo_gain_scale = 0.0;         // half-width
+  UniformRange latency{0.0, 0.0};        // [s]
+  double com_noise = 0.0;                // [m] sd
+};
+
+struct CapacitySpec {
+  int directions = 8;
+  double tolerance = 0.1;   // [N s]
+  double time_share = 0.6;
+  double max_impulse = 20.0;  // [N s]
+};
+
+struct RobustnessSpec {
+  int trials = 0;
+  unsigned seed = 0;
+  std::vector<std::string> modes;      // "playback", "online"
+  std::vector<std::string> planners;   // variant names
+  std::vector<std::string> scenarios;  // scenario names
+  std::string estimator = "simulator";
+  PushDistribution push;
+  PerturbationDistribution perturb;
+  std::optional<CapacitySpec> capacity;
+};
+
+RobustnessSpec read_robustness(const YamlReader& reader, const YAML::Node& node, const ExperimentSpec& spec,
+                               const Registries& registries);
+
+}  // namespace pedilab

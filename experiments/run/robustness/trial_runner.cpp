@@ -1,0 +1,169 @@
+#include "experiments/run/robustness/trial_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "core/driver/drive_metrics.hpp"
+#include "experiments/run/robustness/trial_conditions.hpp"
+#include "experiments/run/stage.hpp"
+
+namespace pedilab {
+
+namespace {
+
+std::string cell(double v) { return format_cell(Cell(v)); }
+
+// How a trial ended: the robot standing at the end ("completed"), or why not.
+bool stood(const DriveResult& r) { return r.end == DriveEnd::Completed; }
+
+}  // namespace
+
+const std::vector<std::string>& trial_columns() {
+  static const std::vector<std::string> columns{
+      "planner", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration", "mass_scale_min",
+      "mass_scale_max", "total_mass_scale", "trunk_com_offset_x", "trunk_com_offset_y", "friction", "servo_gain_scale",
+      "latency", "com_noise", "estimator", "end", "fell", "fall_time", "fall_cause", "com_error_max", "com_error_rms",
+      "zmp_error_rms", "zmp_margin_min", "foot_slip_max", "torque_ratio_max", "trial_us"};
+  return columns;
+}
+
+const std::vector<std::string>& capacity_columns() {
+  static const std::vector<std::string> columns{"planner", "scenario", "mode", "direction_deg", "impulse_max",
+                                                "survived_max", "drives", "capacity_us"};
+  return columns;
+}
+
+TrialRunner::TrialRunner(const EvaluationContext& context, std::shared_ptr<const RobotModel> model)
+    : context_(context), model_(model), sim_(model) {}
+
+int TrialRunner::bodies() const { return sim_.robot.mj_model()->nbody; }
+
+double TrialRunner::duration(const std::string& scenario) const {
+  double t = 0.0;
+  for (const StepCommand& c : context_.spec->scenario_named(scenario).steps) t += c.T;
+  return t;
+}
+
+PlannerWorkspace& TrialRunner::workspace(const std::string& planner) {
+  auto& ws = workspaces_[planner];
+  if (!ws) ws = context_.variant_planner(planner).make_workspace();
+  return *ws;
+}
+
+const PlanRun& TrialRunner::playback_plan(const TrialCase& c) {
+  const std::string key = c.planner + "|" + c.scenario;
+  auto found = plans_.find(key);
+  if (found == plans_.end()) {
+    found = plans_.emplace(key, run_plan(c.planner, context_.variant_planner(c.planner), workspace(c.planner),
+                                         context_.spec->scenario_named(c.scenario)))
+                .first;
+  }
+  return found->second;
+}
+
+const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push>& pushes, const TrialDraw* draw) {
+  DriveSettings settings;
+  settings.pushes = pushes;
+  apply_trial_conditions(draw, context_.spec->robustness->estimator, sim_, settings);
+  if (c.mode == DriveMode::Playback) return sim_.drive.playback(playback_plan(c).plans, settings);
+  const Scenario& scenario = context_.spec->scenario_named(c.scenario);
+  return sim_.drive.online(context_.variant_planner(c.planner), workspace(c.planner), scenario.initial, scenario.steps,
+                           settings);
+}
+
+std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialDraw& draw) {
+  const auto start = std::chrono::steady_clock::now();
+  const double push_time = draw.push_time_share * duration(c.scenario);
+  std::vector<std::string> cells{c.planner, c.scenario, to_string(c.mode), std::to_string(draw.trial),
+                                 cell(draw.impulse), cell(draw.direction_deg), cell(push_time), cell(draw.push_duration)};
+  double lo = 1e300, hi = 0.0, mass = 0.0, scaled = 0.0;
+  const mjModel* m = sim_.robot.mj_model();
+  for (int b = 1; b < m->nbody; ++b) {  // the world body carries no mass
+    lo = std::min(lo, draw.mass_scales[static_cast<std::size_t>(b)]);
+    hi = std::max(hi, draw.mass_scales[static_cast<std::size_t>(b)]);
+    mass += model_->mj()->body_mass[b];
+    scaled += model_->mj()->body_mass[b] * draw.mass_scales[static_cast<std::size_t>(b)];
+  }
+  for (double v : {lo, hi, scaled / mass, draw.trunk_com_offset.x(), draw.trunk_com_offset.y(), draw.friction,
+                   draw.servo_gain_scale, draw.latency, draw.com_noise}) {
+    cells.push_back(cell(v));
+  }
+  cells.push_back(context_.spec->robustness->estimator);
+  const std::vector<Push> pushes{Push{push_time, draw.push_duration, draw.push_force()}};
+  try {
+    if (c.mode == DriveMode::Playback && !playback_plan(c).unsolved().empty()) {
+      // A plan whose solver did not converge is never played back as if it were valid.
+      cells.push_back(fmt::format("unsolved: interval {}", playback_plan(c).unsolved().front()));
+      cells.resize(trial_columns().size() - 1);
+    } else {
+      const DriveResult& r = drive(c, pushes, &draw);
+      const DriveMetrics dm = measure_drive(*model_, r, sim_.robot.contact_threshold());
+      cells.push_back(to_string(r.end));
+      cells.push_back(r.fell() ? "1" : "0");
+      cells.push_back(r.fall ? cell(r.fall->time) : "");
+      cells.push_back(r.fall ? to_string(r.fall->cause) : "");
+      for (double v : {dm.com_error_max, dm.com_error_rms, dm.zmp_error_rms, dm.zmp_margin_min, dm.foot_slip_max,
+                       dm.torque_ratio_max}) {
+        cells.push_back(cell(v));
+      }
+    }
+  } catch (const InvalidCommand& e) {  // the scenario cannot be planned: the trial's result
+    cells.push_back(std::string("plan_failed: ") + e.what());
+    cells.resize(trial_columns().size() - 1);
+  } catch (const NumericalError& e) {
+    cells.push_back(std::string("plan_failed: ") + e.what());
+    cells.resize(trial_columns().size() - 1);
+  } catch (const SimulationDiverged& e) {
+    cells.push_back(std::string("diverged: ") + e.what());
+    cells.resize(trial_columns().size() - 1);
+  }
+  cells.push_back(cell(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count()));
+  return cells;
+}
+
+std::vector<std::string> TrialRunner::run_capacity(const TrialCase& c, double direction_deg) {
+  const auto start = std::chrono::steady_clock::now();
+  const CapacitySpec& cap = *context_.spec->robustness->capacity;
+  const double duration_s = context_.spec->robustness->push.duration;
+  const double push_time = cap.time_share * duration(c.scenario);
+  const double a = direction_deg * std::numbers::pi / 180.0;
+  int drives = 0;
+  const auto survives = [&](double impulse) {
+    ++drives;
+    const std::vector<Push> pushes{
+        Push{push_time, duration_s, impulse / duration_s * Eigen::Vector2d(std::cos(a), std::sin(a))}};
+    try {
+      return stood(drive(c, pushes, nullptr));
+    } catch (const SimulationDiverged&) {
+      return false;
+    }
+  };
+  std::vector<std::string> cells{c.planner, c.scenario, to_string(c.mode), cell(direction_deg)};
+  bool plannable = true;
+  try {
+    plannable = c.mode == DriveMode::Online || playback_plan(c).unsolved().empty();
+  } catch (const std::exception&) {  // InvalidCommand, NumericalError
+    plannable = false;
+  }
+  if (!plannable) {
+    cells.insert(cells.end(), {"", "", "0"});  // nothing valid to push
+  } else if (!survives(0.0)) {
+    cells.insert(cells.end(), {"0", "0", std::to_string(drives)});  // it does not stand unpushed
+  } else if (survives(cap.max_impulse)) {
+    cells.insert(cells.end(), {cell(cap.max_impulse), "1", std::to_string(drives)});
+  } else {
+    double lo = 0.0, hi = cap.max_impulse;  // survives lo, falls at hi
+    while (hi - lo > cap.tolerance) {
+      const double mid = 0.5 * (lo + hi);
+      (survives(mid) ? lo : hi) = mid;
+    }
+    cells.insert(cells.end(), {cell(lo), "0", std::to_string(drives)});
+  }
+  cells.push_back(cell(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count()));
+  return cells;
+}
+
+}  // namespace pedilab
