@@ -10,17 +10,28 @@ std::pair<double, double> wilson_interval(int successes, int trials, double z) {
   const double n = trials, p = successes / n, z2 = z * z;
   const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
   const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // The interval's ends at 0 or n successes are exactly 0 and 1 (rounding would leave 1e-18).
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == trials ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double mcnemar_exact_p(int a_only, int b_only) {
   const int n = a_only + b_only;
   if (n == 0) return 1.0;
   const int k = std::min(a_only, b_only);
-  // 2 P(X <= k), X ~ Binomial(n, 1/2), summed in logs (n may be large).
+  // 2 P(X <= k), X ~ Binomial(n, 1/2): exact binomial coefficients while 2^-n is representable,
+  // in logs beyond.
   double tail = 0.0;
-  for (int i = 0; i <= k; ++i) {
-    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * std::log(2.0));
+  if (n <= 1000) {
+    double coefficient = 1.0;
+    for (int i = 0; i <= k; ++i) {
+      if (i > 0) coefficient = coefficient * (n - i + 1) / i;
+      tail += coefficient;
+    }
+    tail = std::ldexp(tail, -n);
+  } else {
+    for (int i = 0; i <= k; ++i) {
+      tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * std::log(2.0));
+    }
   }
   return std::min(1.0, 2.0 * tail);
 }
