@@ -2,5 +2,6 @@ target_sources(pedilab_core PRIVATE
   axis_trajectory.cpp
   boundary_map.cpp
   interval_problem_check.cpp
+  polynomial_entry.cpp
   relaxed_problem.cpp
 )

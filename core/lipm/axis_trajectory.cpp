@@ -1,5 +1,7 @@
 #include "core/lipm/axis_trajectory.hpp"
 
+#include "core/lipm/polynomial_entry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -127,7 +129,11 @@ std::optional<double> AxisTrajectory::first_entry(const Range& range) const {
       }
       continue;
     }
-    // General piece: scan, then bisect the first sign change of the inside test.
+    if (piece.exp_amplitude == 0.0) {  // a cubic ZMP: exact, without exp() (core/lipm/polynomial_entry)
+      if (auto tau = polynomial_first_entry(piece.zmp_poly, length, range)) return piece.t0 + *tau;
+      continue;
+    }
+    // A cubic plus an exponential: scan, then bisect the first sign change of the inside test.
     constexpr int kScan = 64;
     double previous = 0.0;
     for (int k = 1; k <= kScan; ++k) {

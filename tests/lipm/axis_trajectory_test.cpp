@@ -62,7 +62,7 @@ TEST(AxisTrajectory, FirstEntryOfTheExponentialZmpIsAnalytic) {
   EXPECT_EQ(*trajectory.first_entry(Range{0.0, 0.1}), 0.0);
 }
 
-TEST(AxisTrajectory, FirstEntryOfAPolynomialPieceIsBisected) {
+TEST(AxisTrajectory, FirstEntryOfAPolynomialPieceIsExact) {
   AxisTrajectory trajectory;
   trajectory.reset(5.0, 1.0);
   trajectory.add_piece(AxisTrajectory::piece_from_state(5.0, 0.0, 0.0, 0.0, {0.0, 1.0, 0.0, 0.0}));
