@@ -111,7 +111,7 @@ class OptionsSchema {
   }
   template <class Access>
   OptionsSchema& flag(std::string key, Access access, std::string doc) {
-    OptionRange range{.lower = 0.0, .upper = 1.0, .doc = std::move(doc)};
+    OptionRange range{.lower = 0.0, .upper = 1.0, .unit = "", .doc = std::move(doc)};
     return add<bool>(std::move(key), OptionKind::Flag, access, std::move(range));
   }
 
