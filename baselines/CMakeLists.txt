@@ -11,6 +11,10 @@ add_library(pedilab_baselines
   ceres/ceres_status.cpp
   ceres/ceres_interval_solver.cpp
   ceres/ceres_spline_planner.cpp
+  dcm/dcm_blend.cpp
+  dcm/dcm_options.cpp
+  dcm/dcm_planner.cpp
+  dcm/dcm_reference.cpp
   common/support_boxes.cpp
   ipopt/ipopt_spline_planner.cpp
   nlopt/nlopt_spline_planner.cpp

@@ -4,6 +4,8 @@
 
 #include "baselines/ceres/ceres_interval_solver.hpp"
 #include "baselines/ceres/ceres_spline_planner.hpp"
+#include "baselines/dcm/dcm_options.hpp"
+#include "baselines/dcm/dcm_planner.hpp"
 #include "baselines/ipopt/ipopt_interval_solver.hpp"
 #include "baselines/ipopt/ipopt_spline_planner.hpp"
 #include "baselines/nlopt/nlopt_interval_solver.hpp"
@@ -87,6 +89,16 @@ void register_baseline_planners(Registries& registries) {
   preview.allocation_free_when_warm = true;
   planners.add({"preview", "Kajita 2003 ZMP preview control, cart-table, dt 5 ms, preview 1.6 s", preview,
                 preview_options_schema().descriptors(), typed_factory<PreviewPlanner>(preview_options_schema())});
+
+  // ---- dcm: divergent component of motion (baselines/dcm) ----
+  PlannerTraits dcm;
+  dcm.family = PlannerFamily::Dcm;
+  dcm.reference = "Englsberger et al. 2015, DCM with continuous double support (IROS 2014); planar (eCMP = VRP = "
+                  "ZMP, the LIPM height constant per interval), the double support at each interval's start, the "
+                  "queue's final stop settling the COM; no ZMP constraint";
+  dcm.allocation_free_when_warm = true;
+  planners.add({"dcm", "Englsberger 2015 DCM: VRP at the sole centres, end-of-step DCMs backwards, cubic DCM blends",
+                dcm, dcm_options_schema().descriptors(), typed_factory<DcmPlanner>(dcm_options_schema())});
 }
 
 }  // namespace pedilab

@@ -4,6 +4,7 @@ pedilab_test(baselines_tests
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   box_qp_test.cpp
   cross_check_solver_test.cpp
+  dcm_test.cpp
   equality_qp_test.cpp
   preview_test.cpp
   spline_planner_test.cpp
