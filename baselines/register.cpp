@@ -94,8 +94,8 @@ void register_baseline_planners(Registries& registries) {
   PlannerTraits dcm;
   dcm.family = PlannerFamily::Dcm;
   dcm.reference = "Englsberger et al. 2015, DCM with continuous double support (IROS 2014); planar (eCMP = VRP = "
-                  "ZMP, the LIPM height constant per interval), the double support at each interval's start, the "
-                  "queue's final stop settling the COM; no ZMP constraint";
+                  "ZMP, the LIPM height constant per interval), the double support at each interval's start; no "
+                  "ZMP constraint";
   dcm.allocation_free_when_warm = true;
   planners.add({"dcm", "Englsberger 2015 DCM: VRP at the sole centres, end-of-step DCMs backwards, cubic DCM blends",
                 dcm, dcm_options_schema().descriptors(), typed_factory<DcmPlanner>(dcm_options_schema())});

@@ -20,9 +20,13 @@ struct DcmOptions {
   // 0: the sole centre, the most margin on every side.
   double vrp_offset_x = 0.0;
   // The queue's final S interval brings the COM itself to rest on its target (one cubic VRP meets
-  // x(T), x'(T) and the VRP at T) instead of only the DCM: the shipped stops last 0.2-0.4 s, under
-  // three of the COM's time constants 1/w = 0.17 s, and without it walk-long ends at 6 cm/s.
-  bool final_settling = true;
+  // x(T), x'(T) and the VRP at T), not only the DCM, behind which the COM otherwise converges (the
+  // shipped stops last 0.2-0.4 s, under three time constants 1/w = 0.17 s: walk-long's plan ends
+  // 10 mm short, at 6 cm/s). Off: on the robot the settle costs a VRP swing of 9.5 cm in side-step's
+  // 0.4 s stop, which replanned online from the measured state left the support hull by 4.4 mm, and
+  // the driven COM error was equal or larger in every shipped scenario and mode (side-step online
+  // 10.1 mm against 2.6, walk-long online 3.2 against 1.9); the plans' checks are the same.
+  bool final_settling = false;
 };
 
 // Keys, ranges and documentation of DcmOptions (the defaults are the struct's).

@@ -8,7 +8,8 @@
 //     sole centres (S: the COM target, at rest), end-of-step DCMs backwards from the last one;
 //   - L/R: over share * T a cubic Hermite DCM blend (dcm_blend.hpp) from the actual DCM and ZMP at
 //     t = 0 to the single-support exponential, then the constant VRP to the end-of-step DCM;
-//   - S: the blend to the target at rest over T; the queue's final S settles the COM as well;
+//   - S: the blend to the target at rest over T (option final_settling: the queue's final S
+//     brings the COM to rest there too, otherwise it converges behind the DCM);
 //   - the COM: the exact LIPM response to that VRP from the exact initial state, piece by piece
 //     (piece_from_state), so x'' = w^2 (x - zmp) holds exactly and the state is continuous.
 // This interval's part only: the planner is called again for the next one, from the state reached.

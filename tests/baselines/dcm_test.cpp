@@ -124,8 +124,10 @@ TEST(Dcm, TheDcmReachesTheFinalVrpAndTheComConverges) {
   EXPECT_LT(previous_gap, 1e-5);
   EXPECT_GT(previous_gap, 0.0);  // converging, not arrived: that is what settling adds
 
-  // With settling (the default) the final stop ends with the COM itself at rest on the target.
-  const std::vector<IntervalPlan> settled = plan_walk(test::forward_walk());
+  // With settling the final stop ends with the COM itself at rest on the target.
+  DcmOptions settling;
+  settling.final_settling = true;
+  const std::vector<IntervalPlan> settled = plan_walk(test::forward_walk(), settling);
   const IntervalPlan& last = settled.back();
   EXPECT_STREQ(last.diagnostics.detail, "DCM, final stop settled (closed form)");
   for (std::size_t a = 0; a < 2; ++a) {
@@ -205,15 +207,23 @@ TEST(Dcm, TheComIsTheExactLipmResponseToThePlannedVrp) {
 }
 
 TEST(Dcm, AnSIntervalEndsAtItsTargetAtRest) {
-  // start-stop opens with a 0.3 s stop at (0, 0) from standing and closes with one at (0.06, 0).
+  // start-stop opens with a 0.3 s stop at (0, 0) from standing and closes with one at (0.06, 0):
+  // both end with the DCM and the VRP on the target, the DCM at rest; with final settling the
+  // closing one ends with the COM itself at rest there.
   const Scenario scenario = test::shipped_scenario("start-stop");
   const std::vector<IntervalPlan> plans = plan_walk(scenario.steps, DcmOptions{}, scenario.initial);
-  const IntervalPlan& opening = plans.front();
-  for (int a = 0; a < 2; ++a) {
-    EXPECT_NEAR(dcm_at(opening, a, opening.T).dcm, 0.0, 1e-15);
-    EXPECT_NEAR(dcm_at(opening, a, opening.T).velocity, 0.0, 1e-15);
+  for (const IntervalPlan* stop : {&plans.front(), &plans.back()}) {
+    const Eigen::Vector2d target = stop->command.target.head<2>();
+    for (int a = 0; a < 2; ++a) {
+      EXPECT_NEAR(dcm_at(*stop, a, stop->T).dcm, target(a), 1e-12);
+      EXPECT_NEAR(dcm_at(*stop, a, stop->T).velocity, 0.0, 1e-11);
+      EXPECT_NEAR(stop->axes[static_cast<std::size_t>(a)].trajectory.zmp(stop->T), target(a), 1e-12);
+    }
   }
-  const IntervalPlan& closing = plans.back();  // the final stop, settled
+  EXPECT_GT(std::abs(plans.back().axes[1].planned.velocity_end), 0.01);  // the COM still converging
+  DcmOptions settling;
+  settling.final_settling = true;
+  const IntervalPlan closing = plan_walk(scenario.steps, settling, scenario.initial).back();
   EXPECT_NEAR(closing.axes[0].planned.com_end, 0.06, 1e-12);
   EXPECT_NEAR(closing.axes[1].planned.com_end, 0.0, 1e-12);
   EXPECT_NEAR(closing.axes[0].planned.velocity_end, 0.0, 1e-12);
@@ -251,7 +261,7 @@ TEST(Dcm, OptionsSetTheBlendTheSupportVrpAndTheSettling) {
   DcmOptions options;
   options.double_support_share = 0.4;
   options.vrp_offset_x = 0.01;
-  options.final_settling = false;
+  options.final_settling = true;
   const std::vector<IntervalPlan> plans = plan_walk(test::forward_walk(), options);
   const IntervalPlan& step = plans[1];  // R kicks, the left sole supports
   for (std::size_t a = 0; a < 2; ++a) {
@@ -260,8 +270,9 @@ TEST(Dcm, OptionsSetTheBlendTheSupportVrpAndTheSettling) {
   }
   EXPECT_EQ(step.axes[0].trajectory.zmp(0.9 * step.T), step.start.feet.left.x() + 0.01);
   EXPECT_EQ(step.axes[1].trajectory.zmp(0.9 * step.T), step.start.feet.left.y());
-  EXPECT_STREQ(plans.back().diagnostics.detail, "DCM (closed form)");
-  EXPECT_EQ(plans.back().axes[0].trajectory.pieces().size(), 1u);
+  EXPECT_STREQ(plans.back().diagnostics.detail, "DCM, final stop settled (closed form)");
+  EXPECT_STREQ(plans[plans.size() - 2].diagnostics.detail, "DCM (closed form)");  // only the final stop
+  EXPECT_STREQ(plan_walk(test::forward_walk()).back().diagnostics.detail, "DCM (closed form)");
 }
 
 TEST(Dcm, RefusesBadLookAheadCommandsAndBadOptions) {
