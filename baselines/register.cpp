@@ -4,6 +4,8 @@
 
 #include "baselines/ceres/ceres_interval_solver.hpp"
 #include "baselines/ceres/ceres_spline_planner.hpp"
+#include "baselines/dcm/dcm_options.hpp"
+#include "baselines/dcm/dcm_planner.hpp"
 #include "baselines/ipopt/ipopt_interval_solver.hpp"
 #include "baselines/ipopt/ipopt_spline_planner.hpp"
 #include "baselines/mpc/mpc_planner.hpp"
@@ -103,6 +105,16 @@ void register_baseline_planners(Registries& registries) {
   mpc.iterations = "active-set iterations (rows added or dropped), summed over the interval's horizon QPs";
   planners.add({"mpc", "linear MPC (Wieber 2006, Herdt 2010), cart-table jerk, 16 x 0.1 s, ZMP in the support polygons",
                 mpc, mpc_options_schema().descriptors(), typed_factory<MpcPlanner>(mpc_options_schema())});
+
+  // ---- dcm: divergent component of motion (baselines/dcm) ----
+  PlannerTraits dcm;
+  dcm.family = PlannerFamily::Dcm;
+  dcm.reference = "Englsberger et al. 2015, DCM with continuous double support (IROS 2014); planar (eCMP = VRP = "
+                  "ZMP, the LIPM height constant per interval), the double support at each interval's start; no "
+                  "ZMP constraint";
+  dcm.allocation_free_when_warm = true;
+  planners.add({"dcm", "Englsberger 2015 DCM: VRP at the sole centres, end-of-step DCMs backwards, cubic DCM blends",
+                dcm, dcm_options_schema().descriptors(), typed_factory<DcmPlanner>(dcm_options_schema())});
 }
 
 }  // namespace pedilab
