@@ -85,10 +85,10 @@ void run_points(const EvaluationContext& context, const std::vector<ExperimentPo
                 int threads, const MpiSession& mpi, Journal* journal, Progress* progress) {
   struct PointWorker final : JobWorker {
     PointWorker(const EvaluationContext& context, const std::vector<ExperimentPoint>& points)
-        : evaluator(context), points(points) {}
-    std::vector<std::string> run(std::size_t index) override { return evaluator.evaluate(points[index]); }
-    PointEvaluator evaluator;
-    const std::vector<ExperimentPoint>& points;
+        : evaluator_(context), points_(points) {}
+    std::vector<std::string> run(std::size_t index) override { return evaluator_.evaluate(points_[index]); }
+    PointEvaluator evaluator_;
+    const std::vector<ExperimentPoint>& points_;
   };
   std::vector<std::string> keys;
   for (const ExperimentPoint& p : pending) keys.push_back(p.key);

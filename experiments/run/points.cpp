@@ -26,7 +26,7 @@ IntervalOverrides merged(IntervalOverrides a, const IntervalOverrides& b) {
 
 std::string ExperimentPoint::planner_instance() const {
   std::string out = planner;
-  for (const auto& [key, value] : options.entries()) out += fmt::format(" {}={}", key, value);
+  for (const auto& [option, value] : options.entries()) out += fmt::format(" {}={}", option, value);
   return out;
 }
 

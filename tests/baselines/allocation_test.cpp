@@ -33,8 +33,8 @@ TEST_P(WarmSolve, AllocatesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, WarmSolve,
-                         ::testing::ValuesIn(test::solvers_where([](const PlannerTraits& t) {
-                           return t.allocation_free_when_warm;
+                         ::testing::ValuesIn(test::solvers_where([](const PlannerTraits& traits) {
+                           return traits.allocation_free_when_warm;
                          })),
                          [](const auto& param_info) { return test::test_name(param_info.param); });
 
@@ -56,8 +56,8 @@ TEST_P(WarmReplan, AllocatesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, WarmReplan,
-                         ::testing::ValuesIn(test::planners_where([](const PlannerTraits& t) {
-                           return t.allocation_free_when_warm;
+                         ::testing::ValuesIn(test::planners_where([](const PlannerTraits& traits) {
+                           return traits.allocation_free_when_warm;
                          })),
                          [](const auto& param_info) { return test::test_name(param_info.param); });
 

@@ -54,8 +54,8 @@ TEST_P(CrossCheckPlan, PlansEveryShippedScenarioAsBcrDoes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, CrossCheckPlan,
-                         ::testing::ValuesIn(test::planners_where([](const PlannerTraits& t) {
-                           return t.agreement_with_bcr.has_value();
+                         ::testing::ValuesIn(test::planners_where([](const PlannerTraits& traits) {
+                           return traits.agreement_with_bcr.has_value();
                          })),
                          [](const auto& param_info) { return test::test_name(param_info.param); });
 

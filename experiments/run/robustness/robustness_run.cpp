@@ -61,12 +61,12 @@ ResultsTable run_table(const std::vector<std::string>& keys,
   const WorkerFactory pending_worker = [&]() -> std::unique_ptr<JobWorker> {
     struct Remap final : JobWorker {
       std::unique_ptr<JobWorker> inner;
-      const std::vector<std::size_t>* map;
-      std::vector<std::string> run(std::size_t i) override { return inner->run((*map)[i]); }
+      const std::vector<std::size_t>* jobs = nullptr;
+      std::vector<std::string> run(std::size_t i) override { return inner->run((*jobs)[i]); }
     };
     auto w = std::make_unique<Remap>();
     w->inner = make_worker();
-    w->map = &pending_jobs;
+    w->jobs = &pending_jobs;
     return w;
   };
   std::unique_ptr<Progress> progress;
@@ -102,14 +102,14 @@ RobustnessTables run_robustness(const ExperimentSpec& spec, const EvaluationCont
   struct TrialWorker final : JobWorker {
     TrialWorker(const EvaluationContext& context, std::shared_ptr<const RobotModel> model,
                 const std::vector<TrialJob>& jobs, const RobustnessSpec& spec, int bodies)
-        : runner(context, std::move(model)), jobs(jobs), spec(spec), bodies(bodies) {}
+        : runner_(context, std::move(model)), jobs_(jobs), spec_(spec), bodies_(bodies) {}
     std::vector<std::string> run(std::size_t i) override {
-      return runner.run_trial(jobs[i].c, draw_trial(spec, jobs[i].trial, bodies));
+      return runner_.run_trial(jobs_[i].c, draw_trial(spec_, jobs_[i].trial, bodies_));
     }
-    TrialRunner runner;
-    const std::vector<TrialJob>& jobs;
-    const RobustnessSpec& spec;
-    int bodies;
+    TrialRunner runner_;
+    const std::vector<TrialJob>& jobs_;
+    const RobustnessSpec& spec_;
+    int bodies_;
   };
   const std::string fingerprint = fingerprint_of(fingerprint_text + "|robustness");
   tables.trials = run_table(trial_keys, trial_columns(), out / "robustness_journal.csv", fingerprint,
@@ -128,10 +128,10 @@ RobustnessTables run_robustness(const ExperimentSpec& spec, const EvaluationCont
     struct CapacityWorker final : JobWorker {
       CapacityWorker(const EvaluationContext& context, std::shared_ptr<const RobotModel> model,
                      const std::vector<TrialJob>& jobs)
-          : runner(context, std::move(model)), jobs(jobs) {}
-      std::vector<std::string> run(std::size_t i) override { return runner.run_capacity(jobs[i].c, jobs[i].direction); }
-      TrialRunner runner;
-      const std::vector<TrialJob>& jobs;
+          : runner_(context, std::move(model)), jobs_(jobs) {}
+      std::vector<std::string> run(std::size_t i) override { return runner_.run_capacity(jobs_[i].c, jobs_[i].direction); }
+      TrialRunner runner_;
+      const std::vector<TrialJob>& jobs_;
     };
     tables.capacity = run_table(keys, capacity_columns(), out / "capacity_journal.csv",
                                 fingerprint_of(fingerprint_text + "|capacity"),
