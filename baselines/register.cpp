@@ -28,14 +28,19 @@ PlannerTraits cross_check(double agreement, bool allocation_free, std::string it
   return t;
 }
 
+// The spline-ZMP QP of baselines/spline, one trait set for every solver of it.
 PlannerTraits spline_nlp(std::string solver, std::string iterations) {
   PlannerTraits t;
   t.family = PlannerFamily::SplineNlp;
   t.reference = "spline-ZMP optimisation with the exact LIPM COM (as in Nishiwaki & Kagami 2002), support polygon "
-                "at samples, the paper's goal terms; " + std::move(solver);
-  // The hull is imposed at 33 samples per interval; between them the ZMP may cross an edge by a
-  // fraction of a millimetre (the cubic's bulge over a quarter segment).
-  t.zmp_constraint = ZmpConstraintTrait{0.0, "", 5e-4};
+                "shrunk by a margin at samples, the paper's goal terms, ZMP centring and smoothness; " +
+                std::move(solver);
+  // The region shrunk by the margin is imposed at 33 samples per interval; between them the ZMP
+  // may cross a shrunk edge by a fraction of a millimetre (the cubic's bulge over a quarter
+  // segment): measured 0.37 mm at most on the shipped scenarios with the defaults, the same for
+  // all four solvers (spline_planner_test, against the region the formulation imposes at each
+  // sample, every 0.1 ms).
+  t.zmp_constraint = ZmpConstraintTrait{SplineZmpOptions{}.support_margin, "support_margin", 5e-4};
   t.iterations = std::move(iterations);
   return t;
 }
@@ -76,9 +81,10 @@ void register_baseline_planners(Registries& registries) {
                 spline_nlp("NLopt SLSQP", "SLSQP objective evaluations"), spline_zmp_options_schema().descriptors(),
                 typed_factory<NloptSplinePlanner>(spline_zmp_options_schema())});
 
-  PlannerTraits ceres = spline_nlp("Ceres bounded least squares, knots boxed in the support", "Ceres trust-region steps");
-  ceres.zmp_constraint->between_samples = 4e-3;  // the knots only are bounded
-  planners.add({"nls-ceres", "spline ZMP as bounded least squares (knots boxed in the support), Ceres", ceres,
+  planners.add({"nls-ceres", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, Ceres in an "
+                "augmented Lagrangian",
+                spline_nlp("Ceres least squares in an augmented Lagrangian",
+                           "Ceres trust-region steps, summed over the augmented-Lagrangian rounds"),
                 spline_zmp_options_schema().descriptors(),
                 typed_factory<CeresSplinePlanner>(spline_zmp_options_schema())});
 

@@ -1,26 +1,71 @@
-// nls-ceres: the spline-ZMP problem with Ceres (see ceres_spline_planner.hpp).
-// What Ceres allocates: the problem and its two residual blocks once per workspace; a subset
-// manifold whenever the set of held knots changes; every Solve() its reduced program, evaluator
-// and dense QR workspace (inside Ceres, not avoidable through its API).
+// nls-ceres: the spline-ZMP problem by Ceres in an augmented Lagrangian (see ceres_spline_planner.hpp).
+// What Ceres allocates: the problem and its three residual blocks once per workspace; every
+// Solve() its reduced program, evaluator and dense QR workspace (inside Ceres, not avoidable
+// through its API).
 #include "baselines/ceres/ceres_spline_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+#include <limits>
 
-#include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <ceres/sized_cost_function.h>
 
 #include "baselines/ceres/ceres_status.hpp"
-#include "baselines/common/solve_outcome.hpp"
 
 namespace pedilab {
 
 namespace {
 
-// Largest |gradient| that still counts as stationary (cost per metre; the cost is ~1e-5..1e-2).
-constexpr double kStationaryGradient = 1e-9;
+// The first penalty relative to the cost's largest curvature, its growth factor and its largest
+// value (beyond it the least squares would lose the goal terms to rounding).
+constexpr double kFirstPenalty = 1e2;
+constexpr double kPenaltyGrowth = 10.0;
+constexpr double kLargestPenalty = 1e8;
+// Armijo's sufficient-decrease share and the shortest step the line search tries.
+constexpr double kSufficientDecrease = 1e-4;
+constexpr double kShortestStep = 1e-10;
+
+using RowVector = Eigen::Matrix<double, kMaxSupportRows, 1>;
+using RowJacobian = Eigen::Matrix<double, kMaxSupportRows, kSplineKnots, Eigen::RowMajor>;
+
+// The multipliers, the penalty and the rows held as residuals in the current Newton step.
+struct PenaltyState {
+  RowVector multipliers = RowVector::Zero();
+  double penalty = 1.0;
+  std::array<bool, kMaxSupportRows> held{};
+
+  // a_i p - b_i + mu_i / rho: the row's max() is active where this is positive.
+  double shifted(const SplineZmpProblem& problem, const SplineVariables& p, int i) const {
+    return problem.support_matrix.row(i).dot(p) - problem.support_bound(i) + multipliers(i) / penalty;
+  }
+  // Holds the rows whose max() is positive at p.
+  void hold_active_rows(const SplineZmpProblem& problem, const SplineVariables& p) {
+    for (int i = 0; i < problem.support_rows; ++i) held[static_cast<std::size_t>(i)] = shifted(problem, p, i) > 0.0;
+  }
+  bool holds_the_active_rows(const SplineZmpProblem& problem, const SplineVariables& p) const {
+    for (int i = 0; i < problem.support_rows; ++i) {
+      if ((shifted(problem, p, i) > 0.0) != held[static_cast<std::size_t>(i)]) return false;
+    }
+    return true;
+  }
+  // phi(p), the augmented Lagrangian up to a constant, and its gradient.
+  double merit(const SplineZmpProblem& problem, const SplineVariables& p) const {
+    double value = problem.cost(p);
+    for (int i = 0; i < problem.support_rows; ++i) {
+      const double s = std::max(0.0, shifted(problem, p, i));
+      value += 0.5 * penalty * s * s;
+    }
+    return value;
+  }
+  void merit_gradient(const SplineZmpProblem& problem, const SplineVariables& p, SplineVariables& g) const {
+    problem.gradient(p, g);
+    for (int i = 0; i < problem.support_rows; ++i) {
+      const double s = std::max(0.0, shifted(problem, p, i));
+      if (s > 0.0) g += penalty * s * problem.support_matrix.row(i).transpose();
+    }
+  }
+};
 
 class AxisResidualCost final : public ceres::SizedCostFunction<kAxisResiduals, kSplineKnots> {
  public:
@@ -41,18 +86,41 @@ class AxisResidualCost final : public ceres::SizedCostFunction<kAxisResiduals, k
   const AxisResiduals& residuals_;
 };
 
+// The held rows' penalty as linear residuals sqrt(rho) (a_i p - b_i + mu_i / rho); the other rows
+// (and those beyond the problem's count) are zero.
+class HeldRowsCost final : public ceres::SizedCostFunction<kMaxSupportRows, kSplineKnots, kSplineKnots> {
+ public:
+  HeldRowsCost(const SplineZmpProblem& problem, const PenaltyState& state) : problem_(problem), state_(state) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    SplineVariables p;
+    p << KnotValues::Map(parameters[0]), KnotValues::Map(parameters[1]);
+    const double root = std::sqrt(state_.penalty);
+    auto r = RowVector::Map(residuals);
+    r.setZero();
+    const bool want_x = jacobians != nullptr && jacobians[0] != nullptr;
+    const bool want_y = jacobians != nullptr && jacobians[1] != nullptr;
+    if (want_x) RowJacobian::Map(jacobians[0]).setZero();
+    if (want_y) RowJacobian::Map(jacobians[1]).setZero();
+    for (int i = 0; i < problem_.support_rows; ++i) {
+      if (!state_.held[static_cast<std::size_t>(i)]) continue;
+      r(i) = root * state_.shifted(problem_, p, i);
+      const auto row = problem_.support_matrix.row(i);
+      if (want_x) RowJacobian::Map(jacobians[0]).row(i) = root * row.head<kSplineKnots>();
+      if (want_y) RowJacobian::Map(jacobians[1]).row(i) = root * row.tail<kSplineKnots>();
+    }
+    return true;
+  }
+
+ private:
+  const SplineZmpProblem& problem_;
+  const PenaltyState& state_;
+};
+
 ceres::Problem::Options borrowed_objects() {
   ceres::Problem::Options options;
   options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   return options;
-}
-
-// The gradient component a knot may still use: zero where it presses against its bound (KKT).
-double free_gradient(double value, double gradient, double lower, double upper) {
-  if (value <= lower && gradient > 0.0) return 0.0;
-  if (value >= upper && gradient < 0.0) return 0.0;
-  return gradient;
 }
 
 }  // namespace
@@ -62,39 +130,21 @@ struct CeresSplineWorkspace::Session {
       : options(ceres_options(settings)),
         x_cost(problem.axes[0]),
         y_cost(problem.axes[1]),
+        rows_cost(problem, state),
         solver_problem(borrowed_objects()) {
     solver_problem.AddResidualBlock(&x_cost, nullptr, block(0));
     solver_problem.AddResidualBlock(&y_cost, nullptr, block(1));
-    held.reserve(kSplineKnots);
+    solver_problem.AddResidualBlock(&rows_cost, nullptr, block(0), block(1));
   }
   double* block(int axis) { return knots.data() + axis * kSplineKnots; }
 
-  // Holds the knots flagged in `hold` of one axis constant, frees the others.
-  void apply_holds(int axis) {
-    held.clear();
-    for (int k = 0; k < kSplineKnots; ++k) {
-      if (hold[static_cast<std::size_t>(axis * kSplineKnots + k)]) held.push_back(k);
-    }
-    double* values = block(axis);
-    solver_problem.SetManifold(values, nullptr);
-    if (held.size() == static_cast<std::size_t>(kSplineKnots)) {
-      solver_problem.SetParameterBlockConstant(values);
-      return;
-    }
-    solver_problem.SetParameterBlockVariable(values);
-    auto& manifold = manifolds[static_cast<std::size_t>(axis)];
-    manifold = held.empty() ? nullptr : std::make_unique<ceres::SubsetManifold>(kSplineKnots, held);
-    solver_problem.SetManifold(values, manifold.get());
-  }
-
   SplineZmpProblem problem;
+  PenaltyState state;
   ceres::Solver::Options options;
   AxisResidualCost x_cost;  // declared before the ceres::Problem that borrows them
   AxisResidualCost y_cost;
-  std::array<std::unique_ptr<ceres::SubsetManifold>, 2> manifolds;
-  std::array<bool, kSplineVariables> hold{};
-  std::vector<int> held;
-  SplineVariables knots = SplineVariables::Zero();
+  HeldRowsCost rows_cost;
+  SplineVariables knots = SplineVariables::Zero();  // Ceres' parameter blocks
   ceres::Problem solver_problem;
 };
 
@@ -107,91 +157,84 @@ std::unique_ptr<CeresSplineWorkspace> CeresSplinePlanner::create_workspace() con
   return workspace;
 }
 
+namespace {
+
+struct RoundResult {
+  SolveStatus status = SolveStatus::Solved;  // Solved: phi minimised exactly
+  const char* detail = "";
+};
+
+// Minimises phi for the state's multipliers and penalty from ws.knots (semismooth Newton, see the
+// header); counts Ceres' steps into `iterations`.
+RoundResult minimise_augmented_lagrangian(CeresSplineWorkspace::Session& ws, int& iterations) {
+  const SplineZmpProblem& problem = ws.problem;
+  PenaltyState& state = ws.state;
+  ceres::Solver::Summary summary;
+  SplineVariables start, gradient;
+  for (int step = 0; step < kNewtonStepsPerRound; ++step) {
+    state.hold_active_rows(problem, ws.knots);
+    start = ws.knots;
+    ceres::Solve(ws.options, &ws.solver_problem, &summary);
+    iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    if (summary.termination_type != ceres::CONVERGENCE) {
+      return {to_solve_status(summary.termination_type), ceres::TerminationTypeToString(summary.termination_type)};
+    }
+    // The minimiser of the held rows' least squares holds exactly the rows active there: it
+    // minimises phi.
+    if (state.holds_the_active_rows(problem, ws.knots)) return {};
+    // Otherwise a descent direction of phi (its generalised Hessian at `start` is positive definite).
+    const SplineVariables direction = ws.knots - start;
+    state.merit_gradient(problem, start, gradient);
+    const double slope = gradient.dot(direction);
+    const double at_start = state.merit(problem, start);
+    double t = 1.0;
+    while (t > kShortestStep &&
+           state.merit(problem, start + t * direction) > at_start + kSufficientDecrease * t * slope) {
+      t *= 0.5;
+    }
+    ws.knots = start + t * direction;
+  }
+  return {SolveStatus::IterationLimit, "semismooth Newton: steps exhausted"};
+}
+
+}  // namespace
+
 void CeresSplinePlanner::plan_axes(const PlanRequest&, CeresSplineWorkspace& workspace,
                                    IntervalPlan& out) const {
   CeresSplineWorkspace::Session& ws = *workspace.session;
   SplineZmpProblem& problem = ws.problem;
   pose_spline_problem(out, settings().sole, options_, problem);
-  // Ceres' own bound handling stalls where its step presses against active bounds: it judges the
-  // projected step by the model decrease of the unprojected one and declared CONVERGENCE at
-  // non-stationary points (projected gradient 2e-3 measured). So the bounds are handled by a primal
-  // active set (Nocedal & Wright, Alg. 16.3) and Ceres solves each working-set subproblem, the
-  // least squares over the free knots with the held ones fixed on their bounds (subset manifold).
-  SplineVariables x = problem.initial_guess.cwiseMax(problem.lower).cwiseMin(problem.upper);
-  ws.hold.fill(false);
-  for (int i = 0; i < kSplineVariables; ++i) {
-    ws.hold[static_cast<std::size_t>(i)] = x(i) == problem.lower(i) || x(i) == problem.upper(i);
-  }
-  ceres::Solver::Summary summary;
+  // Every plan starts from the footstep reference with no multipliers: a plan depends on its
+  // request only, never on what the workspace solved before.
+  ws.knots = problem.initial_guess;
+  ws.state.multipliers.setZero();
+  const double curvature = problem.hessian.diagonal().maxCoeff();
+  ws.state.penalty = kFirstPenalty * curvature;
+  RoundResult result{SolveStatus::IterationLimit, "augmented Lagrangian: rounds exhausted"};
   int iterations = 0;
-  bool optimal = false;
-  SplineVariables gradient;
-  const int max_rounds = 4 * kSplineVariables;
-  for (int round = 0; round < max_rounds && !optimal; ++round) {
-    for (int a = 0; a < 2; ++a) ws.apply_holds(a);
-    ws.knots = x;
-    ceres::Solve(ws.options, &ws.solver_problem, &summary);
-    iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
-    if (summary.termination_type != ceres::CONVERGENCE) break;
-    const SplineVariables step = ws.knots - x;
-    // Longest step toward the subproblem's minimiser that keeps every bound; the knot blocking it.
-    double alpha = 1.0;
-    int blocking = -1;
-    for (int i = 0; i < kSplineVariables; ++i) {
-      if (ws.hold[static_cast<std::size_t>(i)] || step(i) == 0.0) continue;
-      const double limit = step(i) < 0.0 ? problem.lower(i) : problem.upper(i);
-      const double reach = std::max(0.0, (limit - x(i)) / step(i));
-      if (reach < alpha) {
-        alpha = reach;
-        blocking = i;
-      }
+  double previous_violation = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < kAugmentedLagrangianRounds; ++round) {
+    const RoundResult minimised = minimise_augmented_lagrangian(ws, iterations);
+    if (minimised.status != SolveStatus::Solved) {
+      result = minimised;
+      break;
     }
-    if (blocking >= 0) {
-      x += alpha * step;
-      x(blocking) = step(blocking) < 0.0 ? problem.lower(blocking) : problem.upper(blocking);
-      ws.hold[static_cast<std::size_t>(blocking)] = true;
-      continue;
+    double violation = 0.0;
+    for (int i = 0; i < problem.support_rows; ++i) {
+      const double row = problem.support_matrix.row(i).dot(ws.knots) - problem.support_bound(i);
+      ws.state.multipliers(i) = std::max(0.0, ws.state.multipliers(i) + ws.state.penalty * row);
+      violation = std::max(violation, row);
     }
-    x = ws.knots;
-    // At the subproblem's minimiser: optimal unless a held knot is pulled inward (its multiplier,
-    // the gradient signed toward the bound's outside, is negative).
-    problem.gradient(x, gradient);
-    int release = -1;
-    double most_negative = -kStationaryGradient;
-    for (int i = 0; i < kSplineVariables; ++i) {
-      if (!ws.hold[static_cast<std::size_t>(i)]) continue;
-      const double multiplier = x(i) == problem.lower(i) ? gradient(i) : -gradient(i);
-      if (multiplier < most_negative) {
-        most_negative = multiplier;
-        release = i;
-      }
+    if (violation <= kAugmentedLagrangianTolerance) {
+      result = {SolveStatus::Solved, "augmented Lagrangian converged"};
+      break;
     }
-    if (release < 0) {
-      optimal = true;
-    } else {
-      ws.hold[static_cast<std::size_t>(release)] = false;
+    if (violation > 0.25 * previous_violation) {
+      ws.state.penalty = std::min(kPenaltyGrowth * ws.state.penalty, kLargestPenalty * curvature);
     }
+    previous_violation = violation;
   }
-  ws.knots = x;
-  problem.gradient(ws.knots, gradient);
-  double stationarity = 0.0;
-  for (int i = 0; i < kSplineVariables; ++i) {
-    stationarity = std::max(stationarity, std::abs(free_gradient(ws.knots(i), gradient(i),
-                                                                 problem.lower(i), problem.upper(i))));
-  }
-  SolveStatus reported = to_solve_status(summary.termination_type);
-  if (reported == SolveStatus::Solved && !(optimal && stationarity <= kStationaryGradient)) {
-    reported = SolveStatus::IterationLimit;  // the active set did not settle at a KKT point
-  }
-  write_spline_trajectories(problem, ws.knots, out);
-  const double violation = problem.bound_violation(ws.knots);
-  out.diagnostics.status = classify_outcome(reported, ws.knots.allFinite(), violation,
-                                            kSupportConstraintTolerance);
-  out.diagnostics.iterations = iterations;
-  out.diagnostics.constraint_violation = violation;
-  out.diagnostics.detail = reported == to_solve_status(summary.termination_type)
-                               ? ceres::TerminationTypeToString(summary.termination_type)
-                               : "active set unsettled";
+  finish_spline_plan(problem, ws.knots, result.status, iterations, result.detail, out);
 }
 
 }  // namespace pedilab

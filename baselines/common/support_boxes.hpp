@@ -1,6 +1,6 @@
 #pragma once
 // Axis-aligned boxes inside the support region, for formulations that can only bound each
-// coordinate separately (qp-box solves per axis; nls-ceres has parameter bounds only).
+// coordinate separately (qp-box solves per axis).
 
 #include <Eigen/Core>
 

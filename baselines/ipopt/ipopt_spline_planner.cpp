@@ -2,11 +2,9 @@
 // allocates: see ipopt_session.hpp.
 #include "baselines/ipopt/ipopt_spline_planner.hpp"
 
-#include <algorithm>
 #include <bit>
 #include <limits>
 
-#include "baselines/common/solve_outcome.hpp"
 #include "baselines/ipopt/ipopt_session.hpp"
 
 namespace pedilab {
@@ -54,8 +52,7 @@ class SplineZmpNlp final : public Ipopt::TNLP {
   bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index, Number*,
                               bool& use_g_scaling, Index, Number*) override {
     constexpr double kLength = 0.01;  // [m]
-    const double curvature = std::max(problem.hessian[0].diagonal().maxCoeff(),
-                                      problem.hessian[1].diagonal().maxCoeff());
+    const double curvature = problem.hessian.diagonal().maxCoeff();
     obj_scaling = 1.0 / (curvature * kLength * kLength);
     use_x_scaling = false;
     use_g_scaling = false;
@@ -115,7 +112,7 @@ class SplineZmpNlp final : public Ipopt::TNLP {
             rows[k] = a * kSplineKnots + i;
             cols[k] = a * kSplineKnots + j;
           } else {
-            values[k] = obj_factor * problem.hessian[static_cast<std::size_t>(a)](i, j);
+            values[k] = obj_factor * problem.hessian(a * kSplineKnots + i, a * kSplineKnots + j);
           }
         }
       }
@@ -155,13 +152,8 @@ void IpoptSplinePlanner::plan_axes(const PlanRequest&, IpoptSplineWorkspace& wor
   pose_spline_problem(out, settings().sole, options_, nlp.problem);
   nlp.solution.setConstant(std::numeric_limits<double>::quiet_NaN());  // unless Ipopt returns one
   const IpoptSession::Result result = ws.application.optimize(Ipopt::SmartPtr<Ipopt::TNLP>(ws.nlp));
-  write_spline_trajectories(nlp.problem, nlp.solution, out);
-  const double violation = nlp.problem.support_violation(nlp.solution);
-  out.diagnostics.status = classify_outcome(to_solve_status(result.status), nlp.solution.allFinite(),
-                                            violation, kSupportConstraintTolerance);
-  out.diagnostics.iterations = result.iterations;
-  out.diagnostics.constraint_violation = violation;
-  out.diagnostics.detail = ipopt_status_name(result.status);
+  finish_spline_plan(nlp.problem, nlp.solution, to_solve_status(result.status), result.iterations,
+                     ipopt_status_name(result.status), out);
 }
 
 }  // namespace pedilab

@@ -24,7 +24,7 @@ double objective(unsigned, const double* x, double* gradient, void* data) {
   return problem.cost(p);
 }
 
-// result = support_matrix p - support_bound (<= 0); gradient: the rows, row-major m x n.
+// result = support_matrix p - support_bound (<= 0); gradient: the rows, NLopt's row-major m x n.
 void support(unsigned m, double* result, unsigned, const double* x, double* gradient, void* data) {
   const auto& problem = *static_cast<const SplineZmpProblem*>(data);
   const auto p = SplineVariables::Map(x);
@@ -72,13 +72,7 @@ void NloptSplinePlanner::plan_axes(const PlanRequest&, NloptSplineWorkspace& wor
   auto p = SplineVariables::Map(ws.x.data());
   p = ws.problem.initial_guess;
   const NloptOutcome outcome = run_nlopt(ws.optimizer, ws.x);
-  write_spline_trajectories(ws.problem, p, out);
-  const double violation = ws.problem.support_violation(p);
-  out.diagnostics.status = classify_outcome(outcome.status, p.allFinite(), violation,
-                                            kSupportConstraintTolerance);
-  out.diagnostics.iterations = outcome.evaluations;
-  out.diagnostics.constraint_violation = violation;
-  out.diagnostics.detail = outcome.name;
+  finish_spline_plan(ws.problem, p, outcome.status, outcome.evaluations, outcome.name, out);
 }
 
 }  // namespace pedilab

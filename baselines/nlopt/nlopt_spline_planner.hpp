@@ -21,8 +21,11 @@ struct NloptSplineWorkspace final : PlannerWorkspace {
 
 class NloptSplinePlanner final : public PlannerWith<NloptSplineWorkspace> {
  public:
+  // Throws std::invalid_argument for options check_spline_zmp_options refuses.
   NloptSplinePlanner(const PlannerSettings& settings, const SplineZmpOptions& options)
-      : PlannerWith(settings), options_(options) {}
+      : PlannerWith(settings), options_(options) {
+    check_spline_zmp_options(options_, settings.sole);
+  }
 
  protected:
   std::unique_ptr<NloptSplineWorkspace> create_workspace() const override;

@@ -6,7 +6,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "baselines/common/support_boxes.hpp"
+#include "baselines/common/solve_outcome.hpp"
 #include "core/lipm/axis_trajectory.hpp"
 
 namespace pedilab {
@@ -49,6 +49,17 @@ void compute_natural_spline_basis(double h, NaturalSplineBasis& out) {
   }
 }
 
+Eigen::Matrix<double, 1, kSplineKnots> NaturalSplineBasis::at(double t) const {
+  const int k = std::clamp(static_cast<int>(t / h), 0, kSplineSegments - 1);
+  const double tau = t - k * h;
+  const auto& c = segment[static_cast<std::size_t>(k)];
+  return c.row(0) + tau * (c.row(1) + tau * (c.row(2) + tau * c.row(3)));
+}
+
+double FootstepReference::operator()(double t) const {
+  return start + std::min(1.0, t / transfer_end) * (end - start);
+}
+
 namespace {
 
 // State transition of one segment of length h: [x; v](h) = phi [x; v](0) + psi c, c the cubic ZMP
@@ -76,8 +87,43 @@ SegmentTransition segment_transition(double w, double h) {
   return t;
 }
 
-void pose_axis(const IntervalProblem& problem, const NaturalSplineBasis& basis,
-               const SegmentTransition& transition, double smoothness, AxisResiduals& out) {
+// Gauss-Legendre nodes on [-1, 1] and weights, 4 points.
+constexpr std::array<double, kQuadraturePoints> kGaussNodes{-0.8611363115940526, -0.3399810435848563,
+                                                            0.3399810435848563, 0.8611363115940526};
+constexpr std::array<double, kQuadraturePoints> kGaussWeights{0.3478548451374538, 0.6521451548625461,
+                                                              0.6521451548625461, 0.3478548451374538};
+
+// (centring / T) int (zmp - r)^2 dt as sum_i residual_i^2: quadrature over each piece on which the
+// reference is linear (the segments, the one containing the transfer's end split there). Rows
+// left over (no split) stay zero.
+void add_centring_residuals(const NaturalSplineBasis& basis, const FootstepReference& reference, double centring,
+                            AxisResiduals& out) {
+  const double T = basis.h * kSplineSegments;
+  int row = kGoalResiduals + kSmoothnessResiduals;
+  const auto add_piece = [&](double begin, double end) {
+    const double half = 0.5 * (end - begin);
+    for (int i = 0; i < kQuadraturePoints; ++i) {
+      const double t = begin + half * (1.0 + kGaussNodes[static_cast<std::size_t>(i)]);
+      const double weight = std::sqrt(centring * half * kGaussWeights[static_cast<std::size_t>(i)] / T);
+      out.jacobian.row(row) = weight * basis.at(t);
+      out.offset(row) = -weight * reference(t);
+      ++row;
+    }
+  };
+  for (int k = 0; k < kSplineSegments; ++k) {
+    const double begin = k * basis.h, end = (k + 1) * basis.h;
+    const double kink = reference.transfer_end;  // where the reference stops moving
+    if (kink > begin + 1e-12 && kink < end - 1e-12) {
+      add_piece(begin, kink);
+      add_piece(kink, end);
+    } else {
+      add_piece(begin, end);
+    }
+  }
+}
+
+void pose_axis(const IntervalProblem& problem, const NaturalSplineBasis& basis, const SegmentTransition& transition,
+               const FootstepReference& reference, const SplineZmpOptions& options, AxisResiduals& out) {
   const double w = problem.omega;
   Eigen::Vector2d free(problem.initial.position, problem.initial.velocity);
   Eigen::Matrix<double, 2, kSplineKnots> gain = Eigen::Matrix<double, 2, kSplineKnots>::Zero();
@@ -102,7 +148,7 @@ void pose_axis(const IntervalProblem& problem, const NaturalSplineBasis& basis,
   // (1/T) int (zmp''/w^2)^2 dt, exact for the piecewise-linear zmp'': over a segment with end
   // curvatures a, b it is h/3 (a^2 + ab + b^2) = h/4 (a + b)^2 + h/12 (a - b)^2.
   const double T = basis.h * kSplineSegments;
-  const double scale = smoothness / (T * w * w * w * w);
+  const double scale = options.smoothness / (T * w * w * w * w);
   const double sum_weight = std::sqrt(scale * basis.h / 4.0);
   const double difference_weight = std::sqrt(scale * basis.h / 12.0);
   for (int k = 0; k < kSplineSegments; ++k) {
@@ -111,10 +157,12 @@ void pose_axis(const IntervalProblem& problem, const NaturalSplineBasis& basis,
     out.jacobian.row(kGoalResiduals + 2 * k) = sum_weight * (a + b);
     out.jacobian.row(kGoalResiduals + 2 * k + 1) = difference_weight * (a - b);
   }
+  add_centring_residuals(basis, reference, options.centring, out);
 }
 
-// Appends region's edges as rows n . zmp(t_j) <= n . vertex, n the unit outward normal.
-void add_support_rows(const SupportRegion& region, int sample, SplineZmpProblem& out) {
+// Appends region's edges as rows n . zmp(t_j) <= n . vertex - margin, n the unit outward normal:
+// the region shrunk by the margin (for a convex polygon, the points at least `margin` inside).
+void add_support_rows(const SupportRegion& region, double margin, int sample, SplineZmpProblem& out) {
   const int count = region.vertex_count();
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector2d& a = region.vertex(i);
@@ -125,7 +173,7 @@ void add_support_rows(const SupportRegion& region, int sample, SplineZmpProblem&
     auto row = out.support_matrix.row(out.support_rows);
     row.head<kSplineKnots>() = normal.x() * out.basis.sample.row(sample);
     row.tail<kSplineKnots>() = normal.y() * out.basis.sample.row(sample);
-    out.support_bound(out.support_rows) = normal.dot(a);
+    out.support_bound(out.support_rows) = normal.dot(a) - margin;
     out.support_axes[static_cast<std::size_t>(out.support_rows)] =
         static_cast<std::uint8_t>((normal.x() != 0.0 ? 1 : 0) | (normal.y() != 0.0 ? 2 : 0));
     ++out.support_rows;
@@ -178,54 +226,35 @@ void pose_spline_problem(const IntervalPlan& plan, const SoleGeometry& sole,
   out.T = plan.T;
   compute_natural_spline_basis(plan.T / kSplineSegments, out.basis);
   const SegmentTransition transition = segment_transition(plan.omega, out.basis.h);
+  const bool stepping = plan.command.foot != StepFoot::Stay;
+  const double transfer_end = stepping ? options.single_support_share * plan.T : plan.T;
+  out.hessian.setZero();
   for (std::size_t a = 0; a < 2; ++a) {
-    pose_axis(plan.axes[a].problem, out.basis, transition, options.smoothness, out.axes[a]);
-    out.hessian[a] = out.axes[a].jacobian.transpose() * out.axes[a].jacobian;
+    const BoundaryValues& desired = plan.axes[a].problem.desired;
+    out.reference[a] = {desired.zmp_start, desired.zmp_end, transfer_end};
+    AxisResiduals& residuals = out.axes[a];
+    pose_axis(plan.axes[a].problem, out.basis, transition, out.reference[a], options, residuals);
+    const int first = static_cast<int>(a) * kSplineKnots;
+    out.hessian.block<kSplineKnots, kSplineKnots>(first, first) = residuals.jacobian.transpose() * residuals.jacobian;
+    out.linear_term.segment<kSplineKnots>(first) = residuals.jacobian.transpose() * residuals.offset;
+    for (int k = 0; k < kSplineKnots; ++k) out.initial_guess(first + k) = out.reference[a](k * out.basis.h);
   }
 
-  const bool stepping = plan.command.foot != StepFoot::Stay;
   const Feet& feet = plan.start.feet;
-  const Eigen::Vector2d left = feet.left.head<2>();
-  const Eigen::Vector2d right = feet.right.head<2>();
-  const SupportRegion hull = SupportRegion::hull_of_soles(left, right, sole);
+  const SupportRegion hull = SupportRegion::hull_of_soles(feet.left.head<2>(), feet.right.head<2>(), sole);
   const TransferAxis transfer = stepping ? transfer_axis(plan, sole) : TransferAxis{};
-  // Knot boxes for bound-only solvers: the hull's inscribed box (containing the COM target for S),
-  // the support sole after lift-off.
-  const SupportBox double_box =
-      stepping ? double_support_box(left, right, sole)
-               : double_support_box_containing(left, right, sole, plan.command.target.head<2>());
-  SupportBox single_box = double_box;
-  SupportRegion support_sole = hull;
-  if (stepping) {
-    const Eigen::Vector2d support = feet.of(other_foot(plan.command.foot)).head<2>();
-    support_sole = SupportRegion::sole(support, sole);
-    single_box = sole_box(support, sole);
-  }
+  const SupportRegion support_sole =
+      stepping ? SupportRegion::sole(feet.of(other_foot(plan.command.foot)).head<2>(), sole) : hull;
   // Sample j sits at t = j h / 4; single support from sample index share * 4M on.
-  const double first_single = options.single_support_share * (kSupportSamples - 1) - 1e-9;
+  out.first_single_sample =
+      stepping ? static_cast<int>(std::ceil(options.single_support_share * (kSupportSamples - 1) - 1e-9))
+               : kSupportSamples;
   out.support_rows = 0;
   for (int j = 0; j < kSupportSamples; ++j) {
-    const bool single = stepping && j >= first_single;
-    add_support_rows(single ? support_sole : hull, j, out);
+    const bool single = j >= out.first_single_sample;
+    add_support_rows(single ? support_sole : hull, options.support_margin, j, out);
     if (!single && transfer.axis >= 0 && j + 1 < kSupportSamples) {
       add_monotone_row(transfer, j, out);  // from this sample to the next, up to the first single
-    }
-    if (j % kSamplesPerSegment == 0) {
-      const int k = j / kSamplesPerSegment;
-      const SupportBox& box = single ? single_box : double_box;
-      out.lower(k) = box.x.lower;
-      out.upper(k) = box.x.upper;
-      out.lower(kSplineKnots + k) = box.y.lower;
-      out.upper(kSplineKnots + k) = box.y.upper;
-    }
-  }
-  // Start from the footstep reference: the ZMP moves from dxZ0 to dxZT until the lift share.
-  const double ramp_end = stepping ? options.single_support_share * plan.T : plan.T;
-  for (std::size_t a = 0; a < 2; ++a) {
-    const BoundaryValues& d = plan.axes[a].problem.desired;
-    for (int k = 0; k < kSplineKnots; ++k) {
-      const double u = std::min(1.0, k * out.basis.h / ramp_end);
-      out.initial_guess(static_cast<int>(a) * kSplineKnots + k) = d.zmp_start + u * (d.zmp_end - d.zmp_start);
     }
   }
 }
@@ -253,10 +282,6 @@ double SplineZmpProblem::support_violation(const SplineVariables& p) const {
   return v;
 }
 
-double SplineZmpProblem::bound_violation(const SplineVariables& p) const {
-  return std::max({0.0, (lower - p).maxCoeff(), (p - upper).maxCoeff()});
-}
-
 void write_spline_trajectories(const SplineZmpProblem& problem, const SplineVariables& p,
                                IntervalPlan& plan) {
   const double w = problem.omega;
@@ -277,6 +302,16 @@ void write_spline_trajectories(const SplineZmpProblem& problem, const SplineVari
     }
     axis.planned = trajectory_boundary(axis.trajectory);
   }
+}
+
+void finish_spline_plan(const SplineZmpProblem& problem, const SplineVariables& p, SolveStatus reported,
+                        int iterations, const char* detail, IntervalPlan& plan) {
+  write_spline_trajectories(problem, p, plan);
+  const double violation = problem.support_violation(p);
+  plan.diagnostics.status = classify_outcome(reported, p.allFinite(), violation, kSupportConstraintTolerance);
+  plan.diagnostics.iterations = iterations;
+  plan.diagnostics.constraint_violation = violation;
+  plan.diagnostics.detail = detail;
 }
 
 }  // namespace pedilab

@@ -7,5 +7,6 @@ pedilab_test(baselines_tests
   equality_qp_test.cpp
   preview_test.cpp
   spline_planner_test.cpp
+  spline_problem_test.cpp
   walk_test.cpp
 )

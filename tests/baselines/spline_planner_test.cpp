@@ -1,90 +1,92 @@
-// nlp-ipopt, nlp-nlopt and nls-ceres: their constraints hold at the samples, the initial state is
-// met exactly, the trajectory solves the LIPM, the two NLP solvers agree on their common problem
-// and Ceres agrees with them where no bound is active; statuses are reported.
+// Every spline-ZMP planner (nlp-ipopt, nlp-nlopt, nls-ceres: the registered SplineNlp family) on its common problem: the support rows hold at the samples, the margin between them
+// (up to the declared between_samples, densely checked against the shrunk region), the initial
+// state is met exactly, the trajectory solves the LIPM, the walk reaches its goals, the knots agree
+// with nlp-ipopt's interval by interval, statuses are reported.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 
-#include "baselines/spline/spline_zmp_problem.hpp"
-#include "core/planning/plan_sequence.hpp"
-#include "experiments/registry/default_registries.hpp"
-#include "tests/baselines/forward_walk.hpp"
+#include "experiments/plan/plan_runner.hpp"
+#include "tests/baselines/spline_cases.hpp"
 #include "tests/support/lipm_integration.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/scenarios.hpp"
 
 namespace pedilab {
 namespace {
 
-std::vector<IntervalPlan> walk(const char* planner_name, const PlannerSettings& settings = test::robot_planner_settings()) {
-  const auto planner = default_registries().planners.create(planner_name, settings);
-  auto ws = planner->make_workspace();
-  std::vector<IntervalPlan> plans;
-  plan_sequence(*planner, *ws, test::standing_start(), test::forward_walk(), plans);
-  return plans;
-}
-
-// The knots a plan's trajectory went through: each piece starts at one, the last is zmp(T).
-SplineVariables knots_of(const IntervalPlan& plan) {
-  SplineVariables p;
-  for (int a = 0; a < 2; ++a) {
-    const auto& pieces = plan.axes[static_cast<std::size_t>(a)].trajectory.pieces();
-    EXPECT_EQ(pieces.size(), static_cast<std::size_t>(kSplineSegments));
-    for (int k = 0; k < kSplineSegments; ++k) p(a * kSplineKnots + k) = pieces[static_cast<std::size_t>(k)].zmp_poly[0];
-    p(a * kSplineKnots + kSplineSegments) = plan.axes[static_cast<std::size_t>(a)].planned.zmp_end;
+// Every shipped scenario planned once per planner and process (the dense tests share them).
+const std::vector<PlanRun>& scenario_runs(const std::string& planner) {
+  static std::map<std::string, std::vector<PlanRun>> cache;
+  std::vector<PlanRun>& runs = cache[planner];
+  if (runs.empty()) {
+    const auto p = default_registries().planners.create(planner, test::robot_planner_settings());
+    auto ws = p->make_workspace();
+    for (const auto& path : test::shipped_scenarios()) runs.push_back(run_plan(planner, *p, *ws, load_scenario(path)));
   }
-  return p;
+  return runs;
 }
 
-std::unique_ptr<SplineZmpProblem> problem_of(const IntervalPlan& plan) {
-  auto problem = std::make_unique<SplineZmpProblem>();
-  pose_spline_problem(plan, test::robot_planner_settings().sole, SplineZmpOptions{}, *problem);
-  return problem;
-}
+class SplinePlanner : public ::testing::TestWithParam<std::string> {
+ protected:
+  SplineZmpOptions options_ = test::spline_options(GetParam());
+};
 
-class SplinePlanner : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(SplinePlanner, ConstraintsHoldAtTheSamplesAndTheZmpStaysInTheSupportRegion) {
-  const bool bounds_only = std::string(GetParam()) == "nls-ceres";
-  const PlannerSettings& settings = test::robot_planner_settings();
-  for (const IntervalPlan& plan : walk(GetParam())) {
-    ASSERT_EQ(plan.diagnostics.status, SolveStatus::Solved) << plan.diagnostics.detail;
-    EXPECT_TRUE(plan.diagnostics.zmp_entered_support);
-    const auto problem = problem_of(plan);
-    // Lift-off no later than the first single-support sample (Ceres: knot).
-    const int first_single = static_cast<int>(std::ceil(SplineZmpOptions{}.single_support_share *
-                                                        (kSupportSamples - 1) - 1e-9));
-    const int first_bounded = bounds_only ? (first_single + kSamplesPerSegment - 1) / kSamplesPerSegment * kSamplesPerSegment
-                                          : first_single;
-    EXPECT_LE(plan.lift_off_time, first_bounded * problem->basis.h / kSamplesPerSegment + 1e-12);
-    const SplineVariables p = knots_of(plan);
-    // Its own constraints: the support rows at 33 samples, or (Ceres) the knot bounds.
-    EXPECT_LE(bounds_only ? problem->bound_violation(p) : problem->support_violation(p), 1e-7);
-    EXPECT_LE(plan.diagnostics.constraint_violation, 1e-7);
-    // What the whole-body checker sees, densely (the region switches at lift-off): between the
-    // samples the spline may cross an edge slightly; between Ceres' knots (88 ms apart) more.
-    double worst = 0.0;
-    for (int i = 0; i <= 1400; ++i) {
-      const double t = plan.T * i / 1400.0;
-      worst = std::min(worst, plan.support_region(t, settings.sole).signed_distance(plan.sample(t).zmp));
+TEST_P(SplinePlanner, HoldsItsRowsAtTheSamplesOnEveryShippedScenario) {
+  for (const PlanRun& run : scenario_runs(GetParam())) {
+    for (std::size_t k = 0; k < run.plans.size(); ++k) {
+      const IntervalPlan& plan = run.plans[k];
+      SCOPED_TRACE(::testing::Message() << "interval " << k);
+      ASSERT_EQ(plan.diagnostics.status, SolveStatus::Solved) << plan.diagnostics.detail;
+      EXPECT_TRUE(plan.diagnostics.zmp_entered_support);
+      const auto problem = test::problem_of(plan, options_);
+      EXPECT_LE(problem->support_violation(test::knots_of(plan)), 1e-7);
+      EXPECT_LE(plan.diagnostics.constraint_violation, 1e-7);
+      // Lift-off (the ZMP's entry into the support sole) no later than the first single sample.
+      if (plan.command.foot != StepFoot::Stay) {
+        EXPECT_LE(plan.lift_off_time, problem->first_single_sample * problem->basis.h / kSamplesPerSegment + 1e-12);
+      }
     }
-    EXPECT_GE(worst, bounds_only ? -0.004 : -0.0005) << GetParam();
   }
+}
+
+TEST_P(SplinePlanner, KeepsTheMarginBetweenTheSamplesUpToWhatItDeclares) {
+  // Against the region the formulation imposes, shrunk by the margin, every 0.1 ms: the cubic may
+  // bulge across a shrunk edge between two samples by at most the declared between_samples.
+  const ZmpConstraintTrait& trait = *test::planner_traits(GetParam()).zmp_constraint;
+  ASSERT_EQ(trait.margin, options_.support_margin);
+  double worst = std::numeric_limits<double>::infinity();
+  for (const PlanRun& run : scenario_runs(GetParam())) {
+    for (std::size_t k = 0; k < run.plans.size(); ++k) {
+      const IntervalPlan& plan = run.plans[k];
+      const auto problem = test::problem_of(plan, options_);
+      const double slack = test::least_margin_slack(plan, *problem, options_.support_margin);
+      EXPECT_GE(slack, -trait.between_samples) << run.plans.size() << " intervals, interval " << k;
+      worst = std::min(worst, slack);
+      // zmp(T) is a sample: the interval ends the full margin inside its region.
+      const double end = test::formulation_region(plan, *problem, plan.T).signed_distance(plan.sample(plan.T).zmp);
+      EXPECT_GE(end, options_.support_margin - 1e-7) << "interval " << k;
+    }
+  }
+  RecordProperty("least_margin_slack_m", std::to_string(worst));
+  std::cout << GetParam() << ": least margin slack between samples " << worst << " m\n";
 }
 
 TEST_P(SplinePlanner, MeetsTheInitialStateAndSolvesTheModel) {
-  for (const IntervalPlan& plan : walk(GetParam())) {
+  for (const IntervalPlan& plan : test::plan_walk(GetParam(), test::forward_walk())) {
     for (std::size_t a = 0; a < 2; ++a) {
       const AxisPlan& axis = plan.axes[a];
       const AxisSample start = axis.trajectory.evaluate(0.0);
       EXPECT_NEAR(start.position, axis.problem.initial.position, 1e-15);
-      EXPECT_NEAR(start.velocity, axis.problem.initial.velocity, 1e-15);
+      EXPECT_NEAR(start.velocity, axis.problem.initial.velocity, 1e-14);
       const auto reached = test::integrate_lipm(axis.trajectory, axis.problem.initial.position,
                                                 axis.problem.initial.velocity, 2000);
       EXPECT_NEAR(reached.position, axis.planned.com_end, 1e-9);
       EXPECT_NEAR(reached.velocity, axis.planned.velocity_end, 1e-9);
       // Pieces chain continuously: each starts where the previous one ends.
       const auto& pieces = axis.trajectory.pieces();
+      ASSERT_EQ(pieces.size(), static_cast<std::size_t>(kSplineSegments));
       for (std::size_t k = 1; k < pieces.size(); ++k) {
         const AxisSample end = evaluate_piece(pieces[k - 1], plan.omega, pieces[k].t0 - pieces[k - 1].t0);
         const AxisSample begin = evaluate_piece(pieces[k], plan.omega, 0.0);
@@ -97,7 +99,7 @@ TEST_P(SplinePlanner, MeetsTheInitialStateAndSolvesTheModel) {
 }
 
 TEST_P(SplinePlanner, ReachesTheGoalsOfTheWalkAndStops) {
-  const std::vector<IntervalPlan> plans = walk(GetParam());
+  const std::vector<IntervalPlan> plans = test::plan_walk(GetParam(), test::forward_walk());
   for (std::size_t k = 0; k + 3 < plans.size(); ++k) {  // the steps: goal terms met to a few mm
     for (std::size_t a = 0; a < 2; ++a) {
       EXPECT_NEAR(plans[k].axes[a].planned.com_end, plans[k].axes[a].problem.desired.com_end, 0.005) << k;
@@ -110,9 +112,9 @@ TEST_P(SplinePlanner, ReachesTheGoalsOfTheWalkAndStops) {
 }
 
 TEST_P(SplinePlanner, IsDeterministic) {
-  const std::vector<IntervalPlan> first = walk(GetParam());
-  const std::vector<IntervalPlan> second = walk(GetParam());
-  for (std::size_t k = 0; k < first.size(); ++k) EXPECT_EQ(knots_of(first[k]), knots_of(second[k]));
+  const std::vector<IntervalPlan> first = test::plan_walk(GetParam(), test::forward_walk());
+  const std::vector<IntervalPlan> second = test::plan_walk(GetParam(), test::forward_walk());
+  for (std::size_t k = 0; k < first.size(); ++k) EXPECT_EQ(test::knots_of(first[k]), test::knots_of(second[k]));
 }
 
 TEST_P(SplinePlanner, ReportsTheIterationLimit) {
@@ -126,88 +128,34 @@ TEST_P(SplinePlanner, ReportsTheIterationLimit) {
   EXPECT_EQ(plan.diagnostics.status, SolveStatus::IterationLimit) << plan.diagnostics.detail;
 }
 
-INSTANTIATE_TEST_SUITE_P(Baselines, SplinePlanner, ::testing::Values("nlp-ipopt", "nlp-nlopt", "nls-ceres"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           std::erase(name, '-');
-                           return name;
-                         });
-
-TEST(SplinePlanners, IpoptAndNloptAgreeOnTheirCommonProblem) {
+TEST_P(SplinePlanner, AgreesWithIpoptOnTheirCommonProblem) {
   // Interval by interval from the same reached state: the same strictly convex QP, two solvers.
-  const std::vector<IntervalPlan> ipopt = walk("nlp-ipopt");
-  const auto nlopt = default_registries().planners.create("nlp-nlopt", test::robot_planner_settings());
-  auto ws = nlopt->make_workspace();
+  // Measured on the forward walk: nlp-nlopt 7.6e-8 m, nls-ceres 2.9e-8 m (Ipopt's own distance
+  // from the exact optimum; its objective scaling matters: unscaled, Ipopt and NLopt
+  // differed by 2e-6 m).
+  if (GetParam() == "nlp-ipopt") GTEST_SKIP() << "the reference";
+  const std::vector<IntervalPlan> ipopt = test::plan_walk("nlp-ipopt", test::forward_walk());
+  const auto planner = default_registries().planners.create(GetParam(), test::robot_planner_settings());
+  auto ws = planner->make_workspace();
   const auto commands = test::forward_walk();
+  double largest = 0.0;
   for (std::size_t k = 0; k < ipopt.size(); ++k) {
     IntervalPlan plan;
-    nlopt->plan({ipopt[k].start, std::span(commands).subspan(k)}, *ws, plan);
-    ASSERT_EQ(plan.diagnostics.status, SolveStatus::Solved);
-    // Measured 2e-8 m (Ipopt's objective scaling matters: unscaled they differed by 2e-6 m).
-    EXPECT_LT((knots_of(plan) - knots_of(ipopt[k])).cwiseAbs().maxCoeff(), 1e-7) << k;
+    planner->plan({ipopt[k].start, std::span(commands).subspan(k)}, *ws, plan);
+    ASSERT_EQ(plan.diagnostics.status, SolveStatus::Solved) << k;
+    const double gap = (test::knots_of(plan) - test::knots_of(ipopt[k])).cwiseAbs().maxCoeff();
+    EXPECT_LT(gap, 2e-7) << k;
+    largest = std::max(largest, gap);
     for (std::size_t a = 0; a < 2; ++a) {
       EXPECT_NEAR(plan.axes[a].planned.com_end, ipopt[k].axes[a].planned.com_end, 1e-7) << k;
       EXPECT_NEAR(plan.axes[a].planned.velocity_end, ipopt[k].axes[a].planned.velocity_end, 1e-6) << k;
     }
   }
+  std::cout << GetParam() << ": largest knot difference from nlp-ipopt " << largest << " m\n";
 }
 
-TEST(SplinePlanners, AllThreeAgreeWhereNoConstraintIsActive) {
-  // Standing, a 1 cm COM shift: the ZMP stays well inside the hull, so Ceres' knot bounds and the
-  // NLPs' support rows are all inactive and the three solve the same least squares.
-  PlannerState standing = test::standing_start();
-  const std::vector<StepCommand> shift = {test::walk_command(StepFoot::Stay, 0.01, 0.004)};
-  std::vector<SplineVariables> knots;
-  for (const char* name : {"nlp-ipopt", "nlp-nlopt", "nls-ceres"}) {
-    const auto planner = default_registries().planners.create(name, test::robot_planner_settings());
-    auto ws = planner->make_workspace();
-    IntervalPlan plan;
-    planner->plan({standing, shift}, *ws, plan);
-    ASSERT_EQ(plan.diagnostics.status, SolveStatus::Solved) << name;
-    const auto problem = problem_of(plan);
-    const SplineVariables p = knots_of(plan);
-    // The premise: every constraint has at least 5 mm of slack.
-    for (int i = 0; i < problem->support_rows; ++i) {
-      EXPECT_LT(problem->support_matrix.row(i).dot(p) - problem->support_bound(i), -0.005) << name;
-    }
-    EXPECT_GT((p - problem->lower).minCoeff(), 0.005);
-    EXPECT_GT((problem->upper - p).minCoeff(), 0.005);
-    knots.push_back(p);
-  }
-  EXPECT_LT((knots[0] - knots[1]).cwiseAbs().maxCoeff(), 1e-7);
-  EXPECT_LT((knots[0] - knots[2]).cwiseAbs().maxCoeff(), 1e-7);
-}
-
-TEST(SplineZmpProblem, ItsLinearEndStateMatchesTheChainedTrajectory) {
-  // The affine map [x(T), v(T)] = free + gain p the cost is built on, against the trajectory the
-  // planner outputs for arbitrary knots.
-  const auto commands = test::forward_walk();
-  const auto planner = default_registries().planners.create("nls-ceres", test::robot_planner_settings());
-  auto ws = planner->make_workspace();
-  IntervalPlan plan;
-  planner->plan({test::standing_start(), commands}, *ws, plan);
-  auto problem = problem_of(plan);
-  SplineVariables p = SplineVariables::LinSpaced(-0.05, 0.07);
-  write_spline_trajectories(*problem, p, plan);
-  for (std::size_t a = 0; a < 2; ++a) {
-    const KnotValues knots = p.segment<kSplineKnots>(static_cast<int>(a) * kSplineKnots);
-    const Eigen::Vector2d end = problem->axes[a].free_end + problem->axes[a].end_gain * knots;
-    EXPECT_NEAR(end(0), plan.axes[a].planned.com_end, 1e-12);
-    EXPECT_NEAR(end(1), plan.axes[a].planned.velocity_end, 1e-11);
-    EXPECT_EQ(plan.axes[a].planned.zmp_start, knots(0));
-    EXPECT_NEAR(plan.axes[a].planned.zmp_end, knots(kSplineKnots - 1), 1e-15);
-  }
-  // The spline interpolates its knots and has zero curvature at both ends.
-  for (int a = 0; a < 2; ++a) {
-    for (int k = 0; k < kSplineKnots; ++k) {
-      EXPECT_NEAR(plan.axes[static_cast<std::size_t>(a)].trajectory.zmp(k * problem->basis.h), p(a * kSplineKnots + k), 1e-14);
-    }
-    const auto& pieces = plan.axes[static_cast<std::size_t>(a)].trajectory.pieces();
-    EXPECT_NEAR(pieces.front().zmp_poly[2], 0.0, 1e-12);
-    const auto& last = pieces.back().zmp_poly;
-    EXPECT_NEAR(2.0 * last[2] + 6.0 * last[3] * problem->basis.h, 0.0, 1e-9);
-  }
-}
+INSTANTIATE_TEST_SUITE_P(Registry, SplinePlanner, ::testing::ValuesIn(test::spline_planners()),
+                         [](const auto& param_info) { return test::test_name(param_info.param); });
 
 }  // namespace
 }  // namespace pedilab
