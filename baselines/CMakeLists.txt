@@ -22,6 +22,7 @@ add_library(pedilab_baselines
   spline/spline_zmp_options.cpp
   spline/spline_zmp_problem.cpp
   qp/dense_qp.cpp
+  qp/qp_spline_planner.cpp
   mpc/cart_table_prediction.cpp
   mpc/horizon_qp.cpp
   mpc/mpc_options.cpp

@@ -12,6 +12,7 @@
 #include "baselines/preview/preview_planner.hpp"
 #include "baselines/qp/box_qp_planner.hpp"
 #include "baselines/qp/kkt_ldlt_solver.hpp"
+#include "baselines/qp/qp_spline_planner.hpp"
 
 namespace pedilab {
 
@@ -87,6 +88,14 @@ void register_baseline_planners(Registries& registries) {
                            "Ceres trust-region steps, summed over the augmented-Lagrangian rounds"),
                 spline_zmp_options_schema().descriptors(),
                 typed_factory<CeresSplinePlanner>(spline_zmp_options_schema())});
+
+  // ---- nlp-qp: the same spline-ZMP QP by the project's dense active-set solver ----
+  PlannerTraits spline_qp = spline_nlp("dense Goldfarb-Idnani dual active set (baselines/qp/dense_qp.hpp)",
+                                       "active-set changes (rows added or dropped)");
+  spline_qp.allocation_free_when_warm = true;
+  planners.add({"nlp-qp", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, dense "
+                "Goldfarb-Idnani QP", spline_qp, spline_zmp_options_schema().descriptors(),
+                typed_factory<QpSplinePlanner>(spline_zmp_options_schema())});
 
   PlannerTraits preview;
   preview.family = PlannerFamily::Preview;

@@ -1,4 +1,5 @@
-// Every spline-ZMP planner (nlp-ipopt, nlp-nlopt, nls-ceres: the registered SplineNlp family) on its common problem: the support rows hold at the samples, the margin between them
+// Every spline-ZMP planner (nlp-ipopt, nlp-nlopt, nls-ceres, nlp-qp: the registered SplineNlp
+// family) on its common problem: the support rows hold at the samples, the margin between them
 // (up to the declared between_samples, densely checked against the shrunk region), the initial
 // state is met exactly, the trajectory solves the LIPM, the walk reaches its goals, the knots agree
 // with nlp-ipopt's interval by interval, statuses are reported.
@@ -130,8 +131,8 @@ TEST_P(SplinePlanner, ReportsTheIterationLimit) {
 
 TEST_P(SplinePlanner, AgreesWithIpoptOnTheirCommonProblem) {
   // Interval by interval from the same reached state: the same strictly convex QP, two solvers.
-  // Measured on the forward walk: nlp-nlopt 7.6e-8 m, nls-ceres 2.9e-8 m (Ipopt's own distance
-  // from the exact optimum; its objective scaling matters: unscaled, Ipopt and NLopt
+  // Measured on the forward walk: nlp-nlopt 7.6e-8 m, nlp-qp and nls-ceres 2.9e-8 m (Ipopt's own
+  // distance from the exact optimum; its objective scaling matters: unscaled, Ipopt and NLopt
   // differed by 2e-6 m).
   if (GetParam() == "nlp-ipopt") GTEST_SKIP() << "the reference";
   const std::vector<IntervalPlan> ipopt = test::plan_walk("nlp-ipopt", test::forward_walk());
@@ -152,6 +153,22 @@ TEST_P(SplinePlanner, AgreesWithIpoptOnTheirCommonProblem) {
     }
   }
   std::cout << GetParam() << ": largest knot difference from nlp-ipopt " << largest << " m\n";
+}
+
+TEST(SplinePlanners, TheActiveSetAndTheAugmentedLagrangianFindTheSameOptimum) {
+  // nlp-qp stops at the exact active-set optimum (rows to 1e-9 m), nls-ceres when its rows hold to
+  // 1e-9 m with converged multipliers: the two meet far closer than either meets Ipopt (measured
+  // 2e-13 m on the forward walk).
+  const std::vector<IntervalPlan> qp = test::plan_walk("nlp-qp", test::forward_walk());
+  const auto ceres = default_registries().planners.create("nls-ceres", test::robot_planner_settings());
+  auto ws = ceres->make_workspace();
+  const auto commands = test::forward_walk();
+  for (std::size_t k = 0; k < qp.size(); ++k) {
+    IntervalPlan plan;
+    ceres->plan({qp[k].start, std::span(commands).subspan(k)}, *ws, plan);
+    ASSERT_EQ(plan.diagnostics.status, SolveStatus::Solved) << k;
+    EXPECT_LT((test::knots_of(plan) - test::knots_of(qp[k])).cwiseAbs().maxCoeff(), 1e-10) << k;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, SplinePlanner, ::testing::ValuesIn(test::spline_planners()),

@@ -2,8 +2,8 @@
 // centring quadrature, the QP form, the margin's rows; what each option does to the plans (a larger
 // margin keeps the ZMP further in, a larger centring weight closer to the footstep reference, a
 // larger smoothness weight less curved); feasibility whatever the initial state; refused options.
-// The plans come from nlp-nlopt, the faster NLP solver of the same problem (their agreement is
-// spline_planner_test's).
+// The plans come from nlp-qp, the fastest of the four solvers of the same problem (their agreement
+// is spline_planner_test's).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,7 +18,7 @@
 namespace pedilab {
 namespace {
 
-constexpr const char* kPlanner = "nlp-nlopt";
+constexpr const char* kPlanner = "nlp-qp";
 
 IntervalPlan first_interval(const OptionValues& overrides = {}) {
   return test::plan_walk(kPlanner, {test::forward_walk().front()}, test::standing_start(), overrides).front();
