@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Core>
@@ -76,24 +77,33 @@ void PreviewPlanner::plan_axes(const PlanRequest& request, PreviewWorkspace& ws,
   cart_table_step(-dt, A_back, B_back);  // A^-1 of the triple integrator
   const Eigen::Map<const Eigen::VectorXd> preview_gain(g.Gp.data(), horizon);
 
+  // The law's response to the state at t = 0, for the jerk reconstruction (du_0 = 0): du_0 is
+  // affine in u_{-1} with slope -Gx A^-1 B.
+  const Eigen::Vector3d back_input = A_back * g.B;
+  const double jerk_slope = g.Gx.dot(back_input);
+  const std::optional<Eigen::Vector2d>& carried = request.state.com_acceleration;
+
   double mismatch = 0.0;
   for (int a = 0; a < 2; ++a) {
     AxisPlan& axis = out.axes[static_cast<std::size_t>(a)];
     const std::vector<double>& r = ws.reference[static_cast<std::size_t>(a)];
-    Eigen::Vector3d X(axis.problem.initial.position, axis.problem.initial.velocity, 0.0);
-    X(2) = w2 * (X(0) - r[0]);  // the ZMP starts on its reference
-    // The law in its incremental (optimal) form, du_k = -Gi e_k - Gx dX_k - sum_j Gp(j) dr_{k+j},
-    // restarted bumplessly: as if the COM had moved with zero jerk before t = 0.
-    // (The summed form with a zero error sum instead assumes everything was at rest at the origin
-    // before t = 0: it threw the ZMP 16 cm out of the support region in the first step.)
-    Eigen::Vector3d previous = A_back * X;
-    double u = 0.0;
-    axis.trajectory.reset(w, out.T);
-    for (int k = 0; k < steps; ++k) {
+    const auto preview_step = [&](int k) {
       const auto ahead = Eigen::Map<const Eigen::VectorXd>(r.data() + k + 1, horizon);
       const auto before = Eigen::Map<const Eigen::VectorXd>(r.data() + k, horizon);
-      const double preview_step = preview_gain.dot(ahead - before);
-      u += -g.Gi * (g.C.dot(X) - r[static_cast<std::size_t>(k)]) - g.Gx.dot(X - previous) - preview_step;
+      return preview_gain.dot(ahead - before);
+    };
+    const Eigen::Vector3d X0(axis.problem.initial.position, axis.problem.initial.velocity,
+                             carried ? (*carried)(a) : 0.0);
+    // The last jerk before t = 0 (see the header): held across the seam, or 0 for a state at rest.
+    double u = 0.0;
+    if (carried) {
+      u = (-g.Gi * (g.C.dot(X0) - r[0]) - g.Gx.dot(X0 - A_back * X0) - preview_step(0)) / jerk_slope;
+    }
+    Eigen::Vector3d X = X0;
+    Eigen::Vector3d previous = A_back * X - back_input * u;  // X_{-1} = A^-1 (X_0 - B u_{-1})
+    axis.trajectory.reset(w, out.T);
+    for (int k = 0; k < steps; ++k) {
+      u += -g.Gi * (g.C.dot(X) - r[static_cast<std::size_t>(k)]) - g.Gx.dot(X - previous) - preview_step(k);
       // Cart-table COM within the step: x + v tau + a tau^2/2 + u tau^3/6; its ZMP x - x''/w^2.
       const std::array<double, 4> zmp{X(0) - X(2) / w2, X(1) - u / w2, 0.5 * X(2), u / 6.0};
       const LipmPiece piece = AxisTrajectory::piece_from_state(w, k * dt, X(0), X(1), zmp);

@@ -1,14 +1,27 @@
 #pragma once
-// preview: Kajita et al. 2003 ZMP preview control on the cart-table model, run stepwise like the
-// paper's planner. Per interval and axis the cart-table state starts from the reached COM position
-// and velocity with the acceleration the LIPM gives for the ZMP on its reference,
-// a0 = w^2 (x0 - r(0)) (the contract carries no acceleration; this starts the ZMP on its
-// reference instead of under the COM), and the control law runs in its incremental form restarted
-// as if the COM had moved with zero jerk before t = 0 (bumpless). The controller runs over
-// T with dt steps, previewing the footstep reference (preview/footstep_reference.hpp) 1.6 s ahead
-// through the command queue. zc = g / w^2, the interval's starting COM height, as omega. Each
-// control step becomes one exact LIPM piece: the cart-table COM is cubic within a step, its ZMP
-// x - x''/w^2 is cubic too, and piece_from_state reproduces the discrete state (checked, 1e-9 m).
+// preview: Kajita et al. 2003 ZMP preview control on the cart-table model, run continuously across
+// the stepwise contract's intervals. "Plan one interval" maps onto the controller as: run the
+// control law over [0, T] from the reached state, previewing the footstep reference of the
+// commands ahead (preview/footstep_reference.hpp, through the whole queue, the last value held
+// beyond it), so consecutive plans are one controller run cut at the seams.
+// - State: per axis the cart-table state X = (x, x', x'') starts from the reached COM position
+//   and velocity and PlannerState::com_acceleration, the acceleration the previous interval ended
+//   with, so the COM acceleration and the ZMP x - x''/w^2 are continuous across every seam. Without
+//   one (the first interval; every interval of the robot driver's online mode, which measures
+//   position and velocity only) x'' = 0: the ZMP under the COM, as for a robot standing still.
+// - The law, in the incremental form of Katayama et al. 1985 that gives it its integral action
+//   (preview/preview_gains.hpp): du_k = -Gi e_k - Gx (X_k - X_{k-1}) - sum_j Gp(j) (r_{k+j} -
+//   r_{k+j-1}), u_k = u_{k-1} + du_k. Its memory beyond X is the last jerk u_{-1} (X_{-1} follows
+//   from it: X_0 = A X_{-1} + B u_{-1}), which the contract does not carry. It is reconstructed at
+//   each seam as the jerk the law itself applies there: the u_{-1} for which du_0 = 0, i.e. the
+//   jerk held across the seam. Against the same law run once over the whole forward walk the
+//   stepwise plan's ZMP differs by 0.85 mm at most (u_{-1} = 0 instead: 4.9 mm; preview_test).
+//   Without a carried acceleration the COM moved with zero jerk before t = 0 (u_{-1} = 0: at rest,
+//   for a robot standing still).
+// - zc = g / w^2, the interval's starting COM height, as omega. The controller runs over T in dt
+//   steps (a shorter last one if T is no multiple of dt). Each control step becomes one exact
+//   LIPM piece: the cart-table COM is cubic within a step, its ZMP x - x''/w^2 is cubic too, and
+//   piece_from_state reproduces the discrete state (checked, 1e-9 m).
 // Gains are computed once per (dt, height) and shared by all workspaces.
 
 #include <memory>

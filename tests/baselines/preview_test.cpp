@@ -1,6 +1,8 @@
 // preview: the Riccati solution and gains, the footstep reference, and the controller's known
 // behaviour (rest on a constant reference, anticipation of a step, tracking after it), as a
-// stepwise planner producing exact LIPM trajectories.
+// stepwise planner producing exact LIPM trajectories, continuous across the seams (no reset: the
+// COM acceleration and the ZMP carry over, and the stepwise plan follows one run of the same law
+// over the whole walk).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -13,6 +15,7 @@
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/lipm_integration.hpp"
 #include "tests/support/robot_settings.hpp"
+#include "tests/support/scenarios.hpp"
 
 namespace pedilab {
 namespace {
@@ -146,7 +149,6 @@ TEST(PreviewPlanner, ItsPiecesSolveTheModelFromTheInitialState) {
       const AxisSample start = axis.trajectory.evaluate(0.0);
       EXPECT_NEAR(start.position, axis.problem.initial.position, 1e-15);
       EXPECT_NEAR(start.velocity, axis.problem.initial.velocity, 1e-15);
-      EXPECT_NEAR(start.zmp, axis.problem.desired.zmp_start, 1e-12);  // a0 puts it on the reference
       const auto reached = test::integrate_lipm(axis.trajectory, axis.problem.initial.position,
                                                 axis.problem.initial.velocity, 40);
       EXPECT_NEAR(reached.position, axis.planned.com_end, 1e-9);
@@ -155,6 +157,84 @@ TEST(PreviewPlanner, ItsPiecesSolveTheModelFromTheInitialState) {
         EXPECT_LT(std::abs(piece.C1) + std::abs(piece.C2), 1e-12);
       }
     }
+  }
+}
+
+TEST(PreviewPlanner, CarriesTheComAccelerationAndTheZmpAcrossEverySeam) {
+  // The ZMP is x - x''/w^2 with w the same on both sides (constant COM height): both continuous.
+  for (const auto& path : test::shipped_scenarios()) {
+    const Scenario scenario = load_scenario(path);
+    const std::vector<IntervalPlan> plans = run(scenario.initial, scenario.steps);
+    for (std::size_t k = 0; k + 1 < plans.size(); ++k) {
+      SCOPED_TRACE(path.stem().string() + " seam " + std::to_string(k));
+      const PlanSample end = plans[k].sample(plans[k].T);
+      const PlanSample start = plans[k + 1].sample(0.0);
+      ASSERT_EQ(plans[k].omega, plans[k + 1].omega);
+      EXPECT_LT((end.com_acceleration.head<2>() - start.com_acceleration.head<2>()).cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_LT((end.zmp - start.zmp).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((end.com.head<2>() - start.com.head<2>()).cwiseAbs().maxCoeff(), 1e-15);
+    }
+  }
+}
+
+TEST(PreviewPlanner, StartsWithTheZmpUnderTheComWithoutACarriedAcceleration) {
+  // The first interval, and every interval of the driver's online mode: a = 0, as standing still.
+  PlannerState start = test::standing_start();
+  start.com.position.head<2>() << 0.012, -0.007;
+  start.com.velocity.head<2>() << 0.1, 0.05;
+  const auto commands = test::forward_walk();
+  const IntervalPlan plan = run(start, {commands.front()}).front();
+  EXPECT_LT((plan.sample(0.0).zmp - start.com.position.head<2>()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT(plan.sample(0.0).com_acceleration.head<2>().norm(), 1e-12);
+}
+
+// Kajita's law (incremental form, preview_gains.hpp) run once over the whole queue from rest, as
+// a controller runs: one axis' ZMP at every control step.
+std::vector<double> continuous_run(const std::vector<StepCommand>& commands, int axis, int steps_per_interval) {
+  const PreviewOptions options;
+  const double height = test::standing_start().com.position.z();
+  const PreviewGains g = compute_preview_gains(options.dt, height, kGravity, options.preview_time, options.weights);
+  const int N = static_cast<int>(g.Gp.size());
+  const int K = steps_per_interval * static_cast<int>(commands.size());
+  std::array<std::vector<double>, 2> reference;
+  sample_footstep_reference(test::standing_start().feet, commands, options.dt, options.double_support_share, K + N + 1,
+                            reference);
+  const std::vector<double>& r = reference[static_cast<std::size_t>(axis)];
+  Eigen::Vector3d X(test::standing_start().com.position(axis), 0.0, 0.0), previous = X;
+  double u = 0.0;
+  std::vector<double> zmp;
+  for (int k = 0; k < K; ++k) {
+    double preview = 0.0;
+    for (int j = 1; j <= N; ++j) preview += g.Gp[static_cast<std::size_t>(j - 1)] * (r[k + j] - r[k + j - 1]);
+    u += -g.Gi * (g.C.dot(X) - r[k]) - g.Gx.dot(X - previous) - preview;
+    zmp.push_back(g.C.dot(X));
+    previous = X;
+    X = g.A * X + g.B * u;
+  }
+  return zmp;
+}
+
+TEST(PreviewPlanner, FollowsOneRunOfTheControllerOverTheWholeWalk) {
+  // No per-interval reset: the stepwise plan is that run cut at the seams, up to the servo's last
+  // jerk, which the contract does not carry and each seam reconstructs (measured 0.85 mm at most;
+  // resetting it to 0 instead: 4.9 mm).
+  const auto commands = test::forward_walk();
+  const std::vector<IntervalPlan> plans = run(test::standing_start(), commands);
+  constexpr int kSteps = 140;  // T = 0.7 s at 5 ms
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::vector<double> reference = continuous_run(commands, axis, kSteps);
+    double first = 0.0, later = 0.0;
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      for (int k = 0; k < kSteps; ++k) {
+        const double t = k * 0.005;
+        const double gap = std::abs(plans[i].axes[static_cast<std::size_t>(axis)].trajectory.zmp(t) -
+                                    reference[i * kSteps + static_cast<std::size_t>(k)]);
+        (i == 0 ? first : later) = std::max(i == 0 ? first : later, gap);
+      }
+    }
+    EXPECT_LT(first, 1e-12) << axis;  // the same law from the same state
+    EXPECT_LT(later, 1e-3) << axis;
+    std::cout << "axis " << axis << ": stepwise ZMP within " << later << " m of the continuous run\n";
   }
 }
 
