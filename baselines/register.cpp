@@ -85,7 +85,8 @@ void register_baseline_planners(Registries& registries) {
   planners.add({"nls-ceres", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, Ceres in an "
                 "augmented Lagrangian",
                 spline_nlp("Ceres least squares in an augmented Lagrangian",
-                           "Ceres trust-region steps, summed over the augmented-Lagrangian rounds"),
+                           "Ceres trust-region steps, summed over the semismooth Newton steps and "
+                           "augmented-Lagrangian rounds"),
                 spline_zmp_options_schema().descriptors(),
                 typed_factory<CeresSplinePlanner>(spline_zmp_options_schema())});
 
