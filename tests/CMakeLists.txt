@@ -46,6 +46,7 @@ function(pedilab_bench_sources)
 endfunction()
 
 add_subdirectory(lipm)
+add_subdirectory(metrics)
 add_subdirectory(bcr)
 add_subdirectory(cli)
 add_subdirectory(conformance)
