@@ -19,6 +19,7 @@ AxisSample evaluate_piece(const LipmPiece& piece, double omega, double tau) {
   double x = piece.C1 * ep + piece.C2 * em + p + ddp / w2;
   double v = w * (piece.C1 * ep - piece.C2 * em) + dp + dddp / w2;
   double zmp = p;
+  double zmp_rate = dp;
   const double a = piece.exp_amplitude;
   if (a != 0.0) {
     if (piece.form == SolutionForm::General) {
@@ -28,6 +29,7 @@ AxisSample evaluate_piece(const LipmPiece& piece, double omega, double tau) {
       x += k * decay;
       v += -beta * w * k * decay;
       zmp += a * decay;
+      zmp_rate += -beta * w * a * decay;
     } else {
       // psi = e^{-w tau} h / (beta + 1), psi' = w e^{-w tau} (e^{-(beta-1) w tau} - h) / (beta + 1):
       // exact for every beta, a w/2 tau e^{-w tau} at beta = 1 (the resonant case).
@@ -38,9 +40,17 @@ AxisSample evaluate_piece(const LipmPiece& piece, double omega, double tau) {
       x += a * em * h / (beta + 1.0);
       v += a * w * em * (shift - h) / (beta + 1.0);
       zmp += a * em * shift;
+      zmp_rate += -beta * w * a * em * shift;
     }
   }
-  return {x, v, w2 * (x - zmp), zmp};
+  return {x, v, w2 * (x - zmp), zmp, zmp_rate, w2 * (v - zmp_rate)};
+}
+
+double piece_zmp(const LipmPiece& piece, double omega, double tau) {
+  const auto& c = piece.zmp_poly;
+  const double p = c[0] + tau * (c[1] + tau * (c[2] + tau * c[3]));
+  const double a = piece.exp_amplitude;
+  return a == 0.0 ? p : p + a * std::exp(-piece.exp_rate * omega * tau);
 }
 
 void AxisTrajectory::reset(double omega, double duration) {

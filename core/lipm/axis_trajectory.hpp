@@ -33,8 +33,10 @@ struct LipmPiece {
 struct AxisSample {
   double position = 0.0;
   double velocity = 0.0;
-  double acceleration = 0.0;
+  double acceleration = 0.0;  // w^2 (x - xZ)
   double zmp = 0.0;
+  double zmp_rate = 0.0;      // xZ'
+  double jerk = 0.0;          // x''' = w^2 (x' - xZ')
 };
 
 class AxisTrajectory {
@@ -73,5 +75,7 @@ class AxisTrajectory {
 
 // COM position/velocity/acceleration of a single piece at local time tau (exposed for tests).
 AxisSample evaluate_piece(const LipmPiece& piece, double omega, double tau);
+// The ZMP alone of a piece at local time tau: c0 + c1 tau + c2 tau^2 + c3 tau^3 + a e^{-beta w tau}.
+double piece_zmp(const LipmPiece& piece, double omega, double tau);
 
 }  // namespace pedilab

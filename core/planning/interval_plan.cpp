@@ -32,6 +32,16 @@ Eigen::Vector3d SwingMotion::position(double t) const {
   return p;
 }
 
+Eigen::Vector3d SwingMotion::velocity(double t) const {
+  const double swing = duration - lift_off;
+  if (!active || !(swing > 0.0) || t < lift_off || t > duration) return Eigen::Vector3d::Zero();
+  const double u = (t - lift_off) / swing;
+  const double rate = smooth_step(u)(1) / swing;  // d/dt of u - sin(2 pi u) / (2 pi)
+  Eigen::Vector3d v = (target - start) * rate;
+  v.z() += height * std::numbers::pi * std::sin(2.0 * std::numbers::pi * u) / swing;
+  return v;
+}
+
 BoundaryValues trajectory_boundary(const AxisTrajectory& trajectory) {
   const AxisSample begin = trajectory.evaluate(0.0);
   const AxisSample end = trajectory.evaluate(trajectory.duration());

@@ -47,6 +47,9 @@ struct SwingMotion {
   double duration = 0.0;            // T
   double height = 0.0;              // hK
   Eigen::Vector3d position(double t) const;
+  // d/dt position on the swing [Ts, T] (its ends as one-sided limits: the landing speed is
+  // velocity(T)); zero before lift-off, after landing and for S intervals.
+  Eigen::Vector3d velocity(double t) const;
   bool airborne(double t) const { return active && t > lift_off && t < duration; }
 };
 

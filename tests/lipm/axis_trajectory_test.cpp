@@ -71,6 +71,28 @@ TEST(AxisTrajectory, FirstEntryOfAPolynomialPieceIsBisected) {
   EXPECT_NEAR(*entry, 0.25, 1e-12);
 }
 
+TEST(AxisTrajectory, JerkAndZmpRateAreTheDerivativesOfAccelerationAndZmp) {
+  // Every kind of piece: the exponential ZMP in the general and the beta = 1 form, and a cubic.
+  const double w = 5.8;
+  LipmPiece general = AxisTrajectory::piece_from_state(w, 0.0, 0.01, 0.2, {0.02, 0.0, 0.0, 0.0});
+  general.exp_amplitude = 0.03;
+  general.exp_rate = 0.5;
+  LipmPiece resonant = general;
+  resonant.form = SolutionForm::Beta1;
+  resonant.exp_rate = 1.0;
+  const LipmPiece cubic = AxisTrajectory::piece_from_state(w, 0.0, 0.0, 0.1, {0.01, -0.2, 0.5, -0.3});
+  for (const LipmPiece& piece : {general, resonant, cubic}) {
+    for (double tau : {0.05, 0.3, 0.6}) {
+      const double h = 1e-5;
+      const AxisSample s = evaluate_piece(piece, w, tau);
+      const AxisSample after = evaluate_piece(piece, w, tau + h), before = evaluate_piece(piece, w, tau - h);
+      EXPECT_NEAR(s.jerk, (after.acceleration - before.acceleration) / (2.0 * h), 1e-6) << "tau = " << tau;
+      EXPECT_NEAR(s.zmp_rate, (after.zmp - before.zmp) / (2.0 * h), 1e-8) << "tau = " << tau;
+      EXPECT_DOUBLE_EQ(piece_zmp(piece, w, tau), s.zmp);
+    }
+  }
+}
+
 TEST(AxisTrajectory, RefusesUnorderedPieces) {
   AxisTrajectory trajectory;
   trajectory.reset(5.0, 1.0);
