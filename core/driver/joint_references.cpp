@@ -1,25 +1,7 @@
 // IK one step ahead and the finite-difference velocity references of an interval.
 #include "core/driver/joint_references.hpp"
 
-#include <algorithm>
-
 namespace pedilab {
-
-WholeBodyTarget plan_target(const IntervalPlan& plan, double local_t, double t, StepFoot pivot) {
-  const PlanSample s = plan.sample(std::clamp(local_t, 0.0, plan.T));
-  WholeBodyTarget target;
-  target.t = t;
-  target.com = s.com;
-  target.feet = s.feet;
-  target.zmp = s.zmp;
-  target.phase = s.single_support ? SupportPhase::Single : SupportPhase::Double;
-  target.support = pivot;
-  return target;
-}
-
-StepFoot interval_pivot(const IntervalPlan& plan, StepFoot previous) {
-  return plan.swing.active ? other_foot(plan.swing.foot) : previous;
-}
 
 JointReferences::JointReferences(const WholeBodyIk& ik, IkWorkspace& workspace, double control_period)
     : ik_(ik), workspace_(workspace), dt_(control_period) {

@@ -12,12 +12,7 @@
 
 namespace pedilab {
 
-// The whole-body target of `plan` at local time `local_t`; `t` is the global time it stands for
-// and `pivot` the foot that supports the stance (as whole_body_targets chooses it).
-WholeBodyTarget plan_target(const IntervalPlan& plan, double local_t, double t, StepFoot pivot);
-
-// The pivot of an interval given the one before: its non-kicking foot; a stay interval keeps it.
-StepFoot interval_pivot(const IntervalPlan& plan, StepFoot previous);
+// plan_target and interval_pivot (core/wholebody/whole_body_target.hpp) give the targets.
 
 class JointReferences {
  public:

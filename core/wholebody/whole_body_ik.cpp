@@ -44,10 +44,12 @@ IkWorkspace::IkWorkspace(std::shared_ptr<const RobotModel> model)
       q_(model->nominal_configuration()),
       q_last_(model->nq()),
       q_previous_(model->nq()),
+      q_before_(model->nq()),
       com_jacobian_(3, model->nv()),
       linear_(3, model->nv()),
       angular_(3, model->nv()),
-      step_(Eigen::VectorXd::Zero(model->nv())) {
+      step_(Eigen::VectorXd::Zero(model->nv())),
+      rate_(Eigen::VectorXd::Zero(model->nv())) {
   const auto joints = model->joints();
   const auto moving = std::count_if(joints.begin(), joints.end(), [](const RobotJoint& j) { return !j.held; });
   jacobian_.resize(kIkRows, 6 + static_cast<Eigen::Index>(moving));
@@ -76,15 +78,27 @@ void WholeBodyIk::reset(IkWorkspace& ws) const {
   ws.q_ = model_->nominal_configuration();
   ws.warm_ = false;
   ws.has_previous_ = false;
+  ws.has_before_ = false;
 }
 
 void WholeBodyIk::predict(double t, IkWorkspace& ws) const {
   const double span = ws.t_ - ws.t_previous_;
-  const double ratio = (t - ws.t_) / span;
-  if (!ws.has_previous_ || !ws.converged_ || !(span > 0.0) || !(ratio > 0.0) || ratio > 2.0) return;
-  // The step buffer holds the velocity here; it is overwritten by the first iteration.
-  mj_differentiatePos(model_->mj(), ws.step_.data(), span, ws.q_previous_.data(), ws.q_last_.data());
-  mj_integratePos(model_->mj(), ws.q_.data(), ws.step_.data(), t - ws.t_);
+  const double ahead = t - ws.t_;
+  if (!ws.has_previous_ || !ws.converged_ || !(span > 0.0) || !(ahead > 0.0) || ahead > 2.0 * span) return;
+  const mjModel* m = model_->mj();
+  // Newton's form from the newest solution q2: q(t) = q2 + (t - t2) [q1, q2] + (t - t2)(t - t1)
+  // [q0, q1, q2], divided differences in the tangent space (the step buffer holds the motion
+  // here; it is overwritten by the first iteration).
+  mj_differentiatePos(m, ws.step_.data(), span, ws.q_previous_.data(), ws.q_last_.data());
+  const double back = ws.t_previous_ - ws.t_before_;
+  if (ws.has_before_ && back > 0.0) {
+    mj_differentiatePos(m, ws.rate_.data(), back, ws.q_before_.data(), ws.q_previous_.data());
+    ws.rate_ = (ws.step_ - ws.rate_) / (span + back);
+    ws.step_ = ahead * ws.step_ + (ahead * (ahead + span)) * ws.rate_;
+  } else {
+    ws.step_ *= ahead;
+  }
+  mj_integratePos(m, ws.q_.data(), ws.step_.data(), 1.0);
   clamp_to_limits(ws.q_);
 }
 
@@ -166,12 +180,22 @@ IkResult WholeBodyIk::solve(const WholeBodyTarget& target, IkWorkspace& ws) cons
     ws.q_.segment<3>(model_->base_qpos()) += target.com - ws.data_.com();
     ws.warm_ = true;
   }
+  // A second target at the same instant (the other one-sided limit at a seam) keeps the history,
+  // so that the next step is still predicted from two distinct times.
+  const bool same_instant = warm && target.t == ws.t_;
   const IkResult result = iterate(target, ws);
-  // The predictor's history: the last two solutions, if both converged.
-  ws.has_previous_ = warm && ws.converged_;
-  if (ws.has_previous_) {
-    ws.q_previous_.swap(ws.q_last_);
-    ws.t_previous_ = ws.t_;
+  // The predictor's history: the last three solutions, as long as they converged.
+  if (!same_instant) {
+    ws.has_before_ = ws.has_previous_ && warm && ws.converged_;
+    if (ws.has_before_) {
+      ws.q_before_.swap(ws.q_previous_);
+      ws.t_before_ = ws.t_previous_;
+    }
+    ws.has_previous_ = warm && ws.converged_;
+    if (ws.has_previous_) {
+      ws.q_previous_.swap(ws.q_last_);
+      ws.t_previous_ = ws.t_;
+    }
   }
   ws.t_ = target.t;
   ws.converged_ = result.converged;

@@ -69,6 +69,9 @@ class IkWorkspace {
   Eigen::VectorXd q_previous_;     // the converged solution before, at t_previous_
   double t_previous_ = 0.0;
   bool has_previous_ = false;
+  Eigen::VectorXd q_before_;       // and the one before that, at t_before_
+  double t_before_ = 0.0;
+  bool has_before_ = false;
   RobotData::Jacobian3 com_jacobian_;
   RobotData::Jacobian3 linear_;
   RobotData::Jacobian3 angular_;
@@ -78,6 +81,7 @@ class IkWorkspace {
   Eigen::LLT<Eigen::Matrix<double, kIkRows, kIkRows>> llt_;
   Eigen::Matrix<double, kIkRows, 1> multiplier_;
   Eigen::VectorXd step_;  // nv
+  Eigen::VectorXd rate_;  // nv: the predictor's divided difference
 };
 
 class WholeBodyIk {
@@ -85,9 +89,10 @@ class WholeBodyIk {
   explicit WholeBodyIk(std::shared_ptr<const RobotModel> model, IkSettings settings = {});
 
   // Solves for `target` from the workspace's last solution (the nominal posture moved under the
-  // target COM on the first call or after reset()), extrapolated linearly in time from the last
-  // two converged solutions when the targets advance in time (a first-order predictor: at 1 kHz
-  // it leaves one Newton step to do). The workspace keeps the final posture whether or not it
+  // target COM on the first call or after reset()), extrapolated in time by the quadratic through
+  // the last three converged solutions (linearly from two) when the targets advance in time: at
+  // 400 Hz it leaves one Newton step to do. A target at the instant of the last one (the other
+  // limit at a seam) leaves that history as it is. The workspace keeps the final posture whether or not it
   // converged. Throws std::invalid_argument naming the field if the target is not finite.
   IkResult solve(const WholeBodyTarget& target, IkWorkspace& workspace) const;
   void reset(IkWorkspace& workspace) const;

@@ -1,8 +1,10 @@
-// Run metrics from the inverse-dynamics series: ZMP error and margin, fz, torque peaks.
+// Run metrics from the inverse-dynamics series: ZMP error, margin and violation, fz, torque peaks.
 #include "core/wholebody/whole_body_metrics.hpp"
 
 #include <cmath>
 #include <limits>
+
+#include "core/metrics/margin_profile.hpp"
 
 namespace pedilab {
 
@@ -20,12 +22,15 @@ void measure_dynamics(const RobotModel& model, std::span<const WholeBodyTarget> 
 
   double squared_sum = 0.0;
   double defined_time = 0.0;
-  double outside_time = 0.0;
   metrics.zmp_error_max = 0.0;
-  metrics.least_margin = std::numeric_limits<double>::infinity();
+  metrics.zmp_margin_min = std::numeric_limits<double>::infinity();
+  metrics.zmp_seam_jump_max = 0.0;
   metrics.fz_min = std::numeric_limits<double>::infinity();
   metrics.fz_nonpositive_samples = 0;
   metrics.base_residual_max = 0.0;
+  MarginProfile profile;
+  profile.reserve(n);
+  double previous_margin = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const auto c = static_cast<Eigen::Index>(k);
     const double t = targets[k].t;
@@ -35,28 +40,45 @@ void measure_dynamics(const RobotModel& model, std::span<const WholeBodyTarget> 
       metrics.fz_min_time = t;
     }
     metrics.base_residual_max = std::max(metrics.base_residual_max, dynamics.base_residual(c));
-    if (!dynamics.zmp_defined[k]) {
+    const bool defined = dynamics.zmp_defined[k] != 0;
+    double margin = 0.0;
+    if (defined) {
+      const Eigen::Vector2d zmp = dynamics.zmp.col(c);
+      const double error = (zmp - targets[k].zmp).norm();
+      squared_sum += weight(k) * error * error;
+      defined_time += weight(k);
+      if (error > metrics.zmp_error_max) {
+        metrics.zmp_error_max = error;
+        metrics.zmp_error_max_time = t;
+      }
+      margin = support_region(targets[k], sole).signed_distance(zmp);
+      if (margin < metrics.zmp_margin_min) {
+        metrics.zmp_margin_min = margin;
+        metrics.zmp_margin_min_time = t;
+      }
+    } else {
       ++metrics.fz_nonpositive_samples;
-      outside_time += weight(k);
-      continue;
     }
-    const Eigen::Vector2d zmp = dynamics.zmp.col(c);
-    const double error = (zmp - targets[k].zmp).norm();
-    squared_sum += weight(k) * error * error;
-    defined_time += weight(k);
-    if (error > metrics.zmp_error_max) {
-      metrics.zmp_error_max = error;
-      metrics.zmp_error_max_time = t;
+    if (k > 0) {
+      const bool previous_defined = dynamics.zmp_defined[k - 1] != 0;
+      if (targets[k].stretch == targets[k - 1].stretch) {
+        const double duration = t - targets[k - 1].t;
+        if (defined && previous_defined) {
+          profile.add(duration, previous_margin, margin);
+        } else {
+          profile.add_undefined(duration);
+        }
+      } else if (targets[k].interval != targets[k - 1].interval && defined && previous_defined) {
+        const Eigen::Vector2d jump = dynamics.zmp.col(c) - dynamics.zmp.col(c - 1);
+        metrics.zmp_seam_jump_max = std::max(metrics.zmp_seam_jump_max, jump.norm());
+      }
     }
-    const double margin = support_region(targets[k], sole).signed_distance(zmp);
-    if (margin < metrics.least_margin) {
-      metrics.least_margin = margin;
-      metrics.least_margin_time = t;
-    }
-    if (margin < 0.0) outside_time += weight(k);
+    previous_margin = margin;
   }
   metrics.zmp_error_rms = defined_time > 0.0 ? std::sqrt(squared_sum / defined_time) : 0.0;
-  metrics.time_outside = outside_time;
+  metrics.zmp_margin_p5 = profile.percentile(0.05);
+  metrics.zmp_violation_time = profile.violation_time();
+  metrics.zmp_violation_integral = profile.violation_integral();
 
   const auto joints = model.joints();
   metrics.torque_peaks.assign(joints.size(), {});

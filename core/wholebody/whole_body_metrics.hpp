@@ -44,16 +44,21 @@ struct JointTorquePeak {
 struct WholeBodyMetrics {
   std::size_t samples = 0;
   double duration = 0.0;                  // [s]
-  // Each sample stands for half the time to each neighbour (time-weighted RMS and time outside).
+  // Each sample stands for half the time to each neighbour (time-weighted RMS).
   // Inverse-dynamics ZMP minus planned ZMP, Euclidean, over samples with fz > 0 [m].
   double zmp_error_max = 0.0;
   double zmp_error_max_time = 0.0;
   double zmp_error_rms = 0.0;
-  // Signed distance of the inverse-dynamics ZMP to the support region (positive inside) [m]; a
-  // sample with fz <= 0 counts as outside.
-  double least_margin = 0.0;
-  double least_margin_time = 0.0;
-  double time_outside = 0.0;             // [s]
+  // Signed distance of the inverse-dynamics ZMP to the support region (positive inside), linear
+  // between consecutive samples of a stretch (core/metrics/margin_profile.hpp): a seam's or a
+  // lift-off's jump takes no time; a stretch next to a sample with fz <= 0 counts as outside.
+  double zmp_margin_min = 0.0;            // least over the samples [m]; +inf without any ZMP
+  double zmp_margin_min_time = 0.0;
+  double zmp_margin_p5 = 0.0;             // time-weighted 5th percentile [m]
+  double zmp_violation_time = 0.0;        // [s]
+  double zmp_violation_integral = 0.0;    // integral of max(0, -margin) dt [m s]
+  // The ZMP's jump between the two samples of an interval seam (its left and right limits) [m].
+  double zmp_seam_jump_max = 0.0;
   // The ground can only push: fz <= 0 anywhere is flagged.
   double fz_min = 0.0;                    // [N]
   double fz_min_time = 0.0;
@@ -69,7 +74,8 @@ struct WholeBodyMetrics {
   int ik_iterations_max = 0;              // over warm-started samples (all but the first)
 };
 
-// Fills everything but the IK figures from the targets and their dynamics.
+// Fills everything but the IK figures from the targets and their dynamics. Targets of one stretch
+// (WholeBodyTarget::stretch) are consecutive; a stretch ends where the next begins, at the same time.
 void measure_dynamics(const RobotModel& model, std::span<const WholeBodyTarget> targets,
                       const DynamicsSeries& dynamics, WholeBodyMetrics& metrics);
 

@@ -1,4 +1,4 @@
-// IK over the series, then differentiation, then inverse dynamics per sample, then metrics.
+// IK over the series, then differentiation by stretch, then inverse dynamics per sample, then metrics.
 #include "core/wholebody/whole_body_pipeline.hpp"
 
 #include <stdexcept>
@@ -20,6 +20,7 @@ void run_whole_body(const std::shared_ptr<const RobotModel>& model, std::span<co
   result.metrics = {};
   JointTrajectory& joints = result.joints;
   joints.t.resize(n);
+  joints.stretch.resize(n);
   joints.qpos.resize(model->nq(), columns);
 
   const WholeBodyIk ik(model, options.ik);
@@ -34,6 +35,7 @@ void run_whole_body(const std::shared_ptr<const RobotModel>& model, std::span<co
     }
     if (k > 0) result.metrics.ik_iterations_max = std::max(result.metrics.ik_iterations_max, r.iterations);
     joints.t[k] = target.t;
+    joints.stretch[k] = target.stretch;
     joints.qpos.col(static_cast<Eigen::Index>(k)) = ik_workspace.configuration();
   }
   differentiate(*model, joints);

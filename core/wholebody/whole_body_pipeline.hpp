@@ -1,7 +1,7 @@
 #pragma once
 // The whole-body check of a planned motion, whichever planner made it: IK over the whole series
-// (warm-started sample to sample), finite-difference velocities and accelerations, the
-// inverse-dynamics checker on every sample, and the run's metrics.
+// (warm-started sample to sample), finite-difference velocities and accelerations within each
+// smooth stretch, the inverse-dynamics checker on every sample, and the run's metrics.
 //
 // Thread safety: the model is shared read-only; each thread checks with its own workspace (or lets
 // the call build one), so checks of different motions may run in parallel threads.
@@ -38,7 +38,9 @@ struct WholeBodyWorkspace {
   InverseDynamicsWorkspace id;
 };
 
-// Targets in increasing time (as whole_body_targets makes them), at least 3. A sample the IK does
+// Targets as sample_plan_targets makes them: stretch by stretch, at least 3 per stretch, times
+// increasing within a stretch (a stretch's first target may share its time with the last of the
+// one before: the two limits at a seam). A sample the IK does
 // not reach is recorded in metrics.ik_failures (with time, task and residual) and the run goes on
 // from the best posture found; callers must treat a result with failures as failed. Throws
 // std::invalid_argument for non-finite targets or times that do not increase.

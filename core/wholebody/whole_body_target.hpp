@@ -1,7 +1,7 @@
 #pragma once
 // What the whole-body layer is asked to realise at one instant, whichever planner made it: the
 // COM, both sole centres, the planned ZMP and the support phase. Built from the planner contract's
-// IntervalPlan / PlanSample only.
+// IntervalPlan / PlanSample only, and sampled for the whole-body check stretch by stretch.
 
 #include <span>
 #include <vector>
@@ -11,7 +11,6 @@
 #include "core/geometry/support_region.hpp"
 #include "core/planning/interval_plan.hpp"
 #include "core/planning/state.hpp"
-#include "core/planning/trajectory_sampling.hpp"
 
 namespace pedilab {
 
@@ -28,19 +27,37 @@ struct WholeBodyTarget {
   // foot of the interval before it, the left foot if none), so the pivot of eq. (30) never
   // changes in the middle of a stance.
   StepFoot support = StepFoot::Left;
+  int interval = 0;  // the interval the target belongs to
+  // The smooth stretch it belongs to (sample_plan_targets): the joint trajectory is
+  // differentiated within a stretch only, so a jump at a seam or a lift-off is never smeared.
+  int stretch = 0;
 };
 
 // The support region of a target: the hull of both soles in double support, the support sole in
 // single support.
 SupportRegion support_region(const WholeBodyTarget& target, const SoleGeometry& sole);
 
-// Targets for the samples sample_plans made of `plans` (the rows of trajectory.csv: every dt and
-// every interval seam; a seam belongs to the interval that starts there). `out` is resized.
-void whole_body_targets(std::span<const IntervalPlan> plans, std::span<const TimedSample> samples,
-                        std::vector<WholeBodyTarget>& out);
+// The target of `plan` at local time `local_t` (clamped to [0, T]); `t` is the global time it
+// stands for, `pivot` the foot that supports the stance (interval_pivot), the phase the plan's.
+WholeBodyTarget plan_target(const IntervalPlan& plan, double local_t, double t, StepFoot pivot);
 
-// sample_plans(plans, dt) followed by whole_body_targets. Refuses dt <= 0 and an empty plan with
-// std::invalid_argument.
-void sample_plan_targets(std::span<const IntervalPlan> plans, double dt, std::vector<WholeBodyTarget>& out);
+// The pivot of an interval given the one before: its non-kicking foot; a stay interval keeps it.
+StepFoot interval_pivot(const IntervalPlan& plan, StepFoot previous);
+
+// The whole-body check's sampling period [s]: the inverse-dynamics violation integral of the
+// shipped scenarios moves by less than 10 % when it is halved (README, "Metrics").
+inline constexpr double kWholeBodySamplePeriod = 0.0025;
+// A lift-off closer than this to an end of its interval does not split it [s].
+inline constexpr double kShortestStretch = 0.002;
+
+// Targets of the whole-body check. Each interval is cut into its smooth stretches, [0, Ts] in
+// double support and [Ts, T] in single support (one stretch [0, T] for S intervals; for a
+// lift-off within kShortestStretch of the start, single support from 0; within kShortestStretch
+// of the end, the plan's phase sample by sample), each sampled uniformly at its own ends and at most
+// `max_step` apart (at least two steps). So every seam and lift-off has two targets at the same
+// time, the left and the right limit, of consecutive stretches. Targets carry their interval and
+// stretch (numbered over the motion). Refuses max_step <= 0 and an empty plan with
+// std::invalid_argument. `out` is resized.
+void sample_plan_targets(std::span<const IntervalPlan> plans, double max_step, std::vector<WholeBodyTarget>& out);
 
 }  // namespace pedilab

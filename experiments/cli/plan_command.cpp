@@ -71,7 +71,7 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     json["dt"] = o.dt;
     const std::string title = scenario.name + " / " + o.planner;
     if (o.whole_body) {
-      const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, samples, o.plots, title,
+      const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, o.plots, title,
                                                         {{}, settings.ground_height});
       json["whole_body"] = check.metrics;
       if (!check.result.ik_ok()) {

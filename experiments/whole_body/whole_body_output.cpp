@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/metrics/margin_profile.hpp"
+#include "core/planning/trajectory_sampling.hpp"
 #include "experiments/output/csv_writer.hpp"
 #include "reports/whole_body/whole_body_plots.hpp"
 
@@ -15,13 +17,14 @@ namespace pedilab {
 std::filesystem::path default_robot_settings_path() { return PEDILAB_DEFAULT_ROBOT; }
 
 void write_joints_csv(const std::filesystem::path& path, const RobotModel& model, const JointTrajectory& joints) {
-  std::vector<std::string> header{"t", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz"};
+  std::vector<std::string> header{"t",       "stretch", "base_x",  "base_y", "base_z",
+                                  "base_qw", "base_qx", "base_qy", "base_qz"};
   for (const RobotJoint& j : model.joints()) header.push_back(j.name);
   CsvWriter csv(path, header);
   const int base = model.base_qpos();
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const auto q = joints.qpos.col(static_cast<Eigen::Index>(k));
-    csv << joints.t[k];
+    csv << joints.t[k] << (joints.stretch.empty() ? 0 : joints.stretch[k]);
     for (int i = 0; i < 7; ++i) csv << q(base + i);
     for (const RobotJoint& j : model.joints()) csv << q(j.qpos);
     csv.end_row();
@@ -30,13 +33,14 @@ void write_joints_csv(const std::filesystem::path& path, const RobotModel& model
 }
 
 void write_dynamics_csv(const std::filesystem::path& path, const RobotModel& model, const WholeBodyResult& result) {
-  std::vector<std::string> header{"t", "zmp_x", "zmp_y", "fz"};
+  std::vector<std::string> header{"t", "stretch", "zmp_x", "zmp_y", "fz"};
   for (const RobotJoint& j : model.joints()) header.push_back("tau_" + j.name);
   CsvWriter csv(path, header);
   const DynamicsSeries& d = result.dynamics;
-  for (std::size_t k = 0; k < result.joints.size(); ++k) {
+  const JointTrajectory& joints = result.joints;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
     const auto c = static_cast<Eigen::Index>(k);
-    csv << result.joints.t[k];
+    csv << joints.t[k] << (joints.stretch.empty() ? 0 : joints.stretch[k]);
     if (d.zmp_defined[k]) {
       csv << d.zmp(0, c) << d.zmp(1, c);
     } else {
@@ -58,7 +62,8 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
   nlohmann::json failures = nlohmann::json::array();
   for (std::size_t i = 0; i < m.ik_failures.size() && i < 10; ++i) failures.push_back(m.ik_failures[i].message);
   // A run without a single defined ZMP has no margin; JSON has no infinity.
-  const bool any_zmp = std::isfinite(m.least_margin);
+  const bool any_zmp = std::isfinite(m.zmp_margin_min);
+  const auto margin = [&](double v) { return any_zmp ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {
       {"robot", model.settings().file.string()},
       {"samples", m.samples},
@@ -66,9 +71,13 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
       {"zmp_error_max", m.zmp_error_max},
       {"zmp_error_max_time", m.zmp_error_max_time},
       {"zmp_error_rms", m.zmp_error_rms},
-      {"zmp_margin_min", any_zmp ? nlohmann::json(m.least_margin) : nlohmann::json(nullptr)},
-      {"zmp_margin_min_time", m.least_margin_time},
-      {"time_outside_support", m.time_outside},
+      {"zmp_margin_min", margin(m.zmp_margin_min)},
+      {"zmp_margin_min_time", m.zmp_margin_min_time},
+      {"zmp_margin_p5", margin(m.zmp_margin_p5)},
+      {"zmp_violation_time", m.zmp_violation_time},
+      {"zmp_violation_integral", kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral},
+      {"zmp_seam_jump_max", m.zmp_seam_jump_max},
+      {"sample_period", kWholeBodySamplePeriod},
       {"fz_min", m.fz_min},
       {"fz_min_time", m.fz_min_time},
       {"fz_nonpositive_samples", m.fz_nonpositive_samples},
@@ -84,11 +93,12 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
 }
 
 WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, std::shared_ptr<const RobotModel> model,
-                                    std::span<const IntervalPlan> plans, std::span<const TimedSample> samples,
-                                    bool plots, const std::string& title, const WholeBodyOptions& options) {
-  std::vector<WholeBodyTarget> targets;
-  whole_body_targets(plans, samples, targets);
-  WholeBodyCheck check{run_whole_body(model, targets, options), {}};
+                                    std::span<const IntervalPlan> plans, bool plots, const std::string& title,
+                                    const WholeBodyOptions& options) {
+  WholeBodyCheck check;
+  std::vector<WholeBodyTarget>& targets = check.targets;
+  sample_plan_targets(plans, kWholeBodySamplePeriod, targets);
+  check.result = run_whole_body(model, targets, options);
   write_joints_csv(folder / "joints.csv", *model, check.result.joints);
   write_dynamics_csv(folder / "dynamics.csv", *model, check.result);
   check.metrics = whole_body_metrics_json(*model, check.result);

@@ -84,7 +84,8 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   for (const char* c : {"point", "planner", "scenario", "variation", "T", "qy4", "lipm.status",
                         "lipm.x.com_goal_gap_max", "lipm.zmp_margin_min", "lipm.time_outside_support",
                         "lipm.plan_time_median_us", "lipm.plan_time_p99_us", "wb.status", "wb.zmp_error_rms",
-                        "wb.zmp_margin_min", "wb.time_outside_support", "wb.torque_ratio_max",
+                        "wb.zmp_margin_min", "wb.zmp_margin_p5", "wb.zmp_violation_time",
+                        "wb.zmp_violation_integral", "wb.zmp_seam_jump_max", "wb.torque_ratio_max",
                         "wb.tau_peak.left_knee_flexion"}) {
     EXPECT_TRUE(t.column(c).has_value()) << c;
   }

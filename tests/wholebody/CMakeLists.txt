@@ -2,6 +2,8 @@
 pedilab_test(wholebody_tests
   com_jacobian_test.cpp
   inverse_dynamics_test.cpp
+  joint_trajectory_test.cpp
+  violation_convergence_test.cpp
   model_conversion_test.cpp
   robot_model_test.cpp
   whole_body_ik_test.cpp

@@ -171,9 +171,13 @@ TEST(InverseDynamics, ZmpDeviationFromTheLipmIsTheCentroidalAngularMomentumTerm)
   double largest_term = 0.0, largest_gap = 0.0;
   for (std::size_t k = 1; k + 1 < n; ++k) {
     if (test::distance_to_transition(motion, targets[k].t) < 4 * dt) continue;
+    if (targets[k - 1].stretch != targets[k].stretch || targets[k + 1].stretch != targets[k].stretch) continue;
     const auto c = static_cast<Eigen::Index>(k);
-    const Eigen::Vector3d acc = (com.col(c + 1) - 2.0 * com.col(c) + com.col(c - 1)) / (dt * dt);
-    const Eigen::Vector3d rate = (momentum.col(c + 1) - momentum.col(c - 1)) / (2.0 * dt);
+    // Differences on the stretch's own (uniform, at most dt) spacing.
+    const double h1 = targets[k].t - targets[k - 1].t, h2 = targets[k + 1].t - targets[k].t;
+    const Eigen::Vector3d acc =
+        (2.0 / (h1 + h2)) * ((com.col(c + 1) - com.col(c)) / h2 - (com.col(c) - com.col(c - 1)) / h1);
+    const Eigen::Vector3d rate = (momentum.col(c + 1) - momentum.col(c - 1)) / (h1 + h2);
     const double fz = mass * (acc.z() + g);
     const double height = com(2, c);
     const Eigen::Vector2d term(-rate.y() / fz * mass, rate.x() / fz * mass);
@@ -192,31 +196,31 @@ TEST(InverseDynamics, SlowMotionAgreesWithTheLipmZmp) {
   const WholeBodyResult run = run_whole_body(test::robot(), targets);
   ASSERT_TRUE(run.ik_ok());
   double largest = 0.0, squared = 0.0;
-  std::size_t count = 0;
+  // Seams included: each of their two samples is differentiated within its own interval, so the
+  // planned ZMP's jump there is followed on both sides, not smeared across it.
   for (std::size_t k = 0; k < targets.size(); ++k) {
-    // The sample on a boundary straddles the planned ZMP jump (see the kick test).
-    if (test::distance_to_transition(motion, targets[k].t) < 0.5 * 0.005) continue;
     const double e = (run.dynamics.zmp.col(static_cast<Eigen::Index>(k)) - targets[k].zmp).norm();
     largest = std::max(largest, e);
     squared += e * e;
-    ++count;
   }
   // The neglected term is about a fifth of the ZMP-COM offset (<= 4 mm in this motion).
   EXPECT_LT(largest, 1.2e-3) << "max |ID ZMP - LIPM ZMP| [m]";
-  EXPECT_LT(std::sqrt(squared / static_cast<double>(count)), 2e-4) << "RMS [m]";
-  EXPECT_GT(run.metrics.least_margin, 0.02) << "the slow sway keeps the ZMP well inside";
+  EXPECT_LT(std::sqrt(squared / static_cast<double>(targets.size())), 2e-4) << "RMS [m]";
+  EXPECT_GT(run.metrics.zmp_margin_min, 0.02) << "the slow sway keeps the ZMP well inside";
+  EXPECT_EQ(run.metrics.zmp_violation_time, 0.0);
 }
 
-TEST(InverseDynamics, AtKicksTheZmpCrossesBetweenTheSolesAndLeavesSupportOnlyBriefly) {
+TEST(InverseDynamics, AtKicksTheZmpJumpsWithThePlanAndLeavesSupportOnlyBriefly) {
   // The paper (Sec. V, Fig. 7): the locus deviates from the plan by the torque about the COM
   // neglected in planning, and passes outside the support region at each boundary moment due to
-  // kicks. Here each step's support changes at the seam in one instant (the planned ZMP jumps from
-  // the old support sole into the new one, the foot lifts at once), so the sample on the seam sits
-  // between the two soles, outside both; elsewhere the ID ZMP leaves the support only for a few
-  // milliseconds at a lift-off, by a fraction of a millimetre.
+  // kicks. Here each step's support changes at the seam in one instant: the planned ZMP jumps from
+  // the old support sole toward the new one and the foot lifts. The seam has two samples, the
+  // left limit (the old interval, on its support sole) and the right limit (the new one, on the
+  // other foot), each differentiated within its own interval: the ID ZMP jumps with the plan, by as
+  // much, and each limit follows its own side's plan. The ID ZMP leaves the support only around
+  // kicks and lift-offs, for milliseconds, by a fraction of a millimetre to a few millimetres.
   const auto motion = test::forward_walk();
-  const double dt = 0.005;
-  const auto targets = test::targets_of(motion, dt);
+  const auto targets = test::targets_of(motion, kWholeBodySamplePeriod);
   const WholeBodyResult run = run_whole_body(test::robot(), targets);
   ASSERT_TRUE(run.ik_ok());
   const SoleGeometry sole = test::robot()->sole_geometry();
@@ -226,32 +230,31 @@ TEST(InverseDynamics, AtKicksTheZmpCrossesBetweenTheSolesAndLeavesSupportOnlyBri
     const double margin = support_region(targets[k], sole).signed_distance(zmp);
     const double near = test::distance_to_transition(motion, targets[k].t);
     if (margin < 0.0) {
-      EXPECT_LT(near, 0.01) << "outside away from a kick or lift-off at t = " << targets[k].t;
-      EXPECT_GT(margin, -0.002) << "t = " << targets[k].t;
+      EXPECT_LT(near, 0.02) << "outside away from a kick or lift-off at t = " << targets[k].t;
+      EXPECT_GT(margin, -0.003) << "t = " << targets[k].t;
     }
     if (near > 0.03) worst_away = std::max(worst_away, (zmp - targets[k].zmp).norm());
   }
   EXPECT_LT(worst_away, 0.015) << "deviation from the plan away from kicks [m]";
   EXPECT_GT(worst_away, 0.002) << "the torque about the COM is not zero";
-  EXPECT_LT(run.metrics.time_outside, 0.02);
+  EXPECT_LT(run.metrics.zmp_violation_time, 0.03);
 
-  double start = 0.0;
   int kicks = 0;
-  for (std::size_t i = 0; i + 1 < motion.plans.size(); ++i) {
-    start += motion.plans[i].T;
-    const IntervalPlan& before = motion.plans[i];
-    const IntervalPlan& after = motion.plans[i + 1];
+  for (std::size_t k = 0; k + 1 < targets.size(); ++k) {
+    if (targets[k + 1].interval == targets[k].interval) continue;
+    const IntervalPlan& before = motion.plans[static_cast<std::size_t>(targets[k].interval)];
+    const IntervalPlan& after = motion.plans[static_cast<std::size_t>(targets[k + 1].interval)];
+    ASSERT_EQ(targets[k].t, targets[k + 1].t) << "a seam has two samples at one time";
     if (!before.swing.active || !after.swing.active) continue;
-    std::size_t k = 0;
-    while (targets[k].t < start - 1e-9) ++k;  // the seam sample, which belongs to the new interval
-    const Eigen::Vector2d zmp = run.dynamics.zmp.col(static_cast<Eigen::Index>(k));
-    const StepFoot old_support = other_foot(before.swing.foot), new_support = other_foot(after.swing.foot);
-    const auto old_sole = SupportRegion::sole(before.start.feet.of(old_support).head<2>(), sole);
-    const auto new_sole = SupportRegion::sole(after.start.feet.of(new_support).head<2>(), sole);
-    EXPECT_LT(old_sole.signed_distance(zmp), -1e-3) << "kick at t = " << start;
-    EXPECT_LT(new_sole.signed_distance(zmp), -1e-3) << "kick at t = " << start;
-    EXPECT_GT(support_region(targets[k], sole).signed_distance(zmp), 0.0) << "between the soles, in their hull";
-    EXPECT_GT((zmp - targets[k].zmp).norm(), 2.0 * worst_away) << "the largest deviations are the kicks";
+    const Eigen::Vector2d left = run.dynamics.zmp.col(static_cast<Eigen::Index>(k));
+    const Eigen::Vector2d right = run.dynamics.zmp.col(static_cast<Eigen::Index>(k + 1));
+    const Eigen::Vector2d planned_jump = targets[k + 1].zmp - targets[k].zmp;
+    EXPECT_EQ(targets[k].phase, SupportPhase::Single);
+    EXPECT_NE(targets[k + 1].support, targets[k].support) << "the support changes at the seam";
+    EXPECT_GT(planned_jump.norm(), 0.02) << "the kick at t = " << targets[k].t;
+    EXPECT_LT((right - left - planned_jump).norm(), 0.25 * planned_jump.norm()) << "t = " << targets[k].t;
+    EXPECT_LT((left - targets[k].zmp).norm(), 0.015) << "left limit at t = " << targets[k].t;
+    EXPECT_LT((right - targets[k + 1].zmp).norm(), 0.025) << "right limit at t = " << targets[k].t;
     ++kicks;
   }
   EXPECT_EQ(kicks, 3);

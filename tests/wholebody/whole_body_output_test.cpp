@@ -1,6 +1,6 @@
 // The run-folder files of the whole-body check: joints.csv re-loaded into a fresh MuJoCo model
-// reproduces trajectory.csv's planned COM within 0.1 mm, the exact column names, the metrics JSON
-// and the plots; and the metrics arithmetic on a hand-made series.
+// reproduces the planned COM of every whole-body sample within 0.1 mm, the exact column names, the
+// metrics JSON and the plots; and the metrics arithmetic on a hand-made series.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 #include <thread>
+
+#include <fmt/format.h>
 
 #include "core/wholebody/whole_body_metrics.hpp"
 #include "experiments/output/plan_tables.hpp"
@@ -56,11 +58,8 @@ class WholeBodyOutput : public ::testing::Test {
     const Scenario scenario = load_scenario(fs::path(PEDILAB_SOURCE_DIR) / "experiments/scenarios/walk-forward.yaml");
     motion_ = new test::PlannedMotion{scenario.name, scenario.initial, scenario.steps, {}};
     test::plan(*motion_);
-    std::vector<TimedSample> samples;
-    sample_plans(motion_->plans, 0.005, test::robot()->sole_geometry(), samples);
-    write_trajectory_csv(folder_ / "trajectory.csv", samples);
-    check_ = new WholeBodyCheck(run_whole_body_check(folder_, RobotModel::load(default_robot_settings_path()), motion_->plans, samples,
-                                                     true, "walk-forward / bcr"));
+    check_ = new WholeBodyCheck(run_whole_body_check(folder_, RobotModel::load(default_robot_settings_path()),
+                                                     motion_->plans, true, "walk-forward / bcr"));
   }
   static void TearDownTestSuite() {
     delete check_;
@@ -79,9 +78,10 @@ WholeBodyCheck* WholeBodyOutput::check_ = nullptr;
 
 TEST_F(WholeBodyOutput, JointsCsvReloadedIntoTheMjcfReproducesThePlannedCom) {
   const Table joints = read_csv(folder_ / "joints.csv");
-  const Table trajectory = read_csv(folder_ / "trajectory.csv");
-  ASSERT_EQ(joints.rows.size(), trajectory.rows.size());
-  const std::vector<std::string> base{"t", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz"};
+  const std::vector<WholeBodyTarget>& targets = check_->targets;
+  ASSERT_EQ(joints.rows.size(), targets.size());
+  const std::vector<std::string> base{"t",       "stretch", "base_x",  "base_y", "base_z",
+                                      "base_qw", "base_qx", "base_qy", "base_qz"};
   ASSERT_GE(joints.header.size(), base.size());
   for (std::size_t i = 0; i < base.size(); ++i) EXPECT_EQ(joints.header[i], base[i]);
   EXPECT_EQ(joints.header.size(), base.size() + 20);
@@ -105,16 +105,14 @@ TEST_F(WholeBodyOutput, JointsCsvReloadedIntoTheMjcfReproducesThePlannedCom) {
   double worst = 0.0;
   for (std::size_t r = 0; r < joints.rows.size(); ++r) {
     const auto& row = joints.rows[r];
-    ASSERT_DOUBLE_EQ(row[0], trajectory.rows[r][static_cast<std::size_t>(trajectory.column("t"))]);
-    for (int i = 0; i < 7; ++i) d->qpos[root + i] = row[static_cast<std::size_t>(1 + i)];
+    ASSERT_DOUBLE_EQ(row[0], targets[r].t);
+    ASSERT_EQ(row[1], targets[r].stretch);
+    for (int i = 0; i < 7; ++i) d->qpos[root + i] = row[static_cast<std::size_t>(2 + i)];
     for (std::size_t c = base.size(); c < row.size(); ++c) d->qpos[qpos_of[c]] = row[c];
     mj_kinematics(m.get(), d.get());
     mj_comPos(m.get(), d.get());
     const Eigen::Map<const Eigen::Vector3d> com(d->subtree_com + 3 * trunk);
-    const Eigen::Vector3d planned(trajectory.rows[r][static_cast<std::size_t>(trajectory.column("com_x"))],
-                                  trajectory.rows[r][static_cast<std::size_t>(trajectory.column("com_y"))],
-                                  trajectory.rows[r][static_cast<std::size_t>(trajectory.column("com_z"))]);
-    worst = std::max(worst, (com - planned).norm());
+    worst = std::max(worst, (com - targets[r].com).norm());
   }
   EXPECT_LT(worst, 1e-4) << "[m]";
 }
@@ -122,19 +120,30 @@ TEST_F(WholeBodyOutput, JointsCsvReloadedIntoTheMjcfReproducesThePlannedCom) {
 TEST_F(WholeBodyOutput, DynamicsCsvHasTheColumnsAndValues) {
   const Table dyn = read_csv(folder_ / "dynamics.csv");
   const auto model = test::robot();
-  ASSERT_EQ(dyn.header.size(), 4 + model->joints().size());
+  ASSERT_EQ(dyn.header.size(), 5 + model->joints().size());
   EXPECT_EQ(dyn.header[0], "t");
-  EXPECT_EQ(dyn.header[1], "zmp_x");
-  EXPECT_EQ(dyn.header[2], "zmp_y");
-  EXPECT_EQ(dyn.header[3], "fz");
-  for (std::size_t j = 0; j < model->joints().size(); ++j) EXPECT_EQ(dyn.header[4 + j], "tau_" + model->joints()[j].name);
+  EXPECT_EQ(dyn.header[1], "stretch");
+  EXPECT_EQ(dyn.header[2], "zmp_x");
+  EXPECT_EQ(dyn.header[3], "zmp_y");
+  EXPECT_EQ(dyn.header[4], "fz");
+  for (std::size_t j = 0; j < model->joints().size(); ++j) {
+    EXPECT_EQ(dyn.header[5 + j], "tau_" + model->joints()[j].name);
+  }
   ASSERT_EQ(dyn.rows.size(), check_->result.joints.size());
   const std::size_t k = dyn.rows.size() / 2;
   const auto c = static_cast<Eigen::Index>(k);
-  EXPECT_DOUBLE_EQ(dyn.rows[k][1], check_->result.dynamics.zmp(0, c));
-  EXPECT_DOUBLE_EQ(dyn.rows[k][3], check_->result.dynamics.fz(c));
-  EXPECT_DOUBLE_EQ(dyn.rows[k][4 + 7], check_->result.dynamics.torques(7, c));
-  EXPECT_NEAR(dyn.rows[k][3], model->total_mass() * model->gravity(), 5.0) << "fz is about the weight";
+  EXPECT_DOUBLE_EQ(dyn.rows[k][2], check_->result.dynamics.zmp(0, c));
+  EXPECT_DOUBLE_EQ(dyn.rows[k][4], check_->result.dynamics.fz(c));
+  EXPECT_DOUBLE_EQ(dyn.rows[k][5 + 7], check_->result.dynamics.torques(7, c));
+  EXPECT_NEAR(dyn.rows[k][4], model->total_mass() * model->gravity(), 5.0) << "fz is about the weight";
+  // Every seam is two rows at one time, the last of one stretch and the first of the next.
+  int seams = 0;
+  for (std::size_t r = 1; r < dyn.rows.size(); ++r) {
+    if (dyn.rows[r][1] == dyn.rows[r - 1][1]) continue;
+    EXPECT_EQ(dyn.rows[r][0], dyn.rows[r - 1][0]) << "row " << r;
+    ++seams;
+  }
+  EXPECT_GE(seams, static_cast<int>(motion_->plans.size()) - 1);
 }
 
 TEST_F(WholeBodyOutput, MetricsJsonCarriesTheRunFigures) {
@@ -143,7 +152,11 @@ TEST_F(WholeBodyOutput, MetricsJsonCarriesTheRunFigures) {
   EXPECT_TRUE(j.at("ik").at("ok").get<bool>());
   EXPECT_EQ(j.at("ik").at("failures").get<int>(), 0);
   EXPECT_DOUBLE_EQ(j.at("zmp_error_max").get<double>(), m.zmp_error_max);
-  EXPECT_DOUBLE_EQ(j.at("zmp_margin_min").get<double>(), m.least_margin);
+  EXPECT_DOUBLE_EQ(j.at("zmp_margin_min").get<double>(), m.zmp_margin_min);
+  EXPECT_DOUBLE_EQ(j.at("zmp_margin_p5").get<double>(), m.zmp_margin_p5);
+  EXPECT_DOUBLE_EQ(j.at("zmp_violation_time").get<double>(), m.zmp_violation_time);
+  EXPECT_DOUBLE_EQ(j.at("zmp_violation_integral").get<double>(), 1e3 * m.zmp_violation_integral) << "mm s";
+  EXPECT_DOUBLE_EQ(j.at("sample_period").get<double>(), kWholeBodySamplePeriod);
   EXPECT_FALSE(j.at("fz_negative").get<bool>());
   EXPECT_EQ(j.at("torque_peaks").size(), 20u);
   EXPECT_DOUBLE_EQ(j.at("torque_peaks").at("left_knee_flexion").at("rated").get<double>(), 4.8);
@@ -162,6 +175,7 @@ TEST_F(WholeBodyOutput, PlotsAreWritten) {
 TEST(WholeBodyOutputFailures, UnreachableSamplesAreInTheMetricsNotHidden) {
   const auto model = test::robot();
   auto targets = test::targets_of(test::forward_walk(), 0.05);
+  ASSERT_EQ(targets[10].stretch, targets[12].stretch);
   for (std::size_t k = 10; k < 13; ++k) targets[k].com.z() = 0.45;
   const WholeBodyResult run = run_whole_body(model, targets);
   EXPECT_FALSE(run.ik_ok());
@@ -170,7 +184,7 @@ TEST(WholeBodyOutputFailures, UnreachableSamplesAreInTheMetricsNotHidden) {
   EXPECT_FALSE(j.at("ik").at("ok").get<bool>());
   EXPECT_EQ(j.at("ik").at("failures").get<int>(), 3);
   const std::string first = j.at("ik").at("first_failures").at(0).get<std::string>();
-  EXPECT_NE(first.find("t = 0.5000 s"), std::string::npos) << first;
+  EXPECT_NE(first.find(fmt::format("t = {:.4f} s", targets[10].t)), std::string::npos) << first;
   EXPECT_NE(first.find("COM position"), std::string::npos) << first;
 }
 
@@ -193,8 +207,9 @@ TEST(WholeBodyPipeline, ParallelRunsMatchSequentialRuns) {
 }
 
 TEST(WholeBodyMetrics, HandMadeSeries) {
-  // Three samples 0.1 s apart in double support between soles at y = +-0.05: the middle one has
-  // its ZMP 0.01 m outside the hull's edge and 0.02 m off the plan, the last has fz < 0.
+  // Three samples 0.1 s apart in double support between soles at y = +-0.05, one stretch: the
+  // middle one has its ZMP 0.01 m outside the hull's front edge and 0.02 m off the plan, the last
+  // has fz < 0.
   const auto model = test::robot();
   std::vector<WholeBodyTarget> targets(3);
   for (std::size_t k = 0; k < 3; ++k) {
@@ -203,6 +218,7 @@ TEST(WholeBodyMetrics, HandMadeSeries) {
     targets[k].feet.right = {0, -0.05, 0};
   }
   const double edge = 0.5 * model->sole_geometry().length;
+  ASSERT_LT(edge, 0.05 + 0.5 * model->sole_geometry().width) << "the front edge is the nearest one from the centre";
   DynamicsSeries d;
   d.zmp.resize(2, 3);
   d.zmp << 0.0, edge + 0.01, std::nan(""), 0.0, 0.0, std::nan("");
@@ -218,8 +234,15 @@ TEST(WholeBodyMetrics, HandMadeSeries) {
   EXPECT_NEAR(m.zmp_error_max, 0.02, 1e-12);
   EXPECT_DOUBLE_EQ(m.zmp_error_max_time, 0.1);
   EXPECT_NEAR(m.zmp_error_rms, std::sqrt(0.1 * 0.02 * 0.02 / 0.15), 1e-12);  // weights 0.05, 0.1
-  EXPECT_NEAR(m.least_margin, -0.01, 1e-12);
-  EXPECT_NEAR(m.time_outside, 0.1 + 0.05, 1e-12);  // the outside sample and the fz < 0 one
+  EXPECT_NEAR(m.zmp_margin_min, -0.01, 1e-12);
+  // The margin runs linearly from `edge` (the centre) to -0.01 over the first 0.1 s: outside for
+  // the last 0.1 * 0.01 / (edge + 0.01) s of it, a triangle of depth 0.01 m; the second stretch
+  // ends at the sample without a ZMP: outside, no depth.
+  const double crossing = 0.1 * 0.01 / (edge + 0.01);
+  EXPECT_NEAR(m.zmp_violation_time, crossing + 0.1, 1e-12);
+  EXPECT_NEAR(m.zmp_violation_integral, 0.5 * crossing * 0.01, 1e-15);
+  // 5 % of the defined 0.1 s below the p5 margin, on that line.
+  EXPECT_NEAR(m.zmp_margin_p5, -0.01 + 0.05 * (edge + 0.01), 1e-9);
   EXPECT_EQ(m.fz_nonpositive_samples, 1u);
   EXPECT_TRUE(m.fz_negative());
   EXPECT_DOUBLE_EQ(m.fz_min, -1.0);
@@ -227,6 +250,37 @@ TEST(WholeBodyMetrics, HandMadeSeries) {
   EXPECT_NEAR(m.torque_ratio_max, 6.0 / 4.8, 1e-12);
   EXPECT_EQ(m.torque_ratio_max_joint, model->joints()[3].name);
   EXPECT_EQ(m.joints_over_rating, 1u);
+}
+
+TEST(WholeBodyMetrics, AJumpAtASeamTakesNoTimeAndIsMeasuredAsAJump) {
+  // Two stretches meeting at t = 0.1 (the seam's two samples): the margin is -0.004 m on the
+  // left limit and 0.02 m on the right one. Only the first stretch's own line counts as outside.
+  const auto model = test::robot();
+  std::vector<WholeBodyTarget> targets(6);
+  const double times[6] = {0.0, 0.05, 0.1, 0.1, 0.15, 0.2};
+  for (std::size_t k = 0; k < 6; ++k) {
+    targets[k].t = times[k];
+    targets[k].feet.left = {0, 0.05, 0};
+    targets[k].feet.right = {0, -0.05, 0};
+    targets[k].interval = targets[k].stretch = k < 3 ? 0 : 1;
+  }
+  const double edge = 0.5 * model->sole_geometry().length;
+  DynamicsSeries d;
+  d.zmp.resize(2, 6);
+  d.zmp.row(0) << edge - 0.02, edge - 0.02, edge + 0.004, edge - 0.02, edge - 0.02, edge - 0.02;
+  d.zmp.row(1).setZero();
+  for (std::size_t k = 0; k < 6; ++k) targets[k].zmp = d.zmp.col(static_cast<Eigen::Index>(k));
+  d.fz = Eigen::VectorXd::Constant(6, 60.0);
+  d.zmp_defined.assign(6, 1);
+  d.torques = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(model->joints().size()), 6);
+  d.base_residual = Eigen::VectorXd::Zero(6);
+  WholeBodyMetrics m;
+  measure_dynamics(*model, targets, d, m);
+  // 0.02 -> -0.004 over 0.05 s: outside for 0.05 * 0.004 / 0.024 s.
+  const double outside = 0.05 * 0.004 / 0.024;
+  EXPECT_NEAR(m.zmp_violation_time, outside, 1e-15);
+  EXPECT_NEAR(m.zmp_violation_integral, 0.5 * outside * 0.004, 1e-15);
+  EXPECT_NEAR(m.zmp_seam_jump_max, 0.024, 1e-15);
 }
 
 }  // namespace

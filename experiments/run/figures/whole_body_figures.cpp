@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/metrics/margin_profile.hpp"
 #include "core/planning/trajectory_sampling.hpp"
 #include "core/wholebody/whole_body_pipeline.hpp"
 #include "core/wholebody/whole_body_target.hpp"
@@ -25,9 +26,7 @@ struct CheckedCase {
 CheckedCase check_case(const FigureContext& context, const std::string& planner, const Scenario& scenario) {
   CheckedCase c;
   c.run = plan_case(context, planner, scenario);
-  std::vector<TimedSample> samples;
-  sample_plans(c.run.plans, context.spec->dt, context.settings.sole, samples);
-  whole_body_targets(c.run.plans, samples, c.targets);
+  sample_plan_targets(c.run.plans, kWholeBodySamplePeriod, c.targets);
   c.result = run_whole_body(context.robot, c.targets, {{}, context.settings.ground_height});
   return c;
 }
@@ -48,9 +47,10 @@ FigureSection make_fig7(const FigureCase& c, const FigureContext& context) {
   s.title = fmt::format("Fig. 7: planned ZMP against the inverse-dynamics ZMP ({} on {})", c.planner, c.scenario);
   s.body.paragraph(fmt::format(
       "The ZMP of the full multibody motion (IK of the plan, inverse dynamics) against the planned ZMP, with the "
-      "support region shaded. Error max {:.1f} mm, RMS {:.1f} mm; least margin {:.1f} mm; {:.3f} s outside the "
-      "support region.{}",
-      1e3 * m.zmp_error_max, 1e3 * m.zmp_error_rms, 1e3 * m.least_margin, m.time_outside, ik_note(checked.result)));
+      "support region shaded. Error max {:.1f} mm, RMS {:.1f} mm; least margin {:.1f} mm; {:.4f} s outside the "
+      "support region, {:.4f} mm s of violation (the integral of the depth outside).{}",
+      1e3 * m.zmp_error_max, 1e3 * m.zmp_error_rms, 1e3 * m.zmp_margin_min, m.zmp_violation_time,
+      kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral, ik_note(checked.result)));
   s.body.image("figures/fig7/fig7_zmp_check.png", "planned and inverse-dynamics ZMP (cf. Fig. 7)");
   return s;
 }
@@ -100,8 +100,10 @@ FigureSection make_fig10(const FigureCase& c, const FigureContext& context) {
     std::ofstream(folder / name) << csv;
     const WholeBodyMetrics& m = checked.result.metrics;
     rows.push_back({fmt::format("{}", c.sweep[i]), fmt::format("{:.1f}", 1e3 * m.zmp_error_max),
-                    fmt::format("{:.1f}", 1e3 * m.zmp_error_rms), fmt::format("{:.1f}", 1e3 * m.least_margin),
-                    fmt::format("{:.3f}", m.time_outside), checked.result.ik_ok() ? "yes" : "no"});
+                    fmt::format("{:.1f}", 1e3 * m.zmp_error_rms), fmt::format("{:.1f}", 1e3 * m.zmp_margin_min),
+                    fmt::format("{:.4f}", m.zmp_violation_time),
+                    fmt::format("{:.4f}", kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral),
+                    checked.result.ik_ok() ? "yes" : "no"});
     const double hue = c.sweep.size() > 1 ? static_cast<double>(i) / static_cast<double>(c.sweep.size() - 1) : 0.0;
     plots += fmt::format("{}'{}' using 's':'{{AXIS}}' with lines lw 1.2 lc palette frac {} title 'T = {}'",
                          plots.empty() ? "" : ", \\\n     ", name, hue, c.sweep[i]);
@@ -122,7 +124,9 @@ FigureSection make_fig10(const FigureCase& c, const FigureContext& context) {
   s.title = fmt::format("Fig. 10: the ZMP deviation as T varies ({} on {})", c.planner, c.scenario);
   s.body.paragraph("The inverse-dynamics ZMP minus the planned ZMP, with the time normalised by 4 T, for each interval "
                    "length T of the sweep (the stop intervals keep their own T).");
-  s.body.table({"T [s]", "ZMP error max [mm]", "RMS [mm]", "least margin [mm]", "time outside [s]", "IK reached all"}, rows);
+  s.body.table({"T [s]", "ZMP error max [mm]", "RMS [mm]", "least margin [mm]", "time outside [s]",
+                "violation [mm s]", "IK reached all"},
+               rows);
   s.body.image("figures/fig10/fig10_T.png", "ZMP deviation against t / 4T (cf. Fig. 10)");
   return s;
 }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/metrics/margin_profile.hpp"
 #include "core/wholebody/whole_body_pipeline.hpp"
 #include "core/wholebody/whole_body_target.hpp"
 
@@ -20,9 +21,22 @@ struct WholeBodyStageWorkspace final : StageWorkspace {
 
 WholeBodyStage::WholeBodyStage(const StageSettings& settings) : settings_(settings) {
   if (!settings_.robot) throw std::invalid_argument("the whole-body stage needs a robot model");
-  columns_ = {"wb.status", "wb.ik_failures", "wb.zmp_error_max", "wb.zmp_error_rms", "wb.zmp_margin_min",
-              "wb.time_outside_support", "wb.fz_min", "wb.fz_nonpositive_samples", "wb.torque_ratio_max",
-              "wb.torque_ratio_max_joint", "wb.joints_over_rating", "wb.ik_iterations_max"};
+  columns_ = {"wb.status",
+              "wb.ik_failures",
+              "wb.samples",
+              "wb.zmp_error_max",
+              "wb.zmp_error_rms",
+              "wb.zmp_margin_min",
+              "wb.zmp_margin_p5",
+              "wb.zmp_violation_time",
+              "wb.zmp_violation_integral",
+              "wb.zmp_seam_jump_max",
+              "wb.fz_min",
+              "wb.fz_nonpositive_samples",
+              "wb.torque_ratio_max",
+              "wb.torque_ratio_max_joint",
+              "wb.joints_over_rating",
+              "wb.ik_iterations_max"};
   for (const RobotJoint& j : settings_.robot->joints()) columns_.push_back("wb.tau_peak." + j.name);
   columns_.emplace_back("wb.check_time_us");
 }
@@ -34,7 +48,7 @@ std::unique_ptr<StageWorkspace> WholeBodyStage::make_workspace() const {
 void WholeBodyStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const {
   const auto start = std::chrono::steady_clock::now();
   auto& ws = static_cast<WholeBodyStageWorkspace&>(workspace);
-  whole_body_targets(point.run.plans, point.samples, ws.targets);
+  sample_plan_targets(point.run.plans, kWholeBodySamplePeriod, ws.targets);
   run_whole_body(settings_.robot, ws.targets, {{}, settings_.planner.ground_height}, ws.check, ws.result);
   const WholeBodyResult& r = ws.result;
   const WholeBodyMetrics& m = r.metrics;
@@ -42,10 +56,14 @@ void WholeBodyStage::run(PointState& point, StageWorkspace& workspace, std::span
   auto put = [&](Cell c) { cells[i++] = std::move(c); };
   put(r.ik_ok() ? std::string("ok") : "ik failed: " + m.ik_failures.front().message);
   put(static_cast<double>(m.ik_failures.size()));
+  put(static_cast<double>(m.samples));
   put(m.zmp_error_max);
   put(m.zmp_error_rms);
-  put(m.least_margin);
-  put(m.time_outside);
+  put(m.zmp_margin_min);
+  put(m.zmp_margin_p5);
+  put(m.zmp_violation_time);
+  put(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral);
+  put(m.zmp_seam_jump_max);
   put(m.fz_min);
   put(static_cast<double>(m.fz_nonpositive_samples));
   put(m.torque_ratio_max);

@@ -1,7 +1,9 @@
 #pragma once
-// The whole-body stage: IK of the planned motion on the robot model (every sample of the lipm
-// stage) and the inverse-dynamics check (core/wholebody): ZMP error against the plan, margin to
-// the support region, fz, peak torques against the rating, IK failures.
+// The whole-body stage: IK of the planned motion on the robot model and the inverse-dynamics check
+// (core/wholebody), sampled stretch by stretch every kWholeBodySamplePeriod (both limits at each
+// seam and lift-off): ZMP error against the plan, margin to the support region and its violation
+// (time and integral, in mm s), the ZMP's jump at seams, fz, peak torques against the rating, IK
+// failures. README "Metrics" defines every column.
 
 #include "experiments/run/stage.hpp"
 
