@@ -60,7 +60,7 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
   }
   std::vector<TimedSample> samples;
   sample_plans(run.plans, o.dt, settings.sole, samples);
-  const PlanMetrics metrics = compute_plan_metrics(run.plans, samples);
+  const PlanMetrics metrics = compute_plan_metrics(run.plans, settings.sole);
   try {
     StagedOutputFolder folder(o.out);
     write_trajectory_csv(folder.path() / "trajectory.csv", samples);

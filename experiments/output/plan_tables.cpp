@@ -1,5 +1,6 @@
 #include "experiments/output/plan_tables.hpp"
 
+#include "core/metrics/margin_profile.hpp"
 #include "core/metrics/timing.hpp"
 #include "experiments/output/csv_writer.hpp"
 
@@ -69,22 +70,32 @@ void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run) 
 
 nlohmann::json plan_metrics_json(const PlanMetrics& m, const PlanRun& run) {
   nlohmann::json j;
+  const auto by_kind = [](const GapByKind& g) { return nlohmann::json{{"step", g.step}, {"stay", g.stay}}; };
   const char* axes[2] = {"x", "y"};
   for (std::size_t a = 0; a < 2; ++a) {
     const AxisPlanMetrics& am = m.axes[a];
     j[axes[a]] = {
         {"com_goal_gap_max", am.com_goal_gap_max},
         {"velocity_goal_gap_max", am.velocity_goal_gap_max},
-        {"zmp_start_gap_max", {{"step", am.zmp_start_gap_max.step}, {"stay", am.zmp_start_gap_max.stay}}},
-        {"zmp_end_gap_max", {{"step", am.zmp_end_gap_max.step}, {"stay", am.zmp_end_gap_max.stay}}},
+        {"dcm_goal_gap_max", am.dcm_goal_gap_max},
+        {"zmp_start_gap_max", by_kind(am.zmp_start_gap_max)},
+        {"zmp_end_gap_max", by_kind(am.zmp_end_gap_max)},
+        {"relaxed_zmp_start_gap_max", by_kind(am.relaxed_zmp_start_gap_max)},
+        {"relaxed_zmp_end_gap_max", by_kind(am.relaxed_zmp_end_gap_max)},
         {"zmp_seam_jump_max", am.zmp_seam_jump_max},
+        {"com_acceleration_seam_jump_max", am.com_acceleration_seam_jump_max},
+        {"com_jerk_rms", am.com_jerk_rms},
     };
   }
+  j["com_goal_gap_max"] = m.com_goal_gap_max;
   j["intervals"] = run.plans.size();
   j["duration"] = m.duration;
   j["lipm_zmp_margin_min"] = m.zmp_margin_min;
   j["lipm_zmp_margin_min_time"] = m.zmp_margin_min_time;
-  j["lipm_time_outside_support"] = m.time_outside_support;
+  j["lipm_zmp_margin_p5"] = m.zmp_margin_p5;
+  j["lipm_zmp_violation_time"] = m.zmp_violation_time;
+  j["lipm_zmp_violation_integral"] = kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral;
+  j["swing_touchdown_speed_max"] = m.swing_touchdown_speed_max;
   j["lift_off_fallbacks"] = m.lift_off_fallbacks;
   j["unsolved_intervals"] = m.unsolved_intervals;
   j["all_solved"] = m.unsolved_intervals.empty();

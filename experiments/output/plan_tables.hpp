@@ -21,6 +21,7 @@ void write_trajectory_csv(const std::filesystem::path& path, std::span<const Tim
 // zmp_entered_support and plan_us (wall time, the only column that varies between runs).
 void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run);
 
+// The PlanMetrics (README "Metrics"), SI units but the violation integral in mm s.
 nlohmann::json plan_metrics_json(const PlanMetrics& metrics, const PlanRun& run);
 
 }  // namespace pedilab

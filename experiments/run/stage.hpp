@@ -13,7 +13,6 @@
 #include "core/planning/planner.hpp"
 #include "core/robot/robot_model.hpp"
 #include "core/planning/registry.hpp"
-#include "core/planning/trajectory_sampling.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -34,7 +33,6 @@ struct PointState {
   double dt = 0.005;
   // Filled by the lipm stage:
   PlanRun run;
-  std::vector<TimedSample> samples;
   bool planned = false;
   std::string failure;  // why the point could not be planned (empty when it was)
 };

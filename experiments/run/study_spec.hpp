@@ -10,9 +10,9 @@
 //     count: 200                      # grid: values per q (count^4 points); random, lhs: samples
 //     seed: 1                         # random, lhs
 //     evaluations: 150                # bobyqa, sbplx: the optimiser's budget
-//     objective: {lipm.time_outside_support: 1.0, lipm.y.com_goal_gap_max: 10.0}
+//     objective: {lipm.zmp_violation_integral: 1.0, lipm.y.com_goal_gap_max: 10.0}
 //                                     # a weighted sum of results.csv columns, minimised
-//     pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]   # feasibility vs accuracy
+//     pareto: [lipm.zmp_violation_integral, lipm.y.com_goal_gap_max]   # feasibility vs accuracy
 //
 // The paper's weights (10, 0.1, 1, 20) are always evaluated too, as the reference.
 

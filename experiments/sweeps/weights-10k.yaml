@@ -13,5 +13,5 @@ study:
   bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}
   count: 10000
   seed: 1
-  objective: {lipm.time_outside_support: 1.0, lipm.y.com_goal_gap_max: 10.0}
-  pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]
+  objective: {lipm.zmp_violation_integral: 1.0, lipm.y.com_goal_gap_max: 10.0}
+  pareto: [lipm.zmp_violation_integral, lipm.y.com_goal_gap_max]

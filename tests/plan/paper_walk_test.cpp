@@ -1,6 +1,7 @@
 // The forward walk with the paper's weights against the figures the paper reports (Sec. V):
-// COM goal gap below 8 mm (x) and 7 mm (y); ZMP end gap below 12 mm in steady steps and 20 mm in
-// the stop. The start-ZMP gap (loosely weighted by q1) is reported, not bounded.
+// COM goal gap below 8 mm (x) and 7 mm (y); the relaxed ZMP end (the paper's xZT) within 12 mm of
+// the desired one in steady steps and 20 mm in the stop. The start-ZMP gap (loosely weighted by
+// q1) is reported, not bounded.
 #include <gtest/gtest.h>
 
 #include "core/metrics/plan_metrics.hpp"
@@ -19,9 +20,7 @@ class PaperWalk : public ::testing::Test {
     const auto planner = default_registries().planners.create("bcr", settings_);
     auto workspace = planner->make_workspace();
     run_ = run_plan("bcr", *planner, *workspace, scenario);
-    std::vector<TimedSample> samples;
-    sample_plans(run_.plans, 0.005, settings_.sole, samples);
-    metrics_ = compute_plan_metrics(run_.plans, samples);
+    metrics_ = compute_plan_metrics(run_.plans, settings_.sole);
   }
   PlannerSettings settings_ = test::robot_planner_settings();
   PlanRun run_;
@@ -47,11 +46,22 @@ TEST_F(PaperWalk, ComGoalGapsAreWithinThePapersFigures) {
 
 TEST_F(PaperWalk, GoalZmpGapsAreWithinThePapersFigures) {
   for (const auto& axis : metrics_.axes) {
-    EXPECT_LT(axis.zmp_end_gap_max.step, 0.012);
-    EXPECT_LT(axis.zmp_end_gap_max.stay, 0.020);
+    EXPECT_LT(axis.relaxed_zmp_end_gap_max.step, 0.012);
+    EXPECT_LT(axis.relaxed_zmp_end_gap_max.stay, 0.020);
   }
-  RecordProperty("zmp_start_gap_x_mm", std::to_string(1e3 * metrics_.axes[0].zmp_start_gap_max.step));
-  RecordProperty("zmp_start_gap_y_mm", std::to_string(1e3 * metrics_.axes[1].zmp_start_gap_max.step));
+  RecordProperty("zmp_start_gap_x_mm", std::to_string(1e3 * metrics_.axes[0].relaxed_zmp_start_gap_max.step));
+  RecordProperty("zmp_start_gap_y_mm", std::to_string(1e3 * metrics_.axes[1].relaxed_zmp_start_gap_max.step));
+}
+
+TEST_F(PaperWalk, TheZmpFunctionStopsShortOfItsRelaxedEnd) {
+  // The paper's ZMP (10) decays toward xZT and reaches zmp(T) = xZT + (xZ0 - xZT) e^{-beta w T}:
+  // measured on the trajectory, the end gap is the relaxed one plus what is left of the kick.
+  for (std::size_t a = 0; a < 2; ++a) {
+    const AxisPlanMetrics& axis = metrics_.axes[a];
+    EXPECT_GE(axis.zmp_end_gap_max.step, axis.relaxed_zmp_end_gap_max.step - 1e-12);
+    EXPECT_DOUBLE_EQ(axis.zmp_start_gap_max.step, axis.relaxed_zmp_start_gap_max.step) << "xZ0 = zmp(0)";
+  }
+  EXPECT_GT(metrics_.axes[1].zmp_end_gap_max.step, 5.0 * metrics_.axes[1].relaxed_zmp_end_gap_max.step);
 }
 
 TEST_F(PaperWalk, TheStopBringsTheComToRestAboveTheStance) {
@@ -71,7 +81,9 @@ TEST_F(PaperWalk, TheStopBringsTheComToRestAboveTheStance) {
 
 TEST_F(PaperWalk, TheLipmZmpStaysInTheSupportRegion) {
   EXPECT_GE(metrics_.zmp_margin_min, -1e-9);
-  EXPECT_EQ(metrics_.time_outside_support, 0.0);
+  EXPECT_LT(metrics_.zmp_violation_time, 1e-9);
+  EXPECT_LT(metrics_.zmp_violation_integral, 1e-15);
+  EXPECT_GT(metrics_.zmp_margin_p5, 0.002) << "mostly well inside";
   EXPECT_TRUE(metrics_.lift_off_fallbacks.empty());
 }
 

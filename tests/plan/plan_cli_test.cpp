@@ -83,12 +83,16 @@ TEST_F(PlanCli, WritesTheTablesMetricsAndPlots) {
   const Scenario s = test::shipped_scenario("walk-forward");
   ASSERT_EQ(k.rows.size(), s.steps.size());
   const auto metrics = nlohmann::json::parse(test::read_file(out / "metrics.json"));
-  for (const char* key : {"x", "y", "lipm_zmp_margin_min", "lipm_time_outside_support", "all_solved",
-                          "plan_time_us", "lift_off_fallbacks"}) {
+  for (const char* key : {"x", "y", "com_goal_gap_max", "lipm_zmp_margin_min", "lipm_zmp_margin_p5",
+                          "lipm_zmp_violation_time", "lipm_zmp_violation_integral", "swing_touchdown_speed_max",
+                          "all_solved", "plan_time_us", "lift_off_fallbacks"}) {
     EXPECT_TRUE(metrics.contains(key)) << key;
   }
-  EXPECT_TRUE(metrics["x"].contains("zmp_seam_jump_max"));
+  for (const char* key : {"zmp_seam_jump_max", "com_acceleration_seam_jump_max", "com_jerk_rms", "dcm_goal_gap_max"}) {
+    EXPECT_TRUE(metrics["x"].contains(key)) << key;
+  }
   EXPECT_TRUE(metrics["y"]["zmp_end_gap_max"].contains("step"));
+  EXPECT_TRUE(metrics["y"]["relaxed_zmp_end_gap_max"].contains("stay"));
 }
 
 TEST_F(PlanCli, SamplesEveryDtAndEveryIntervalBoundaryWithTheNextZmpAtSeams) {

@@ -68,8 +68,8 @@ class RunCli : public ::testing::Test {
            "]\nstages: [lipm]\nthreads: 1\nstudy:\n  planner: bcr\n  scenario: walk-forward\n  axis: y\n"
            "  method: grid\n  bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}\n"
            "  count: " + std::to_string(count) + "\n"
-           "  objective: {lipm.time_outside_support: 1.0, lipm.y.com_goal_gap_max: 10.0}\n"
-           "  pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]\n";
+           "  objective: {lipm.zmp_violation_integral: 1.0, lipm.y.com_goal_gap_max: 10.0}\n"
+           "  pareto: [lipm.zmp_violation_integral, lipm.y.com_goal_gap_max]\n";
   }
   fs::path dir_;
 };
@@ -82,7 +82,9 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
   ASSERT_EQ(t.rows.size(), 2u * 2u * 2u);  // planners x scenarios x T values
   for (const char* c : {"point", "planner", "scenario", "variation", "T", "qy4", "lipm.status",
-                        "lipm.x.com_goal_gap_max", "lipm.zmp_margin_min", "lipm.time_outside_support",
+                        "lipm.x.com_goal_gap_max", "lipm.com_goal_gap_max", "lipm.zmp_margin_min",
+                        "lipm.zmp_margin_p5", "lipm.zmp_violation_time", "lipm.zmp_violation_integral",
+                        "lipm.y.relaxed_zmp_end_gap_step", "lipm.y.dcm_goal_gap_max", "lipm.x.com_jerk_rms",
                         "lipm.plan_time_median_us", "lipm.plan_time_p99_us", "wb.status", "wb.zmp_error_rms",
                         "wb.zmp_margin_min", "wb.zmp_margin_p5", "wb.zmp_violation_time",
                         "wb.zmp_violation_integral", "wb.zmp_seam_jump_max", "wb.torque_ratio_max",
@@ -220,7 +222,7 @@ TEST_P(RunCliBadFile, IsRefusedWithFileLineKeyAndNothingIsWritten) {
 
 const char* kStudy = "study:\n  planner: bcr\n  scenario: walk-forward\n  axis: y\n  method: lhs\n"
                      "  bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}\n  count: 4\n"
-                     "  objective: {lipm.time_outside_support: 1.0}\n  pareto: [lipm.time_outside_support, lipm.y.com_goal_gap_max]\n";
+                     "  objective: {lipm.zmp_violation_integral: 1.0}\n  pareto: [lipm.zmp_violation_integral, lipm.y.com_goal_gap_max]\n";
 
 std::string with_typo(std::string text, const std::string& from, const std::string& to) {
   return text.replace(text.find(from), from.size(), to);
@@ -247,8 +249,8 @@ std::vector<BadExperiment> bad_experiments() {
        "6: figures.fig99", "unknown key"},
       {"study_bad_method", head + "stages: [lipm]\n" + with_typo(kStudy, "lhs", "annealing"),
        "9: study.method", "must be grid, random, lhs, bobyqa or sbplx"},
-      {"study_unknown_column", head + "stages: [lipm]\n" + with_typo(kStudy, "{lipm.time_outside_support:", "{lipm.time_outside_suport:"),
-       "12: study", "no result column 'lipm.time_outside_suport'"},
+      {"study_unknown_column", head + "stages: [lipm]\n" + with_typo(kStudy, "{lipm.zmp_violation_integral:", "{lipm.zmp_violation_integrl:"),
+       "12: study", "no result column 'lipm.zmp_violation_integrl'"},
       {"not_yaml", "name: [bad\n", "2: (file)", "not valid YAML"},
   };
 }

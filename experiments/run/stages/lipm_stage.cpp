@@ -1,5 +1,6 @@
 #include "experiments/run/stages/lipm_stage.hpp"
 
+#include "core/metrics/margin_profile.hpp"
 #include "core/metrics/plan_metrics.hpp"
 #include "core/metrics/timing.hpp"
 
@@ -8,15 +9,17 @@ namespace pedilab {
 LipmStage::LipmStage(const StageSettings& settings) : settings_(settings) {
   columns_ = {"lipm.status", "lipm.intervals", "lipm.duration"};
   for (const char* a : {"x", "y"}) {
-    for (const char* m : {"com_goal_gap_max", "velocity_goal_gap_max", "zmp_start_gap_step",
-                          "zmp_start_gap_stay", "zmp_end_gap_step", "zmp_end_gap_stay",
-                          "zmp_seam_jump_max"}) {
+    for (const char* m : {"com_goal_gap_max", "velocity_goal_gap_max", "dcm_goal_gap_max", "zmp_start_gap_step",
+                          "zmp_start_gap_stay", "zmp_end_gap_step", "zmp_end_gap_stay", "relaxed_zmp_start_gap_step",
+                          "relaxed_zmp_start_gap_stay", "relaxed_zmp_end_gap_step", "relaxed_zmp_end_gap_stay",
+                          "zmp_seam_jump_max", "com_acceleration_seam_jump_max", "com_jerk_rms"}) {
       columns_.push_back(std::string("lipm.") + a + "." + m);
     }
   }
-  for (const char* m : {"lipm.zmp_margin_min", "lipm.time_outside_support", "lipm.lift_off_fallbacks",
-                        "lipm.unsolved_intervals", "lipm.solver_iterations", "lipm.plan_time_median_us",
-                        "lipm.plan_time_p99_us"}) {
+  for (const char* m : {"lipm.com_goal_gap_max", "lipm.zmp_margin_min", "lipm.zmp_margin_p5",
+                        "lipm.zmp_violation_time", "lipm.zmp_violation_integral", "lipm.swing_touchdown_speed_max",
+                        "lipm.lift_off_fallbacks", "lipm.unsolved_intervals", "lipm.solver_iterations",
+                        "lipm.plan_time_median_us", "lipm.plan_time_p99_us"}) {
     columns_.emplace_back(m);
   }
 }
@@ -31,23 +34,26 @@ void LipmStage::run(PointState& point, StageWorkspace&, std::span<Cell> cells) c
     cells[0] = std::string("failed: ") + e.what();
     return;
   }
-  sample_plans(point.run.plans, point.dt, settings_.planner.sole, point.samples);
   point.planned = true;
-  const PlanMetrics m = compute_plan_metrics(point.run.plans, point.samples);
+  const PlanMetrics m = compute_plan_metrics(point.run.plans, settings_.planner.sole);
   put(std::string(m.unsolved_intervals.empty() ? "ok" : "unsolved"));
   put(static_cast<double>(point.run.plans.size()));
   put(m.duration);
   for (const AxisPlanMetrics& a : m.axes) {
-    put(a.com_goal_gap_max);
-    put(a.velocity_goal_gap_max);
-    put(a.zmp_start_gap_max.step);
-    put(a.zmp_start_gap_max.stay);
-    put(a.zmp_end_gap_max.step);
-    put(a.zmp_end_gap_max.stay);
-    put(a.zmp_seam_jump_max);
+    for (double v : {a.com_goal_gap_max, a.velocity_goal_gap_max, a.dcm_goal_gap_max, a.zmp_start_gap_max.step,
+                     a.zmp_start_gap_max.stay, a.zmp_end_gap_max.step, a.zmp_end_gap_max.stay,
+                     a.relaxed_zmp_start_gap_max.step, a.relaxed_zmp_start_gap_max.stay,
+                     a.relaxed_zmp_end_gap_max.step, a.relaxed_zmp_end_gap_max.stay, a.zmp_seam_jump_max,
+                     a.com_acceleration_seam_jump_max, a.com_jerk_rms}) {
+      put(v);
+    }
   }
+  put(m.com_goal_gap_max);
   put(m.zmp_margin_min);
-  put(m.time_outside_support);
+  put(m.zmp_margin_p5);
+  put(m.zmp_violation_time);
+  put(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral);
+  put(m.swing_touchdown_speed_max);
   put(static_cast<double>(m.lift_off_fallbacks.size()));
   put(static_cast<double>(m.unsolved_intervals.size()));
   put(static_cast<double>(m.solver_iterations));

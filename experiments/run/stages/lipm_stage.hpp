@@ -1,7 +1,9 @@
 #pragma once
 // The lipm stage: plans the point's scenario with its planner and measures the plan on the
-// mass-concentrated model (core/metrics/plan_metrics.hpp): goal and ZMP-end gaps, seam jumps,
-// the planned ZMP's margin to the support region, solver status and plan time.
+// mass-concentrated model (core/metrics/plan_metrics.hpp): goal, capture-point and ZMP-end gaps
+// on the trajectories and of the relaxed boundary values, seam jumps, jerk, the planned ZMP's
+// margin to the support region and its violation (exact on the closed forms; the integral in
+// mm s), touchdown speed, solver status and plan time. README "Metrics" defines every column.
 
 #include "experiments/run/stage.hpp"
 
