@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/metrics/margin_profile.hpp"
+
 namespace pedilab {
 
 namespace {
@@ -32,6 +34,9 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   std::size_t zmp_count = 0;
   m.zmp_margin_min = std::numeric_limits<double>::infinity();
   SlipTracker left, right;
+  MarginProfile profile;
+  profile.reserve(result.samples.size());
+  const DriveSample* previous_motion_sample = nullptr;
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
     const DriveSample& s = result.samples[k];
     if (s.holding) continue;
@@ -56,16 +61,21 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
     } else {
       m.zmp_undefined_time += dt;
     }
-    if (s.zmp_defined) {
-      const double margin = support_region(s.planned, sole).signed_distance(s.zmp);
-      if (margin < 0.0) m.time_outside_support += dt;
-      if (margin < m.zmp_margin_min) {
-        m.zmp_margin_min = margin;
-        m.zmp_margin_min_time = t;
-      }
-    } else {
-      m.time_outside_support += dt;  // the floor does not carry the robot
+    const SupportRegion region = support_region(s.planned, sole);
+    const double margin = s.zmp_defined ? region.signed_distance(s.zmp) : 0.0;
+    if (s.zmp_defined && margin < m.zmp_margin_min) {
+      m.zmp_margin_min = margin;
+      m.zmp_margin_min_time = t;
     }
+    // The step ending at this sample, against the region planned for its end.
+    const DriveSample* before = previous_motion_sample;
+    const double step = before ? t - before->planned.t : dt;
+    if (!s.zmp_defined || (before && !before->zmp_defined)) {
+      profile.add_undefined(step);  // the floor does not carry the robot
+    } else {
+      profile.add(step, before ? region.signed_distance(before->zmp) : margin, margin);
+    }
+    previous_motion_sample = &s;
     for (double slip : {left.update(s.left_force >= contact_threshold, s.left_sole),
                         right.update(s.right_force >= contact_threshold, s.right_sole)}) {
       if (slip > m.foot_slip_max) {
@@ -82,6 +92,9 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   if (m.samples > 0) m.com_error_rms = std::sqrt(com_square_sum / static_cast<double>(m.samples));
   if (zmp_count > 0) m.zmp_error_rms = std::sqrt(zmp_square_sum / static_cast<double>(zmp_count));
   if (zmp_count == 0) m.zmp_margin_min = 0.0;
+  m.zmp_violation_time = profile.violation_time();
+  m.zmp_violation_integral = profile.violation_integral();
+  m.zmp_margin_p5 = zmp_count > 0 ? profile.percentile(0.05) : 0.0;
   for (const DriveTorquePeak& p : m.torque_peaks) {
     const double ratio = p.peak / p.rated;
     if (ratio > m.torque_ratio_max) {

@@ -27,11 +27,16 @@ struct DriveMetrics {
   double zmp_error_max_time = 0.0;
   double zmp_error_rms = 0.0;
   double zmp_undefined_time = 0.0;  // motion time with the floor carrying less than the threshold [s]
-  // Signed distance of the measured ZMP to the planned support region (positive inside) [m], over
-  // the samples with a ZMP; time outside counts those without one too.
-  double zmp_margin_min = 0.0;
+  // Signed distance of the measured ZMP to the planned support region (positive inside) [m].
+  // Control step (t_{k-1}, t_k] is measured against the planned region at its end (exact at the
+  // seams, which fall on control steps; a lift-off inside a step counts from its start) with the
+  // margin linear between the measured ZMPs at its ends (core/metrics/margin_profile.hpp; the
+  // first step holds its end's margin); a step with no ZMP at an end counts as outside.
+  double zmp_margin_min = 0.0;           // least over the samples with a ZMP
   double zmp_margin_min_time = 0.0;
-  double time_outside_support = 0.0;  // [s]
+  double zmp_margin_p5 = 0.0;            // time-weighted 5th percentile
+  double zmp_violation_time = 0.0;       // [s]
+  double zmp_violation_integral = 0.0;   // integral of max(0, -margin) dt [m s]
   // Measured COM minus planned COM, Euclidean in 3-D [m].
   double com_error_max = 0.0;
   double com_error_max_time = 0.0;

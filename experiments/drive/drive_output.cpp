@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/metrics/margin_profile.hpp"
 #include "experiments/output/csv_writer.hpp"
 
 namespace pedilab {
@@ -91,6 +92,9 @@ nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
       {"fall_cause", r.fall ? nlohmann::json(to_string(r.fall->cause)) : nlohmann::json(nullptr)},
       {"zmp_error_max", m.zmp_error_max},
       {"zmp_error_rms", m.zmp_error_rms},
+      {"zmp_margin_p5", m.zmp_margin_p5},
+      {"zmp_violation_time", m.zmp_violation_time},
+      {"zmp_violation_integral", kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral},
       {"com_error_max", m.com_error_max},
       {"com_error_rms", m.com_error_rms},
       {"final_com_error", final_com_error(r)},
@@ -134,7 +138,6 @@ nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r,
       {"zmp_undefined_time", m.zmp_undefined_time},
       {"zmp_margin_min", m.zmp_margin_min},
       {"zmp_margin_min_time", m.zmp_margin_min_time},
-      {"time_outside_support", m.time_outside_support},
       {"com_error_max_time", m.com_error_max_time},
       {"foot_slip_max_time", m.foot_slip_max_time},
       {"torque_peaks", peaks},

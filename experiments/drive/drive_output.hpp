@@ -23,10 +23,11 @@ namespace pedilab {
 void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, const DriveResult& result);
 void write_drive_intervals_csv(const std::filesystem::path& path, const DriveResult& result);
 
-// How the run ended and its figures (SI units): fell, end, fall {time, cause, detail}, the ZMP and
-// COM errors, margin, slip, torque peaks against the rating, per-interval boundary errors, timing.
+// How the run ended and its figures (SI units, the violation integral in mm s): fell, end, fall
+// {time, cause, detail}, the ZMP and COM errors, the measured ZMP's margin and violation, slip,
+// torque peaks against the rating, per-interval boundary errors, timing.
 nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& result, const DriveMetrics& metrics);
-// The few figures the playback / online comparison puts side by side.
+// The few figures the playback / online comparison puts side by side (the violation among them).
 nlohmann::json drive_summary_json(const DriveResult& result, const DriveMetrics& metrics);
 // The simulation's settings (physics, servos, friction, contact) as used.
 nlohmann::json driver_settings_json(const MujocoRobot& robot);

@@ -20,6 +20,7 @@ const std::vector<TableColumn>& comparison_columns() {
       {"wb.torque_ratio_max", "peak torque / rating", Aggregate::Max, 1.0, ""},
       {"drive.fell", "falls", Aggregate::Sum, 1.0, ""},
       {"drive.zmp_error_rms", "driven ZMP error RMS", Aggregate::Max, 1e3, "mm"},
+      {"drive.zmp_violation_integral", "driven ZMP violation", Aggregate::Max, 1.0, "mm s"},
       {"drive.com_error_max", "driven COM error", Aggregate::Max, 1e3, "mm"},
       {"lipm.unsolved_intervals", "unsolved intervals", Aggregate::Sum, 1.0, ""},
       {"lipm.plan_time_median_us", "plan time per interval", Aggregate::Median, 1.0, "us"},

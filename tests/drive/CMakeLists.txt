@@ -5,6 +5,7 @@ pedilab_test(drive_tests
   drive_allocation_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   drive_cli_test.cpp
+  drive_metrics_test.cpp
   drive_test.cpp
   mujoco_robot_test.cpp
 )

@@ -56,8 +56,9 @@ TEST_F(DriveCli, WritesSimulationMetricsComparisonAndPlots) {
   EXPECT_EQ(m["pushes"].size(), 1u);
   for (const char* mode : {"playback", "online"}) {
     ASSERT_TRUE(m["comparison"].contains(mode)) << mode;
-    for (const char* key : {"fell", "zmp_error_max", "zmp_error_rms", "com_error_max", "com_error_rms",
-                            "foot_slip_max", "torque_ratio_max", "final_com_error"}) {
+    for (const char* key : {"fell", "zmp_error_max", "zmp_error_rms", "zmp_margin_p5", "zmp_violation_time",
+                            "zmp_violation_integral", "com_error_max", "com_error_rms", "foot_slip_max",
+                            "torque_ratio_max", "final_com_error"}) {
       EXPECT_TRUE(m["comparison"][mode].contains(key)) << mode << "." << key;
     }
   }
@@ -155,8 +156,9 @@ TEST_F(DriveCli, TheDriveStageRunsInParallelThreadsAndIsDeterministic) {
       return std::size_t{0};
     };
     for (const char* c : {"drive.status", "drive.fell", "drive.fall_time", "drive.fall_cause", "drive.zmp_error_max",
-                          "drive.zmp_error_rms", "drive.com_error_max", "drive.com_error_rms", "drive.foot_slip_max",
-                          "drive.torque_ratio_max", "drive.wall_us"}) {
+                          "drive.zmp_error_rms", "drive.zmp_margin_min", "drive.zmp_margin_p5",
+                          "drive.zmp_violation_time", "drive.zmp_violation_integral", "drive.com_error_max",
+                          "drive.com_error_rms", "drive.foot_slip_max", "drive.torque_ratio_max", "drive.wall_us"}) {
       column(c);
     }
     ASSERT_EQ(t.rows.size(), 4u);

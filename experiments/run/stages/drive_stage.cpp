@@ -2,6 +2,7 @@
 #include "experiments/run/stages/drive_stage.hpp"
 
 #include "core/driver/drive_metrics.hpp"
+#include "core/metrics/margin_profile.hpp"
 #include "core/driver/simulated_drive.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 
@@ -18,10 +19,24 @@ struct DriveWorkspace final : StageWorkspace {
 
 DriveStage::DriveStage(const StageSettings& settings)
     : model_(settings.robot ? settings.robot : RobotModel::load(default_robot_settings_path())) {
-  columns_ = {"drive.status",        "drive.fell",          "drive.fall_time",     "drive.fall_cause",
-              "drive.end_time",      "drive.zmp_error_max", "drive.zmp_error_rms", "drive.com_error_max",
-              "drive.com_error_rms", "drive.foot_slip_max", "drive.torque_ratio_max", "drive.wall_us",
-              "drive.simulation_us", "drive.ik_us"};
+  columns_ = {"drive.status",
+              "drive.fell",
+              "drive.fall_time",
+              "drive.fall_cause",
+              "drive.end_time",
+              "drive.zmp_error_max",
+              "drive.zmp_error_rms",
+              "drive.zmp_margin_min",
+              "drive.zmp_margin_p5",
+              "drive.zmp_violation_time",
+              "drive.zmp_violation_integral",
+              "drive.com_error_max",
+              "drive.com_error_rms",
+              "drive.foot_slip_max",
+              "drive.torque_ratio_max",
+              "drive.wall_us",
+              "drive.simulation_us",
+              "drive.ik_us"};
 }
 
 std::unique_ptr<StageWorkspace> DriveStage::make_workspace() const { return std::make_unique<DriveWorkspace>(model_); }
@@ -46,6 +61,10 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   put(r.end_time);
   put(m.zmp_error_max);
   put(m.zmp_error_rms);
+  put(m.zmp_margin_min);
+  put(m.zmp_margin_p5);
+  put(m.zmp_violation_time);
+  put(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral);
   put(m.com_error_max);
   put(m.com_error_rms);
   put(m.foot_slip_max);

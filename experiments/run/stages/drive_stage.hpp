@@ -3,7 +3,8 @@
 // (MuJoCo, joint servos tracking the whole-body IK), with the experiment's robot (StageSettings;
 // the default robot.yaml of the source tree if none is given) and the default drive settings. Columns (prefix drive.): status (the run's end, or
 // "error: ..." if the simulation diverged), fell (1 / 0), fall_time, fall_cause, end_time, the
-// measured-vs-planned ZMP and COM errors, foot slip, peak |tau| / rating, and wall times (_us).
+// measured-vs-planned ZMP and COM errors, the measured ZMP's margin to the planned support region
+// and its violation (time, integral in mm s), foot slip, peak |tau| / rating, and wall times (_us).
 // Deterministic apart from the _us columns; the robot model is shared, each thread's workspace
 // holds its own simulation.
 
