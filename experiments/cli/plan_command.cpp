@@ -63,7 +63,7 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
   }
   std::vector<TimedSample> samples;
   sample_plans(run.plans, o.dt, settings.sole, samples);
-  const PlanMetrics metrics = compute_plan_metrics(run.plans, samples);
+  const PlanMetrics metrics = compute_plan_metrics(run.plans, settings.sole);
   try {
     StagedOutputFolder folder(o.out);
     write_trajectory_csv(folder.path() / "trajectory.csv", samples);
@@ -75,7 +75,7 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     json["dt"] = o.dt;
     const std::string title = scenario.name + " / " + name;
     if (o.whole_body) {
-      const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, samples, o.plots, title,
+      const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, o.plots, title,
                                                         {{}, settings.ground_height});
       json["whole_body"] = check.metrics;
       if (!check.result.ik_ok()) {
