@@ -11,6 +11,9 @@
 
 namespace pedilab {
 
+MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model)
+    : MujocoRobot(model, mujoco_robot_settings_for(*model)) {}
+
 MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings)
     : model_(std::move(model)), settings_(settings) {
   check_mujoco_robot_settings(settings_);
@@ -166,7 +169,7 @@ void MujocoRobot::check_state() const {
 
 void MujocoRobot::step() {
   clear_period_sums();
-  for (int s = 0; s < settings_.substeps; ++s) {
+  for (int s = 0; s < settings_.driver.substeps; ++s) {
     servo();
     mj_step2(m_, d_);
     check_state();
@@ -194,7 +197,7 @@ void MujocoRobot::measure() {
     FootMeasurement& f = foot == StepFoot::Left ? out.left : out.right;
     f.sole_centre = origin + rotation * model_->sole_centre_in_foot(foot);
   }
-  const double share = 1.0 / settings_.substeps;
+  const double share = 1.0 / settings_.driver.substeps;
   out.left.normal_force = share * left_fz_sum_;
   out.right.normal_force = share * right_fz_sum_;
   const Eigen::Vector3d force = share * force_sum_;

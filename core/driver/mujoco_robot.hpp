@@ -29,15 +29,17 @@ void check_mujoco_robot_settings(const MujocoRobotSettings& settings);
 
 class MujocoRobot final : public RobotDriver {
  public:
+  // With the robot's own settings (robot.yaml `driver:`, mujoco_robot_settings_for).
+  explicit MujocoRobot(std::shared_ptr<const RobotModel> model);
   // Throws ConfigError if the MJCF has no floor plane or a joint has no limited motor, and
   // std::invalid_argument for bad settings (naming the setting).
-  explicit MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings = {});
+  MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings);
   ~MujocoRobot() override;
   MujocoRobot(const MujocoRobot&) = delete;
   MujocoRobot& operator=(const MujocoRobot&) = delete;
 
   const RobotModel& model() const override { return *model_; }
-  double control_period() const override { return settings_.timestep * settings_.substeps; }
+  double control_period() const override { return settings_.control_period(); }
   double ground_height() const override { return ground_height_; }
   double contact_threshold() const override { return contact_threshold_; }
 

@@ -14,30 +14,40 @@
 
 namespace pedilab {
 
+MujocoRobotSettings mujoco_robot_settings_for(const RobotModel& model) {
+  MujocoRobotSettings settings;
+  settings.driver = model.settings().driver;
+  return settings;
+}
+
 void check_mujoco_robot_settings(const MujocoRobotSettings& s) {
-  const auto positive = [](double v, const char* name) {
+  const RobotDriverSettings& d = s.driver;
+  const auto positive = [](double v, const std::string& name) {
     if (!(v > 0.0) || !std::isfinite(v)) {
       throw std::invalid_argument(fmt::format("driver setting {}: must be a positive number, got {}", name, v));
     }
   };
-  positive(s.timestep, "timestep");
-  positive(s.friction, "friction");
+  const auto non_negative = [](double v, const std::string& name) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument(fmt::format("driver setting {}: must be >= 0, got {}", name, v));
+    }
+  };
+  positive(d.timestep, "timestep");
+  if (d.substeps < 1) throw std::invalid_argument(fmt::format("driver setting substeps: must be >= 1, got {}", d.substeps));
+  positive(d.servo.kp, "servo.kp");
+  non_negative(d.servo.kd, "servo.kd");
+  for (const auto& [joint, gains] : d.joint_servos) {
+    non_negative(gains.kp, "joint_servos." + joint + ".kp");
+    non_negative(gains.kd, "joint_servos." + joint + ".kd");
+  }
+  positive(d.friction, "friction");
+  non_negative(d.torsional_friction, "torsional_friction");
+  if (!(d.contact_time_constant >= 2.0 * d.timestep) || !std::isfinite(d.contact_time_constant)) {
+    throw std::invalid_argument(fmt::format("driver setting contact_time_constant: must be at least two timesteps ({} s), got {}",
+                                            2.0 * d.timestep, d.contact_time_constant));
+  }
   positive(s.contact_threshold_share, "contact_threshold_share");
   positive(s.max_speed, "max_speed");
-  if (!(s.torsional_friction >= 0.0) || !std::isfinite(s.torsional_friction)) {
-    throw std::invalid_argument(fmt::format("driver setting torsional_friction: must be >= 0, got {}", s.torsional_friction));
-  }
-  if (!(s.contact_time_constant >= 2.0 * s.timestep) || !std::isfinite(s.contact_time_constant)) {
-    throw std::invalid_argument(fmt::format("driver setting contact_time_constant: must be at least two timesteps ({} s), got {}",
-                                            2.0 * s.timestep, s.contact_time_constant));
-  }
-  if (s.substeps < 1) throw std::invalid_argument(fmt::format("driver setting substeps: must be >= 1, got {}", s.substeps));
-  if (!(s.stiffness >= 0.0) || !std::isfinite(s.stiffness)) {
-    throw std::invalid_argument(fmt::format("driver setting stiffness: must be >= 0, got {}", s.stiffness));
-  }
-  if (!(s.damping >= 0.0) || !std::isfinite(s.damping)) {
-    throw std::invalid_argument(fmt::format("driver setting damping: must be >= 0, got {}", s.damping));
-  }
   if (!(s.stability_share > 0.0 && s.stability_share < 1.0)) {
     throw std::invalid_argument(fmt::format("driver setting stability_share: must be in (0, 1), got {}", s.stability_share));
   }
@@ -45,7 +55,8 @@ void check_mujoco_robot_settings(const MujocoRobotSettings& s) {
 
 void MujocoRobot::configure_contacts() {
   const std::string mjcf = model_->settings().model.filename().string();
-  m_->opt.timestep = settings_.timestep;
+  const RobotDriverSettings& driver = settings_.driver;
+  m_->opt.timestep = driver.timestep;
 
   // The limb (child of the trunk) each foot hangs from: its subtree is that leg.
   const auto leg_root = [&](StepFoot foot) {
@@ -95,10 +106,10 @@ void MujocoRobot::configure_contacts() {
     }
     geom_role_[static_cast<std::size_t>(g)] = role;
     if (role != kBodyGeom) {
-      m_->geom_friction[3 * g] = settings_.friction;
-      m_->geom_friction[3 * g + 1] = settings_.torsional_friction;
-      m_->geom_condim[g] = settings_.torsional_friction > 0.0 ? 4 : 3;
-      m_->geom_solref[mjNREF * g] = settings_.contact_time_constant;
+      m_->geom_friction[3 * g] = driver.friction;
+      m_->geom_friction[3 * g + 1] = driver.torsional_friction;
+      m_->geom_condim[g] = driver.torsional_friction > 0.0 ? 4 : 3;
+      m_->geom_solref[mjNREF * g] = driver.contact_time_constant;
       m_->geom_solref[mjNREF * g + 1] = 1.0;
     }
   }
@@ -152,13 +163,14 @@ void MujocoRobot::configure_servos() {
   mj_fwdPosition(m_, nominal);
   kp_.resize(n);
   kd_.resize(n);
-  const double h = settings_.timestep;
+  const double h = settings_.driver.timestep;
   for (std::size_t j = 0; j < joints.size(); ++j) {
+    const ServoGains& gains = settings_.driver.gains_of(joints[j].name);
     const double inertia = nominal->qM[m_->dof_Madr[joints[j].dof]];
-    const double load = (h * h * settings_.stiffness + 2.0 * h * settings_.damping) / inertia;
-    const double scale = std::min(1.0, 4.0 * settings_.stability_share / load);
-    kp_(static_cast<Eigen::Index>(j)) = scale * settings_.stiffness;
-    kd_(static_cast<Eigen::Index>(j)) = scale * settings_.damping;
+    const double load = (h * h * gains.kp + 2.0 * h * gains.kd) / inertia;
+    const double scale = load > 0.0 ? std::min(1.0, 4.0 * settings_.stability_share / load) : 1.0;
+    kp_(static_cast<Eigen::Index>(j)) = scale * gains.kp;
+    kd_(static_cast<Eigen::Index>(j)) = scale * gains.kd;
   }
   mj_deleteData(nominal);
 }

@@ -106,6 +106,12 @@ void RobotModel::check_and_index() {
     }
     joints_[static_cast<std::size_t>(i)].held = true;
   }
+  for (const auto& [name, gains] : settings_.driver.joint_servos) {
+    if (joint_index(name) < 0) {
+      throw ConfigError(
+          fmt::format("{}: no joint '{}' in {}", settings_.where("driver.joint_servos." + name), name, mjcf));
+    }
+  }
 
   for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
     const std::string side = foot == StepFoot::Left ? "left" : "right";

@@ -2,6 +2,7 @@
 #include "core/robot/robot_settings.hpp"
 
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -20,7 +21,8 @@ class SettingsParser {
 
   RobotSettings parse() {
     const YAML::Node& root = yaml_.root();
-    yaml_.expect_map(root, "", {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints"});
+    yaml_.expect_map(root, "",
+                     {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints", "driver"});
 
     const YAML::Node model = yaml_.required(root, "", "model");
     const std::filesystem::path path = yaml_.string(model, "model");
@@ -64,6 +66,7 @@ class SettingsParser {
         note(key, (*held)[i]);
       }
     }
+    settings_.driver = driver(yaml_.required(root, "", "driver"));
     return std::move(settings_);
   }
 
@@ -101,11 +104,81 @@ class SettingsParser {
     return f;
   }
 
+  // `path: {kp, kd}`; a key left out keeps its value in `gains` (the default, for a joint's override).
+  ServoGains servo_gains(const YAML::Node& node, const std::string& path, ServoGains gains, bool both_required) {
+    yaml_.expect_map(node, path, {"kp", "kd"});
+    note(path, node);
+    const auto read = [&](const char* key, double& value, bool positive) {
+      const std::string where = child_path(path, key);
+      const auto v = both_required ? std::optional(yaml_.required(node, path, key)) : yaml_.optional(node, path, key);
+      if (!v) return;
+      value = positive ? yaml_.positive(*v, where) : yaml_.non_negative(*v, where);
+      note(where, *v);
+    };
+    read("kp", gains.kp, both_required);  // the default servo must be stiff; one joint may be limp
+    read("kd", gains.kd, false);
+    return gains;
+  }
+
+  RobotDriverSettings driver(const YAML::Node& node) {
+    const std::string path = "driver";
+    yaml_.expect_map(node, path,
+                     {"servo", "joint_servos", "friction", "torsional_friction", "contact_time_constant", "timestep",
+                      "substeps"});
+    note(path, node);
+    RobotDriverSettings d;
+    const auto value = [&](const char* key) {
+      const YAML::Node v = yaml_.required(node, path, key);
+      note(child_path(path, key), v);
+      return v;
+    };
+    d.servo = servo_gains(yaml_.required(node, path, "servo"), child_path(path, "servo"), {}, true);
+    if (const auto joints = yaml_.optional(node, path, "joint_servos")) {
+      const std::string joints_path = child_path(path, "joint_servos");
+      if (!joints->IsMap()) yaml_.fail(*joints, joints_path, "must be a map of joint: {kp, kd}");
+      std::set<std::string> seen;
+      for (const auto& entry : *joints) {
+        const std::string joint = yaml_.string(entry.first, joints_path);
+        const std::string key = child_path(joints_path, joint);
+        if (!seen.insert(joint).second) yaml_.fail(entry.first, key, "given twice");
+        d.joint_servos.emplace_back(joint, servo_gains(entry.second, key, d.servo, false));
+        note(key, entry.first);
+      }
+    }
+    d.friction = yaml_.positive(value("friction"), child_path(path, "friction"));
+    d.torsional_friction = yaml_.non_negative(value("torsional_friction"), child_path(path, "torsional_friction"));
+    if (const auto timestep = yaml_.optional(node, path, "timestep")) {
+      d.timestep = yaml_.positive(*timestep, child_path(path, "timestep"));
+      note(child_path(path, "timestep"), *timestep);
+    }
+    if (const auto substeps = yaml_.optional(node, path, "substeps")) {
+      const std::string where = child_path(path, "substeps");
+      d.substeps = yaml_.integer(*substeps, where);
+      if (d.substeps < 1) yaml_.fail(*substeps, where, fmt::format("must be >= 1, got {}", d.substeps));
+      note(where, *substeps);
+    }
+    // Softer than two physics steps, MuJoCo's contact would be an unresolved stiff spring.
+    const YAML::Node tc = value("contact_time_constant");
+    d.contact_time_constant = yaml_.positive(tc, child_path(path, "contact_time_constant"));
+    if (d.contact_time_constant < 2.0 * d.timestep) {
+      yaml_.fail(tc, child_path(path, "contact_time_constant"),
+                 fmt::format("must be at least two timesteps ({} s), got {}", 2.0 * d.timestep, d.contact_time_constant));
+    }
+    return d;
+  }
+
   YamlReader yaml_;
   RobotSettings settings_;
 };
 
 }  // namespace
+
+const ServoGains& RobotDriverSettings::gains_of(std::string_view joint) const {
+  for (const auto& [name, gains] : joint_servos) {
+    if (name == joint) return gains;
+  }
+  return servo;
+}
 
 std::string RobotSettings::where(const std::string& key) const {
   const auto it = lines.find(key);

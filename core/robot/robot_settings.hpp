@@ -1,10 +1,12 @@
 #pragma once
 // The per-robot settings file (robot.yaml): which MJCF, which bodies are the trunk and the feet,
-// the sole rectangles, the nominal posture, the joints the IK holds and the rated torque.
+// the sole rectangles, the nominal posture, the joints the IK holds, the rated torque and how a
+// robot driver runs the robot (servo gains, the soles' contact, the physics step).
 
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -31,6 +33,28 @@ struct FootSettings {
   SoleRectangle sole;
 };
 
+// Joint servo gains: tau = kp (q_ref - q) + kd (qd_ref - qd).
+struct ServoGains {
+  double kp = 0.0;  // [N m/rad]
+  double kd = 0.0;  // [N m s/rad]
+};
+
+// robot.yaml `driver:`: how a robot driver (core/driver) runs this robot: its joint servos and, in
+// simulation, the soles' contact with the floor and the physics step. The zero defaults are not
+// values: a driver refuses them (the robot's file gives them).
+struct RobotDriverSettings {
+  ServoGains servo;                                              // every joint's, unless overridden
+  std::vector<std::pair<std::string, ServoGains>> joint_servos;  // joint name -> its own gains
+  double friction = 0.0;               // sliding friction of the soles on the floor
+  double torsional_friction = 0.0;     // [m] resists a sole spinning about its normal (0: none)
+  double contact_time_constant = 0.0;  // [s] softness of the sole-floor contacts
+  double timestep = 0.0005;            // physics step [s]; the servos run at this rate
+  int substeps = 2;                    // physics steps per control period
+
+  // The gains of `joint`: its override, else the default.
+  const ServoGains& gains_of(std::string_view joint) const;
+};
+
 struct RobotSettings {
   std::filesystem::path file;   // the robot.yaml it was read from
   std::filesystem::path model;  // the MJCF, resolved against the folder of `file`
@@ -40,6 +64,7 @@ struct RobotSettings {
   double rated_torque = 0.0;                                   // [N m], every joint
   std::vector<std::pair<std::string, double>> nominal_posture;  // joint name -> angle [rad]
   std::vector<std::string> held_joints;                        // kept at the nominal posture by IK
+  RobotDriverSettings driver;
   std::map<std::string, int> lines;  // key as written (e.g. "feet.left.body") -> its line in `file`
 
   const FootSettings& foot(StepFoot f) const { return f == StepFoot::Left ? left : right; }

@@ -161,15 +161,15 @@ nlohmann::json driver_settings_json(const MujocoRobot& robot) {
     gains[joints[j].name] = {{"kp", robot.stiffness()(i)}, {"kd", robot.damping()(i)},
                              {"torque_limit", {robot.torque_lower()(i), robot.torque_upper()(i)}}};
   }
-  return {{"timestep", s.timestep},
-          {"substeps", s.substeps},
+  return {{"timestep", s.driver.timestep},
+          {"substeps", s.driver.substeps},
           {"control_period", robot.control_period()},
-          {"stiffness", s.stiffness},
-          {"damping", s.damping},
+          {"stiffness", s.driver.servo.kp},
+          {"damping", s.driver.servo.kd},
           {"stability_share", s.stability_share},
-          {"friction", s.friction},
-          {"torsional_friction", s.torsional_friction},
-          {"contact_time_constant", s.contact_time_constant},
+          {"friction", s.driver.friction},
+          {"torsional_friction", s.driver.torsional_friction},
+          {"contact_time_constant", s.driver.contact_time_constant},
           {"contact_threshold", robot.contact_threshold()},
           {"ground_height", robot.ground_height()},
           {"joint_servos", gains}};

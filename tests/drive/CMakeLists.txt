@@ -7,6 +7,7 @@ pedilab_test(drive_tests
   drive_cli_test.cpp
   drive_test.cpp
   mujoco_robot_test.cpp
+  robot_driver_settings_test.cpp
 )
 pedilab_bench_sources(drive_bench.cpp)
 

@@ -170,23 +170,29 @@ TEST(MujocoRobot, RefusesBadReferencesAndSettings) {
     }
     return "(accepted)";
   };
-  MujocoRobotSettings s;
-  s.timestep = -1e-3;
-  EXPECT_NE(refused(s).find("timestep"), std::string::npos) << refused(s);
-  s = {};
-  s.contact_time_constant = s.timestep;  // below two timesteps
-  EXPECT_NE(refused(s).find("contact_time_constant"), std::string::npos) << refused(s);
-  s = {};
-  s.substeps = 0;
-  EXPECT_NE(refused(s).find("substeps"), std::string::npos) << refused(s);
-  s = {};
-  s.friction = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(refused(s).find("friction"), std::string::npos) << refused(s);
+  const MujocoRobotSettings robot_settings = mujoco_robot_settings_for(*model);
+  MujocoRobotSettings s = robot_settings;
+  s.driver.timestep = -1e-3;
+  EXPECT_EQ(refused(s), "driver setting timestep: must be a positive number, got -0.001");
+  s = robot_settings;
+  s.driver.contact_time_constant = s.driver.timestep;  // below two timesteps
+  EXPECT_EQ(refused(s), "driver setting contact_time_constant: must be at least two timesteps (0.001 s), got 0.0005");
+  s = robot_settings;
+  s.driver.substeps = 0;
+  EXPECT_EQ(refused(s), "driver setting substeps: must be >= 1, got 0");
+  s = robot_settings;
+  s.driver.friction = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refused(s), "driver setting friction: must be a positive number, got nan");
+  s = robot_settings;
+  s.driver.joint_servos.push_back({"left_knee_flexion", {-1.0, 2.0}});
+  EXPECT_EQ(refused(s), "driver setting joint_servos.left_knee_flexion.kp: must be >= 0, got -1");
+  // Settings not from a robot have no servo gains: nothing robot-specific is a default.
+  EXPECT_EQ(refused(MujocoRobotSettings{}), "driver setting servo.kp: must be a positive number, got 0");
 }
 
 TEST(MujocoRobot, ReducesServoGainsOnlyWhereTheExplicitLoopWouldBeUnstable) {
   const auto model = test::shipped_robot();
-  const MujocoRobotSettings settings;
+  const MujocoRobotSettings settings = mujoco_robot_settings_for(*model);
   MujocoRobot robot(model, settings);
   // Every joint's loop h^2 kp / I + 2 h kd / I stays within the stated share of the limit 4, and
   // a joint is reduced only when the nominal gains would exceed it.
@@ -194,15 +200,15 @@ TEST(MujocoRobot, ReducesServoGainsOnlyWhereTheExplicitLoopWouldBeUnstable) {
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = model->nominal_configuration();
   mj_fwdPosition(m, d.get());
-  const double h = settings.timestep;
+  const double h = settings.driver.timestep;
   int reduced = 0;
   for (std::size_t j = 0; j < model->joints().size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);
     const double inertia = d->qM[m->dof_Madr[model->joints()[j].dof]];
     const double load = (h * h * robot.stiffness()(i) + 2.0 * h * robot.damping()(i)) / inertia;
     EXPECT_LE(load, 4.0 * settings.stability_share + 1e-9) << model->joints()[j].name;
-    EXPECT_DOUBLE_EQ(robot.stiffness()(i) / settings.stiffness, robot.damping()(i) / settings.damping);
-    if (robot.stiffness()(i) < settings.stiffness) {
+    EXPECT_DOUBLE_EQ(robot.stiffness()(i) / settings.driver.servo.kp, robot.damping()(i) / settings.driver.servo.kd);
+    if (robot.stiffness()(i) < settings.driver.servo.kp) {
       ++reduced;
       EXPECT_NEAR(load, 4.0 * settings.stability_share, 1e-9) << "reduced no more than needed";
     }
