@@ -7,5 +7,7 @@ target_sources(pedilab_core PRIVATE
   fall_detector.cpp
   joint_references.cpp
   mujoco_robot.cpp
+  mujoco_robot_perturbation.cpp
   mujoco_robot_setup.cpp
+  reference_history.cpp
 )

@@ -11,12 +11,22 @@
 
 namespace pedilab {
 
+namespace {
+
+const MujocoRobotSettings& checked(const MujocoRobotSettings& settings) {
+  check_mujoco_robot_settings(settings);
+  return settings;
+}
+
+}  // namespace
+
 MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model)
     : MujocoRobot(model, mujoco_robot_settings_for(*model)) {}
 
 MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings)
-    : model_(std::move(model)), settings_(settings) {
-  check_mujoco_robot_settings(settings_);
+    : model_(std::move(model)),
+      settings_(checked(settings)),
+      references_(static_cast<Eigen::Index>(model_->joints().size()), settings_.max_latency, settings_.driver.timestep) {
   m_ = mj_copyModel(nullptr, model_->mj());
   if (!m_) throw std::bad_alloc();
   d_ = mj_makeData(m_);
@@ -33,8 +43,8 @@ MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRo
     throw;
   }
   const auto n = static_cast<Eigen::Index>(model_->joints().size());
-  position_ref_ = Eigen::VectorXd::Zero(n);
-  velocity_ref_ = Eigen::VectorXd::Zero(n);
+  servo_position_ = Eigen::VectorXd::Zero(n);
+  servo_velocity_ = Eigen::VectorXd::Zero(n);
   torque_sum_ = Eigen::VectorXd::Zero(n);
   measurement_.joint_positions = Eigen::VectorXd::Zero(n);
   measurement_.joint_velocities = Eigen::VectorXd::Zero(n);
@@ -55,9 +65,12 @@ void MujocoRobot::reset(const Eigen::Ref<const Eigen::VectorXd>& qpos) {
   mj_resetData(m_, d_);
   Eigen::Map<Eigen::VectorXd>(d_->qpos, m_->nq) = qpos;
   const auto joints = model_->joints();
-  for (std::size_t j = 0; j < joints.size(); ++j) position_ref_(static_cast<Eigen::Index>(j)) = qpos(joints[j].qpos);
-  velocity_ref_.setZero();
-  command_time_ = 0.0;
+  for (std::size_t j = 0; j < joints.size(); ++j) servo_position_(static_cast<Eigen::Index>(j)) = qpos(joints[j].qpos);
+  servo_velocity_.setZero();
+  references_.clear();
+  // The posture as if commanded before any latency reaches back: held until the first command
+  // reaches the servos.
+  references_.push(d_->time - settings_.max_latency - settings_.driver.timestep, servo_position_, servo_velocity_);
   mj_step1(m_, d_);
   check_state();
   clear_period_sums();
@@ -75,16 +88,14 @@ void MujocoRobot::clear_period_sums() {
 
 void MujocoRobot::command(const Eigen::Ref<const Eigen::VectorXd>& position,
                           const Eigen::Ref<const Eigen::VectorXd>& velocity) {
-  if (position.size() != position_ref_.size() || velocity.size() != velocity_ref_.size()) {
+  if (position.size() != servo_position_.size() || velocity.size() != servo_velocity_.size()) {
     throw std::invalid_argument(fmt::format("command: {} joints expected, got {} positions and {} velocities",
-                                            position_ref_.size(), position.size(), velocity.size()));
+                                            servo_position_.size(), position.size(), velocity.size()));
   }
   if (!position.allFinite() || !velocity.allFinite()) {
     throw std::invalid_argument(fmt::format("command at t = {} s: a joint reference is not finite", d_->time));
   }
-  position_ref_ = position;
-  velocity_ref_ = velocity;
-  command_time_ = d_->time;
+  references_.push(d_->time, position, velocity);
 }
 
 void MujocoRobot::set_external_force(const Eigen::Vector3d& force) {
@@ -95,14 +106,13 @@ void MujocoRobot::set_external_force(const Eigen::Vector3d& force) {
 
 void MujocoRobot::servo() {
   const auto joints = model_->joints();
-  const double since_command = d_->time - command_time_;
+  references_.at(d_->time - perturbation_.latency, servo_position_, servo_velocity_);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);
     const double q = d_->qpos[joints[j].qpos];
     const double qd = d_->qvel[joints[j].dof];
-    const double reference = position_ref_(i) + velocity_ref_(i) * since_command;
-    const double tau = std::clamp(kp_(i) * (reference - q) + kd_(i) * (velocity_ref_(i) - qd), tau_lower_(i),
-                                  tau_upper_(i));
+    const double tau = std::clamp(kp_(i) * (servo_position_(i) - q) + kd_(i) * (servo_velocity_(i) - qd),
+                                  tau_lower_(i), tau_upper_(i));
     const int a = actuator_of_joint_[j];
     d_->ctrl[a] = tau / m_->actuator_gear[6 * a];
     torque_sum_(i) += tau;

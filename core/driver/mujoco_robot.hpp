@@ -1,11 +1,14 @@
 #pragma once
 // RobotDriver on a MuJoCo 2.2 simulation of the robot model standing on the MJCF's floor plane.
-// Each instance owns its copy of the model (with the driver's timestep and foot friction) and its
-// mjData: one instance per run and thread; the RobotModel it starts from is shared read-only.
+// Each instance owns its copy of the model (with the driver's timestep and foot friction, and any
+// per-trial perturbation) and its mjData: one instance per run and thread; the RobotModel it
+// starts from is shared read-only.
 //
 // Servos: per physics step, tau = kp (q_ref - q) + kd (qd_ref - qd) on each joint, saturated at
 // its motor's control range (the model's actuator limits), held for that step; within a control
 // period the position reference moves on with the velocity reference from the time it was given.
+// With a latency L (a perturbation), the servos at time t track the references as they were at
+// t - L (ReferenceHistory: exact, not rounded to a period).
 // Contacts: the floor plane and both soles get the settings' friction and softness; every link
 // collides with the floor, and the two legs with each other (the links of one leg, the arms and
 // the trunk do not collide among themselves).
@@ -19,7 +22,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/driver/model_perturbation.hpp"
 #include "core/driver/mujoco_robot_settings.hpp"
+#include "core/driver/reference_history.hpp"
 #include "core/driver/robot_driver.hpp"
 
 namespace pedilab {
@@ -50,13 +55,24 @@ class MujocoRobot final : public RobotDriver {
   void step() override;
   const RobotMeasurement& measurement() const override { return measurement_; }
 
+  // Replaces the previous perturbation by `p` (a default one restores the robot as modelled) and
+  // resets to the nominal posture. Throws std::invalid_argument naming a bad field (the robot is
+  // then unperturbed), also when the scaled gains would make a servo loop unstable on the
+  // perturbed masses. Allocates nothing once mass_scale's size has been seen.
+  void perturb(const ModelPerturbation& p);
+  const ModelPerturbation& perturbation() const { return perturbation_; }
+
   const MujocoRobotSettings& settings() const { return settings_; }
-  // The gains each joint's servo uses after the stability reduction (model().joints() order).
+  // The gains each joint's servo uses: the robot's after the stability reduction, times the
+  // perturbation's gain scale (model().joints() order).
   const Eigen::VectorXd& stiffness() const { return kp_; }
   const Eigen::VectorXd& damping() const { return kd_; }
   // The saturation of each joint's torque [N m] (model().joints() order).
   const Eigen::VectorXd& torque_lower() const { return tau_lower_; }
   const Eigen::VectorXd& torque_upper() const { return tau_upper_; }
+  // The references the servos tracked in the last physics step (latency applied).
+  const Eigen::VectorXd& servo_position_reference() const { return servo_position_; }
+  const Eigen::VectorXd& servo_velocity_reference() const { return servo_velocity_; }
   const mjModel* mj_model() const { return m_; }
   const mjData* mj_data() const { return d_; }
 
@@ -64,6 +80,9 @@ class MujocoRobot final : public RobotDriver {
   enum GeomRole : unsigned char { kFloorGeom, kLeftSoleGeom, kRightSoleGeom, kBodyGeom };
   void configure_contacts();    // timestep, floor, friction, contact softness, collision filter
   void configure_servos();      // motors, torque limits, gains
+  void apply(const ModelPerturbation& p);  // onto the robot's own model (perturb's work)
+  // Throws std::invalid_argument if a servo loop is unstable on the current model (resets mjData).
+  void check_servo_stability(double gain_scale);
   void clear_period_sums();
   void servo();                 // writes ctrl from the references and the current state
   void accumulate_contacts();   // the floor's wrench on the robot during the step just taken
@@ -78,9 +97,11 @@ class MujocoRobot final : public RobotDriver {
   double contact_threshold_ = 0.0;
   std::vector<int> actuator_of_joint_;  // model().joints() order -> actuator id
   std::vector<GeomRole> geom_role_;
+  Eigen::VectorXd robot_kp_, robot_kd_;  // the robot's gains after the stability reduction
   Eigen::VectorXd kp_, kd_, tau_lower_, tau_upper_;
-  Eigen::VectorXd position_ref_, velocity_ref_;
-  double command_time_ = 0.0;           // when the references were given (they extrapolate from there)
+  ModelPerturbation perturbation_;
+  ReferenceHistory references_;          // as commanded; the servos track them perturbation_.latency late
+  Eigen::VectorXd servo_position_, servo_velocity_;
   // Sums over the substeps of the current control period.
   Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment_sum_ = Eigen::Vector3d::Zero();  // about the world origin

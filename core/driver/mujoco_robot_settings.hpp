@@ -22,6 +22,9 @@ struct MujocoRobotSettings {
   double contact_threshold_share = 0.02;
   // |velocity| beyond this in any coordinate [rad/s or m/s] is a diverging simulation.
   double max_speed = 1e3;
+  // The longest joint-reference latency a perturbation may ask for [s]: it sizes the reference
+  // history once, at construction.
+  double max_latency = 0.05;
 
   double control_period() const { return driver.timestep * driver.substeps; }
 };

@@ -48,13 +48,15 @@ void check_mujoco_robot_settings(const MujocoRobotSettings& s) {
   }
   positive(s.contact_threshold_share, "contact_threshold_share");
   positive(s.max_speed, "max_speed");
+  non_negative(s.max_latency, "max_latency");
   if (!(s.stability_share > 0.0 && s.stability_share < 1.0)) {
     throw std::invalid_argument(fmt::format("driver setting stability_share: must be in (0, 1), got {}", s.stability_share));
   }
 }
 
 void MujocoRobot::configure_contacts() {
-  const std::string mjcf = model_->settings().model.filename().string();
+  // Rerun on every perturbation: nothing allocates but the refusals' messages.
+  const auto mjcf = [&] { return model_->settings().model.filename().string(); };
   const RobotDriverSettings& driver = settings_.driver;
   m_->opt.timestep = driver.timestep;
 
@@ -113,10 +115,12 @@ void MujocoRobot::configure_contacts() {
       m_->geom_solref[mjNREF * g + 1] = 1.0;
     }
   }
-  if (floor < 0) throw ConfigError(fmt::format("{}: no floor: the robot driver needs a plane geom on the world body", mjcf));
+  if (floor < 0) {
+    throw ConfigError(fmt::format("{}: no floor: the robot driver needs a plane geom on the world body", mjcf()));
+  }
   const mjtNum* q = m_->geom_quat + 4 * floor;
   if (std::abs(q[1]) > 1e-12 || std::abs(q[2]) > 1e-12) {
-    throw ConfigError(fmt::format("{}: the floor plane '{}' is not level", mjcf, mj_id2name(m_, mjOBJ_GEOM, floor)));
+    throw ConfigError(fmt::format("{}: the floor plane '{}' is not level", mjcf(), mj_id2name(m_, mjOBJ_GEOM, floor)));
   }
   ground_height_ = m_->geom_pos[3 * floor + 2];
   contact_threshold_ = settings_.contact_threshold_share * model_->total_mass() * model_->gravity();
@@ -161,17 +165,19 @@ void MujocoRobot::configure_servos() {
   if (!nominal) throw std::bad_alloc();
   Eigen::Map<Eigen::VectorXd>(nominal->qpos, m_->nq) = model_->nominal_configuration();
   mj_fwdPosition(m_, nominal);
-  kp_.resize(n);
-  kd_.resize(n);
+  robot_kp_.resize(n);
+  robot_kd_.resize(n);
   const double h = settings_.driver.timestep;
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const ServoGains& gains = settings_.driver.gains_of(joints[j].name);
     const double inertia = nominal->qM[m_->dof_Madr[joints[j].dof]];
     const double load = (h * h * gains.kp + 2.0 * h * gains.kd) / inertia;
     const double scale = load > 0.0 ? std::min(1.0, 4.0 * settings_.stability_share / load) : 1.0;
-    kp_(static_cast<Eigen::Index>(j)) = scale * gains.kp;
-    kd_(static_cast<Eigen::Index>(j)) = scale * gains.kd;
+    robot_kp_(static_cast<Eigen::Index>(j)) = scale * gains.kp;
+    robot_kd_(static_cast<Eigen::Index>(j)) = scale * gains.kd;
   }
+  kp_ = robot_kp_;
+  kd_ = robot_kd_;
   mj_deleteData(nominal);
 }
 

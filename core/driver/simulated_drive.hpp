@@ -17,7 +17,7 @@ struct SimulatedDrive {
   SimulatedDrive(const SimulatedDrive&) = delete;
   SimulatedDrive& operator=(const SimulatedDrive&) = delete;
 
-  MujocoRobot robot;
+  MujocoRobot robot;  // perturb() it between drives for a trial's model perturbation
   Drive drive;
 };
 

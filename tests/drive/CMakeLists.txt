@@ -6,7 +6,9 @@ pedilab_test(drive_tests
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   drive_cli_test.cpp
   drive_test.cpp
+  model_perturbation_test.cpp
   mujoco_robot_test.cpp
+  reference_history_test.cpp
   robot_driver_settings_test.cpp
 )
 pedilab_bench_sources(drive_bench.cpp)

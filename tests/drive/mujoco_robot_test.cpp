@@ -186,6 +186,9 @@ TEST(MujocoRobot, RefusesBadReferencesAndSettings) {
   s = robot_settings;
   s.driver.joint_servos.push_back({"left_knee_flexion", {-1.0, 2.0}});
   EXPECT_EQ(refused(s), "driver setting joint_servos.left_knee_flexion.kp: must be >= 0, got -1");
+  s = robot_settings;
+  s.max_latency = -0.1;
+  EXPECT_EQ(refused(s), "driver setting max_latency: must be >= 0, got -0.1");
   // Settings not from a robot have no servo gains: nothing robot-specific is a default.
   EXPECT_EQ(refused(MujocoRobotSettings{}), "driver setting servo.kp: must be a positive number, got 0");
 }
