@@ -2,6 +2,7 @@
 // plan comes from.
 #include "core/driver/drive.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -128,9 +129,18 @@ const DriveResult& Drive::online(const Planner& planner, PlannerWorkspace& works
 }
 
 Eigen::Vector2d Drive::push_at(const DriveSettings& settings, double t) const {
+  // The pushes' mean over the control period [t, t + dt): a push covering part of it counts for
+  // that share, so the impulse applied is each push's force x duration. Shares within 1e-9 of 0
+  // or 1 are rounding of the period grid against the push's ends: a push aligned with the periods
+  // applies exactly its force.
+  const double dt = driver_.control_period();
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
   for (const Push& p : settings.pushes) {
-    if (t >= p.start && t < p.start + p.duration) force += p.force;
+    const double overlap = std::min(t + dt, p.start + p.duration) - std::max(t, p.start);
+    double share = overlap / dt;
+    if (share < 1e-9) continue;
+    if (share > 1.0 - 1e-9) share = 1.0;
+    force += share * p.force;
   }
   return force;
 }

@@ -12,7 +12,7 @@
 // Before t = 0 the robot stands for settle_time in the IK posture of the first sample (a fall
 // there has a negative time); after the last interval it holds the last posture for hold_time.
 // Each interval runs for round(T / control period) control periods (exact for the shipped
-// scenarios). Every control step: the pushes active at its start, the references of the plan at
+// scenarios). Every control step: the pushes' mean force over it, the references of the plan at
 // its start, one driver step, the recorded sample against the plan at its end, the fall check. A
 // fall, an IK failure and (online) a refused plan end the run as a result; a diverging
 // simulation throws SimulationDiverged.

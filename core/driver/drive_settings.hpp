@@ -10,7 +10,10 @@
 
 namespace pedilab {
 
-// An external force on the trunk (at its COM), horizontal, world frame.
+// An external force on the trunk (at its COM), horizontal, world frame. A push of impulse J [N s]
+// in direction theta over `duration` is {start, duration, J / duration * (cos theta, sin theta)}:
+// the drive applies each control period the push's mean over that period, so the impulse given
+// is force x duration exactly, however the push aligns with the periods.
 struct Push {
   double start = 0.0;                             // [s] from the motion's start
   double duration = 0.0;                          // [s]

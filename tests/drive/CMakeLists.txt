@@ -8,6 +8,7 @@ pedilab_test(drive_tests
   drive_test.cpp
   model_perturbation_test.cpp
   mujoco_robot_test.cpp
+  push_test.cpp
   reference_history_test.cpp
   robot_driver_settings_test.cpp
 )
