@@ -27,9 +27,11 @@ struct Drive::Source {
   virtual double duration(std::size_t k) const = 0;
   virtual StepFoot first_pivot() const = 0;
   virtual WholeBodyTarget first_target(StepFoot pivot) const = 0;
-  // The plan of interval k, started from the measurement `m`; nullptr (with `error` set) if the
-  // planner refuses it.
-  virtual const IntervalPlan* plan(std::size_t k, const RobotMeasurement& m, std::string& error, double& seconds) = 0;
+  // True if plan() plans from the robot's state (then it is given the COM noise).
+  virtual bool replans() const = 0;
+  // The plan of interval k, started from the estimated state `observed`; nullptr (with `error`
+  // set) if the planner refuses it.
+  virtual const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, double& seconds) = 0;
   virtual std::span<const IntervalPlan> plans() const = 0;
 };
 
@@ -41,7 +43,8 @@ struct PlaybackSource final : Drive::Source {
   double duration(std::size_t k) const override { return plans_[k].T; }
   StepFoot first_pivot() const override { return interval_pivot(plans_[0], StepFoot::Left); }
   WholeBodyTarget first_target(StepFoot pivot) const override { return plan_target(plans_[0], 0.0, 0.0, pivot); }
-  const IntervalPlan* plan(std::size_t k, const RobotMeasurement&, std::string&, double& seconds) override {
+  bool replans() const override { return false; }
+  const IntervalPlan* plan(std::size_t k, const ComEstimate&, std::string&, double& seconds) override {
     seconds = 0.0;
     return &plans_[k];
   }
@@ -69,13 +72,14 @@ struct OnlineSource final : Drive::Source {
     t.support = pivot;
     return t;
   }
-  const IntervalPlan* plan(std::size_t k, const RobotMeasurement& m, std::string& error, double& seconds) override {
+  bool replans() const override { return true; }
+  const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, double& seconds) override {
     PlannerState state;
-    state.com = m.com;
+    state.com = observed.com;
     // Measured sole centres on the floor: their heights are the plan's (the feet stand on it).
     const Feet& planned = k == 0 ? initial_.feet : plans_[k - 1].feet_end;
-    state.feet.left << m.left.sole_centre.head<2>(), planned.left.z();
-    state.feet.right << m.right.sole_centre.head<2>(), planned.right.z();
+    state.feet.left << observed.soles.left.head<2>(), planned.left.z();
+    state.feet.right << observed.soles.right.head<2>(), planned.right.z();
     // The acceleration is the controller's own state, as a real robot's planner keeps it: the
     // previous plan's at its end (the measured one is a second difference of noisy positions).
     if (k > 0) state.com_acceleration = plans_[k - 1].end_state().com_acceleration;
@@ -106,7 +110,8 @@ Drive::Drive(std::shared_ptr<const RobotModel> model, RobotDriver& driver, const
       model_(std::move(model)),
       ik_(model_, ik),
       ik_workspace_(model_),
-      references_(ik_, ik_workspace_, driver.control_period()) {
+      references_(ik_, ik_workspace_, driver.control_period()),
+      kinematic_estimator_(model_, driver.control_period()) {
   if (&driver_.model() != model_.get()) throw std::invalid_argument("Drive: the driver runs another robot model");
   const auto n = static_cast<Eigen::Index>(model_->joints().size());
   hold_.setZero(n);
@@ -145,6 +150,27 @@ Eigen::Vector2d Drive::push_at(const DriveSettings& settings, double t) const {
   return force;
 }
 
+void Drive::start_estimate(const DriveSettings& settings, StepFoot stance, const Eigen::Vector3d& sole) {
+  if (settings.estimator.kind == ComEstimatorKind::Kinematic) {
+    kinematic_estimator_.start(driver_.measurement(), stance, sole, settings.estimator.velocity_cutoff);
+    estimate_ = kinematic_estimator_.estimate();
+  } else {
+    update_estimate(settings);
+  }
+}
+
+void Drive::update_estimate(const DriveSettings& settings) {
+  const RobotMeasurement& m = driver_.measurement();
+  if (settings.estimator.kind == ComEstimatorKind::Kinematic) {
+    kinematic_estimator_.update(m);
+    estimate_ = kinematic_estimator_.estimate();
+  } else {
+    estimate_.com = m.com;
+    estimate_.soles.left = m.left.sole_centre;
+    estimate_.soles.right = m.right.sole_centre;
+  }
+}
+
 void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, const Eigen::Vector2d& push) {
   const RobotMeasurement& m = driver_.measurement();
   DriveSample& s = result_.samples.emplace_back();
@@ -153,6 +179,7 @@ void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, c
   s.interval = interval;
   s.holding = holding;
   s.com = m.com;
+  s.estimated_com = estimate_.com;
   s.base_position = m.base_position;
   s.base_orientation = m.base_orientation;
   s.zmp = m.zmp;
@@ -189,11 +216,13 @@ bool Drive::settle(const DriveSettings& settings, const WholeBodyTarget& first) 
     hold_(static_cast<Eigen::Index>(j)) = ik_workspace_.configuration()(joints[j].qpos);
   }
   driver_.command(hold_, zero_);
+  start_estimate(settings, first.support, first.feet.of(first.support));
   const double dt = driver_.control_period();
   const int steps = static_cast<int>(std::lround(settings.settle_time / dt));
   fall_detector_->start(driver_.measurement().com.position.z(), driver_.ground_height());
   for (int k = 0; k < steps; ++k) {
     driver_.step();
+    update_estimate(settings);
     time_ = (k + 1 - steps) * dt;
     if (check_fall()) return false;
   }
@@ -208,6 +237,7 @@ void Drive::begin_result(const Source& source, const DriveSettings& settings) {
   result_.fall.reset();
   result_.failure.clear();
   result_.control_period = dt;
+  result_.estimator = settings.estimator.kind;
   result_.timing = {};
   result_.samples.clear();
   result_.intervals.resize(source.size());
@@ -225,6 +255,7 @@ bool Drive::control_step(const DriveSettings& settings, int interval, bool holdi
   const auto start = Clock::now();
   driver_.step();
   result_.timing.simulation += seconds_since(start);
+  update_estimate(settings);
   time_ = (++steps_done_) * driver_.control_period();
   record(last_target_, interval, holding, push);
   return !check_fall();
@@ -233,14 +264,23 @@ bool Drive::control_step(const DriveSettings& settings, int interval, bool holdi
 bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& settings, StepFoot& pivot) {
   IntervalRecord& record_k = result_.intervals[k];
   const RobotMeasurement& m = driver_.measurement();
+  ComEstimate observed = estimate_;
+  if (source.replans() && settings.com_noise.sd > 0.0) {
+    for (int a = 0; a < 3; ++a) observed.com.position(a) += settings.com_noise.sd * com_noise_.next();
+  }
+  record_k.estimated_start = observed.com;
   double plan_seconds = 0.0;
-  const IntervalPlan* plan = source.plan(k, m, result_.failure, plan_seconds);
+  const IntervalPlan* plan = source.plan(k, observed, result_.failure, plan_seconds);
   result_.timing.plan += plan_seconds;
   if (!plan) {
     result_.end = DriveEnd::PlanFailed;
     return false;
   }
   if (k > 0) pivot = interval_pivot(*plan, pivot);
+  if (settings.estimator.kind == ComEstimatorKind::Kinematic) {
+    kinematic_estimator_.set_stance(pivot);
+    estimate_ = kinematic_estimator_.estimate();
+  }
   const int steps = steps_of(plan->T, driver_.control_period());
   record_k.index = static_cast<int>(k);
   record_k.start_time = time_;
@@ -296,6 +336,7 @@ void Drive::run(Source& source, const DriveSettings& settings) {
   check_drive_settings(settings);
   const auto run_start = Clock::now();
   fall_detector_.emplace(*model_, settings.fall);
+  com_noise_.seed(settings.com_noise.seed);
   begin_result(source, settings);
   time_ = 0.0;
   steps_done_ = 0;

@@ -9,11 +9,17 @@
 //             COM position and velocity and the measured sole centres (their heights from the
 //             plan: the feet stand on the floor), with a fresh time origin: the stepwise property.
 //
+// "Measured" is the settings' estimator: the simulator's truth, or KinematicComEstimator (joint
+// encoders and IMU, from the stance sole: the interval's pivot), run every control step; online,
+// the COM position given to the planner carries the settings' COM noise. Every sample records the
+// estimate beside the truth.
+//
 // Before t = 0 the robot stands for settle_time in the IK posture of the first sample (a fall
 // there has a negative time); after the last interval it holds the last posture for hold_time.
 // Each interval runs for round(T / control period) control periods (exact for the shipped
 // scenarios). Every control step: the pushes' mean force over it, the references of the plan at
-// its start, one driver step, the recorded sample against the plan at its end, the fall check. A
+// its start, one driver step, the estimate, the recorded sample against the plan at its end, the
+// fall check. A
 // fall, an IK failure and (online) a refused plan end the run as a result; a diverging
 // simulation throws SimulationDiverged.
 //
@@ -27,7 +33,9 @@
 
 #include "core/driver/drive_result.hpp"
 #include "core/driver/drive_settings.hpp"
+#include "core/driver/gaussian_noise.hpp"
 #include "core/driver/joint_references.hpp"
+#include "core/driver/kinematic_com_estimator.hpp"
 #include "core/driver/robot_driver.hpp"
 #include "core/planning/planner.hpp"
 
@@ -60,6 +68,8 @@ class Drive {
   bool control_step(const DriveSettings& settings, int interval, bool holding);
   void record(const WholeBodyTarget& planned, int interval, bool holding, const Eigen::Vector2d& push);
   Eigen::Vector2d push_at(const DriveSettings& settings, double t) const;
+  void start_estimate(const DriveSettings& settings, StepFoot stance, const Eigen::Vector3d& sole);
+  void update_estimate(const DriveSettings& settings);  // after each driver step
   bool check_fall();
 
   RobotDriver& driver_;
@@ -69,6 +79,9 @@ class Drive {
   JointReferences references_;
   std::vector<IntervalPlan> online_plans_;
   std::optional<FallDetector> fall_detector_;
+  KinematicComEstimator kinematic_estimator_;
+  ComEstimate estimate_;  // this control step's, from the settings' estimator
+  GaussianNoise com_noise_;
   DriveResult result_;
   Eigen::VectorXd hold_;  // joint references while settling and holding
   Eigen::VectorXd zero_;

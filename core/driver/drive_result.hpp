@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/driver/drive_settings.hpp"
 #include "core/driver/fall_detector.hpp"
 #include "core/planning/interval_plan.hpp"
 #include "core/wholebody/whole_body_target.hpp"
@@ -21,7 +22,8 @@ struct DriveSample {
   WholeBodyTarget planned;  // the plan at t (planned.t == t)
   int interval = 0;         // the interval being executed; the last one while holding
   bool holding = false;     // after the motion: holding the last posture
-  ComState com;             // measured
+  ComState com;             // measured (the simulation's truth)
+  ComState estimated_com;   // the drive's estimator's (DriveResult::estimator)
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();  // measured; meaningful when zmp_defined
@@ -40,7 +42,9 @@ struct IntervalRecord {
   double T = 0.0;           // as executed: a whole number of control periods
   StepFoot foot = StepFoot::Stay;
   ComState planned_start;   // the state the interval was planned from
-  ComState measured_start;
+  ComState measured_start;  // the simulation's truth
+  // The estimator's at the start, online with the COM noise added: what the planner was given.
+  ComState estimated_start;
   ComState planned_end;
   ComState measured_end;    // at the interval's end (its last recorded sample)
   bool finished = false;    // false if the run ended inside it
@@ -65,6 +69,7 @@ struct DriveResult {
   std::optional<Fall> fall;    // when end == Fell (time from the motion's start)
   std::string failure;         // the IK's or the planner's message for IkFailed / PlanFailed
   double control_period = 0.0;
+  ComEstimatorKind estimator = ComEstimatorKind::Simulator;  // what fed online replanning
   std::vector<DriveSample> samples;
   Eigen::MatrixXd torques;     // joints x samples.size() (columns beyond are unused capacity)
   std::vector<IntervalRecord> intervals;

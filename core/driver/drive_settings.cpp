@@ -1,4 +1,4 @@
-// Checks of drive settings; names of drive ends.
+// Checks of drive settings; names of drive ends and estimators.
 #include "core/driver/drive_settings.hpp"
 
 #include <cmath>
@@ -27,6 +27,28 @@ void check_drive_settings(const DriveSettings& s) {
     }
     if (!p.force.allFinite()) throw std::invalid_argument(fmt::format("pushes[{}].force: must be finite", i));
   }
+  if (!(s.estimator.velocity_cutoff > 0.0) || !std::isfinite(s.estimator.velocity_cutoff)) {
+    throw std::invalid_argument(
+        fmt::format("estimator.velocity_cutoff: must be a positive number [Hz], got {}", s.estimator.velocity_cutoff));
+  }
+  if (!(s.com_noise.sd >= 0.0) || !std::isfinite(s.com_noise.sd)) {
+    throw std::invalid_argument(fmt::format("com_noise.sd: must be >= 0 [m], got {}", s.com_noise.sd));
+  }
+}
+
+const char* to_string(ComEstimatorKind kind) {
+  switch (kind) {
+    case ComEstimatorKind::Simulator: return "simulator";
+    case ComEstimatorKind::Kinematic: return "kinematic";
+  }
+  return "?";
+}
+
+std::optional<ComEstimatorKind> parse_com_estimator(std::string_view name) {
+  for (ComEstimatorKind k : {ComEstimatorKind::Simulator, ComEstimatorKind::Kinematic}) {
+    if (name == to_string(k)) return k;
+  }
+  return std::nullopt;
 }
 
 const char* to_string(DriveEnd end) {

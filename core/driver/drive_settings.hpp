@@ -1,7 +1,11 @@
 #pragma once
 // Settings of one drive (a planned motion run on a RobotDriver): settling before the motion,
-// holding after it, pushes and the fall criteria.
+// holding after it, pushes, the fall criteria, and what online replanning is given of the robot's
+// state (the estimator, the noise of its COM).
 
+#include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +24,29 @@ struct Push {
   Eigen::Vector2d force = Eigen::Vector2d::Zero();  // [N]
 };
 
+// Where the COM state given to online replanning comes from.
+enum class ComEstimatorKind {
+  Simulator,  // the simulation's truth: the multibody COM and its velocity, the sole centres
+  Kinematic,  // joint encoders and the trunk's orientation (IMU): KinematicComEstimator
+};
+const char* to_string(ComEstimatorKind kind);  // "simulator", "kinematic"
+std::optional<ComEstimatorKind> parse_com_estimator(std::string_view name);
+
+struct ComEstimatorSettings {
+  ComEstimatorKind kind = ComEstimatorKind::Simulator;
+  // Cutoff of the kinematic estimator's first-order low-pass on the COM velocity [Hz]; see
+  // kinematic_com_estimator.hpp for the choice.
+  double velocity_cutoff = 20.0;
+};
+
+// Gaussian noise on the COM position given to online replanning at each interval boundary: sd per
+// axis (x, y, z), drawn from `seed` in a fixed order (boundary by boundary, x, y, z), the same on
+// every platform: one trial, one seed, one noise.
+struct ComNoise {
+  double sd = 0.0;  // [m]
+  std::uint64_t seed = 0;
+};
+
 struct DriveSettings {
   // The robot stands in the IK posture of the first sample, holding it, this long before the
   // motion starts (t = 0): the contacts load and the servos take the weight.
@@ -29,6 +56,8 @@ struct DriveSettings {
   double hold_time = 0.5;    // [s]
   std::vector<Push> pushes;
   FallSettings fall;
+  ComEstimatorSettings estimator;
+  ComNoise com_noise;
 };
 
 // Throws std::invalid_argument naming the setting (e.g. "pushes[1].duration: must be > 0").

@@ -41,6 +41,12 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     return kExitBadInput;
   }
   DriveSettings settings;
+  const std::optional<ComEstimatorKind> estimator = parse_com_estimator(o.estimator);
+  if (!estimator) {
+    err << fmt::format("pedilab drive: --estimator: must be 'simulator' or 'kinematic', got '{}'\n", o.estimator);
+    return kExitBadInput;
+  }
+  settings.estimator.kind = *estimator;
   for (const std::string& text : o.pushes) {
     try {
       settings.pushes.push_back(parse_push(text));
@@ -107,6 +113,8 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     json["planner"] = name;
     json["planner_options"] = options_json(configured.entry->options, configured.options);
     json["mode"] = to_string(*mode);
+    json["estimator"] = to_string(r.estimator);
+    if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
     nlohmann::json pushes = nlohmann::json::array();
     for (const Push& p : settings.pushes) {
       pushes.push_back({{"start", p.start}, {"duration", p.duration}, {"force", {p.force.x(), p.force.y()}}});

@@ -1,7 +1,8 @@
 #pragma once
 // `pedilab drive SCENARIO.yaml --planner NAME --out DIR [--mode playback|online]
-// [--push T,FX,FY,DUR]...`: the scenario planned and driven on the simulated robot (MuJoCo, joint
-// servos tracking the whole-body IK's references). Writes into DIR, atomically: sim.csv,
+// [--estimator simulator|kinematic] [--push T,FX,FY,DUR]...`: the scenario planned and driven on
+// the simulated robot (MuJoCo, joint servos tracking the whole-body IK's references; online
+// replanning from the estimator's COM state). Writes into DIR, atomically: sim.csv,
 // intervals.csv, metrics.json (with the playback / online comparison: both modes are driven, with
 // the same pushes) and plots/drive_zmp.png, plots/drive_com.png of the chosen mode.
 //
@@ -12,9 +13,9 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "experiments/plan/planner_choice.hpp"
-#include <vector>
 
 namespace pedilab {
 
@@ -23,6 +24,7 @@ struct DriveOptions {
   PlannerChoice planner;
   std::filesystem::path out;
   std::string mode = "playback";
+  std::string estimator = "simulator";  // what online replanning is given: simulator | kinematic
   std::vector<std::string> pushes;  // each T,FX,FY,DUR
   std::filesystem::path robot;      // robot.yaml; empty: the default robot
   bool plots = true;

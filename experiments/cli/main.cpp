@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   drive->add_option("--out", drive_options.out, "output folder (replaced atomically)")->required();
   drive->add_option("--mode", drive_options.mode, "playback (planned beforehand) or online (replanned from the measured COM)")
       ->capture_default_str();
+  drive->add_option("--estimator", drive_options.estimator,
+                    "COM state for online replanning: simulator (truth) or kinematic (encoders + IMU)")
+      ->capture_default_str();
   drive->add_option("--push", drive_options.pushes, "T,FX,FY,DUR: a force [N] on the trunk from T for DUR [s]; repeatable")
       ->allow_extra_args(false);
   drive->add_option("--robot", drive_options.robot, "robot settings (robot.yaml; default: models/ut-mu2)");

@@ -1,7 +1,10 @@
 # Robot driver tests: the simulated robot (standing, measurements, saturation, divergence), the
+# robot's driver settings (robot.yaml), per-trial model perturbations and reference latency, the
 # drive loop (the paper's walk in playback, online replanning under a push, falls, IK failures,
-# determinism, no allocation per step), `pedilab drive` and the drive stage.
+# determinism, no allocation per step), pushes, the kinematic COM estimator and the COM noise,
+# `pedilab drive` and the drive stage.
 pedilab_test(drive_tests
+  com_estimator_test.cpp
   drive_allocation_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   drive_cli_test.cpp

@@ -1,7 +1,9 @@
 // The drive's per-step hot path (servo, physics, measurement, IK, recording; online also the
 // bcr plan of each interval) allocates nothing: a second drive of the same motion, with its
 // buffers sized by the first, counted with a replaced operator new (not under AddressSanitizer,
-// which owns the allocator) and under Eigen's runtime malloc guard.
+// which owns the allocator) and under Eigen's runtime malloc guard. So does a perturbed online
+// trial with reference latency, the kinematic estimator and COM noise, the perturbation's
+// application included.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -41,6 +43,33 @@ TEST(DriveAllocation, ASecondOnlineDriveWithBcrAllocatesNothing) {
   const long before = test::allocations();
   Eigen::internal::set_is_malloc_allowed(false);
   const DriveEnd end = run();
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(test::allocations() - before, 0);
+  EXPECT_EQ(end, DriveEnd::Completed);
+}
+
+TEST(DriveAllocation, APerturbedOnlineTrialAllocatesNothingPerturbationIncluded) {
+  const auto model = test::shipped_robot();
+  test::PlannedScenario walk = test::planned("walk-forward");
+  SimulatedDrive sim(model);
+  ModelPerturbation perturbation;
+  perturbation.mass_scale.assign(static_cast<std::size_t>(perturbed_link_count(*model)), 1.05);
+  perturbation.trunk_com_offset = {0.003, -0.002};
+  perturbation.friction = 0.7;
+  perturbation.servo_gain_scale = 0.9;
+  perturbation.latency = 0.0015;
+  DriveSettings settings;
+  settings.estimator.kind = ComEstimatorKind::Kinematic;
+  settings.com_noise = {0.001, 3};
+  settings.pushes.push_back({1.2, 0.1, {0.0, 5.0}});
+  const auto trial = [&] {
+    sim.robot.perturb(perturbation);
+    return sim.drive.online(*walk.planner, *walk.workspace, walk.scenario.initial, walk.scenario.steps, settings).end;
+  };
+  ASSERT_EQ(trial(), DriveEnd::Completed);
+  const long before = test::allocations();
+  Eigen::internal::set_is_malloc_allowed(false);
+  const DriveEnd end = trial();
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_EQ(test::allocations() - before, 0);
   EXPECT_EQ(end, DriveEnd::Completed);

@@ -43,7 +43,7 @@ std::vector<std::string> split(const std::string& line) {
 TEST_F(DriveCli, WritesSimulationMetricsComparisonAndPlots) {
   const fs::path out = dir_ / "online";
   const auto r = test::run_pedilab({"drive", scenario("walk-forward"), "--planner", "bcr", "--mode", "online",
-                                    "--push", "0.6,0,10,0.1", "--out", out.string()},
+                                    "--estimator", "kinematic", "--push", "0.6,0,10,0.1", "--out", out.string()},
                                    "");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("drove walk-forward with bcr (online)"), std::string::npos) << r.out;
@@ -53,6 +53,10 @@ TEST_F(DriveCli, WritesSimulationMetricsComparisonAndPlots) {
   const nlohmann::json m = nlohmann::json::parse(test::read_file(out / "metrics.json"));
   ASSERT_TRUE(m["fell"].is_boolean());
   EXPECT_EQ(m["mode"], "online");
+  EXPECT_EQ(m["estimator"], "kinematic") << "what fed the replanning";
+  EXPECT_EQ(m["estimator_velocity_cutoff_hz"], 20.0);
+  EXPECT_EQ(m["driver"]["stiffness"], 3000.0) << "the robot's driver settings (robot.yaml)";
+  EXPECT_EQ(m["driver"]["friction"], 0.9);
   EXPECT_EQ(m["pushes"].size(), 1u);
   for (const char* mode : {"playback", "online"}) {
     ASSERT_TRUE(m["comparison"].contains(mode)) << mode;
@@ -98,6 +102,7 @@ TEST_F(DriveCli, PlaybackIsThePapersExperimentAndTheCheckerReadsIt) {
   ASSERT_TRUE(m["fell"].is_boolean());
   EXPECT_FALSE(m["fell"].get<bool>()) << "the paper's result";
   EXPECT_EQ(m["end"], "completed");
+  EXPECT_EQ(m["estimator"], "simulator") << "the default";
   EXPECT_TRUE(fs::is_regular_file(out / "sim.csv"));
   EXPECT_FALSE(fs::exists(out / "plots"));
 }
@@ -113,6 +118,7 @@ TEST_F(DriveCli, RefusesBadOptionsNamingThemAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out)) << named;
   };
   refused({"--mode", "sideways"}, "--mode");
+  refused({"--estimator", "oracle"}, "--estimator");
   refused({"--push", "1,2,3"}, "--push");
   refused({"--push", "1,2,x,0.1"}, "--push");
   refused({"--push", "1,2,3,0"}, "--push");

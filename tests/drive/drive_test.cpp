@@ -141,5 +141,44 @@ TEST(Drive, IsDeterministic) {
   }
 }
 
+TEST(Drive, APerturbedTrialIsDeterministic) {
+  // A trial as the experiment runner runs one: perturbation, pushes, COM noise, the kinematic
+  // estimator; twice on one drive with another trial in between, and on a fresh one.
+  const auto model = test::shipped_robot();
+  test::PlannedScenario walk = test::planned("walk-forward");
+  ModelPerturbation perturbation;
+  for (int b = 0; b < perturbed_link_count(*model); ++b) perturbation.mass_scale.push_back(1.0 + 0.01 * (b % 7 - 3));
+  perturbation.trunk_com_offset = {-0.002, 0.003};
+  perturbation.friction = 0.8;
+  perturbation.servo_gain_scale = 1.1;
+  perturbation.latency = 0.002;
+  DriveSettings settings;
+  settings.pushes.push_back({0.9, 0.1, {4.0, -6.0}});
+  settings.estimator.kind = ComEstimatorKind::Kinematic;
+  settings.com_noise = {0.001, 11};
+  SimulatedDrive a(model), b(model);
+  const auto trial = [&](SimulatedDrive& sim, const ModelPerturbation& p, const DriveSettings& s) -> const DriveResult& {
+    sim.robot.perturb(p);
+    return sim.drive.online(*walk.planner, *walk.workspace, walk.scenario.initial, walk.scenario.steps, s);
+  };
+  const std::vector<DriveSample> first = trial(a, perturbation, settings).samples;
+  ModelPerturbation other = perturbation;
+  other.servo_gain_scale = 0.8;
+  other.latency = 0.0;
+  trial(a, other, DriveSettings{});
+  const DriveResult& again = trial(a, perturbation, settings);
+  const DriveResult& fresh = trial(b, perturbation, settings);
+  EXPECT_EQ(again.end, DriveEnd::Completed) << (again.fall ? again.fall->detail : again.failure);
+  for (const DriveResult* r : {&again, &fresh}) {
+    ASSERT_EQ(r->samples.size(), first.size());
+    for (std::size_t k = 0; k < first.size(); ++k) {
+      ASSERT_EQ(first[k].com.position, r->samples[k].com.position) << k;
+      ASSERT_EQ(first[k].com.velocity, r->samples[k].com.velocity) << k;
+      ASSERT_EQ(first[k].estimated_com.velocity, r->samples[k].estimated_com.velocity) << k;
+      ASSERT_EQ(first[k].zmp, r->samples[k].zmp) << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pedilab

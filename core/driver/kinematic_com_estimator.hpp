@@ -1,0 +1,71 @@
+#pragma once
+// The COM state and the sole centres from what a real robot measures: its joint encoders and its
+// trunk's orientation (an IMU), nothing of the simulation's truth.
+//
+// Position: forward kinematics of the nominal model (the robot's own, not a perturbed copy) with
+// the trunk oriented as the IMU says gives the COM relative to each sole; the stance sole stands
+// flat on the floor where it landed, so the COM is that sole's position plus the kinematic offset.
+// The first stance sole stands where the motion starts it (the plan's initial foot position); when
+// the support passes to the other foot, that foot's position is taken from the kinematics at that
+// moment, at the floor height of the previous stance sole (leg odometry: both feet are down then).
+//
+// Velocity: the finite difference of the kinematic COM offset from the stance sole over one
+// control period (both ends of a difference use the same sole, so a support change does not jump
+// it), through a first-order low-pass of cutoff fc: v += a (v_fd - v), a = 1 - exp(-2 pi fc dt).
+// Unfiltered, the difference passes the stance sole's ringing in its soft contact, the landings'
+// impacts and, on a real robot, the encoders' quantisation amplified by 1/dt; the low-pass lags by
+// about 1/(2 pi fc). The default 20 Hz lags by 8 ms, 5 % of UT-mu2's LIPM time constant
+// sqrt(z/g) = 0.17 s, and is the best of 5 to 1e5 Hz on the forward walk: horizontal velocity
+// error against the simulator's 5.2 mm/s RMS, against 8.4 at 10 Hz, 6.5 at 50 Hz and 10.8
+// unfiltered.
+//
+// One per drive and thread; update() allocates nothing.
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "core/driver/robot_driver.hpp"
+#include "core/robot/robot_data.hpp"
+
+namespace pedilab {
+
+struct ComEstimate {
+  ComState com;
+  Feet soles;  // sole centres, world frame [m]
+};
+
+class KinematicComEstimator {
+ public:
+  KinematicComEstimator(std::shared_ptr<const RobotModel> model, double control_period);
+
+  // From rest, with `stance` standing at `sole` (its sole centre, world frame) and the velocity's
+  // low-pass at `velocity_cutoff` [Hz]. Throws std::invalid_argument for a cutoff that is not a
+  // positive number.
+  void start(const RobotMeasurement& m, StepFoot stance, const Eigen::Vector3d& sole, double velocity_cutoff);
+  // The support passes to `stance` (nothing if it supports already), placed by the kinematics of
+  // the last update.
+  void set_stance(StepFoot stance);
+  // The estimate from this control period's measurement (its encoders and IMU only).
+  void update(const RobotMeasurement& m);
+
+  const ComEstimate& estimate() const { return estimate_; }
+  StepFoot stance() const { return stance_; }
+
+ private:
+  void solve_kinematics(const RobotMeasurement& m);  // com_ and soles_ relative to the trunk origin
+  void publish();                                    // estimate_ from the stance sole and the kinematics
+  Eigen::Vector3d com_from(StepFoot foot) const { return com_ - soles_.of(foot); }
+
+  RobotData data_;
+  double dt_;
+  double alpha_ = 1.0;            // the low-pass's gain per control period
+  StepFoot stance_ = StepFoot::Left;
+  Eigen::Vector3d stance_sole_ = Eigen::Vector3d::Zero();  // world [m]
+  Eigen::Vector3d com_ = Eigen::Vector3d::Zero();          // kinematics, trunk origin at 0, world axes
+  Feet soles_;                                             // likewise
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
+  ComEstimate estimate_;
+};
+
+}  // namespace pedilab
