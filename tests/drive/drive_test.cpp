@@ -39,8 +39,8 @@ TEST(Drive, PlaybackOfTheForwardWalkWithBcrCompletesAndTracksThePlan) {
   for (const IntervalPlan& p : walk.run.plans) duration += p.T;
   EXPECT_NEAR(m.duration, duration, 1e-9);
   EXPECT_NEAR(r.end_time, duration + settings.hold_time, 1e-9);
-  // Reached on this model (2-core CI machine, deterministic): ZMP RMS 28.5 mm, max 122 mm at a
-  // landing; COM max 5.0 mm. The bounds leave some room; the planned ZMP jumps at every seam (the
+  // Reached on this model (2-core CI machine, deterministic): ZMP RMS 29.1 mm, max 130 mm at a
+  // landing; COM max 5.3 mm. The bounds leave some room; the planned ZMP jumps at every seam (the
   // paper's kick) and the measured one cannot, and the LIPM ignores the legs' dynamics.
   EXPECT_LT(m.zmp_error_rms, 0.035) << "measured ZMP against the planned ZMP, RMS [m]";
   EXPECT_LT(m.com_error_max, 0.008) << "measured COM against the planned COM [m]";
