@@ -39,8 +39,8 @@ TEST(Drive, PlaybackOfTheForwardWalkWithBcrCompletesAndTracksThePlan) {
   for (const IntervalPlan& p : walk.run.plans) duration += p.T;
   EXPECT_NEAR(m.duration, duration, 1e-9);
   EXPECT_NEAR(r.end_time, duration + settings.hold_time, 1e-9);
-  // Reached on this model (2-core CI machine, deterministic): ZMP RMS 28.5 mm, max 122 mm at a
-  // landing; COM max 5.0 mm. The bounds leave some room; the planned ZMP jumps at every seam (the
+  // Reached on this model (2-core CI machine, deterministic): ZMP RMS 29.1 mm, max 130 mm at a
+  // landing; COM max 5.3 mm. The bounds leave some room; the planned ZMP jumps at every seam (the
   // paper's kick) and the measured one cannot, and the LIPM ignores the legs' dynamics.
   EXPECT_LT(m.zmp_error_rms, 0.035) << "measured ZMP against the planned ZMP, RMS [m]";
   EXPECT_LT(m.com_error_max, 0.008) << "measured COM against the planned COM [m]";
@@ -138,6 +138,45 @@ TEST(Drive, IsDeterministic) {
     ASSERT_EQ(first.samples[k].com.position, second.samples[k].com.position) << k;
     ASSERT_EQ(first.samples[k].zmp, second.samples[k].zmp) << k;
     ASSERT_EQ(first.torques.col(static_cast<Eigen::Index>(k)), second.torques.col(static_cast<Eigen::Index>(k))) << k;
+  }
+}
+
+TEST(Drive, APerturbedTrialIsDeterministic) {
+  // A trial as the experiment runner runs one: perturbation, pushes, COM noise, the kinematic
+  // estimator; twice on one drive with another trial in between, and on a fresh one.
+  const auto model = test::shipped_robot();
+  test::PlannedScenario walk = test::planned("walk-forward");
+  ModelPerturbation perturbation;
+  for (int b = 0; b < perturbed_link_count(*model); ++b) perturbation.mass_scale.push_back(1.0 + 0.01 * (b % 7 - 3));
+  perturbation.trunk_com_offset = {-0.002, 0.003};
+  perturbation.friction = 0.8;
+  perturbation.servo_gain_scale = 1.1;
+  perturbation.latency = 0.002;
+  DriveSettings settings;
+  settings.pushes.push_back({0.9, 0.1, {4.0, -6.0}});
+  settings.estimator.kind = ComEstimatorKind::Kinematic;
+  settings.com_noise = {0.001, 11};
+  SimulatedDrive a(model), b(model);
+  const auto trial = [&](SimulatedDrive& sim, const ModelPerturbation& p, const DriveSettings& s) -> const DriveResult& {
+    sim.robot.perturb(p);
+    return sim.drive.online(*walk.planner, *walk.workspace, walk.scenario.initial, walk.scenario.steps, s);
+  };
+  const std::vector<DriveSample> first = trial(a, perturbation, settings).samples;
+  ModelPerturbation other = perturbation;
+  other.servo_gain_scale = 0.8;
+  other.latency = 0.0;
+  trial(a, other, DriveSettings{});
+  const DriveResult& again = trial(a, perturbation, settings);
+  const DriveResult& fresh = trial(b, perturbation, settings);
+  EXPECT_EQ(again.end, DriveEnd::Completed) << (again.fall ? again.fall->detail : again.failure);
+  for (const DriveResult* r : {&again, &fresh}) {
+    ASSERT_EQ(r->samples.size(), first.size());
+    for (std::size_t k = 0; k < first.size(); ++k) {
+      ASSERT_EQ(first[k].com.position, r->samples[k].com.position) << k;
+      ASSERT_EQ(first[k].com.velocity, r->samples[k].com.velocity) << k;
+      ASSERT_EQ(first[k].estimated_com.velocity, r->samples[k].estimated_com.velocity) << k;
+      ASSERT_EQ(first[k].zmp, r->samples[k].zmp) << k;
+    }
   }
 }
 
