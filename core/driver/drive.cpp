@@ -92,6 +92,11 @@ struct OnlineSource final : Drive::Source {
       return nullptr;
     }
     seconds = seconds_since(start);
+    const PlanDiagnostics& d = plans_[k].diagnostics;
+    if (d.status != SolveStatus::Solved) {  // never tracked as if it were a valid plan
+      error = fmt::format("steps[{}]: the planner did not converge ({}: {})", k, to_string(d.status), d.detail);
+      return nullptr;
+    }
     return &plans_[k];
   }
   std::span<const IntervalPlan> plans() const override { return plans_; }

@@ -85,6 +85,14 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     err << "pedilab drive: " << e.what() << '\n';
     return kExitFailure;
   }
+  if (const auto unsolved = run.unsolved(); !unsolved.empty()) {
+    // Both modes are driven (for the comparison), and a plan whose solver did not converge is
+    // never played back as if it were valid.
+    const PlanDiagnostics& d = run.plans[static_cast<std::size_t>(unsolved.front())].diagnostics;
+    err << fmt::format("pedilab drive: {} did not converge at steps[{}] ({}: {}): nothing driven\n", name,
+                       unsolved.front(), to_string(d.status), d.detail);
+    return kExitFailure;
+  }
 
   // The other mode first, for the comparison; then the chosen one, whose samples are written.
   const DriveMode other = *mode == DriveMode::Playback ? DriveMode::Online : DriveMode::Playback;

@@ -75,7 +75,11 @@ std::vector<std::string> PointEvaluator::evaluate(const ExperimentPoint& point) 
   for (std::size_t s = 0; s < context_.stages.size(); ++s) {
     const Stage& stage = *context_.stages[s];
     std::vector<Cell> stage_cells(stage.columns().size());
-    if (s == 0 || state.planned) stage.run(state, *stage_workspaces_[s], stage_cells);
+    if (s == 0 || state.planned) {
+      stage.run(state, *stage_workspaces_[s], stage_cells);
+    } else if (!stage_cells.empty()) {  // the status column of a stage that did not run, and why
+      stage_cells[0] = "skipped: " + state.failure;
+    }
     cells.insert(cells.end(), stage_cells.begin(), stage_cells.end());
   }
   std::vector<std::string> out;

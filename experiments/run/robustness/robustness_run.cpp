@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/driver/model_perturbation.hpp"
 #include "experiments/run/executor.hpp"
 #include "experiments/run/robustness/trial_runner.hpp"
 
@@ -90,7 +91,7 @@ RobustnessTables run_robustness(const ExperimentSpec& spec, const EvaluationCont
                                 int threads, const MpiSession& mpi, const std::string& fingerprint_text) {
   const RobustnessSpec& r = *spec.robustness;
   RobustnessTables tables;
-  const int bodies = model->mj()->nbody;
+  const int links = perturbed_link_count(*model);
   std::vector<TrialJob> trials;
   std::vector<std::string> trial_keys;
   for (const TrialCase& c : cases(r)) {
@@ -101,19 +102,19 @@ RobustnessTables run_robustness(const ExperimentSpec& spec, const EvaluationCont
   }
   struct TrialWorker final : JobWorker {
     TrialWorker(const EvaluationContext& context, std::shared_ptr<const RobotModel> model,
-                const std::vector<TrialJob>& jobs, const RobustnessSpec& spec, int bodies)
-        : runner_(context, std::move(model)), jobs_(jobs), spec_(spec), bodies_(bodies) {}
+                const std::vector<TrialJob>& jobs, const RobustnessSpec& spec, int links)
+        : runner_(context, std::move(model)), jobs_(jobs), spec_(spec), links_(links) {}
     std::vector<std::string> run(std::size_t i) override {
-      return runner_.run_trial(jobs_[i].c, draw_trial(spec_, jobs_[i].trial, bodies_));
+      return runner_.run_trial(jobs_[i].c, draw_trial(spec_, jobs_[i].trial, links_));
     }
     TrialRunner runner_;
     const std::vector<TrialJob>& jobs_;
     const RobustnessSpec& spec_;
-    int bodies_;
+    int links_;
   };
   const std::string fingerprint = fingerprint_of(fingerprint_text + "|robustness");
   tables.trials = run_table(trial_keys, trial_columns(), out / "robustness_journal.csv", fingerprint,
-                            [&] { return std::make_unique<TrialWorker>(context, model, trials, r, bodies); }, threads,
+                            [&] { return std::make_unique<TrialWorker>(context, model, trials, r, links); }, threads,
                             mpi);
   if (r.capacity) {
     std::vector<TrialJob> jobs;

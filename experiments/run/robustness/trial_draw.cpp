@@ -11,7 +11,7 @@ Eigen::Vector2d TrialDraw::push_force() const {
   return impulse / push_duration * Eigen::Vector2d(std::cos(a), std::sin(a));
 }
 
-TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int bodies) {
+TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int links) {
   // One generator per trial, seeded by the pair: no trial's draws depend on another's.
   std::seed_seq seq{spec.seed, static_cast<unsigned>(trial), 0x7e57u};
   std::mt19937_64 rng(seq);
@@ -25,7 +25,7 @@ TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int bodies) {
   d.push_time_share = uniform(spec.push.time_share);
   d.push_duration = spec.push.duration;
   const PerturbationDistribution& p = spec.perturb;
-  d.mass_scales.resize(static_cast<std::size_t>(bodies));
+  d.mass_scales.resize(static_cast<std::size_t>(links));
   for (double& s : d.mass_scales) s = 1.0 + p.mass_scale * (2.0 * unit(rng) - 1.0);
   const double radius = p.trunk_com_offset * std::sqrt(unit(rng));  // uniform in the disc
   const double angle = 2.0 * std::numbers::pi * unit(rng);

@@ -18,7 +18,7 @@ struct TrialDraw {
   double direction_deg = 0.0;  // horizontal, from +x toward +y
   double push_time_share = 0.0;
   double push_duration = 0.0;  // [s]
-  std::vector<double> mass_scales;  // per body of the model (the world body's unused)
+  std::vector<double> mass_scales;  // per link: MJCF body b is mass_scales[b - 1] (the world is not a link)
   Eigen::Vector2d trunk_com_offset = Eigen::Vector2d::Zero();  // [m]
   double friction = 0.0;       // 0: the robot's own
   double servo_gain_scale = 1.0;
@@ -29,7 +29,7 @@ struct TrialDraw {
   Eigen::Vector2d push_force() const;  // impulse / duration along the direction [N]
 };
 
-// `bodies`: the robot model's body count (mjModel::nbody).
-TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int bodies);
+// `links`: the robot model's links (perturbed_link_count).
+TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int links);
 
 }  // namespace pedilab

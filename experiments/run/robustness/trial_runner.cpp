@@ -39,8 +39,6 @@ const std::vector<std::string>& capacity_columns() {
 TrialRunner::TrialRunner(const EvaluationContext& context, std::shared_ptr<const RobotModel> model)
     : context_(context), model_(model), sim_(model) {}
 
-int TrialRunner::bodies() const { return sim_.robot.mj_model()->nbody; }
-
 double TrialRunner::duration(const std::string& scenario) const {
   double t = 0.0;
   for (const StepCommand& c : context_.spec->scenario_named(scenario).steps) t += c.T;
@@ -80,12 +78,12 @@ std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialD
   std::vector<std::string> cells{c.planner, c.scenario, to_string(c.mode), std::to_string(draw.trial),
                                  cell(draw.impulse), cell(draw.direction_deg), cell(push_time), cell(draw.push_duration)};
   double lo = 1e300, hi = 0.0, mass = 0.0, scaled = 0.0;
-  const mjModel* m = sim_.robot.mj_model();
-  for (int b = 1; b < m->nbody; ++b) {  // the world body carries no mass
-    lo = std::min(lo, draw.mass_scales[static_cast<std::size_t>(b)]);
-    hi = std::max(hi, draw.mass_scales[static_cast<std::size_t>(b)]);
-    mass += model_->mj()->body_mass[b];
-    scaled += model_->mj()->body_mass[b] * draw.mass_scales[static_cast<std::size_t>(b)];
+  for (std::size_t link = 0; link < draw.mass_scales.size(); ++link) {  // MJCF body link + 1
+    const double scale = draw.mass_scales[link], body_mass = model_->mj()->body_mass[link + 1];
+    lo = std::min(lo, scale);
+    hi = std::max(hi, scale);
+    mass += body_mass;
+    scaled += body_mass * scale;
   }
   for (double v : {lo, hi, scaled / mass, draw.trunk_com_offset.x(), draw.trunk_com_offset.y(), draw.friction,
                    draw.servo_gain_scale, draw.latency, draw.com_noise}) {

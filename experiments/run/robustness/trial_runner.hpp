@@ -38,8 +38,6 @@ class TrialRunner {
   // survives, by bisection to the tolerance; as capacity.csv cells.
   std::vector<std::string> run_capacity(const TrialCase& c, double direction_deg);
 
-  int bodies() const;
-
  private:
   // The drive of `c` with `pushes` (and the draw's model errors when given), its result.
   const DriveResult& drive(const TrialCase& c, const std::vector<Push>& pushes, const TrialDraw* draw);

@@ -1,5 +1,7 @@
 #include "experiments/run/stages/lipm_stage.hpp"
 
+#include <fmt/format.h>
+
 #include "core/metrics/margin_profile.hpp"
 #include "core/metrics/plan_metrics.hpp"
 #include "core/metrics/timing.hpp"
@@ -36,7 +38,14 @@ void LipmStage::run(PointState& point, StageWorkspace&, std::span<Cell> cells) c
   }
   point.planned = true;
   const PlanMetrics m = compute_plan_metrics(point.run.plans, settings_.planner.sole);
-  put(std::string(m.unsolved_intervals.empty() ? "ok" : "unsolved"));
+  const std::vector<int> unsolved = point.run.unsolved();
+  if (!unsolved.empty()) {
+    // Its metrics are reported, but no later stage checks or drives it as if it were valid.
+    const PlanDiagnostics& d = point.run.plans[static_cast<std::size_t>(unsolved.front())].diagnostics;
+    point.planned = false;
+    point.failure = fmt::format("unsolved: interval {} ({}: {})", unsolved.front(), to_string(d.status), d.detail);
+  }
+  put(unsolved.empty() ? std::string("ok") : point.failure);
   put(static_cast<double>(point.run.plans.size()));
   put(m.duration);
   for (const AxisPlanMetrics& a : m.axes) {
