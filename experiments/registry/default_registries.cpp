@@ -13,6 +13,7 @@ Registries build() {
   register_paper_solvers(r);
   register_baseline_solvers(r);
   register_stepwise_planners(r);
+  register_paper_planners(r);
   register_baseline_planners(r);
   return r;
 }
