@@ -6,21 +6,22 @@
 
 namespace pedilab {
 
-// The most candidates on each side of the command's weights, per axis: with 4, at most
-// 9 x 9 pairs are scored per interval, which stays within the planner's time budget (20x bcr's)
-// even when no pair can be pruned.
+// The most candidates on each side of the command's weights, per axis (fixed-size storage): at
+// most 9 x 9 pairs per interval. The pruning leaves 2 pairs scored in most intervals of the shipped
+// motions; unpruned, the defaults' 5 x 5 would still stay within the time budget (20x bcr's).
 inline constexpr int kMaxCandidatesEachSide = 4;
 
-// The span's upper bound [decades]: beyond 2 the accuracy end frees the ZMP ends so far that the
-// forward walk's 0.2 s stops fell on the simulated robot (every candidate of the options study
-// above 2.27 decades fell there, by tilt or off-sole contact, at 1.9 to 3.0 s).
+// The span's upper bound [decades]. Near and beyond 2 the accuracy end frees the ZMP ends so far
+// that the forward walk's 0.2 s stops fall on the simulated robot: in the options studies every
+// candidate above 2.27 decades fell there (tilt or off-sole contact, at 1.9 to 3.0 s), and one of
+// the 30 between 1.6 and 2 (at 1.96).
 inline constexpr double kMaxSpanDecades = 2.0;
 
 struct AdaptiveOptions {
   // Decades the ZMP-end weights (q1, q2) are scaled down and up against the goal weights (q3, q4),
-  // on each side of the command's weights. 1.5: the least span whose family keeps the step
-  // variation's outward kick inside the support region (with 1 the best candidate leaves it
-  // 0.26 mm outside), and the best of 1, 1.5 and 2 on the held-out motions (README).
+  // on each side of the command's weights. 1.5: its family keeps the step variation's outward kick
+  // inside the support region (with 1 the best candidate leaves it 0.26 mm outside), and it was
+  // the best of 1, 1.5 and 2 on the held-out motions (README, "Adaptive weights").
   double span_decades = 1.5;
   // Log-spaced candidates on each side of the command's weights, per axis (2 n + 1 in all). On the
   // shipped motions 1 to 3 chose the same pairs (mostly the accuracy end); 2 keeps a midpoint for

@@ -161,9 +161,11 @@ TEST(BcrAdaptive, KeepsTheStepVariationsOutwardKickInsideWhenTheMarginAsksForIt)
   const double bcr = least_margin(test::plan_case(*test::make_planner("bcr"), c), bcr_where);
   ASSERT_LT(bcr, -1e-3) << "bcr no longer leaves the support region here: the test shows nothing";
   EXPECT_EQ(bcr_where, 3u);
-  const auto adaptive = test::make_planner("bcr-adaptive", OptionValues({{"required_margin", 0.002}}));
-  const double kept = least_margin(test::plan_case(*adaptive, c), adaptive_where);
-  EXPECT_GE(kept, 0.0) << "interval " << adaptive_where;
+  for (const OptionValues& asking : {OptionValues{}, OptionValues({{"required_margin", 0.002}})}) {
+    const auto adaptive = test::make_planner("bcr-adaptive", asking);
+    const double kept = least_margin(test::plan_case(*adaptive, c), adaptive_where);
+    EXPECT_GE(kept, 0.0) << "interval " << adaptive_where;
+  }
 }
 
 TEST(BcrAdaptive, RefusesANonFiniteIntervalAsBcrDoes) {
