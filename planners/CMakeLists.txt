@@ -8,6 +8,7 @@ add_library(pedilab_planners
   adaptive/weight_family.cpp
   bcr/bcr_solver.cpp
   register.cpp
+  stepwise/stepwise_options.cpp
   stepwise/stepwise_planner.cpp
 )
 target_link_libraries(pedilab_planners PUBLIC pedilab_core PRIVATE pedilab_options)

@@ -38,7 +38,7 @@ void write_trajectory_csv(const std::filesystem::path& path, std::span<const Tim
 void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run) {
   std::vector<std::string> header{"k", "t0", "T", "foot", "omega", "beta", "Ts"};
   for (const char* a : {"x", "y"}) {
-    for (const char* key : {"xG0", "vG0", "dxZ0", "dxZT", "dxGT", "dvT", "xZ0", "xZT", "xGT", "vT"}) {
+    for (const char* key : {"xG0", "vG0", "dxZ0", "dxZT", "dxGT", "dvT", "xZ0", "xZT", "xGT", "vT", "q1", "q2", "q3", "q4"}) {
       header.push_back(std::string(a) + "." + key);
     }
   }
@@ -50,13 +50,15 @@ void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run) 
   const std::vector<double> t0 = interval_start_times(run.plans);
   for (std::size_t k = 0; k < run.plans.size(); ++k) {
     const IntervalPlan& plan = run.plans[k];
+    // beta and the weights as planned (a planner may choose its own: bcr-adaptive, a tuned variant).
     csv << static_cast<int>(k) << t0[k] << plan.T << to_string(plan.command.foot) << plan.omega
-        << plan.command.beta << plan.lift_off_time;
+        << plan.axes[0].problem.beta << plan.lift_off_time;
     for (const AxisPlan& axis : plan.axes) {
       const IntervalProblem& p = axis.problem;
       csv << p.initial.position << p.initial.velocity << p.desired.zmp_start << p.desired.zmp_end
           << p.desired.com_end << p.desired.velocity_end << axis.planned.zmp_start
-          << axis.planned.zmp_end << axis.planned.com_end << axis.planned.velocity_end;
+          << axis.planned.zmp_end << axis.planned.com_end << axis.planned.velocity_end << p.weights.q1 << p.weights.q2
+          << p.weights.q3 << p.weights.q4;
     }
     const PlanDiagnostics& d = plan.diagnostics;
     std::string detail = d.detail;

@@ -15,7 +15,13 @@ StageRegistry build() {
   r.add("whole-body", "IK of the plan on the robot and the inverse-dynamics ZMP and torque check",
         [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<WholeBodyStage>(s); });
   r.add("drive", "the plan played back on the simulated robot (MuJoCo): fall, measured ZMP and COM errors",
-        [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<DriveStage>(s); });
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> {
+          return std::make_unique<DriveStage>(s, DriveMode::Playback);
+        });
+  r.add("drive-online", "each interval replanned on the simulated robot from the measured state (drive_online.*)",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> {
+          return std::make_unique<DriveStage>(s, DriveMode::Online);
+        });
   return r;
 }
 

@@ -7,8 +7,8 @@
 namespace pedilab {
 
 StepwiseRelaxedPlanner::StepwiseRelaxedPlanner(std::unique_ptr<const IntervalSolver> solver,
-                                               const PlannerSettings& settings)
-    : PlannerWith(settings), solver_(std::move(solver)) {}
+                                               const PlannerSettings& settings, const StepwiseOptions& options)
+    : PlannerWith(settings), solver_(std::move(solver)), options_(options) {}
 
 std::unique_ptr<StepwiseWorkspace> StepwiseRelaxedPlanner::create_workspace() const {
   auto ws = std::make_unique<StepwiseWorkspace>();
@@ -19,7 +19,11 @@ std::unique_ptr<StepwiseWorkspace> StepwiseRelaxedPlanner::create_workspace() co
 void StepwiseRelaxedPlanner::plan_axes(const PlanRequest&, StepwiseWorkspace& workspace,
                                        IntervalPlan& out) const {
   PlanDiagnostics& diagnostics = out.diagnostics;
-  for (AxisPlan& axis : out.axes) {
+  for (int a = 0; a < 2; ++a) {
+    AxisPlan& axis = out.axes[static_cast<std::size_t>(a)];
+    // A variant's fixed weights and beta replace the command's (the problem records what was used).
+    axis.problem.weights = options_.weights_for(a, axis.problem.weights);
+    axis.problem.beta = options_.beta_for(axis.problem.beta);
     IntervalSolution solution;
     solver_->solve(axis.problem, *workspace.solver, solution);
     axis.trajectory.set_exponential(axis.problem, solution);
@@ -35,15 +39,17 @@ void StepwiseRelaxedPlanner::plan_axes(const PlanRequest&, StepwiseWorkspace& wo
 }
 
 void register_stepwise_planners(Registries& registries) {
-  // Each stepwise planner is its solver's: same traits, same options.
+  // Each stepwise planner has its solver's traits, and the stepwise options (the solvers have none).
+  const OptionsSchema<StepwiseOptions> schema = stepwise_options_schema();
   for (const auto& entry : registries.solvers.entries()) {
     registries.planners.add(
         {entry.name,
          fmt::format("stepwise planner of the paper (Sec. III) on the {} interval solver", entry.name), entry.traits,
-         entry.options,
-         [make_solver = entry.factory](const PlannerSettings& settings,
-                                       const OptionValues& options) -> std::unique_ptr<const Planner> {
-           return std::make_unique<StepwiseRelaxedPlanner>(make_solver(settings.solver, options), settings);
+         schema.descriptors(),
+         [make_solver = entry.factory, schema](const PlannerSettings& settings,
+                                               const OptionValues& options) -> std::unique_ptr<const Planner> {
+           return std::make_unique<StepwiseRelaxedPlanner>(make_solver(settings.solver, OptionValues{}), settings,
+                                                           schema.build(options));
          }});
   }
 }

@@ -9,6 +9,7 @@
 #include "core/planning/interval_solver.hpp"
 #include "core/planning/planner.hpp"
 #include "core/planning/registry.hpp"
+#include "planners/stepwise/stepwise_options.hpp"
 
 namespace pedilab {
 
@@ -18,8 +19,8 @@ struct StepwiseWorkspace : PlannerWorkspace {
 
 class StepwiseRelaxedPlanner final : public PlannerWith<StepwiseWorkspace> {
  public:
-  StepwiseRelaxedPlanner(std::unique_ptr<const IntervalSolver> solver,
-                         const PlannerSettings& settings);
+  StepwiseRelaxedPlanner(std::unique_ptr<const IntervalSolver> solver, const PlannerSettings& settings,
+                         const StepwiseOptions& options = {});
 
  protected:
   std::unique_ptr<StepwiseWorkspace> create_workspace() const override;
@@ -28,6 +29,7 @@ class StepwiseRelaxedPlanner final : public PlannerWith<StepwiseWorkspace> {
 
  private:
   std::unique_ptr<const IntervalSolver> solver_;
+  StepwiseOptions options_;
 };
 
 // Registers, for every interval solver already in `registries`, a stepwise planner of the same

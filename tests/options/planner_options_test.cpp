@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/config/option_reader.hpp"
+#include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/run/experiment_spec.hpp"
 #include "experiments/run/points.hpp"
@@ -143,6 +144,47 @@ TEST(RegisteredOptions, EveryPlannerIsBuiltFromItsResolvedDefaults) {
     }
     EXPECT_NO_THROW(e.create(test::robot_planner_settings(), e.options.defaults()));
   }
+}
+
+// A tuned weight set is a planner variant: bcr with fixed weights and beta plans exactly what bcr
+// plans from a scenario whose commands carry those weights and that beta.
+TEST(StepwiseOptions, FixedWeightsAndBetaEqualTheCommandsCarryingThem) {
+  Scenario scenario = test::shipped_scenario("side-step");
+  const RelaxationWeights qx{33.5, 0.139, 0.338, 32.2}, qy{19.2, 0.0158, 0.202, 7.03};
+  OptionValues fixed;
+  const std::array<double, 4> x{qx.q1, qx.q2, qx.q3, qx.q4}, y{qy.q1, qy.q2, qy.q3, qy.q4};
+  for (int i = 0; i < 4; ++i) {
+    fixed.set(fmt::format("weights.x.q{}", i + 1), x[static_cast<std::size_t>(i)]);
+    fixed.set(fmt::format("weights.y.q{}", i + 1), y[static_cast<std::size_t>(i)]);
+  }
+  fixed.set("beta", 0.8);
+  const auto variant = default_registries().planners.create("bcr", test::robot_planner_settings(), fixed);
+  const auto plain = default_registries().planners.create("bcr", test::robot_planner_settings());
+  Scenario carrying = scenario;
+  for (StepCommand& c : carrying.steps) {
+    c.weights = {qx, qy};
+    c.beta = 0.8;
+  }
+  auto ws = variant->make_workspace();
+  const PlanRun a = run_plan("bcr", *variant, *ws, scenario);
+  const PlanRun b = run_plan("bcr", *plain, *ws, carrying);
+  ASSERT_EQ(a.plans.size(), b.plans.size());
+  for (std::size_t k = 0; k < a.plans.size(); ++k) {
+    for (std::size_t ax = 0; ax < 2; ++ax) {
+      EXPECT_EQ(a.plans[k].axes[ax].planned.com_end, b.plans[k].axes[ax].planned.com_end) << k;
+      EXPECT_EQ(a.plans[k].axes[ax].planned.zmp_start, b.plans[k].axes[ax].planned.zmp_start) << k;
+      EXPECT_EQ(a.plans[k].axes[ax].problem.weights.q2, b.plans[k].axes[ax].problem.weights.q2) << k;
+    }
+    EXPECT_EQ(a.plans[k].lift_off_time, b.plans[k].lift_off_time) << k;
+  }
+  // A zero keeps the command's value.
+  OptionValues partial;
+  partial.set("weights.y.q4", 7.0);
+  const auto one = default_registries().planners.create("bcr", test::robot_planner_settings(), partial);
+  auto ws1 = one->make_workspace();
+  const PlanRun c = run_plan("bcr", *one, *ws1, scenario);
+  EXPECT_EQ(c.plans[0].axes[1].problem.weights.q4, 7.0);
+  EXPECT_EQ(c.plans[0].axes[1].problem.weights.q1, scenario.steps[0].weights[1].q1);
 }
 
 class OptionsOnTheCommandLine : public ::testing::Test {

@@ -1,4 +1,5 @@
-// The drive stage: playback of the lipm stage's plan on this thread's simulated robot.
+// The drive stages: the lipm stage's plan played back, or replanned online, on this thread's
+// simulated robot.
 #include "experiments/run/stages/drive_stage.hpp"
 
 #include "core/driver/drive_metrics.hpp"
@@ -17,26 +18,15 @@ struct DriveWorkspace final : StageWorkspace {
 
 }  // namespace
 
-DriveStage::DriveStage(const StageSettings& settings)
-    : model_(settings.robot ? settings.robot : RobotModel::load(default_robot_settings_path())) {
-  columns_ = {"drive.status",
-              "drive.fell",
-              "drive.fall_time",
-              "drive.fall_cause",
-              "drive.end_time",
-              "drive.zmp_error_max",
-              "drive.zmp_error_rms",
-              "drive.zmp_margin_min",
-              "drive.zmp_margin_p5",
-              "drive.zmp_violation_time",
-              "drive.zmp_violation_integral",
-              "drive.com_error_max",
-              "drive.com_error_rms",
-              "drive.foot_slip_max",
-              "drive.torque_ratio_max",
-              "drive.wall_us",
-              "drive.simulation_us",
-              "drive.ik_us"};
+DriveStage::DriveStage(const StageSettings& settings, DriveMode mode)
+    : model_(settings.robot ? settings.robot : RobotModel::load(default_robot_settings_path())), mode_(mode) {
+  const std::string prefix = mode == DriveMode::Playback ? "drive." : "drive_online.";
+  for (const char* c : {"status", "fell", "fall_time", "fall_cause", "end_time", "zmp_error_max", "zmp_error_rms",
+                        "zmp_margin_min", "zmp_margin_p5", "zmp_violation_time", "zmp_violation_integral",
+                        "com_error_max", "com_error_rms", "foot_slip_max", "torque_ratio_max", "wall_us",
+                        "simulation_us", "ik_us"}) {
+    columns_.push_back(prefix + c);
+  }
 }
 
 std::unique_ptr<StageWorkspace> DriveStage::make_workspace() const { return std::make_unique<DriveWorkspace>(model_); }
@@ -45,7 +35,12 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   SimulatedDrive& sim = static_cast<DriveWorkspace&>(workspace).sim;
   const DriveResult* result = nullptr;
   try {
-    result = &sim.drive.playback(point.run.plans, DriveSettings{});
+    if (mode_ == DriveMode::Playback) {
+      result = &sim.drive.playback(point.run.plans, DriveSettings{});
+    } else {  // each interval replanned from the measured state by the point's own planner
+      result = &sim.drive.online(*point.planner, *point.planner_workspace, point.scenario.initial, point.scenario.steps,
+                                 DriveSettings{});
+    }
   } catch (const SimulationDiverged& e) {
     cells[0] = std::string("error: ") + e.what();
     return;

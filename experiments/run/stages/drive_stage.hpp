@@ -1,7 +1,9 @@
 #pragma once
-// The drive stage: the point's plan (the lipm stage's, reused) played back on the simulated robot
-// (MuJoCo, joint servos tracking the whole-body IK), with the experiment's robot (StageSettings;
-// the default robot.yaml of the source tree if none is given) and the default drive settings. Columns (prefix drive.): status (the run's end, or
+// The drive stages: `drive`, the point's plan (the lipm stage's, reused) played back on the
+// simulated robot (MuJoCo, joint servos tracking the whole-body IK), and `drive-online`, each
+// interval replanned at its boundary from the measured state by the point's planner; with the
+// experiment's robot (StageSettings; the default robot.yaml if none is given) and the default
+// drive settings. Columns (prefix drive. and drive_online.): status (the run's end, or
 // "error: ..." if the simulation diverged), fell (1 / 0), fall_time, fall_cause, end_time, the
 // measured-vs-planned ZMP and COM errors, the measured ZMP's margin to the planned support region
 // and its violation (time, integral in mm s), foot slip, peak |tau| / rating, and wall times (_us).
@@ -11,6 +13,7 @@
 #include <memory>
 
 #include "core/robot/robot_model.hpp"
+#include "experiments/drive/drive_mode.hpp"
 #include "experiments/run/stage.hpp"
 
 namespace pedilab {
@@ -18,13 +21,14 @@ namespace pedilab {
 class DriveStage final : public Stage {
  public:
   // Without settings.robot, loads the default robot; throws ConfigError if it cannot.
-  explicit DriveStage(const StageSettings& settings);
+  DriveStage(const StageSettings& settings, DriveMode mode);
   const std::vector<std::string>& columns() const override { return columns_; }
   std::unique_ptr<StageWorkspace> make_workspace() const override;
   void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
 
  private:
   std::shared_ptr<const RobotModel> model_;
+  DriveMode mode_;
   std::vector<std::string> columns_;
 };
 

@@ -158,12 +158,13 @@ std::vector<std::string> pareto_front(const std::map<std::string, StudyScore>& s
     if (s.failures == 0 && std::isfinite(s.pareto[0]) && std::isfinite(s.pareto[1])) valid.emplace_back(id, s.pareto);
   }
   std::vector<std::pair<std::string, std::array<double, 2>>> front;
-  for (const auto& [id, p] : valid) {
+  for (const auto& entry : valid) {
+    const std::array<double, 2>& p = entry.second;  // not a structured binding: clang 14 cannot capture those
     const bool dominated = std::any_of(valid.begin(), valid.end(), [&](const auto& o) {
       return o.second[0] <= p[0] && o.second[1] <= p[1] && (o.second[0] < p[0] || o.second[1] < p[1]);
     });
     const bool repeated = std::any_of(front.begin(), front.end(), [&](const auto& f) { return f.second == p; });
-    if (!dominated && !repeated) front.emplace_back(id, p);
+    if (!dominated && !repeated) front.emplace_back(entry.first, p);
   }
   std::sort(front.begin(), front.end(), [](const auto& a, const auto& b) { return a.second[0] < b.second[0]; });
   std::vector<std::string> out;
