@@ -12,6 +12,9 @@ namespace pedilab {
 
 namespace {
 
+// Target times closer than this are the same instant [s] (far below any control period).
+constexpr double kSameInstant = 1e-9;
+
 // Rotation vector taking `current` to the identity (the level / upright target), world frame.
 Eigen::Vector3d orientation_error(const Eigen::Matrix3d& current) {
   const Eigen::AngleAxisd aa(Eigen::Matrix3d(current.transpose()));
@@ -84,14 +87,16 @@ void WholeBodyIk::reset(IkWorkspace& ws) const {
 void WholeBodyIk::predict(double t, IkWorkspace& ws) const {
   const double span = ws.t_ - ws.t_previous_;
   const double ahead = t - ws.t_;
-  if (!ws.has_previous_ || !ws.converged_ || !(span > 0.0) || !(ahead > 0.0) || ahead > 2.0 * span) return;
+  if (!ws.has_previous_ || !ws.converged_ || !(span > kSameInstant) || !(ahead > kSameInstant) || ahead > 2.0 * span) {
+    return;
+  }
   const mjModel* m = model_->mj();
   // Newton's form from the newest solution q2: q(t) = q2 + (t - t2) [q1, q2] + (t - t2)(t - t1)
   // [q0, q1, q2], divided differences in the tangent space (the step buffer holds the motion
   // here; it is overwritten by the first iteration).
   mj_differentiatePos(m, ws.step_.data(), span, ws.q_previous_.data(), ws.q_last_.data());
   const double back = ws.t_previous_ - ws.t_before_;
-  if (ws.has_before_ && back > 0.0) {
+  if (ws.has_before_ && back > kSameInstant) {
     mj_differentiatePos(m, ws.rate_.data(), back, ws.q_before_.data(), ws.q_previous_.data());
     ws.rate_ = (ws.step_ - ws.rate_) / (span + back);
     ws.step_ = ahead * ws.step_ + (ahead * (ahead + span)) * ws.rate_;
@@ -182,7 +187,9 @@ IkResult WholeBodyIk::solve(const WholeBodyTarget& target, IkWorkspace& ws) cons
   }
   // A second target at the same instant (the other one-sided limit at a seam) keeps the history,
   // so that the next step is still predicted from two distinct times.
-  const bool same_instant = warm && target.t == ws.t_;
+  // Times a rounding error apart are one instant: 700 x 1 ms is 0.7000000000000001 s, not the
+  // 0.7 s an interval of 0.7 s ends at, and differencing a seam's jump over 1e-16 s diverges.
+  const bool same_instant = warm && std::abs(target.t - ws.t_) <= kSameInstant;
   const IkResult result = iterate(target, ws);
   // The predictor's history: the last three solutions, as long as they converged.
   if (!same_instant) {

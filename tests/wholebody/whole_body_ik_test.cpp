@@ -2,6 +2,7 @@
 // forward kinematics), joint limits kept, unreachable targets reported, no allocation per step.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 #include <numbers>
 
@@ -144,6 +145,36 @@ TEST(WholeBodyIk, ColdStartConvergesAndWarmStepsTakeOneNewtonStepAtOneKilohertz)
   }
   EXPECT_LE(worst, 2);
   EXPECT_LE(static_cast<double>(total) / static_cast<double>(targets.size() - 1), 1.05);
+}
+
+// An online drive's seam: the next interval starts from the measured state (a millimetre-sized jump
+// of every target) at a time a rounding error after the last one (700 x 1 ms is not 0.7 s). The
+// predictor must treat the two as one instant, not difference the jump over 1e-16 s (which sent
+// the IK to a 1e13 mm residual on every T = 0.6 s and 0.7 s scenario driven online).
+TEST(WholeBodyIk, SeamWithAJumpARoundingErrorLaterIsFollowed) {
+  const auto model = test::robot();
+  const WholeBodyIk ik(model);
+  IkWorkspace ws(model);
+  auto targets = test::targets_of(test::forward_walk(), 0.001);
+  ASSERT_GT(targets.size(), 300u);
+  targets.resize(300);
+  const std::size_t seam = 200;
+  WholeBodyTarget jumped = targets[seam];
+  jumped.t = std::nextafter(jumped.t, 1.0);
+  targets.insert(targets.begin() + static_cast<std::ptrdiff_t>(seam) + 1, jumped);
+  const Eigen::Vector3d jump(0.0012, -0.0015, 0.0);
+  for (std::size_t k = seam + 1; k < targets.size(); ++k) {
+    targets[k].com += jump;
+    targets[k].feet.left += jump;
+    targets[k].feet.right += jump;
+  }
+  int worst = 0;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const IkResult r = ik.solve(targets[k], ws);
+    ASSERT_TRUE(r.converged) << "sample " << k << ": " << ik.describe_failure(r, targets[k]);
+    if (k > seam + 2) worst = std::max(worst, r.iterations);
+  }
+  EXPECT_LE(worst, 3) << "the steps after the seam are warm Newton steps again";
 }
 
 TEST(WholeBodyIk, UnreachableTargetIsReportedWithTimeTaskAndResidual) {

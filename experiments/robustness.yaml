@@ -1,0 +1,34 @@
+# Which planner keeps the robot up, and by how much: every planner that is not a cross-check drives
+# the simulated UT-mu2 through two shipped motions, played back and replanned online, under the
+# same randomised pushes and model errors (paired trials: trial i is the same disturbance for every
+# planner). 100 trials per planner x scenario x mode bound every fall rate's Wilson 95 % interval to
+# at most +-10 %; the push capacity (largest survived impulse, by bisection) per direction follows.
+# Full run: see the README for its measured time (under 15 minutes on 2 cores).
+name: robustness
+description: fall rates under random pushes and model errors, and push capacity, for every planner
+planners: all
+scenarios:
+  - scenarios/walk-forward.yaml
+  - scenarios/side-step.yaml
+stages: [lipm]
+robustness:
+  trials: 100
+  seed: 7
+  modes: [playback, online]
+  push:
+    impulse: [0.0, 12.0]
+    duration: 0.1
+    direction_deg: [0, 360]
+    time: [0.3, 0.9]
+  perturb:
+    mass_scale: 0.1
+    trunk_com_offset: 0.005
+    friction: [0.6, 1.0]
+    servo_gain_scale: 0.2
+    latency: [0.0, 0.002]
+    com_noise: 0.001
+  capacity:
+    directions: 8
+    tolerance: 0.25
+    time: 0.6
+    max_impulse: 16
