@@ -3,8 +3,12 @@ add_library(pedilab_reports
   gnuplot.cpp
   plan/plan_plots.cpp
   report/document.cpp
+  report/headline_table.cpp
   report/report_writer.cpp
   report/results_table.cpp
+  report/significant.cpp
+  report/summary_figure.cpp
+  report/table_column.cpp
   zmp_figure.cpp
 )
 target_link_libraries(pedilab_reports PUBLIC pedilab_core PRIVATE pedilab_options)

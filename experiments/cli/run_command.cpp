@@ -12,6 +12,7 @@
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/run/cross_check_agreement.hpp"
 #include "experiments/run/default_stages.hpp"
 #include "experiments/run/environment.hpp"
 #include "experiments/run/executor.hpp"
@@ -23,6 +24,7 @@
 #include "experiments/run/study/study_objective.hpp"
 #include "experiments/run/study/study_run.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
+#include "reports/report/summary_figure.hpp"
 
 namespace pedilab {
 
@@ -195,11 +197,14 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     for (std::size_t r = 0; r < results.rows.size(); ++r) {
       if (results.text(r, "variation").rfind("study", 0) != 0) report.results.rows.push_back(results.rows[r]);
     }
+    report.summary = summary_figure(o.out, report.results);
+    report.headline = headline_columns();
     report.comparison = comparison_columns();
     FigureContext figure_context{&spec, &context, settings.planner, settings.robot, o.out};
+    report.agreement = cross_check_agreement(figure_context);
     for (const auto& [name, figure] : spec.figures) {
       FigureSection section = figure_makers().at(name)(figure, figure_context);
-      report.sections.push_back({section.title, std::move(section.body)});
+      report.figures.push_back({section.title, std::move(section.body)});
     }
     if (robustness) {
       FigureSection section = report_robustness(*spec.robustness, *robustness, o.out);

@@ -29,4 +29,19 @@ const std::vector<TableColumn>& comparison_columns() {
   return columns;
 }
 
+const std::vector<TableColumn>& headline_columns() {
+  static const std::vector<TableColumn> columns{
+      {"lipm.plan_time_median_us", "plan time per interval", Aggregate::Mean, 1.0, "us", Better::Lower},
+      {"wb.zmp_violation_integral", "ID ZMP violation", Aggregate::Mean, 1.0, "mm s", Better::Lower},
+      {"lipm.zmp_violation_integral", "LIPM ZMP violation", Aggregate::Mean, 1.0, "mm s", Better::Lower},
+      {"lipm.com_goal_gap_max", "COM goal gap", Aggregate::Max, 1e3, "mm", Better::Lower},
+      {"wb.zmp_error_rms", "ID ZMP error RMS", Aggregate::Mean, 1e3, "mm", Better::Lower},
+      {"wb.torque_ratio_max", "peak torque / rating", Aggregate::Max, 1.0, "", Better::Lower},
+      {"drive.fell", "falls (playback)", Aggregate::Sum, 1.0, "", Better::Lower},
+      {"drive_online.fell", "falls (online)", Aggregate::Sum, 1.0, "", Better::Lower},
+      {"lipm.unsolved_intervals", "unsolved intervals", Aggregate::Sum, 1.0, "", Better::Lower},
+  };
+  return columns;
+}
+
 }  // namespace pedilab

@@ -1,5 +1,6 @@
 #pragma once
-// The columns of results.csv that the report's comparison tables show, and how each is summarised.
+// The columns of results.csv that the report's tables show (the headline table and the full
+// comparison tables), and how each is summarised.
 
 #include <vector>
 
@@ -8,5 +9,8 @@
 namespace pedilab {
 
 const std::vector<TableColumn>& comparison_columns();
+
+// The headline table's columns (at most nine besides the planner), each with its better direction.
+const std::vector<TableColumn>& headline_columns();
 
 }  // namespace pedilab

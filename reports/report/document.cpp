@@ -29,6 +29,14 @@ std::string escape_cell(const std::string& s) {
   return out;
 }
 
+// A cell wholly in **...** (a table's best value) is bold, as Markdown shows it.
+std::string html_cell(const std::string& s) {
+  if (s.size() > 4 && s.starts_with("**") && s.ends_with("**")) {
+    return "<strong>" + escape_html(s.substr(2, s.size() - 4)) + "</strong>";
+  }
+  return escape_html(s);
+}
+
 }  // namespace
 
 std::string base64(const std::string& bytes) {
@@ -122,7 +130,7 @@ std::string Document::html(const std::filesystem::path& base, const std::string&
         out += "</tr>\n";
         for (const auto& row : b.rows) {
           out += "<tr>";
-          for (const auto& c : row) out += "<td>" + escape_html(c) + "</td>";
+          for (const auto& c : row) out += "<td>" + html_cell(c) + "</td>";
           out += "</tr>\n";
         }
         out += "</table>\n";

@@ -17,6 +17,8 @@ class Document {
   void code(std::string text);
   void image(std::filesystem::path relative_png, std::string caption);
 
+  bool empty() const { return blocks_.empty(); }
+
   // Appends another document's blocks.
   static void append(Document& to, const Document& from);
 

@@ -6,41 +6,16 @@
 
 #include <fmt/format.h>
 
+#include "reports/report/headline_table.hpp"
+#include "reports/report/significant.hpp"
+
 namespace pedilab {
 
 namespace {
 
-std::string aggregate_name(Aggregate a) {
-  switch (a) {
-    case Aggregate::Max: return "max";
-    case Aggregate::Min: return "min";
-    case Aggregate::Median: return "median";
-    case Aggregate::Sum: return "total";
-  }
-  return "";
-}
-
 std::string summarise(const ResultsTable& t, const std::vector<std::size_t>& rows, const TableColumn& c) {
-  std::vector<double> values;
-  for (std::size_t r : rows) {
-    if (auto v = t.number(r, c.column)) values.push_back(*v * c.scale);
-  }
-  if (values.empty()) return "n/a";
-  double out = 0.0;
-  switch (c.aggregate) {
-    case Aggregate::Max: out = *std::max_element(values.begin(), values.end()); break;
-    case Aggregate::Min: out = *std::min_element(values.begin(), values.end()); break;
-    case Aggregate::Sum:
-      for (double v : values) out += v;
-      break;
-    case Aggregate::Median: {
-      std::sort(values.begin(), values.end());
-      const std::size_t n = values.size();
-      out = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-      break;
-    }
-  }
-  return fmt::format("{:.4g}", out);
+  const auto v = summarise_rows(t, rows, c);
+  return v ? format_significant(*v, 4) : std::string("n/a");
 }
 
 }  // namespace
@@ -52,8 +27,7 @@ void add_comparison_tables(Document& doc, const ResultsTable& results, const std
   }
   std::vector<std::string> header{"planner", "points"};
   for (const auto& c : present) {
-    header.push_back(fmt::format("{} [{}{}]", c.title, c.unit, c.unit.empty() ? aggregate_name(c.aggregate)
-                                                                             : ", " + aggregate_name(c.aggregate)));
+    header.push_back(column_heading(c));
   }
   // Group by planner (in order of first appearance), then by planner x scenario.
   std::vector<std::string> planners;
@@ -87,13 +61,55 @@ void add_comparison_tables(Document& doc, const ResultsTable& results, const std
   doc.table(header, rows);
 }
 
+std::vector<std::string> planner_variant_items(const ResultsTable& results) {
+  std::vector<std::string> names;
+  std::map<std::string, std::string> family;
+  std::map<std::string, std::vector<std::string>> options;  // the distinct option sets, in order
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    const std::string& p = results.text(r, "planner");
+    if (!family.count(p)) {
+      names.push_back(p);
+      family[p] = results.text(r, "family");
+    }
+    const std::string& o = results.text(r, "planner_options");
+    auto& seen = options[p];
+    if (std::find(seen.begin(), seen.end(), o) == seen.end()) seen.push_back(o);
+  }
+  std::vector<std::string> items;
+  for (const std::string& p : names) {
+    std::vector<std::string> shown;
+    for (const std::string& o : options[p]) shown.push_back(o.empty() ? "the registered defaults" : o);
+    items.push_back(fmt::format("{} ({}): {}", p, family[p].empty() ? "family unknown" : family[p],
+                                fmt::join(shown, "; ")));
+  }
+  return items;
+}
+
 RenderedReport render_report(const std::filesystem::path& folder, const ReportInput& in) {
   Document doc;
   doc.heading(1, in.title);
   if (!in.description.empty()) doc.paragraph(in.description);
   doc.paragraph(fmt::format("{} points compared; every point (with the study's) is in results.csv beside this "
                             "report.", in.results.rows.size()));
-  doc.heading(2, "Comparison");
+  doc.heading(2, "Summary: plan time against the integrated ZMP violation");
+  Document::append(doc, in.summary);
+  doc.heading(2, "Headline comparison");
+  const HeadlineTable headline = make_headline_table(in.results, in.headline);
+  doc.paragraph("One row per planner variant, over all its points (scenarios and variations); the cross-check solvers "
+                "are in their own table below. Three significant digits, 0 below 1e-9; the best value of each column "
+                "in bold (none where all agree).");
+  doc.table(headline.header, headline.rows);
+  if (!in.agreement.empty()) {
+    doc.heading(2, "Cross-check solvers: agreement with bcr");
+    Document::append(doc, in.agreement);
+  }
+  doc.heading(2, "Planner variants");
+  doc.list(planner_variant_items(in.results));
+  for (const ReportSection& section : in.figures) {
+    doc.heading(2, section.title);
+    Document::append(doc, section.body);
+  }
+  doc.heading(2, "Comparison: full tables");
   add_comparison_tables(doc, in.results, in.comparison);
   for (const ReportSection& section : in.sections) {
     doc.heading(2, section.title);

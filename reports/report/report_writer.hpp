@@ -10,31 +10,28 @@
 
 #include "reports/report/document.hpp"
 #include "reports/report/results_table.hpp"
+#include "reports/report/table_column.hpp"
 
 namespace pedilab {
-
-// How a planner's many points are summarised in one cell.
-enum class Aggregate { Max, Min, Median, Sum };
-
-struct TableColumn {
-  std::string column;  // a results.csv column
-  std::string title;
-  Aggregate aggregate = Aggregate::Max;
-  double scale = 1.0;  // e.g. 1e3 for m -> mm
-  std::string unit;
-};
 
 struct ReportSection {
   std::string title;
   Document body;  // images relative to the report folder
 };
 
+// The report leads with the answer: the summary figure, the headline table, the cross-checks'
+// agreement with bcr and the list of variants; then the paper's figures, the full tables, the
+// other sections (robustness, study) and what reproducing the run takes.
 struct ReportInput {
   std::string title;
   std::string description;
   ResultsTable results;
-  std::vector<TableColumn> comparison;  // the columns of the comparison tables (present ones only)
-  std::vector<ReportSection> sections;  // figures, study
+  Document summary;                      // the summary figure (images relative to the report folder)
+  std::vector<TableColumn> headline;     // the headline table's columns (present ones only)
+  Document agreement;                    // the cross-check solvers against bcr (empty: none ran)
+  std::vector<ReportSection> figures;    // the paper's figures, in the paper's order
+  std::vector<TableColumn> comparison;   // the columns of the full tables (present ones only)
+  std::vector<ReportSection> sections;   // after the full tables: robustness, study
   std::vector<std::pair<std::string, std::string>> environment;
   std::string experiment_file_name;
   std::string experiment_text;
@@ -46,6 +43,9 @@ struct RenderedReport {
 };
 
 RenderedReport render_report(const std::filesystem::path& folder, const ReportInput& input);
+
+// One item per planner variant: its name, family and options (results.csv's planner_options).
+std::vector<std::string> planner_variant_items(const ResultsTable& results);
 
 // Per-planner and per planner x scenario summaries of `columns` (those present in `results`).
 void add_comparison_tables(Document& doc, const ResultsTable& results,

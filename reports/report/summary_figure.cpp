@@ -1,0 +1,167 @@
+#include "reports/report/summary_figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "core/planning/planner_traits.hpp"
+#include "reports/gnuplot.hpp"
+#include "reports/report/significant.hpp"
+
+namespace pedilab {
+
+namespace {
+
+// Values spanning more than this ratio get a log axis.
+constexpr double kDecadesForLog = 100.0;
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+bool fell(const ResultsTable& t, std::size_t r) {
+  for (const char* c : {"drive.fell", "drive_online.fell"}) {
+    if (const auto v = t.number(r, c); v && *v > 0.5) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string summary_violation_column(const ResultsTable& results) {
+  for (const char* c : {"wb.zmp_violation_integral", "lipm.zmp_violation_integral"}) {
+    if (results.column(c)) return c;
+  }
+  return "";
+}
+
+std::vector<SummaryPoint> summary_points(const ResultsTable& results) {
+  const std::string violation = summary_violation_column(results);
+  struct Sums {
+    SummaryPoint point;
+    double time = 0.0, violation = 0.0;
+    int times = 0, violations = 0;
+  };
+  std::vector<Sums> sums;
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    const std::string& planner = results.text(r, "planner");
+    auto it = std::find_if(sums.begin(), sums.end(), [&](const Sums& s) { return s.point.planner == planner; });
+    if (it == sums.end()) {
+      sums.push_back({});
+      it = sums.end() - 1;
+      it->point.planner = planner;
+      it->point.family = results.text(r, "family");
+    }
+    if (const auto t = results.number(r, "lipm.plan_time_median_us")) {
+      it->time += *t;
+      ++it->times;
+    }
+    if (const std::optional<double> v = results.number(r, violation)) {
+      it->violation += *v;
+      ++it->violations;
+    }
+    it->point.fell = it->point.fell || fell(results, r);
+  }
+  std::vector<SummaryPoint> out;
+  for (Sums& s : sums) {
+    if (s.times == 0 || s.violations == 0) continue;
+    s.point.plan_time_us = s.time / static_cast<double>(s.times);
+    s.point.violation = s.violation / static_cast<double>(s.violations);
+    out.push_back(s.point);
+  }
+  return out;
+}
+
+Document summary_figure(const std::filesystem::path& report_folder, const ResultsTable& results) {
+  Document doc;
+  const std::string column = summary_violation_column(results);
+  const std::vector<SummaryPoint> points = summary_points(results);
+  if (points.empty()) {
+    doc.paragraph("No summary figure: the results have no plan times or ZMP violation integrals.");
+    return doc;
+  }
+  const auto folder = report_folder / "figures" / "summary";
+  std::filesystem::create_directories(folder);
+
+  double positive_min = std::numeric_limits<double>::infinity(), positive_max = 0.0;
+  for (const SummaryPoint& p : points) {
+    if (p.violation >= kShownAsZero) {
+      positive_min = std::min(positive_min, p.violation);
+      positive_max = std::max(positive_max, p.violation);
+    }
+  }
+  const bool any_zero = std::any_of(points.begin(), points.end(), [](const SummaryPoint& p) { return p.violation < kShownAsZero; });
+  const bool log_y = positive_max > 0.0 && (positive_max / positive_min > kDecadesForLog || any_zero);
+  // On a log axis a zero has no place: zeros are drawn on a floor line a decade below the least.
+  const double floor = log_y ? std::pow(10.0, std::floor(std::log10(positive_min)) - 1.0) : 0.0;
+  const bool any_fell = std::any_of(points.begin(), points.end(), [](const SummaryPoint& p) { return p.fell; });
+
+  std::string gp = gnuplot_preamble("summary.png", 1200, 750);
+  gp += "$points << EOD\n";
+  for (const SummaryPoint& p : points) {
+    gp += fmt::format("{},{},{},{}\n", p.plan_time_us, log_y && p.violation < kShownAsZero ? floor : p.violation,
+                      p.fell ? 1 : 0, p.violation < kShownAsZero ? 1 : 0);
+  }
+  gp += "EOD\n";
+  gp += "set logscale x\nset format x '%g'\n";
+  gp += "set xlabel 'plan time per interval [us] (mean over the variant''s points of the median per point)'\n";
+  gp += fmt::format("set ylabel '{} [mm s] (mean over the variant''s points)'\n", column);
+  gp += fmt::format("set title 'plan time against the integrated ZMP violation ({}), one marker per planner variant'\n",
+                    column);
+  if (log_y) {
+    gp += "set logscale y\nset format y '%g'\n";
+    gp += fmt::format("set yrange [{}:*]\n", floor / 2.0);
+    if (any_zero) {
+      gp += fmt::format("set arrow from graph 0, first {0} to graph 1, first {0} nohead dt 2 lc rgb '#888888'\n"
+                        "set label 'violation = 0 (drawn on this line)' at graph 0.01, first {1} left textcolor rgb '#555555'\n",
+                        floor, floor * 1.4);
+    }
+  } else {
+    gp += "set yrange [0:*]\n";
+  }
+  // A marker per variant: filled shapes for the planners, open ones for the cross-checks (bcr's
+  // problem by a generic solver, so they sit at bcr's violation).
+  static const int filled[] = {5, 7, 9, 11, 13, 15};
+  static const int open[] = {4, 6, 8, 10, 12, 14};
+  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                  "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  const std::string cross_check = to_string(PlannerFamily::CrossCheck);
+  std::vector<std::string> plots;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const bool is_cross_check = points[i].family == cross_check;
+    plots.push_back(fmt::format("$points every ::{0}::{0} using 1:2 with points pt {1} ps 2 lw 2 lc rgb '{2}' title {3}",
+                                i, is_cross_check ? open[i % 6] : filled[i % 6], colours[i % 10],
+                                quoted(points[i].planner + (is_cross_check ? " (cross-check)" : ""))));
+  }
+  if (any_fell) {
+    plots.push_back("$points using 1:(column(3) > 0 ? column(2) : 1/0) with points pt 6 ps 4.5 lw 3 lc rgb 'red' "
+                    "title 'fell in a driven simulation'");
+  }
+  gp += fmt::format("plot {}\n", fmt::join(plots, ", \\\n     "));
+  run_gnuplot(folder, "summary", gp);
+
+  std::vector<std::string> fallers;
+  for (const SummaryPoint& p : points) {
+    if (p.fell) fallers.push_back(p.planner);
+  }
+  const bool has_drive = results.column("drive.fell") || results.column("drive_online.fell");
+  const std::string falls =
+      !has_drive ? "No drive stage ran, so falls are not known."
+      : fallers.empty() ? "No variant fell in a driven simulation (drive.fell, drive_online.fell)."
+                        : fmt::format("Ringed in red: fell in a driven simulation at some point ({}).", fmt::join(fallers, ", "));
+  doc.image("figures/summary/summary.png",
+            fmt::format("Plan time per interval against {} [mm s], each the mean over the variant's points (scenarios "
+                        "and variations); lower left is better. Open markers: the cross-check solvers. {}{}",
+                        column, falls,
+                        log_y && any_zero ? fmt::format(" Variants with no violation at all are drawn on the dashed "
+                                                        "line at {} mm s.", format_significant(floor))
+                                          : std::string()));
+  return doc;
+}
+
+}  // namespace pedilab
