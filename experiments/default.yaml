@@ -14,7 +14,9 @@ figures:
   fig6: {planner: bcr, scenario: walk-forward}
   fig7: {planner: bcr, scenario: walk-forward}
   fig10: {planner: bcr, scenario: walk-forward, T: [0.6, 0.7, 0.8, 0.9]}
+  fig12: {planner: bcr, scenario: step-variation}
   fig14: {planner: bcr, scenario: walk-forward}
+  fig15: {planner: bcr, scenario: step-variation}
   fig16: {planner: bcr, scenario: walk-forward, beta: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5]}
 study:
   planner: bcr

@@ -275,7 +275,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   }
 
   if (auto figures = r.optional(root, "", "figures")) {
-    r.expect_map(*figures, "figures", {"fig6", "fig7", "fig10", "fig14", "fig16"});
+    r.expect_map(*figures, "figures", {"fig6", "fig7", "fig10", "fig12", "fig14", "fig15", "fig16"});
     for (const auto& item : *figures) {
       const std::string key = item.first.Scalar();
       const std::string p = child_path("figures", key);

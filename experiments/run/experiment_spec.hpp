@@ -23,7 +23,9 @@
 //     fig6: {planner: bcr, scenario: walk-forward}
 //     fig7: {planner: bcr, scenario: walk-forward}
 //     fig10: {planner: bcr, scenario: walk-forward, T: [0.6, 0.7, 0.8, 0.9]}
+//     fig12: {planner: bcr, scenario: step-variation}
 //     fig14: {planner: bcr, scenario: walk-forward}
+//     fig15: {planner: bcr, scenario: step-variation}
 //     fig16: {planner: bcr, scenario: walk-forward, beta: [0.5, 0.6, ...]}
 //   study: {...}                              # optional, see study_spec.hpp
 //   robustness: {...}                         # optional, see robustness/robustness_spec.hpp
@@ -94,7 +96,7 @@ struct ExperimentSpec {
   std::filesystem::path robot;  // empty: the default robot
   int threads = 0;
   std::vector<VariationAxis> variations;
-  std::map<std::string, FigureCase, PaperFigureOrder> figures;  // fig6, fig7, fig10, fig14, fig16
+  std::map<std::string, FigureCase, PaperFigureOrder> figures;  // fig6, fig7, fig10, fig12, fig14, fig15, fig16
   // Registered planners named by figures or the study but not among `planners` (default options).
   std::vector<PlannerVariant> extra_planners;
   std::optional<StudySpec> study;

@@ -10,10 +10,10 @@ namespace pedilab {
 
 namespace {
 
-std::string fig6_script(const std::string& title) {
-  std::string s = gnuplot_preamble("fig6_time.png", 1200, 900);
+std::string fig6_script(const std::string& title, const PlanFigureNames& names) {
+  std::string s = gnuplot_preamble(names.time + ".png", 1200, 900);
   s += "set key autotitle columnhead\n";
-  s += fmt::format("set multiplot layout 2,1 title '{} (cf. Fig. 6)'\n", title);
+  s += fmt::format("set multiplot layout 2,1 title '{} (cf. {})'\n", title, names.time_figure);
   const char* axes[2] = {"x", "y"};
   for (const char* a : axes) {
     s += fmt::format("set title '{}-axis'\nset xlabel 't [s]'\nset ylabel '{} [m]'\n", a, a);
@@ -30,7 +30,7 @@ std::string fig6_script(const std::string& title) {
 }
 
 std::string fig12c_script(const std::string& title, std::span<const IntervalPlan> plans,
-                          const SoleGeometry& sole) {
+                          const SoleGeometry& sole, const PlanFigureNames& names) {
   // Every foot placement of the run: the initial stance and each landing.
   std::vector<Eigen::Vector2d> footprints;
   auto add = [&](const Eigen::Vector3d& p) {
@@ -46,8 +46,8 @@ std::string fig12c_script(const std::string& title, std::span<const IntervalPlan
   for (const IntervalPlan& plan : plans) {
     if (plan.swing.active) add(plan.swing.target);
   }
-  std::string s = gnuplot_preamble("fig12c_xy.png", 900, 900);
-  s += fmt::format("set title '{} on the xy-plane (cf. Fig. 12c)'\n", title);
+  std::string s = gnuplot_preamble(names.xy + ".png", 900, 900);
+  s += fmt::format("set title '{} on the xy-plane (cf. {})'\n", title, names.xy_figure);
   s += "set key autotitle columnhead\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
   // gnuplot's autoscale ignores objects: frame the footprints explicitly.
   Eigen::Vector2d lo = footprints.empty() ? Eigen::Vector2d::Zero() : footprints.front();
@@ -73,11 +73,11 @@ std::string fig12c_script(const std::string& title, std::span<const IntervalPlan
 }  // namespace
 
 void plot_plan_figures(const std::filesystem::path& run_folder, std::span<const IntervalPlan> plans,
-                       const SoleGeometry& sole, const std::string& title) {
+                       const SoleGeometry& sole, const std::string& title, const PlanFigureNames& names) {
   const auto plots = run_folder / "plots";
   std::filesystem::create_directories(plots);
-  run_gnuplot(plots, "fig6_time", fig6_script(title));
-  run_gnuplot(plots, "fig12c_xy", fig12c_script(title, plans, sole));
+  run_gnuplot(plots, names.time, fig6_script(title, names));
+  run_gnuplot(plots, names.xy, fig12c_script(title, plans, sole, names));
 }
 
 }  // namespace pedilab

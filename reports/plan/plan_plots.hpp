@@ -12,8 +12,16 @@
 
 namespace pedilab {
 
-// Writes <run_folder>/plots/fig6_time.png and fig12c_xy.png. Throws PlotError.
+// The files' names and the paper's figures they are compared with in their titles.
+struct PlanFigureNames {
+  std::string time = "fig6_time";  // x and y against t
+  std::string time_figure = "Fig. 6";
+  std::string xy = "fig12c_xy";    // the xy-plane
+  std::string xy_figure = "Fig. 12c";
+};
+
+// Writes <run_folder>/plots/<names.time>.png and <names.xy>.png. Throws PlotError.
 void plot_plan_figures(const std::filesystem::path& run_folder, std::span<const IntervalPlan> plans,
-                       const SoleGeometry& sole, const std::string& title);
+                       const SoleGeometry& sole, const std::string& title, const PlanFigureNames& names = {});
 
 }  // namespace pedilab

@@ -27,7 +27,8 @@ std::string zmp_script(std::span<const WholeBodyTarget> targets, const WholeBody
 }
 
 std::string torque_script(const RobotModel& model, const WholeBodyResult& result, StepFoot leg,
-                          std::span<const double> marks, const std::string& name, const std::string& title) {
+                          std::span<const double> marks, const std::string& name, const std::string& title,
+                          const std::string& paper_figure) {
   const auto joints = model.leg_joints(leg);
   const auto panels = static_cast<int>(joints.size());
   const int rows = (panels + 1) / 2;
@@ -42,8 +43,8 @@ std::string torque_script(const RobotModel& model, const WholeBodyResult& result
   for (std::size_t m = 0; m < marks.size(); ++m) {
     s += fmt::format("set arrow {} from first {}, graph 0 to first {}, graph 1 nohead dt 3 lc rgb '#888888'\n", m + 1, marks[m], marks[m]);
   }
-  s += fmt::format("set multiplot layout {},2 title '{}: {} leg joint torques (cf. Fig. 14)' noenhanced\n", rows, title,
-                   leg == StepFoot::Left ? "left" : "right");
+  s += fmt::format("set multiplot layout {},2 title '{}: {} leg joint torques (cf. {})' noenhanced\n", rows, title,
+                   leg == StepFoot::Left ? "left" : "right", paper_figure);
   s += "set xlabel 't [s]'\nset ylabel 'torque [N m]'\nset key off\n";
   for (int p = 0; p < panels; ++p) {
     const RobotJoint& joint = model.joints()[static_cast<std::size_t>(joints[static_cast<std::size_t>(p)])];
@@ -66,10 +67,13 @@ void plot_zmp_check(const std::filesystem::path& folder, std::span<const WholeBo
 }
 
 void plot_leg_torques(const std::filesystem::path& folder, const RobotModel& model, const WholeBodyResult& result,
-                      StepFoot leg, std::span<const double> marks, const std::string& title) {
+                      StepFoot leg, std::span<const double> marks, const std::string& title,
+                      const std::string& figure) {
   std::filesystem::create_directories(folder);
-  const std::string name = fmt::format("fig14_{}_leg_torques", leg == StepFoot::Left ? "left" : "right");
-  run_gnuplot(folder, name, torque_script(model, result, leg, marks, name, title));
+  const std::string name = fmt::format("{}_{}_leg_torques", figure, leg == StepFoot::Left ? "left" : "right");
+  // "fig14" -> "Fig. 14"
+  const std::string paper_figure = figure.rfind("fig", 0) == 0 ? "Fig. " + figure.substr(3) : figure;
+  run_gnuplot(folder, name, torque_script(model, result, leg, marks, name, title, paper_figure));
 }
 
 }  // namespace pedilab

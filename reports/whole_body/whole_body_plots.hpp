@@ -17,9 +17,11 @@ namespace pedilab {
 void plot_zmp_check(const std::filesystem::path& folder, std::span<const WholeBodyTarget> targets,
                     const WholeBodyResult& result, const SoleGeometry& sole, const std::string& title);
 
-// <folder>/fig14_<side>_leg_torques.png: one panel per joint from the trunk to the foot; the
-// times in `marks` (e.g. the interval seams, where the kicks are) as dotted lines. Throws PlotError.
+// <folder>/<figure>_<side>_leg_torques.png (figure "fig14": Fig. 14): one panel per joint from the
+// trunk to the foot; the times in `marks` (e.g. the interval seams, where the kicks are) as dotted
+// lines. Throws PlotError.
 void plot_leg_torques(const std::filesystem::path& folder, const RobotModel& model, const WholeBodyResult& result,
-                      StepFoot leg, std::span<const double> marks, const std::string& title);
+                      StepFoot leg, std::span<const double> marks, const std::string& title,
+                      const std::string& figure = "fig14");
 
 }  // namespace pedilab

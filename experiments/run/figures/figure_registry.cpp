@@ -7,7 +7,9 @@ const std::map<std::string, FigureMaker>& figure_makers() {
       {"fig6", make_fig6},
       {"fig7", make_fig7},
       {"fig10", make_fig10},
+      {"fig12", make_fig12},
       {"fig14", make_fig14},
+      {"fig15", make_fig15},
       {"fig16", make_fig16},
   };
   return makers;

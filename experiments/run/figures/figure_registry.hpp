@@ -1,5 +1,5 @@
 #pragma once
-// The paper's figures an experiment file can ask for (fig6, fig7, fig10, fig14, fig16), each made
+// The paper's figures an experiment file can ask for (fig6, fig7, fig10, fig12, fig14, fig15, fig16), each made
 // by one function for its chosen case. Every maker plans its case itself through the same shared
 // parts (planner registry, stages' checks), writes its data and PNGs under
 // <out>/figures/<name>/ and returns the report section body.
@@ -40,6 +40,8 @@ FigureSection make_fig6(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig16(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig7(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig10(const FigureCase& c, const FigureContext& context);
+FigureSection make_fig12(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig14(const FigureCase& c, const FigureContext& context);
+FigureSection make_fig15(const FigureCase& c, const FigureContext& context);
 
 }  // namespace pedilab

@@ -1,5 +1,5 @@
-// The figures on the mass-concentrated model: Fig. 6 / 12c (the planned COM, ZMP and feet) and
-// Fig. 16 (the COM-ZMP trajectory as beta sweeps across 1).
+// The figures on the mass-concentrated model: Fig. 6 and Fig. 12 (the planned COM, ZMP and feet
+// against t and on the xy-plane) and Fig. 16 (the COM-ZMP trajectory as beta sweeps across 1).
 #include <fstream>
 
 #include <fmt/format.h>
@@ -12,22 +12,43 @@
 
 namespace pedilab {
 
-FigureSection make_fig6(const FigureCase& c, const FigureContext& context) {
+namespace {
+
+// Plans the case, writes trajectory.csv and intervals.csv under figures/<key>/ and plots them.
+void plot_planned_motion(const FigureCase& c, const FigureContext& context, const std::string& key,
+                         const PlanFigureNames& names) {
   const Scenario& scenario = context.spec->scenario_named(c.scenario);
-  const auto folder = context.report_folder / "figures" / "fig6";
+  const auto folder = context.report_folder / "figures" / key;
   std::filesystem::create_directories(folder);
   const PlanRun run = plan_case(context, c.planner, scenario);
   std::vector<TimedSample> samples;
   sample_plans(run.plans, context.spec->dt, context.settings.sole, samples);
   write_trajectory_csv(folder / "trajectory.csv", samples);
   write_intervals_csv(folder / "intervals.csv", run);
-  plot_plan_figures(folder, run.plans, context.settings.sole, scenario.name + " / " + c.planner);
+  plot_plan_figures(folder, run.plans, context.settings.sole, scenario.name + " / " + c.planner, names);
+}
+
+}  // namespace
+
+FigureSection make_fig6(const FigureCase& c, const FigureContext& context) {
+  plot_planned_motion(c, context, "fig6", {});
   FigureSection s;
-  s.title = fmt::format("Fig. 6 and 12c: the planned motion ({} on {})", c.planner, c.scenario);
+  s.title = fmt::format("Fig. 6: the planned motion ({} on {})", c.planner, c.scenario);
   s.body.paragraph("COM, ZMP and both feet against time per axis, the desired COM goals marked; and the "
                    "xy-plane with the footprints (sole rectangles).");
   s.body.image("figures/fig6/plots/fig6_time.png", "COM, ZMP and feet against time (cf. Fig. 6)");
   s.body.image("figures/fig6/plots/fig12c_xy.png", "xy-plane (cf. Fig. 12c)");
+  return s;
+}
+
+FigureSection make_fig12(const FigureCase& c, const FigureContext& context) {
+  plot_planned_motion(c, context, "fig12", {"fig12ab_time", "Fig. 12a-b", "fig12c_xy", "Fig. 12c"});
+  FigureSection s;
+  s.title = fmt::format("Fig. 12: the COM and ZMP loci with varied steps ({} on {})", c.planner, c.scenario);
+  s.body.paragraph("The paper's step-variation walk: the COM and ZMP (and both feet) in x and y against time, the "
+                   "desired COM goals marked, and their loci on the xy-plane with the footprints.");
+  s.body.image("figures/fig12/plots/fig12ab_time.png", "x and y against t (cf. Fig. 12a and 12b)");
+  s.body.image("figures/fig12/plots/fig12c_xy.png", "COM and ZMP loci on the xy-plane (cf. Fig. 12c)");
   return s;
 }
 
@@ -68,7 +89,7 @@ FigureSection make_fig16(const FigureCase& c, const FigureContext& context) {
   for (const char* quantity : {"com_x", "zmp_x", "com_y", "zmp_y"}) {
     std::string p = plots;
     for (std::size_t at; (at = p.find("{AXIS}")) != std::string::npos;) p.replace(at, 6, quantity);
-    script += fmt::format("set title '{}'\nset xlabel 't [s]'\nset ylabel '[m]'\nplot {}\n", quantity, p);
+    script += fmt::format("set title '{0}'\nset xlabel 't [s]'\nset ylabel '{0} [m]'\nplot {1}\n", quantity, p);
   }
   script += "unset multiplot\n";
   run_gnuplot(folder, "fig16_beta", script);

@@ -1,16 +1,18 @@
-// The figures of the whole-body check: Fig. 7 (planned against inverse-dynamics ZMP), Fig. 14
-// (left-leg torques) and Fig. 10 (the inverse-dynamics ZMP deviation as T sweeps 0.6 ... 0.9).
+// The figures of the whole-body check: Fig. 7 (planned against inverse-dynamics ZMP), Fig. 14 and
+// Fig. 15 (left-leg torques; the paper's walk and its step-variation walk) and Fig. 10 (the inverse-dynamics ZMP deviation as T sweeps 0.6 ... 0.9).
 #include <cmath>
 #include <fstream>
 
 #include <fmt/format.h>
 
 #include "core/metrics/margin_profile.hpp"
+#include "core/metrics/plan_metrics.hpp"
 #include "core/planning/trajectory_sampling.hpp"
 #include "core/wholebody/whole_body_pipeline.hpp"
 #include "core/wholebody/whole_body_target.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/report/significant.hpp"
 #include "reports/whole_body/whole_body_plots.hpp"
 
 namespace pedilab {
@@ -55,16 +57,20 @@ FigureSection make_fig7(const FigureCase& c, const FigureContext& context) {
   return s;
 }
 
-FigureSection make_fig14(const FigureCase& c, const FigureContext& context) {
-  const auto folder = context.report_folder / "figures" / "fig14";
+namespace {
+
+FigureSection leg_torque_figure(const FigureCase& c, const FigureContext& context, const std::string& key,
+                                const std::string& paper_figure) {
+  const auto folder = context.report_folder / "figures" / key;
   std::filesystem::create_directories(folder);
   const CheckedCase checked = check_case(context, c.planner, context.spec->scenario_named(c.scenario));
   const std::vector<double> seams = interval_start_times(checked.run.plans);
-  plot_leg_torques(folder, *context.robot, checked.result, StepFoot::Left, seams, c.scenario + " / " + c.planner);
+  plot_leg_torques(folder, *context.robot, checked.result, StepFoot::Left, seams, c.scenario + " / " + c.planner, key);
   const WholeBodyMetrics& m = checked.result.metrics;
   FigureSection s;
-  s.title = fmt::format("Fig. 14: left-leg joint torques ({} on {})", c.planner, c.scenario);
-  s.body.paragraph(fmt::format("Largest peak / rating {:.2f} at {}; {} joint(s) over the rating. Dotted lines: the "
+  s.title = fmt::format("{}: left-leg joint torques ({} on {})", paper_figure, c.planner, c.scenario);
+  s.body.paragraph(fmt::format("The whole-body stage's inverse dynamics of the plan. Largest peak / rating {:.2f} at "
+                               "{}; {} joint(s) over the rating (dashed red: +- the rating). Dotted lines: the "
                                "interval seams (the kicks).{}",
                                m.torque_ratio_max, m.torque_ratio_max_joint, m.joints_over_rating,
                                ik_note(checked.result)));
@@ -73,8 +79,18 @@ FigureSection make_fig14(const FigureCase& c, const FigureContext& context) {
     rows.push_back({p.joint, fmt::format("{:.2f}", p.peak), fmt::format("{:.3f}", p.time), fmt::format("{:.2f}", p.peak / p.rated)});
   }
   s.body.table({"joint", "peak |tau| [N m]", "at [s]", "peak / rating"}, rows);
-  s.body.image("figures/fig14/fig14_left_leg_torques.png", "left-leg torques (cf. Fig. 14)");
+  s.body.image(fmt::format("figures/{0}/{0}_left_leg_torques.png", key), fmt::format("left-leg torques (cf. {})", paper_figure));
   return s;
+}
+
+}  // namespace
+
+FigureSection make_fig14(const FigureCase& c, const FigureContext& context) {
+  return leg_torque_figure(c, context, "fig14", "Fig. 14");
+}
+
+FigureSection make_fig15(const FigureCase& c, const FigureContext& context) {
+  return leg_torque_figure(c, context, "fig15", "Fig. 15");
 }
 
 FigureSection make_fig10(const FigureCase& c, const FigureContext& context) {
@@ -99,10 +115,12 @@ FigureSection make_fig10(const FigureCase& c, const FigureContext& context) {
     }
     std::ofstream(folder / name) << csv;
     const WholeBodyMetrics& m = checked.result.metrics;
-    rows.push_back({fmt::format("{}", c.sweep[i]), fmt::format("{:.1f}", 1e3 * m.zmp_error_max),
-                    fmt::format("{:.1f}", 1e3 * m.zmp_error_rms), fmt::format("{:.1f}", 1e3 * m.zmp_margin_min),
-                    fmt::format("{:.4f}", m.zmp_violation_time),
-                    fmt::format("{:.4f}", kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral),
+    const PlanMetrics lipm = compute_plan_metrics(checked.run.plans, context.settings.sole);
+    rows.push_back({fmt::format("{}", c.sweep[i]),
+                    format_significant(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral),
+                    format_significant(kMillimetreSecondsPerMetreSecond * lipm.zmp_violation_integral),
+                    format_significant(m.zmp_violation_time), format_significant(1e3 * m.zmp_error_max),
+                    format_significant(1e3 * m.zmp_error_rms), format_significant(1e3 * m.zmp_margin_min),
                     checked.result.ik_ok() ? "yes" : "no"});
     const double hue = c.sweep.size() > 1 ? static_cast<double>(i) / static_cast<double>(c.sweep.size() - 1) : 0.0;
     plots += fmt::format("{}'{}' using 's':'{{AXIS}}' with lines lw 1.2 lc palette frac {} title 'T = {}'",
@@ -116,16 +134,20 @@ FigureSection make_fig10(const FigureCase& c, const FigureContext& context) {
   for (const char* axis : {"dx", "dy"}) {
     std::string p = plots;
     for (std::size_t at; (at = p.find("{AXIS}")) != std::string::npos;) p.replace(at, 6, axis);
-    script += fmt::format("set title '{}-axis'\nset xlabel 't / 4T'\nset ylabel '[m]'\nplot {}\n", axis[1], p);
+    script += fmt::format("set title '{0}-axis'\nset xlabel 't / 4T [1]'\nset ylabel 'ID ZMP - planned ZMP, {0} [m]'\n"
+                          "plot {1}\n", axis[1], p);
   }
   script += "unset multiplot\n";
   run_gnuplot(folder, "fig10_T", script);
   FigureSection s;
   s.title = fmt::format("Fig. 10: the ZMP deviation as T varies ({} on {})", c.planner, c.scenario);
   s.body.paragraph("The inverse-dynamics ZMP minus the planned ZMP, with the time normalised by 4 T, for each interval "
-                   "length T of the sweep (the stop intervals keep their own T).");
-  s.body.table({"T [s]", "ZMP error max [mm]", "RMS [mm]", "least margin [mm]", "time outside [s]",
-                "violation [mm s]", "IK reached all"},
+                   "length T of the sweep (the stop intervals keep their own T). Restated with the continuous "
+                   "metrics: the integrated depth of the ZMP outside the support region (wb.zmp_violation_integral "
+                   "of the inverse-dynamics ZMP, lipm.zmp_violation_integral of the planned one, mm s) against T, "
+                   "beside the paper's pointwise error.");
+  s.body.table({"T [s]", "ID ZMP violation [mm s]", "LIPM ZMP violation [mm s]", "ID time outside [s]",
+                "ZMP error max [mm]", "RMS [mm]", "least margin [mm]", "IK reached all"},
                rows);
   s.body.image("figures/fig10/fig10_T.png", "ZMP deviation against t / 4T (cf. Fig. 10)");
   return s;

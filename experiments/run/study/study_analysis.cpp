@@ -9,6 +9,7 @@
 #include "experiments/output/output_folder.hpp"
 #include "experiments/run/study/study_points.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/report/column_units.hpp"
 
 namespace pedilab {
 
@@ -94,11 +95,13 @@ void plot_main_effects(const StudySpec& study, const StudyRun& run, const std::f
   const Candidate best = candidate_of(run, run.best);
   std::string gp = gnuplot_preamble("main_effects.png", static_cast<int>(360 * cols + 80), static_cast<int>(300 * rows + 60));
   gp += "set logscale y\nset key off\nset datafile missing ''\n";
-  gp += fmt::format("set multiplot layout {},{} title 'training objective against each variable (red: best, "
-                    "black line: the paper''s value)'\n", rows, cols);
+  std::vector<std::string> terms;
+  for (const auto& [column, weight] : study.objective) terms.push_back(fmt::format("{} x {}", weight, column_label(column)));
+  gp += fmt::format("set multiplot layout {},{} title 'training objective = {} against each weight (red: best, "
+                    "black dashed line: the paper''s weight)'\n", rows, cols, fmt::join(terms, " + "));
   for (std::size_t i = 0; i < n; ++i) {
     gp += log_scale[i] ? "set logscale x\n" : "unset logscale x\n";
-    gp += fmt::format("set xlabel '{}'\nset ylabel 'objective'\nunset arrow\n", names[i]);
+    gp += fmt::format("set xlabel '{} [1]'\nset ylabel 'objective [as its terms]'\nunset arrow\n", names[i]);
     if (std::isfinite(paper[i])) {
       gp += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead lc rgb 'black' dt 2\n", paper[i]);
     }
@@ -125,7 +128,7 @@ void plot_pareto(const StudySpec& study, const StudyRun& run, const std::filesys
   std::string gp = gnuplot_preamble("pareto.png", 1100, 750);
   gp += fmt::format("set logscale xy\nset datafile missing ''\nset xlabel '{} (mean over scenarios)'\n"
                     "set ylabel '{} (mean over scenarios)'\nset title 'Pareto front: training candidates and the "
-                    "final candidates on the test scenarios'\n", study.pareto[0], study.pareto[1]);
+                    "final candidates on the test scenarios'\n", column_label(study.pareto[0]), column_label(study.pareto[1]));
   gp += fmt::format(
       "plot '../../study.csv' using '{0}':'{1}' with points pt 7 ps 0.4 lc rgb '#bbbbbb' title 'candidates (train)', "
       "'../../study.csv' using (column('on_front') > 0 ? column('{0}') : 1/0):'{1}' with points pt 7 ps 0.8 "
