@@ -59,7 +59,9 @@ class RunCli : public ::testing::Test {
            scenario("side-step") + "]\nstages: [lipm, whole-body]\nvariations:\n  T: [0.5, 0.6]\nfigures:\n"
            "  fig6: {planner: bcr, scenario: walk-forward}\n  fig7: {planner: bcr, scenario: walk-forward}\n"
            "  fig10: {planner: bcr, scenario: walk-forward, T: [0.6, 0.8]}\n"
+           "  fig12: {planner: bcr, scenario: side-step}\n"
            "  fig14: {planner: bcr, scenario: walk-forward}\n"
+           "  fig15: {planner: bcr, scenario: side-step}\n"
            "  fig16: {planner: bcr, scenario: walk-forward, beta: [0.8, 1.0, 1.2]}\n";
   }
   // A sweep long enough to be killed half-way.
@@ -113,7 +115,9 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   }
   // The figures' sections follow the paper's numbering.
   std::size_t previous = 0;
-  for (const char* heading : {"## Fig. 6", "## Fig. 7", "## Fig. 10", "## Fig. 14", "## Fig. 16"}) {
+  for (const char* heading : {"## Summary", "## Headline comparison", "## Cross-check solvers: agreement with bcr",
+                              "## Planner variants", "## Fig. 6", "## Fig. 7", "## Fig. 10", "## Fig. 12",
+                              "## Fig. 14", "## Fig. 15", "## Fig. 16", "## Comparison: full tables"}) {
     const std::size_t at = md.find(heading);
     ASSERT_NE(at, std::string::npos) << heading;
     EXPECT_GT(at, previous) << heading << " out of the paper's order";
@@ -127,6 +131,19 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   EXPECT_TRUE(fs::exists(out / "figures" / "fig7" / "fig7_zmp_check.png"));
   EXPECT_TRUE(fs::exists(out / "figures" / "fig10" / "fig10_T.png"));
   EXPECT_TRUE(fs::exists(out / "figures" / "fig14" / "fig14_left_leg_torques.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig12" / "plots" / "fig12ab_time.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig12" / "plots" / "fig12c_xy.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig15" / "fig15_left_leg_torques.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "summary" / "summary.png"));
+  // qp-ldlt is a cross-check: a row of the agreement table, within its declared tolerance, and
+  // not a row of the headline table.
+  const std::size_t agreement = md.find("## Cross-check solvers");
+  const std::string lead = md.substr(0, agreement);
+  EXPECT_NE(lead.find("| bcr |"), std::string::npos);
+  EXPECT_EQ(lead.find("| qp-ldlt |"), std::string::npos);
+  const std::string agreement_table = md.substr(agreement, md.find("## Planner variants") - agreement);
+  EXPECT_NE(agreement_table.find("| qp-ldlt |"), std::string::npos);
+  EXPECT_NE(agreement_table.find("| yes |"), std::string::npos);
 }
 
 TEST_F(RunCli, SameInputsGiveTheSameResultsApartFromTimings) {
