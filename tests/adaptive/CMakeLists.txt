@@ -1,8 +1,7 @@
 # bcr-adaptive's own tests: the exact support-margin prediction, the weight family and score, the
-# choice against every candidate pair, the comparison's study files; and the margin prediction's cost.
+# choice against every candidate pair, and the margin prediction's cost.
 pedilab_test(adaptive_tests
   adaptive_planner_test.cpp
-  study_files_test.cpp
   support_margin_test.cpp
   weight_family_test.cpp
 )

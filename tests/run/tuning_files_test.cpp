@@ -1,0 +1,82 @@
+// The per-family tuning studies (experiments/tuning/*.yaml) load against the registry and the
+// stages as they stand (a renamed option or column fails here, not in a long run), and spend the
+// same budget: the same scenarios and split, method, evaluation count, seed, objective and stages,
+// each tuning only its own planner's options. The comparison's fairness is checked by file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "core/planning/planner_traits.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "experiments/run/default_stages.hpp"
+#include "experiments/run/experiment_spec.hpp"
+
+namespace pedilab {
+namespace {
+
+std::vector<std::filesystem::path> tuning_files() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments" / "tuning")) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(TuningFiles, EveryFamilySpendsTheSameBudgetOnItsOwnOptions) {
+  const auto files = tuning_files();
+  ASSERT_GE(files.size(), 7u) << "one file per family: paper, adaptive, constrained QP, spline, preview, MPC, DCM";
+  const ExperimentSpec first = load_experiment(files.front(), default_registries(), default_stages().names());
+  ASSERT_TRUE(first.study) << files.front();
+  std::set<PlannerFamily> families;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const ExperimentSpec spec = load_experiment(file, default_registries(), default_stages().names());
+    ASSERT_TRUE(spec.study);
+    const StudySpec& s = *spec.study;
+    const StudySpec& f = *first.study;
+    EXPECT_FALSE(s.test.empty()) << "a held-out test set";
+    EXPECT_EQ(s.train, f.train);
+    EXPECT_EQ(s.test, f.test);
+    EXPECT_EQ(s.method, f.method);
+    EXPECT_EQ(s.evaluations, f.evaluations);
+    EXPECT_EQ(s.seed, f.seed);
+    EXPECT_EQ(s.objective, f.objective);
+    EXPECT_EQ(spec.stages, first.stages);
+    EXPECT_EQ(spec.scenario_files, first.scenario_files);
+    EXPECT_FALSE(s.variables.empty());
+    const PlannerVariant* tuned = spec.variant_named(s.planner);
+    ASSERT_NE(tuned, nullptr);
+    families.insert(default_registries().planners.at(tuned->planner).traits.family);
+  }
+  EXPECT_EQ(families.size(), files.size()) << "one file per family, no family tuned twice";
+}
+
+// Every shipped experiment file (the default comparison, the robustness trials, the held-out weight
+// study, the sweeps, the tuning studies) loads: README commands never meet a stale key.
+TEST(ShippedExperiments, EveryExperimentFileLoads) {
+  const auto root = std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments";
+  int loaded = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.path().extension() != ".yaml" || e.path().parent_path().filename() == "scenarios") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(load_experiment(e.path(), default_registries(), default_stages().names()));
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 11);
+}
+
+TEST(ShippedExperiments, TheHeldOutStudyKeepsTrainAndTestDisjoint) {
+  const auto file = std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments" / "weights-heldout.yaml";
+  const ExperimentSpec spec = load_experiment(file, default_registries(), default_stages().names());
+  ASSERT_TRUE(spec.study);
+  ASSERT_FALSE(spec.study->test.empty());
+  for (const std::string& t : spec.study->test) {
+    EXPECT_EQ(std::count(spec.study->train.begin(), spec.study->train.end(), t), 0) << t;
+  }
+}
+
+}  // namespace
+}  // namespace pedilab
