@@ -1,14 +1,44 @@
 # The default comparison (README command (1)): every registered planner on the shipped scenarios, every stage, the paper's figures and a small weight study.
 name: default
-description: every planner on the shipped scenarios, with the paper's figures and a Latin-hypercube study of the lateral weights
-planners: all
+description: every planner, at its defaults and tuned, on the shipped scenarios (played back and replanned online), with the paper's figures and a Latin-hypercube study of the lateral weights
+planners:
+  # Every registered planner at its registered defaults ...
+  - bcr
+  - qp-ldlt
+  - ipopt
+  - nlopt
+  - ceres
+  - bcr-adaptive
+  - qp-box
+  - nlp-ipopt
+  - nlp-nlopt
+  - nls-ceres
+  - nlp-qp
+  - preview
+  - mpc
+  - dcm
+  # ... and beside them each family's tuned instance: the best of the same budget (64 Sobol
+  # candidates on walk-forward, step-variation and side-step; experiments/tuning/<family>.yaml
+  # reproduces each, values rounded to 4 digits). qp-box's tuning kept its defaults (no candidate
+  # beat them), so it has no tuned variant. The spline family was tuned on nlp-qp; its options are
+  # the same problem's for every spline planner.
+  - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 56.23, weights.x.q2: 0.5623, weights.x.q3: 0.1778, weights.x.q4: 5.623,
+                                               weights.y.q1: 56.23, weights.y.q2: 0.1778, weights.y.q3: 5.623, weights.y.q4: 5.623, beta: 0.7}}
+  - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.7148, candidates_each_side: 1, required_margin: 0.01219, tradeoff: 12.86, goal_slack: 0.003309}}
+  - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.002812, centring: 0.0293, smoothness: 8.660e-06, single_support_share: 0.3648}}
+  - {name: nlp-nlopt-tuned, planner: nlp-nlopt, options: *spline_tuned}
+  - {name: nls-ceres-tuned, planner: nls-ceres, options: *spline_tuned}
+  - {name: nlp-qp-tuned, planner: nlp-qp, options: *spline_tuned}
+  - {name: preview-tuned, planner: preview, options: {weights.r: 2.371e-04, preview_time: 2.2, double_support_share: 0.15}}
+  - {name: mpc-tuned, planner: mpc, options: {weights.jerk: 2.288e-05, horizon_steps: 14, double_support_share: 0.3312, margin: 0.002062}}
+  - {name: dcm-tuned, planner: dcm, options: {double_support_share: 0.4125, switch_share: 0.2188, vrp_offset_x: 0.002188}}
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/step-variation.yaml
   - scenarios/start-stop.yaml
   - scenarios/side-step.yaml
   - scenarios/walk-long.yaml
-stages: [lipm, whole-body, drive]
+stages: [lipm, whole-body, drive, drive-online]
 dt: 0.005
 figures:
   fig6: {planner: bcr, scenario: walk-forward}
