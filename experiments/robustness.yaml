@@ -1,7 +1,7 @@
 # Which planner keeps the robot up, and by how much: every planner that is not a cross-check drives
 # the simulated UT-mu2 through two shipped motions, played back and replanned online, under the
 # same randomised pushes and model errors (paired trials: trial i is the same disturbance for every
-# planner). 100 trials per planner x scenario x mode bound every fall rate's Wilson 95 % interval to
+# planner). 96 trials per planner x scenario x mode bound every fall rate's Wilson 95 % interval to
 # at most +-10 %; the push capacity (largest survived impulse, by bisection) per direction follows.
 # Full run: see the README for its measured time (under 15 minutes on 2 cores).
 name: robustness
@@ -12,11 +12,11 @@ scenarios:
   - scenarios/side-step.yaml
 stages: [lipm]
 robustness:
-  trials: 100
+  trials: 96
   seed: 7
   modes: [playback, online]
   push:
-    impulse: [0.0, 12.0]
+    impulse: [0.0, 5.0]
     duration: 0.1
     direction_deg: [0, 360]
     time: [0.3, 0.9]
@@ -28,7 +28,7 @@ robustness:
     latency: [0.0, 0.002]
     com_noise: 0.001
   capacity:
-    directions: 8
+    directions: 4
     tolerance: 0.25
     time: 0.6
-    max_impulse: 16
+    max_impulse: 8

@@ -37,8 +37,8 @@ const std::vector<TableColumn>& headline_columns() {
       {"lipm.com_goal_gap_max", "COM goal gap", Aggregate::Max, 1e3, "mm", Better::Lower},
       {"wb.zmp_error_rms", "ID ZMP error RMS", Aggregate::Mean, 1e3, "mm", Better::Lower},
       {"wb.torque_ratio_max", "peak torque / rating", Aggregate::Max, 1.0, "", Better::Lower},
-      {"drive.fell", "falls (playback)", Aggregate::Sum, 1.0, "", Better::Lower},
-      {"drive_online.fell", "falls (online)", Aggregate::Sum, 1.0, "", Better::Lower},
+      {"drive.unfinished", "falls or stops (playback)", Aggregate::Sum, 1.0, "", Better::Lower},
+      {"drive_online.unfinished", "falls or stops (online)", Aggregate::Sum, 1.0, "", Better::Lower},
       {"lipm.unsolved_intervals", "unsolved intervals", Aggregate::Sum, 1.0, "", Better::Lower},
   };
   return columns;

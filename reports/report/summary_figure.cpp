@@ -24,8 +24,9 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+// Fell, or stopped before the end (IK failure, unsolved plan): did not finish a driven motion.
 bool fell(const ResultsTable& t, std::size_t r) {
-  for (const char* c : {"drive.fell", "drive_online.fell"}) {
+  for (const char* c : {"drive.fell", "drive_online.fell", "drive.unfinished", "drive_online.unfinished"}) {
     if (const auto v = t.number(r, c); v && *v > 0.5) return true;
   }
   return false;
@@ -140,7 +141,7 @@ Document summary_figure(const std::filesystem::path& report_folder, const Result
   }
   if (any_fell) {
     plots.push_back("$points using 1:(column(3) > 0 ? column(2) : 1/0) with points pt 6 ps 4.5 lw 3 lc rgb 'red' "
-                    "title 'fell in a driven simulation'");
+                    "title 'fell or stopped in a driven simulation'");
   }
   gp += fmt::format("plot {}\n", fmt::join(plots, ", \\\n     "));
   run_gnuplot(folder, "summary", gp);
@@ -152,8 +153,8 @@ Document summary_figure(const std::filesystem::path& report_folder, const Result
   const bool has_drive = results.column("drive.fell") || results.column("drive_online.fell");
   const std::string falls =
       !has_drive ? "No drive stage ran, so falls are not known."
-      : fallers.empty() ? "No variant fell in a driven simulation (drive.fell, drive_online.fell)."
-                        : fmt::format("Ringed in red: fell in a driven simulation at some point ({}).", fmt::join(fallers, ", "));
+      : fallers.empty() ? "No variant fell or stopped early in a driven simulation (drive.unfinished, drive_online.unfinished)."
+                        : fmt::format("Ringed in red: fell or stopped early (IK failure, unsolved plan) in a driven simulation at some point ({}).", fmt::join(fallers, ", "));
   doc.image("figures/summary/summary.png",
             fmt::format("Plan time per interval against {} [mm s], each the mean over the variant's points (scenarios "
                         "and variations); lower left is better. Open markers: the cross-check solvers. {}{}",

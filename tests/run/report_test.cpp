@@ -136,6 +136,17 @@ TEST(SummaryPoints, OnePerVariantWithMeansAndFallsFromEitherDrive) {
   EXPECT_EQ(summary_violation_column(t), "wb.zmp_violation_integral");
 }
 
+TEST(SummaryPoints, ARunStoppedByTheIkCountsLikeAFall) {
+  ResultsTable t;
+  t.header = {"planner", "family", "lipm.plan_time_median_us", "wb.zmp_violation_integral", "drive.fell",
+              "drive_online.fell", "drive.unfinished", "drive_online.unfinished"};
+  t.rows = {{"mpc", "mpc", "20", "0", "0", "0", "0", "1"}, {"dcm", "dcm", "1", "0", "0", "0", "0", "0"}};
+  const auto points = summary_points(t);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_TRUE(points[0].fell) << "stopped online (ik_failed) without falling";
+  EXPECT_FALSE(points[1].fell);
+}
+
 TEST(ColumnUnits, ReadTheUnitOffTheName) {
   EXPECT_EQ(column_label("wb.zmp_violation_integral"), "wb.zmp_violation_integral [mm s]");
   EXPECT_EQ(column_unit("lipm.y.com_goal_gap_max"), "m");

@@ -24,7 +24,7 @@ DriveStage::DriveStage(const StageSettings& settings, DriveMode mode)
   for (const char* c : {"status", "fell", "fall_time", "fall_cause", "end_time", "zmp_error_max", "zmp_error_rms",
                         "zmp_margin_min", "zmp_margin_p5", "zmp_violation_time", "zmp_violation_integral",
                         "com_error_max", "com_error_rms", "foot_slip_max", "torque_ratio_max", "wall_us",
-                        "simulation_us", "ik_us"}) {
+                        "simulation_us", "ik_us", "unfinished"}) {
     columns_.push_back(prefix + c);
   }
 }
@@ -43,6 +43,7 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
     }
   } catch (const SimulationDiverged& e) {
     cells[0] = std::string("error: ") + e.what();
+    cells[cells.size() - 1] = 1.0;
     return;
   }
   const DriveResult& r = *result;
@@ -67,6 +68,9 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   put(r.timing.total * 1e6);
   put(r.timing.simulation * 1e6);
   put(r.timing.ik * 1e6);
+  // 1 unless the whole motion was driven and the robot stands: a fall, or a run stopped by an IK
+  // failure or an unsolved plan (what robustness trials count as "falls").
+  put(r.end == DriveEnd::Completed ? 0.0 : 1.0);
 }
 
 }  // namespace pedilab
