@@ -8,6 +8,7 @@ target_link_libraries(pedilab_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE pedilab
 target_compile_definitions(pedilab_core PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
 add_subdirectory(config)
+add_subdirectory(csv)
 add_subdirectory(geometry)
 add_subdirectory(lipm)
 add_subdirectory(metrics)

@@ -1,5 +1,6 @@
 # pedilab_experiments: the registries' assembly and the command-line front end. Links everything.
 add_library(pedilab_experiments
+  cli/exit_status.cpp
   cli/list_command.cpp
   cli/plan_command.cpp
   cli/solve_command.cpp
@@ -19,6 +20,7 @@ add_library(pedilab_experiments
   run/figures/figure_registry.cpp
   run/figures/lipm_figures.cpp
   run/journal.cpp
+  run/version.cpp
   run/mpi_session.cpp
   run/point_evaluator.cpp
   run/points.cpp
@@ -51,6 +53,40 @@ target_link_libraries(pedilab_experiments
   PRIVATE pedilab_options)
 # For the report's "reproducing this run" table: versions known at configure time.
 set(PEDILAB_DEPENDENCY_VERSIONS "Eigen ${Eigen3_VERSION}, MuJoCo ${mujoco_VERSION}, Ipopt ${IPOPT_VERSION}, NLopt ${NLopt_VERSION}, Ceres ${Ceres_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, fmt ${fmt_VERSION}, nlohmann-json ${nlohmann_json_VERSION}, MPI ${MPI_CXX_VERSION}")
+# The commit built, recorded at configure time ("unknown" outside a git checkout of this source
+# tree; "-dirty" when tracked files had uncommitted changes). A commit or checkout in this
+# checkout re-runs the configuration (CMAKE_CONFIGURE_DEPENDS on its reflog), so it stays current.
+set(PEDILAB_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse --show-toplevel
+    OUTPUT_VARIABLE _pedilab_git_top RESULT_VARIABLE _pedilab_git_rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(_pedilab_git_rc EQUAL 0)
+    file(REAL_PATH "${_pedilab_git_top}" _pedilab_git_top)
+    file(REAL_PATH "${PROJECT_SOURCE_DIR}" _pedilab_source_real)
+  endif()
+  if(_pedilab_git_rc EQUAL 0 AND _pedilab_git_top STREQUAL _pedilab_source_real)
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse HEAD
+      OUTPUT_VARIABLE _pedilab_head RESULT_VARIABLE _pedilab_git_rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_pedilab_git_rc EQUAL 0 AND _pedilab_head)
+      set(PEDILAB_COMMIT ${_pedilab_head})
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} status --porcelain --untracked-files=no
+        OUTPUT_VARIABLE _pedilab_dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+      if(_pedilab_dirty)
+        string(APPEND PEDILAB_COMMIT "-dirty")
+      endif()
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse --path-format=absolute --git-path logs/HEAD
+        OUTPUT_VARIABLE _pedilab_reflog OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+      if(_pedilab_reflog AND EXISTS "${_pedilab_reflog}")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_pedilab_reflog}")
+      endif()
+    endif()
+  endif()
+endif()
+message(STATUS "pedilab ${PROJECT_VERSION}, commit ${PEDILAB_COMMIT}")
+# The default robot of a build tree: the source tree's models (an installed pedilab finds its own
+# copy relative to the executable instead, see default_robot_settings_path()).
+set(PEDILAB_SOURCE_ROBOT "${PROJECT_SOURCE_DIR}/models/ut-mu2/robot.yaml")
 configure_file(run/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/experiments/run/build_info.hpp @ONLY)
 target_include_directories(pedilab_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
@@ -60,5 +96,7 @@ add_executable(pedilab cli/main.cpp)
 # it, in link order, so libmpi must precede libdmumps_seq among the executable's libraries.
 target_link_libraries(pedilab PRIVATE MPI::MPI_CXX pedilab_experiments CLI11::CLI11 pedilab_options)
 set_target_properties(pedilab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PEDILAB_TOP_BINARY_DIR})
+include(GNUInstallDirs)
+install(TARGETS pedilab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_subdirectory(whole_body)
 add_subdirectory(drive)

@@ -19,6 +19,7 @@
 #include "experiments/output/output_folder.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/drive/drive_plots.hpp"
 
@@ -55,35 +56,20 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
       return kExitBadInput;
     }
   }
-  Scenario scenario;
-  std::shared_ptr<const RobotModel> model;
-  try {
-    scenario = load_scenario(o.scenario);
-    model = RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
-  } catch (const ConfigError& e) {
-    err << "pedilab drive: " << e.what() << '\n';
-    return kExitBadInput;
-  }
+  check_output_folder(o.out);  // before any work
+  const Scenario scenario = load_scenario(o.scenario);
+  const std::shared_ptr<const RobotModel> model =
+      RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
   const PlannerSettings planner_settings = planner_settings_for(*model);  // as `pedilab plan` plans
-  ConfiguredPlanner configured;
-  try {
-    configured = configure_planner(o.planner, planner_settings, default_registries());
-  } catch (const ConfigError& e) {
-    err << "pedilab drive: " << e.what() << '\n';
-    return kExitBadInput;
-  }
+  const ConfiguredPlanner configured = configure_planner(o.planner, planner_settings, default_registries());
   const Planner& planner = *configured.planner;
   const std::string& name = o.planner.name;
   auto workspace = planner.make_workspace();
   PlanRun run;
   try {
     run = run_plan(name, planner, *workspace, scenario);
-  } catch (const InvalidCommand& e) {
-    err << fmt::format("pedilab drive: {}: {}\n", o.scenario.string(), e.what());
-    return kExitBadInput;
-  } catch (const NumericalError& e) {
-    err << "pedilab drive: " << e.what() << '\n';
-    return kExitFailure;
+  } catch (const InvalidCommand& e) {  // the scenario asks for what the planner cannot do
+    throw ConfigError(fmt::format("{}: {}", o.scenario.string(), e.what()));
   }
   if (const auto unsolved = run.unsolved(); !unsolved.empty()) {
     // Both modes are driven (for the comparison), and a plan whose solver did not converge is
@@ -100,19 +86,14 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   nlohmann::json comparison;
   const DriveResult* result = nullptr;
   DriveMetrics metrics;
-  try {
-    for (DriveMode m : {other, *mode}) {
-      result = &drive_in(m, sim, planner, *workspace, scenario, run, settings);
-      metrics = measure_drive(*model, *result, sim.robot.contact_threshold());
-      comparison[to_string(m)] = drive_summary_json(*result, metrics);
-    }
-  } catch (const SimulationDiverged& e) {
-    err << "pedilab drive: " << e.what() << '\n';
-    return kExitFailure;
+  for (DriveMode m : {other, *mode}) {  // SimulationDiverged escapes: exit status 1
+    result = &drive_in(m, sim, planner, *workspace, scenario, run, settings);
+    metrics = measure_drive(*model, *result, sim.robot.contact_threshold());
+    comparison[to_string(m)] = drive_summary_json(*result, metrics);
   }
   const DriveResult& r = *result;
   const std::string title = fmt::format("{} / {} ({})", scenario.name, name, to_string(*mode));
-  try {
+  {  // I/O and plotting failures escape: exit status 1
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
     write_drive_intervals_csv(folder.path() / "intervals.csv", r);
@@ -121,6 +102,9 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     json["planner"] = name;
     json["planner_options"] = options_json(configured.entry->options, configured.options);
     json["mode"] = to_string(*mode);
+    json["pedilab_version"] = pedilab_version();
+    json["pedilab_commit"] = pedilab_commit();
+    json["schema_version"] = kMetricsSchemaVersion;
     json["estimator"] = to_string(r.estimator);
     if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
     nlohmann::json pushes = nlohmann::json::array();
@@ -141,9 +125,6 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
       plot_drive_com(folder.path() / "plots", r, settings.pushes, title);
     }
     folder.commit();
-  } catch (const std::exception& e) {  // I/O and plotting failures
-    err << "pedilab drive: " << e.what() << '\n';
-    return kExitFailure;
   }
   const double simulated = static_cast<double>(r.samples.size()) * r.control_period;
   out << fmt::format("drove {} with {} ({}) into {}: {}", scenario.name, name, to_string(*mode), o.out.string(),

@@ -1,20 +1,31 @@
 // The pedilab command-line front end. CLI11 is included here only (it is a heavy header).
+// Every exception escaping a command ends here, in run_guarded (exit_status.hpp): an exit status
+// and one line on stderr, never std::terminate.
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
 #include "experiments/cli/drive_command.hpp"
 #include "experiments/cli/exit_codes.hpp"
+#include "experiments/cli/exit_status.hpp"
 #include "experiments/cli/list_command.hpp"
 #include "experiments/cli/plan_command.hpp"
 #include "experiments/cli/run_command.hpp"
 #include "experiments/run/mpi_session.hpp"
 #include "experiments/cli/solve_command.hpp"
+#include "experiments/run/version.hpp"
 
-int main(int argc, char** argv) {
-  const pedilab::MpiSession mpi(&argc, &argv);  // MPI only under mpirun
+namespace {
+
+int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   CLI::App app{"pedilab: biped walking pattern planning after Sugihara & Nakamura (T-RO 2009)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    std::string text = pedilab::version_text();
+    if (!text.empty() && text.back() == '\n') text.pop_back();  // CLI11 adds the last line break
+    return text;
+  }, "print the version, the commit built, the compiler and the dependencies' versions, then exit");
 
   auto* solve = app.add_subcommand("solve", "solve one interval problem given as JSON on stdin");
   std::string solver = "bcr";
@@ -43,6 +54,8 @@ int main(int argc, char** argv) {
   run->add_option("experiment", run_options.experiment, "experiment file (YAML)")->required();
   run->add_option("--out", run_options.out, "output folder (resumable: rerun to continue)")->required();
   run->add_option("--threads", run_options.threads, "worker threads per rank (default: the file's, or all cores)");
+  run->add_flag("--restart", run_options.restart,
+                "discard the journal of a previous run in --out and start afresh (needed when the inputs changed)");
 
   auto* drive = app.add_subcommand("drive", "drive a scenario on the simulated robot (MuJoCo): sim.csv, metrics, plots");
   pedilab::DriveOptions drive_options;
@@ -68,10 +81,34 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? pedilab::kExitOk : pedilab::kExitBadInput;
   }
-  if (*solve) return pedilab::run_solve(solver, std::cin, std::cout, std::cerr);
-  if (*list) return pedilab::run_list(list_options, std::cout);
-  if (*plan) return pedilab::run_plan_command(plan_options, std::cout, std::cerr);
-  if (*drive) return pedilab::run_drive_command(drive_options, std::cout, std::cerr);
-  if (*run) return pedilab::run_experiment_command(run_options, mpi, std::cout, std::cerr);
+  using pedilab::run_guarded;
+  if (*solve) return run_guarded("pedilab solve", std::cerr, [&] { return pedilab::run_solve(solver, std::cin, std::cout, std::cerr); });
+  if (*list) return run_guarded("pedilab list", std::cerr, [&] { return pedilab::run_list(list_options, std::cout); });
+  if (*plan) {
+    return run_guarded("pedilab plan", std::cerr, [&] { return pedilab::run_plan_command(plan_options, std::cout, std::cerr); });
+  }
+  if (*drive) {
+    return run_guarded("pedilab drive", std::cerr,
+                       [&] { return pedilab::run_drive_command(drive_options, std::cout, std::cerr); });
+  }
+  if (*run) {
+    // Every rank refuses the same input: rank 0 alone says so. A failure names its rank.
+    const std::string prefix = mpi.size() > 1 ? "pedilab run: rank " + std::to_string(mpi.rank()) : "pedilab run";
+    return run_guarded(
+        prefix, std::cerr, [&] { return pedilab::run_experiment_command(run_options, mpi, std::cout, std::cerr); },
+        mpi.rank() == 0);
+  }
   return pedilab::kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // MPI only under mpirun. Its set-up failing, or anything thrown outside a command (CLI11's own
+  // set-up, static initialisation of the registries), is still one line and an exit status.
+  std::optional<pedilab::MpiSession> mpi;  // finalised after the command, on every path
+  return pedilab::run_guarded("pedilab", std::cerr, [&] {
+    mpi.emplace(&argc, &argv);
+    return run_cli(argc, argv, *mpi);
+  });
 }

@@ -15,56 +15,43 @@
 #include "experiments/output/plan_tables.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/plan/plan_plots.hpp"
 
 namespace pedilab {
 
+// Exceptions escape to run_guarded (exit_status.hpp): refused input (ConfigError, an --out that
+// cannot be a folder) exits 2, a failed run (NumericalError, I/O, plotting) 1.
 int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   if (!(o.dt > 0.0)) {
     err << fmt::format("pedilab plan: --dt: must be > 0, got {}\n", o.dt);
     return kExitBadInput;
   }
-  Scenario scenario;
-  try {
-    scenario = load_scenario(o.scenario);
-  } catch (const ConfigError& e) {
-    err << "pedilab plan: " << e.what() << '\n';
-    return kExitBadInput;
-  }
+  check_output_folder(o.out);  // before any work
+  const Scenario scenario = load_scenario(o.scenario);
   std::shared_ptr<const RobotModel> robot;
   try {
     robot = RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
   } catch (const ConfigError& e) {
-    err << "pedilab plan: --robot: " << e.what() << '\n';
-    return kExitBadInput;
+    throw ConfigError(fmt::format("--robot: {}", e.what()));
   }
   const PlannerSettings settings = planner_settings_for(*robot);
-  ConfiguredPlanner configured;
-  try {
-    configured = configure_planner(o.planner, settings, default_registries());
-  } catch (const ConfigError& e) {
-    err << "pedilab plan: " << e.what() << '\n';
-    return kExitBadInput;
-  }
+  const ConfiguredPlanner configured = configure_planner(o.planner, settings, default_registries());
   const Planner& planner = *configured.planner;
   const std::string& name = o.planner.name;
   auto workspace = planner.make_workspace();
   PlanRun run;
   try {
     run = run_plan(name, planner, *workspace, scenario);
-  } catch (const InvalidCommand& e) {
-    err << fmt::format("pedilab plan: {}: {}\n", o.scenario.string(), e.what());
-    return kExitBadInput;
-  } catch (const NumericalError& e) {
-    err << "pedilab plan: " << e.what() << '\n';
-    return kExitFailure;
+  } catch (const InvalidCommand& e) {  // the scenario asks for what the planner cannot do
+    throw ConfigError(fmt::format("{}: {}", o.scenario.string(), e.what()));
   }
   std::vector<TimedSample> samples;
   sample_plans(run.plans, o.dt, settings.sole, samples);
   const PlanMetrics metrics = compute_plan_metrics(run.plans, settings.sole);
-  try {
+  {
     StagedOutputFolder folder(o.out);
     write_trajectory_csv(folder.path() / "trajectory.csv", samples);
     write_intervals_csv(folder.path() / "intervals.csv", run);
@@ -73,6 +60,9 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     json["planner"] = name;
     json["planner_options"] = options_json(configured.entry->options, configured.options);
     json["dt"] = o.dt;
+    json["pedilab_version"] = pedilab_version();
+    json["pedilab_commit"] = pedilab_commit();
+    json["schema_version"] = kMetricsSchemaVersion;
     const std::string title = scenario.name + " / " + name;
     if (o.whole_body) {
       const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, o.plots, title,
@@ -87,9 +77,6 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     write_file_atomically(folder.path() / "metrics.json", json.dump(2) + "\n");
     if (o.plots) plot_plan_figures(folder.path(), run.plans, settings.sole, title);
     folder.commit();
-  } catch (const std::exception& e) {  // I/O and plotting failures
-    err << "pedilab plan: " << e.what() << '\n';
-    return kExitFailure;
   }
   out << fmt::format("planned {} intervals ({:.3f} s) of {} with {} into {}\n", run.plans.size(),
                      metrics.duration, scenario.name, name, o.out.string());

@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
+#include "core/config/yaml_reader.hpp"
 #include "core/robot/planner_settings.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/output_folder.hpp"
@@ -17,13 +21,16 @@
 #include "experiments/run/environment.hpp"
 #include "experiments/run/executor.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
+#include "experiments/run/journal.hpp"
 #include "experiments/run/report_columns.hpp"
 #include "experiments/run/robustness/robustness_report.hpp"
 #include "experiments/run/robustness/robustness_run.hpp"
 #include "experiments/run/study/study_analysis.hpp"
 #include "experiments/run/study/study_objective.hpp"
 #include "experiments/run/study/study_run.hpp"
+#include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
+#include "reports/report/column_units.hpp"
 #include "reports/report/summary_figure.hpp"
 
 namespace pedilab {
@@ -74,6 +81,28 @@ std::vector<ExperimentPoint> decode_indices(const std::string& text, const std::
   return out;
 }
 
+// --restart: the journals of a previous run in `out` go (journal.csv and the robustness tables').
+void discard_journals(const std::filesystem::path& out) {
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    if (entry.is_regular_file() && entry.path().filename().string().ends_with("journal.csv")) {
+      std::filesystem::remove(entry.path());
+    }
+  }
+}
+
+// columns.json beside results.csv: the versions, and each column's unit and meaning.
+nlohmann::json columns_json(const std::vector<std::string>& header) {
+  nlohmann::json columns = nlohmann::json::array();
+  for (const std::string& name : header) {
+    columns.push_back({{"name", name}, {"unit", column_unit(name)}, {"meaning", column_meaning(name)}});
+  }
+  return {{"file", "results.csv"},
+          {"schema_version", kResultsSchemaVersion},
+          {"pedilab_version", pedilab_version()},
+          {"pedilab_commit", pedilab_commit()},
+          {"columns", columns}};
+}
+
 int local_ranks() {
   const char* v = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
   return v ? std::max(1, std::atoi(v)) : 1;
@@ -81,29 +110,25 @@ int local_ranks() {
 
 }  // namespace
 
+// Exceptions escape to run_guarded (exit_status.hpp): refused input exits 2 (rank 0 alone says
+// so), a failed run 1 (naming the rank under MPI).
 int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostream& out, std::ostream& err) {
   const bool root = mpi.rank() == 0;
-  ExperimentSpec spec;
+  check_output_folder(o.out);  // before any work
   std::vector<std::string> stage_names = default_stages().names();
-  try {
-    spec = load_experiment(o.experiment, default_registries(), stage_names);
-    for (const auto& [name, figure] : spec.figures) {
-      if (!figure_makers().count(name)) {
-        throw ConfigError(fmt::format("{}:{}: figures.{}: this build cannot draw it", o.experiment.string(),
-                                      line_mentioning(spec.text, name + ":"), name));
-      }
+  const ExperimentSpec spec = load_experiment(o.experiment, default_registries(), stage_names);
+  for (const auto& [name, figure] : spec.figures) {
+    if (!figure_makers().count(name)) {
+      throw ConfigError(fmt::format("{}:{}: figures.{}: this build cannot draw it", o.experiment.string(),
+                                    line_mentioning(spec.text, name + ":"), name));
     }
-  } catch (const ConfigError& e) {
-    if (root) err << "pedilab run: " << e.what() << '\n';
-    return kExitBadInput;
   }
   StageSettings settings;
   settings.dt = spec.dt;
   try {
     settings.robot = RobotModel::load(spec.robot.empty() ? default_robot_settings_path() : spec.robot);
   } catch (const ConfigError& e) {
-    if (root) err << "pedilab run: robot: " << e.what() << '\n';
-    return kExitBadInput;
+    throw ConfigError(fmt::format("robot: {}", e.what()));
   }
   settings.planner = planner_settings_for(*settings.robot);
   std::vector<ExperimentPoint> points = expand_points(spec);
@@ -111,8 +136,7 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   try {
     context = make_context(spec, settings, points);
   } catch (const std::invalid_argument& e) {  // a combination of options a planner refuses
-    if (root) err << "pedilab run: " << o.experiment.string() << ": planners: " << e.what() << '\n';
-    return kExitBadInput;
+    throw ConfigError(fmt::format("{}: planners: {}", o.experiment.string(), e.what()));
   }
   const std::vector<std::string> header = context.header();
   if (spec.study) {
@@ -130,22 +154,30 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   // Rank 0 owns the output folder and the journal; the others learn what is left to do.
   std::unique_ptr<Journal> journal;
   std::vector<ExperimentPoint> pending;
-  std::string failure;
+  std::optional<std::string> failure;
+  // Every input the rows depend on: the experiment, its scenarios, the robot and its model, and
+  // the pedilab computing them. A rerun whose inputs changed reuses no row (JournalMismatch).
+  std::vector<JournalInput> inputs;
+  inputs.push_back({"experiment", std::filesystem::absolute(spec.file).lexically_normal().string(),
+                    fingerprint_of(spec.text)});
+  for (const auto& file : spec.scenario_files) inputs.push_back(file_input("scenario", file));
+  inputs.push_back(file_input("robot", settings.robot->settings().file));
+  inputs.push_back(file_input("model", settings.robot->settings().model));
+  inputs.push_back(program_input());
   if (root) {
     try {
-      std::filesystem::create_directories(o.out);
-      std::string fingerprint_text = spec.text;
-      for (const auto& h : header) fingerprint_text += "," + h;
-      journal = std::make_unique<Journal>(o.out / "journal.csv", fingerprint_of(fingerprint_text), header);
+      create_output_folder(o.out);
+      if (o.restart) discard_journals(o.out);
+      journal = std::make_unique<Journal>(o.out / "journal.csv", inputs, header);
       for (const auto& p : points) {
         if (!journal->done().count(p.key)) pending.push_back(p);
       }
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // the folder or its journal is refused
       failure = e.what();
     }
   }
-  if (!mpi.all_ok(failure.empty())) {
-    if (root) err << "pedilab run: " << failure << '\n';
+  if (!mpi.all_ok(!failure)) {
+    if (root) err << "pedilab run: " << *failure << '\n';
     return kExitBadInput;
   }
   pending = decode_indices(mpi.broadcast(encode_indices(pending)), points);
@@ -157,25 +189,22 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   }
   std::unique_ptr<Progress> progress;
   if (root) progress = std::make_unique<Progress>("pedilab run", static_cast<long>(pending.size()));
-  try {
-    run_points(context, pending, threads_per_rank, mpi, journal.get(), progress.get());
-  } catch (const std::exception& e) {
-    err << "pedilab run: rank " << mpi.rank() << ": " << e.what() << '\n';
-    return kExitFailure;
-  }
+  run_points(context, pending, threads_per_rank, mpi, journal.get(), progress.get());
   if (progress) progress->finish();
   std::optional<RobustnessTables> robustness;
   if (spec.robustness) {
     try {
-      robustness = run_robustness(spec, context, settings.robot, o.out, threads_per_rank, mpi, spec.text);
+      robustness = run_robustness(spec, context, settings.robot, o.out, threads_per_rank, mpi,
+                                  spec.text + describe_inputs(inputs));
+    } catch (const JournalMismatch&) {
+      throw;
     } catch (const std::exception& e) {
-      err << "pedilab run: rank " << mpi.rank() << ": robustness: " << e.what() << '\n';
-      return kExitFailure;
+      throw std::runtime_error(fmt::format("robustness: {}", e.what()));
     }
   }
   if (!root) return kExitOk;
 
-  try {
+  {
     std::optional<StudyRun> study;
     if (spec.study) {
       study = run_study(spec, context, *journal, threads_per_rank, points);
@@ -188,6 +217,7 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     for (const auto& p : points) ordered[p.index] = &journal->done().at(p.key);
     for (const auto& [index, cells] : ordered) results.rows.push_back(*cells);
     write_file_atomically(o.out / "results.csv", results.to_csv());
+    write_file_atomically(o.out / "columns.json", columns_json(header).dump(2) + "\n");
 
     ReportInput report;
     report.title = "pedilab experiment: " + spec.name;
@@ -222,9 +252,6 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     write_file_atomically(o.out / "report.html", rendered.html);
     out << fmt::format("pedilab run: {} points of {} -> {}\n", results.rows.size(), spec.name,
                        (o.out / "report.html").string());
-  } catch (const std::exception& e) {
-    err << "pedilab run: " << e.what() << '\n';
-    return kExitFailure;
   }
   return kExitOk;
 }

@@ -14,6 +14,7 @@ struct RunOptions {
   std::filesystem::path experiment;
   std::filesystem::path out;
   int threads = -1;  // overrides the file's `threads` when >= 0
+  bool restart = false;  // discard the journals of a previous run in `out` first
 };
 
 int run_experiment_command(const RunOptions& options, const MpiSession& mpi, std::ostream& out,

@@ -76,7 +76,7 @@ IntervalProblem parse_problem(const std::string& text) {
 int run_solve(const std::string& solver_name, std::istream& in, std::ostream& out, std::ostream& err) {
   const auto* entry = default_registries().solvers.find(solver_name);
   if (!entry) {
-    err << fmt::format("--planner: unknown interval solver '{}' (known: {})\n", solver_name,
+    err << fmt::format("pedilab solve: --planner: unknown interval solver '{}' (known: {})\n", solver_name,
                        fmt::join(default_registries().solvers.names(), ", "));
     return kExitBadInput;
   }

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "core/csv/csv.hpp"
+
 namespace pedilab {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header)
@@ -36,7 +38,7 @@ CsvWriter& CsvWriter::operator<<(int value) {
 
 CsvWriter& CsvWriter::operator<<(const std::string& word) {
   separate();
-  row_ += word;
+  row_ += csv_cell(word);
   return *this;
 }
 

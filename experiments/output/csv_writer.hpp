@@ -1,6 +1,7 @@
 #pragma once
 // A minimal CSV writer: a header, then rows of numbers and words. Doubles are written in their
-// shortest exact (round-trip) form, so equal inputs give byte-identical files.
+// shortest exact (round-trip) form, so equal inputs give byte-identical files. Words (and header
+// names) are quoted per RFC 4180 where they must be (core/csv/csv.hpp, which also reads them back).
 
 #include <filesystem>
 #include <fstream>

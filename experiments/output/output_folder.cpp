@@ -26,12 +26,38 @@ fs::path sibling(const fs::path& target, const std::string& tag) {
 
 }  // namespace
 
+void check_output_folder(const fs::path& target) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(target, ec);
+  if (ec) throw OutputFolderRefused(fmt::format("{}: cannot be an output folder: {}", target.string(), ec.message()));
+  for (fs::path at = absolute; !at.empty(); at = at.parent_path()) {
+    const fs::file_status s = fs::status(at, ec);
+    if (s.type() == fs::file_type::not_found) {
+      if (at == at.parent_path()) break;
+      continue;
+    }
+    if (ec) throw OutputFolderRefused(fmt::format("{}: cannot be an output folder: {}: {}", target.string(), at.string(), ec.message()));
+    if (s.type() != fs::file_type::directory) {
+      throw OutputFolderRefused(at == absolute
+                                    ? fmt::format("{}: exists and is not a folder", target.string())
+                                    : fmt::format("{}: cannot be an output folder: {} is not a folder",
+                                                  target.string(), at.string()));
+    }
+    return;  // the nearest existing ancestor is a folder
+  }
+}
+
+void create_output_folder(const fs::path& target) {
+  check_output_folder(target);
+  std::error_code ec;
+  fs::create_directories(target, ec);
+  if (ec) throw OutputFolderRefused(fmt::format("{}: cannot create the output folder: {}", target.string(), ec.message()));
+}
+
 StagedOutputFolder::StagedOutputFolder(fs::path target) : target_(fs::absolute(std::move(target))) {
   if (target_.filename().empty()) target_ = target_.parent_path();
-  if (fs::exists(target_) && !fs::is_directory(target_)) {
-    throw std::runtime_error(fmt::format("{}: exists and is not a folder", target_.string()));
-  }
-  fs::create_directories(target_.parent_path());
+  check_output_folder(target_);
+  create_output_folder(target_.parent_path());
   staging_ = sibling(target_, "staging");
   fs::create_directories(staging_);
 }

@@ -3,9 +3,23 @@
 // only when complete. On any error the staging folder is removed and nothing is left behind.
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace pedilab {
+
+// An output folder that cannot be made where it was asked for (it is a file, or lies under one,
+// or its parent cannot be created): refused input, exit status 2.
+class OutputFolderRefused : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Checks, before any work, that `target` is or can become a folder: throws OutputFolderRefused
+// when it or one of its ancestors is not a folder. Creates nothing.
+void check_output_folder(const std::filesystem::path& target);
+
+// Creates `target` (and its parents) as a folder; throws OutputFolderRefused if it cannot.
+void create_output_folder(const std::filesystem::path& target);
 
 class StagedOutputFolder {
  public:

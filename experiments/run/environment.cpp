@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "experiments/run/build_info.hpp"
+#include "experiments/run/version.hpp"
 
 namespace pedilab {
 
@@ -39,19 +40,20 @@ std::string cpu_model() {
 std::vector<std::pair<std::string, std::string>> describe_environment(int ranks, int threads) {
   utsname u{};
   ::uname(&u);
-  const std::string source = PEDILAB_SOURCE_DIR;
-  std::string commit = command_output(fmt::format("git -C '{}' rev-parse HEAD 2>/dev/null", source));
-  if (commit.empty()) {
+  // The commit built (recorded at configure time), not whatever the source tree holds now.
+  std::string commit = pedilab_commit();
+  if (commit == "unknown") {
     commit = "unknown (not a git checkout)";
-  } else if (!command_output(fmt::format("git -C '{}' status --porcelain --untracked-files=no 2>/dev/null", source)).empty()) {
-    commit += " (with uncommitted changes)";
+  } else if (commit.ends_with("-dirty")) {
+    commit = commit.substr(0, commit.size() - 6) + " (with uncommitted changes)";
   }
   return {
       {"machine", fmt::format("{} {} {}", u.sysname, u.release, u.machine)},
       {"cpu", fmt::format("{}, {} hardware threads", cpu_model(), std::thread::hardware_concurrency())},
       {"parallelism", fmt::format("{} MPI rank(s) x {} thread(s)", ranks, threads)},
+      {"pedilab version", pedilab_version()},
       {"pedilab commit", commit},
-      {"compiler", fmt::format("{} ({} build)", __VERSION__, PEDILAB_BUILD_TYPE)},
+      {"compiler", compiler_description()},
       {"dependencies", PEDILAB_DEPENDENCY_VERSIONS},
       {"gnuplot", command_output(fmt::format("'{}' --version 2>&1", PEDILAB_GNUPLOT))},
   };

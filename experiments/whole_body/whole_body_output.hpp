@@ -24,7 +24,10 @@
 
 namespace pedilab {
 
-// models/ut-mu2/robot.yaml of the source tree: the robot `--robot` selects by default.
+// The robot `--robot` selects by default, found relative to the executable:
+// <exe dir>/../share/pedilab/models/ut-mu2/robot.yaml (an installed pedilab), else, only when the
+// executable lies in the build tree, the source tree's models/ut-mu2/robot.yaml (recorded at
+// configure time). Throws ConfigError if neither exists.
 std::filesystem::path default_robot_settings_path();
 
 void write_joints_csv(const std::filesystem::path& path, const RobotModel& model, const JointTrajectory& joints);

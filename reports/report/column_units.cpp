@@ -1,5 +1,7 @@
 #include "reports/report/column_units.hpp"
 
+#include <map>
+
 namespace pedilab {
 
 namespace {
@@ -24,6 +26,46 @@ std::string column_unit(const std::string& c) {
   if (has(c, "fz_")) return "N";
   if (has(c, "gap") || has(c, "error") || has(c, "margin") || has(c, "jump") || has(c, "slip")) return "m";
   return "";
+}
+
+std::string column_meaning(const std::string& c) {
+  static const std::map<std::string, std::string> fixed{
+      {"point", "index of the point in the experiment (row order)"},
+      {"planner", "planner variant (the experiment's name for it)"},
+      {"family", "family of the registered planner"},
+      {"planner_options", "the variant's option overrides"},
+      {"scenario", "scenario name"},
+      {"variation", "label of the variation applied to the scenario"},
+      {"T", "interval (step) duration T [s]"},
+      {"beta", "ZMP motion parameter beta"},
+      {"lift", "swing foot lift height [m]"},
+      {"com_height", "COM height [m]"},
+      {"alpha_x", "ZMP position parameter alpha, x"},
+      {"alpha_y", "ZMP position parameter alpha, y"},
+  };
+  if (const auto f = fixed.find(c); f != fixed.end()) return f->second;
+  if (c.size() == 4 && c[0] == 'q' && (c[1] == 'x' || c[1] == 'y') && c[2] >= '1' && c[2] <= '4') {
+    return std::string("relaxation weight q") + c[2] + ", " + c[1] + " axis";
+  }
+  static const std::map<std::string, std::string> stages{
+      {"lipm", "LIPM plan"}, {"wb", "whole-body check (IK, inverse dynamics)"}, {"drive", "simulated drive"},
+      {"study", "weight study"}};
+  std::string rest = c;
+  std::string meaning;
+  if (const std::size_t dot = rest.find('.'); dot != std::string::npos) {
+    const auto s = stages.find(rest.substr(0, dot));
+    meaning = s != stages.end() ? s->second : rest.substr(0, dot);
+    rest = rest.substr(dot + 1);
+    if (rest.size() > 2 && (rest[0] == 'x' || rest[0] == 'y') && rest[1] == '.') {
+      meaning += std::string(", ") + rest[0] + " axis";
+      rest = rest.substr(2);
+    }
+    meaning += ": ";
+  }
+  for (char& ch : rest) {
+    if (ch == '_' || ch == '.') ch = ' ';
+  }
+  return meaning + rest;
 }
 
 std::string column_label(const std::string& column) {

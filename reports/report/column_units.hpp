@@ -9,6 +9,10 @@ namespace pedilab {
 // "mm s", "us", "s", "m", "m/s", "m/s^2", "m/s^3", "1" (ratios), "count"; "" if unknown.
 std::string column_unit(const std::string& column);
 
+// What a column holds, in words, read off its name: the point's own columns (planner, scenario,
+// the interval settings and weights) by name, a stage's metrics as "<stage>[, <axis> axis]: <metric>".
+std::string column_meaning(const std::string& column);
+
 // "column [unit]", or the column alone when its unit is unknown.
 std::string column_label(const std::string& column);
 

@@ -1,25 +1,11 @@
 #include "reports/report/results_table.hpp"
 
 #include <cstdlib>
-#include <sstream>
+#include <iterator>
+
+#include "core/csv/csv.hpp"
 
 namespace pedilab {
-
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-}  // namespace
 
 std::optional<std::size_t> ResultsTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -45,24 +31,17 @@ const std::string& ResultsTable::text(std::size_t row, const std::string& name) 
 }
 
 std::string ResultsTable::to_csv() const {
-  std::string out;
-  auto line = [&](const std::vector<std::string>& cells) {
-    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
-    out += '\n';
-  };
-  line(header);
-  for (const auto& r : rows) line(r);
+  std::string out = csv_record(header);
+  for (const auto& r : rows) out += csv_record(r);
   return out;
 }
 
 ResultsTable ResultsTable::from_csv(const std::string& text) {
+  CsvRecords parsed = parse_csv(text);
   ResultsTable t;
-  std::stringstream in(text);
-  std::string line;
-  if (std::getline(in, line)) t.header = split(line);
-  while (std::getline(in, line)) {
-    if (!line.empty()) t.rows.push_back(split(line));
-  }
+  if (parsed.records.empty()) return t;
+  t.header = std::move(parsed.records.front());
+  t.rows.assign(std::make_move_iterator(parsed.records.begin() + 1), std::make_move_iterator(parsed.records.end()));
   return t;
 }
 

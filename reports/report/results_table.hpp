@@ -17,6 +17,7 @@ struct ResultsTable {
   std::optional<double> number(std::size_t row, const std::string& name) const;
   const std::string& text(std::size_t row, const std::string& name) const;
 
+  // RFC 4180 (core/csv/csv.hpp): cells holding commas, quotes or line breaks are quoted.
   std::string to_csv() const;
   static ResultsTable from_csv(const std::string& text);
 };

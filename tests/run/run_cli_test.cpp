@@ -11,6 +11,8 @@
 #include <fstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "reports/report/results_table.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/scenarios.hpp"
@@ -196,6 +198,59 @@ TEST_F(RunCli, RefusesToResumeAnotherExperimentsFolder) {
   const auto r = test::run_pedilab({"run", write_experiment("b", sweep_experiment(3)).string(), "--out", out.string()}, "");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("another experiment"), std::string::npos) << r.err;
+}
+
+// Results that cannot go stale: the journal is tied to every input file and to the pedilab that
+// computed it. An edited scenario refuses the rerun (exit 2, naming the file) unless --restart.
+TEST_F(RunCli, AChangedScenarioIsNeverReusedAndRestartRecomputes) {
+  const fs::path scenario_file = dir_ / "walk.yaml";
+  fs::copy_file(test::scenario_folder() / "walk-forward.yaml", scenario_file);
+  const fs::path file = write_experiment("tiny", "name: tiny\nplanners: [bcr]\nscenarios: [walk.yaml]\nstages: [lipm]\n");
+  const fs::path out = dir_ / "out";
+  const auto first = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const ResultsTable before = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+  ASSERT_EQ(before.rows.size(), 1u);
+  // columns.json beside results.csv: the versions and every column's unit.
+  const nlohmann::json columns = nlohmann::json::parse(test::read_file(out / "columns.json"));
+  EXPECT_EQ(columns["schema_version"], 1);
+  EXPECT_TRUE(columns["pedilab_version"].is_string());
+  EXPECT_TRUE(columns["pedilab_commit"].is_string());
+  ASSERT_EQ(columns["columns"].size(), before.header.size());
+  for (std::size_t i = 0; i < before.header.size(); ++i) {
+    EXPECT_EQ(columns["columns"][i]["name"], before.header[i]);
+    EXPECT_TRUE(columns["columns"][i]["unit"].is_string());
+    EXPECT_FALSE(columns["columns"][i]["meaning"].get<std::string>().empty()) << before.header[i];
+  }
+  EXPECT_EQ(columns["columns"][*before.column("lipm.duration")]["unit"], "s");
+  EXPECT_EQ(columns["columns"][*before.column("lipm.x.com_goal_gap_max")]["unit"], "m");
+
+  // The same inputs: resumed, nothing recomputed.
+  const auto again = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("resuming: 1 of 1"), std::string::npos) << again.err;
+
+  // Longer steps: the rerun is refused, naming the scenario file, and nothing changes.
+  std::string text = test::read_file(scenario_file);
+  text.replace(text.find("T: 0.5"), 6, "T: 0.6");
+  std::ofstream(scenario_file) << text;
+  const std::string results = test::read_file(out / "results.csv");
+  const auto stale = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  EXPECT_EQ(stale.exit_code, 2) << stale.err;
+  EXPECT_NE(stale.err.find(scenario_file.string()), std::string::npos) << stale.err;
+  EXPECT_NE(stale.err.find("--restart"), std::string::npos) << stale.err;
+  EXPECT_EQ(std::count(stale.err.begin(), stale.err.end(), '\n'), 1) << stale.err;
+  EXPECT_EQ(test::read_file(out / "results.csv"), results);
+
+  // --restart discards the journal: the rows are the new scenario's.
+  const auto restarted = test::run_pedilab({"run", file.string(), "--out", out.string(), "--restart"}, "");
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+  EXPECT_EQ(restarted.err.find("resuming"), std::string::npos) << restarted.err;
+  const ResultsTable after = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+  ASSERT_EQ(after.rows.size(), 1u);
+  EXPECT_EQ(after.header, before.header);
+  EXPECT_GT(*after.number(0, "lipm.duration"), *before.number(0, "lipm.duration") + 0.1);
+  EXPECT_EQ(test::run_pedilab({"run", file.string(), "--out", out.string()}, "").exit_code, 0) << "resumable again";
 }
 
 TEST_F(RunCli, TwoMpiRanksWriteWhatOneProcessWrites) {

@@ -1,0 +1,1 @@
+target_sources(pedilab_core PRIVATE csv.cpp)

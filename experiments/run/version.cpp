@@ -1,0 +1,55 @@
+#include "experiments/run/version.hpp"
+
+#include <Eigen/Core>
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+#include <nlopt.h>
+
+#include "experiments/run/build_info.hpp"
+
+namespace pedilab {
+
+namespace {
+
+std::string or_unknown(const char* text) { return *text ? std::string(text) : std::string("unknown"); }
+
+}  // namespace
+
+const char* pedilab_version() { return PEDILAB_VERSION; }
+const char* pedilab_commit() { return PEDILAB_COMMIT; }
+
+std::string compiler_description() {
+#if defined(__clang__)
+  const std::string compiler = fmt::format("Clang {}.{}.{}", __clang_major__, __clang_minor__, __clang_patchlevel__);
+#elif defined(__GNUC__)
+  const std::string compiler = fmt::format("GCC {}.{}.{}", __GNUC__, __GNUC_MINOR__, __GNUC_PATCHLEVEL__);
+#else
+  const std::string compiler = "unknown compiler";
+#endif
+  return fmt::format("{} ({} build)", compiler, or_unknown(PEDILAB_BUILD_TYPE));
+}
+
+std::vector<std::pair<std::string, std::string>> dependency_versions() {
+  int major = 0, minor = 0, bugfix = 0;
+  nlopt_version(&major, &minor, &bugfix);
+  return {
+      {"Eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
+      {"MuJoCo", or_unknown(mj_versionString())},
+      {"Ipopt", or_unknown(PEDILAB_IPOPT_VERSION)},
+      {"NLopt", fmt::format("{}.{}.{}", major, minor, bugfix)},
+      {"Ceres", or_unknown(PEDILAB_CERES_VERSION)},
+      {"yaml-cpp", or_unknown(PEDILAB_YAML_CPP_VERSION)},
+      {"fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)},
+      {"nlohmann-json", or_unknown(PEDILAB_NLOHMANN_JSON_VERSION)},
+      {"MPI", or_unknown(PEDILAB_MPI_VERSION)},
+  };
+}
+
+std::string version_text() {
+  std::string out = fmt::format("pedilab {}\ncommit: {}\ncompiler: {}\n", pedilab_version(), pedilab_commit(),
+                                compiler_description());
+  for (const auto& [name, version] : dependency_versions()) out += fmt::format("{}: {}\n", name, version);
+  return out;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,177 @@
+// Every command of the real executable against a table of bad inputs: missing, unreadable and
+// malformed files of every kind (scenario, experiment, robot.yaml, planner options, solve's JSON),
+// a robot.yaml naming an absent body, an option out of range, an output folder that cannot be
+// created. Each must end with its exit status (2: refused input) and exactly one line on stderr,
+// never in std::terminate or a signal.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/cli_runner.hpp"
+#include "tests/support/robot_settings.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace pedilab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadCall {
+  std::string name;
+  std::vector<std::string> args;  // {D}: the folder of the prepared files; {S}: a good scenario
+  std::string input;              // stdin
+  int status = 2;
+  bool unreadable = false;        // relies on chmod 000 (skipped as root, who reads anyway)
+  bool one_line = true;           // CLI11's own parse errors keep their usage hint
+};
+
+void PrintTo(const BadCall& c, std::ostream* os) { *os << c.name; }
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) s.replace(at, from.size(), to);
+  return s;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+class BadInputs : public ::testing::TestWithParam<BadCall> {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("pedilab-bad-inputs-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const fs::path good_scenario = test::scenario_folder() / "walk-forward.yaml";
+    write(dir_ / "bad-scenario.yaml", "name: broken\nsteps: [{foot: L, target: [0.05\n");
+    write(dir_ / "wrong-scenario.yaml", "name: wrong\nstepz: []\n");
+    fs::copy_file(good_scenario, dir_ / "locked-scenario.yaml");
+    write(dir_ / "bad-experiment.yaml", "name: broken\nplanners: [bcr\n");
+    fs::copy_file(good_scenario, dir_ / "locked-experiment.yaml");
+    write(dir_ / "bad-robot.yaml", "model: ut-mu2.xml\ntrunk: [body\n");
+    fs::copy_file(test::robot_yaml(), dir_ / "locked-robot.yaml");
+    fs::create_directories(dir_ / "absent-body");
+    std::string robot = test::read_file(test::robot_yaml());
+    robot = replace_all(robot, "body: left_foot", "body: no_such_foot");
+    write(dir_ / "absent-body" / "robot.yaml", robot);
+    fs::copy_file(fs::path(test::robot_yaml()).parent_path() / "ut-mu2.xml", dir_ / "absent-body" / "ut-mu2.xml");
+    write(dir_ / "bad-options.yaml", "weights.x.q1: [1, 2\n");
+    write(dir_ / "range-options.yaml", "weights.x.q1: -5\n");
+    write(dir_ / "locked-options.yaml", "weights.x.q1: 5\n");
+    write(dir_ / "a-file", "not a folder\n");
+    const std::string tiny = "name: tiny\nplanners: [bcr]\nscenarios: [" + good_scenario.string() + "]\nstages: [lipm]\n";
+    write(dir_ / "experiment-bad-robot.yaml", tiny + "robot: bad-robot.yaml\n");
+    write(dir_ / "experiment-absent-body.yaml", tiny + "robot: absent-body/robot.yaml\n");
+    write(dir_ / "experiment-bad-scenario.yaml",
+          "name: tiny\nplanners: [bcr]\nscenarios: [bad-scenario.yaml]\nstages: [lipm]\n");
+    write(dir_ / "experiment-range.yaml",
+          "name: tiny\nplanners: [{name: b, planner: bcr, options: {weights.x.q1: -5}}]\nscenarios: [" +
+              good_scenario.string() + "]\nstages: [lipm]\n");
+    write(dir_ / "good-experiment.yaml", tiny);
+    for (const char* f : {"locked-scenario.yaml", "locked-experiment.yaml", "locked-robot.yaml", "locked-options.yaml"}) {
+      fs::permissions(dir_ / f, fs::perms::none);
+    }
+  }
+  static void TearDownTestSuite() {
+    for (const char* f : {"locked-scenario.yaml", "locked-experiment.yaml", "locked-robot.yaml", "locked-options.yaml"}) {
+      std::error_code ignored;
+      fs::permissions(dir_ / f, fs::perms::owner_all, ignored);
+    }
+    fs::remove_all(dir_);
+  }
+  static fs::path dir_;
+};
+
+fs::path BadInputs::dir_;
+
+TEST_P(BadInputs, ExitWithTheirStatusAndOneLine) {
+  const BadCall& c = GetParam();
+  if (c.unreadable && ::geteuid() == 0) GTEST_SKIP() << "running as root: chmod 000 does not deny reading";
+  const std::string scenario = (test::scenario_folder() / "walk-forward.yaml").string();
+  std::vector<std::string> args;
+  for (const std::string& a : c.args) args.push_back(replace_all(replace_all(a, "{D}", dir_.string()), "{S}", scenario));
+  const auto r = test::run_pedilab(args, c.input);
+  EXPECT_EQ(r.exit_code, c.status) << r.err;
+  EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
+  if (c.one_line) {
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("pedilab", 0), 0u) << "the line names the program: " << r.err;
+  } else {
+    EXPECT_FALSE(r.err.empty());
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing is written for refused input";
+  EXPECT_FALSE(fs::exists(dir_ / "a-file" / "out"));
+}
+
+std::vector<BadCall> bad_calls() {
+  const std::string out = "{D}/out";
+  const std::vector<std::string> plan = {"plan", "--no-plots", "--out", out};
+  const std::vector<std::string> drive = {"drive", "--no-plots", "--out", out};
+  const auto with = [](std::vector<std::string> base, std::initializer_list<std::string> extra) {
+    base.insert(base.end(), extra);
+    return base;
+  };
+  std::vector<BadCall> calls = {
+      // pedilab plan
+      {"PlanMissingScenario", with(plan, {"{D}/none.yaml"}), "", 2},
+      {"PlanUnreadableScenario", with(plan, {"{D}/locked-scenario.yaml"}), "", 2, true},
+      {"PlanScenarioIsAFolder", with(plan, {"{D}"}), "", 2},
+      {"PlanMalformedScenario", with(plan, {"{D}/bad-scenario.yaml"}), "", 2},
+      {"PlanScenarioWithUnknownKey", with(plan, {"{D}/wrong-scenario.yaml"}), "", 2},
+      {"PlanMissingRobot", with(plan, {"{S}", "--robot", "{D}/none.yaml"}), "", 2},
+      {"PlanUnreadableRobot", with(plan, {"{S}", "--robot", "{D}/locked-robot.yaml"}), "", 2, true},
+      {"PlanMalformedRobot", with(plan, {"{S}", "--robot", "{D}/bad-robot.yaml"}), "", 2},
+      {"PlanRobotNamingAnAbsentBody", with(plan, {"{S}", "--robot", "{D}/absent-body/robot.yaml"}), "", 2},
+      {"PlanMissingOptionsFile", with(plan, {"{S}", "--planner-options", "{D}/none.yaml"}), "", 2},
+      {"PlanUnreadableOptionsFile", with(plan, {"{S}", "--planner-options", "{D}/locked-options.yaml"}), "", 2, true},
+      {"PlanMalformedOptionsFile", with(plan, {"{S}", "--planner-options", "{D}/bad-options.yaml"}), "", 2},
+      {"PlanOptionsFileOutOfRange", with(plan, {"{S}", "--planner-options", "{D}/range-options.yaml"}), "", 2},
+      {"PlanOptionOutOfRange", with(plan, {"{S}", "--option", "weights.x.q1=-5"}), "", 2},
+      {"PlanUnknownOption", with(plan, {"{S}", "--option", "nope=1"}), "", 2},
+      {"PlanUnknownPlanner", with(plan, {"{S}", "--planner", "nope"}), "", 2},
+      {"PlanOutUnderAFile", {"plan", "--no-plots", "{S}", "--out", "{D}/a-file/out"}, "", 2},
+      {"PlanOutIsAFile", {"plan", "--no-plots", "{S}", "--out", "{D}/a-file"}, "", 2},
+      // pedilab drive
+      {"DriveMissingScenario", with(drive, {"{D}/none.yaml"}), "", 2},
+      {"DriveUnreadableScenario", with(drive, {"{D}/locked-scenario.yaml"}), "", 2, true},
+      {"DriveMalformedScenario", with(drive, {"{D}/bad-scenario.yaml"}), "", 2},
+      {"DriveMalformedRobot", with(drive, {"{S}", "--robot", "{D}/bad-robot.yaml"}), "", 2},
+      {"DriveUnreadableRobot", with(drive, {"{S}", "--robot", "{D}/locked-robot.yaml"}), "", 2, true},
+      {"DriveRobotNamingAnAbsentBody", with(drive, {"{S}", "--robot", "{D}/absent-body/robot.yaml"}), "", 2},
+      {"DriveMalformedOptionsFile", with(drive, {"{S}", "--planner-options", "{D}/bad-options.yaml"}), "", 2},
+      {"DriveOptionOutOfRange", with(drive, {"{S}", "--option", "weights.x.q1=-5"}), "", 2},
+      {"DriveBadPush", with(drive, {"{S}", "--push", "1,2,x,0.1"}), "", 2},
+      {"DriveOutUnderAFile", {"drive", "--no-plots", "{S}", "--out", "{D}/a-file/out"}, "", 2},
+      // pedilab run
+      {"RunMissingExperiment", {"run", "{D}/none.yaml", "--out", out}, "", 2},
+      {"RunUnreadableExperiment", {"run", "{D}/locked-experiment.yaml", "--out", out}, "", 2, true},
+      {"RunMalformedExperiment", {"run", "{D}/bad-experiment.yaml", "--out", out}, "", 2},
+      {"RunMalformedScenario", {"run", "{D}/experiment-bad-scenario.yaml", "--out", out}, "", 2},
+      {"RunMalformedRobot", {"run", "{D}/experiment-bad-robot.yaml", "--out", out}, "", 2},
+      {"RunRobotNamingAnAbsentBody", {"run", "{D}/experiment-absent-body.yaml", "--out", out}, "", 2},
+      {"RunOptionOutOfRange", {"run", "{D}/experiment-range.yaml", "--out", out}, "", 2},
+      {"RunOutUnderAFile", {"run", "{D}/good-experiment.yaml", "--out", "{D}/a-file/out"}, "", 2},
+      // pedilab solve
+      {"SolveMalformedJson", {"solve"}, "{\"omega\": 5.8,", 2},
+      {"SolveNotAnObject", {"solve"}, "[1, 2, 3]", 2},
+      {"SolveEmptyInput", {"solve"}, "", 2},
+      {"SolveUnknownSolver", {"solve", "--planner", "nope"}, "{}", 2},
+      // CLI11's parse errors, as before
+      {"NoCommand", {}, "", 2, false, false},
+      {"UnknownFlag", {"list", "--nope"}, "", 2, false, false},
+      {"MissingOut", {"plan", "{S}"}, "", 2, false, false},
+  };
+  return calls;
+}
+
+std::string case_name(const ::testing::TestParamInfo<BadCall>& info) { return info.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(EveryCommand, BadInputs, ::testing::ValuesIn(bad_calls()), case_name);
+
+}  // namespace
+}  // namespace pedilab
