@@ -51,9 +51,9 @@ fs::path default_robot_settings_path() {
       return PEDILAB_SOURCE_ROBOT;
     }
   }
-  throw ConfigError(fmt::format("no default robot: neither {} nor (from the build tree) {} exists; give --robot",
+  throw ConfigError(fmt::format("no default robot: {} does not exist (and {} is no build tree's executable); give --robot",
                                 (exe_dir.parent_path() / "share/pedilab/models/ut-mu2/robot.yaml").string(),
-                                PEDILAB_SOURCE_ROBOT));
+                                (exe_dir / "pedilab").string()));
 }
 
 void write_joints_csv(const std::filesystem::path& path, const RobotModel& model, const JointTrajectory& joints) {
