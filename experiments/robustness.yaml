@@ -15,6 +15,12 @@ robustness:
   trials: 96
   seed: 7
   modes: [playback, online]
+  # Online replanning from what a real robot measures: the COM by forward kinematics of the nominal
+  # model from the joint encoders and the trunk IMU. Fed the perturbed simulator's true COM instead,
+  # the planner starts each interval from a COM that the IK (nominal model) does not realise, and
+  # the difference builds up seam by seam: with mass errors alone 6 of 24 unpushed online trials
+  # stopped (IK) against 0 of 24 with this estimator (README, "Robustness").
+  estimator: kinematic
   push:
     impulse: [0.0, 5.0]
     duration: 0.1

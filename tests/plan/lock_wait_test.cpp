@@ -18,16 +18,27 @@ TEST(LockWait, CountsTheTimeSpentWaitingForAnotherThreadOnly) {
   const double before = lock_wait_seconds();
   { const auto free_lock = lock_excluding_wait(m); }
   EXPECT_EQ(lock_wait_seconds(), before);
+  // The wait expected is from this thread's lock call to the holder's release, both timed here,
+  // so that a loaded machine (which may wake either thread late) cannot fail the test.
+  using Clock = std::chrono::steady_clock;
   std::atomic<bool> holding{false};
+  Clock::time_point released;
   std::thread holder([&] {
-    const std::lock_guard hold(m);
+    std::unique_lock hold(m);
     holding = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    released = Clock::now();
+    hold.unlock();
   });
   while (!holding) std::this_thread::yield();
+  const auto asked = Clock::now();
   { const auto lock = lock_excluding_wait(m); }
+  const auto got = Clock::now();
   holder.join();
-  EXPECT_GE(lock_wait_seconds() - before, 0.045);  // the sleep, less clock granularity
+  const double waited = lock_wait_seconds() - before;
+  const double expected = std::chrono::duration<double>(released - asked).count();
+  EXPECT_GE(waited, expected - 1e-3);
+  EXPECT_LE(waited, std::chrono::duration<double>(got - asked).count() + 1e-3);
   // Another thread's waits are its own.
   double other = -1.0;
   std::thread([&] { other = lock_wait_seconds(); }).join();
