@@ -79,6 +79,9 @@ struct DriveResult {
   DriveTiming timing;
 
   bool fell() const { return end == DriveEnd::Fell; }
+  // The whole motion driven and the robot standing: neither a fall nor a stop (IK failure,
+  // unsolved plan). Robustness trials and the drive stages count the rest as "falls or stops".
+  bool finished_standing() const { return end == DriveEnd::Completed; }
 };
 
 }  // namespace pedilab

@@ -16,9 +16,6 @@ namespace {
 
 std::string cell(double v) { return format_cell(Cell(v)); }
 
-// How a trial ended: the robot standing at the end ("completed"), or why not.
-bool stood(const DriveResult& r) { return r.end == DriveEnd::Completed; }
-
 }  // namespace
 
 const std::vector<std::string>& trial_columns() {
@@ -134,7 +131,7 @@ std::vector<std::string> TrialRunner::run_capacity(const TrialCase& c, double di
     const std::vector<Push> pushes{
         Push{push_time, duration_s, impulse / duration_s * Eigen::Vector2d(std::cos(a), std::sin(a))}};
     try {
-      return stood(drive(c, pushes, nullptr));
+      return drive(c, pushes, nullptr).finished_standing();
     } catch (const SimulationDiverged&) {
       return false;
     }

@@ -68,9 +68,7 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   put(r.timing.total * 1e6);
   put(r.timing.simulation * 1e6);
   put(r.timing.ik * 1e6);
-  // 1 unless the whole motion was driven and the robot stands: a fall, or a run stopped by an IK
-  // failure or an unsolved plan (what robustness trials count as "falls").
-  put(r.end == DriveEnd::Completed ? 0.0 : 1.0);
+  put(r.finished_standing() ? 0.0 : 1.0);
 }
 
 }  // namespace pedilab
