@@ -8,7 +8,7 @@ cd "$(dirname "$0")"
 packages=(
   g++ clang libclang-rt-14-dev cmake ninja-build pkgconf git
   libeigen3-dev coinor-libipopt-dev libnlopt-dev libnlopt-cxx-dev libceres-dev
-  libmujoco-dev libqhull-dev libgl-dev
+  libmujoco-dev libqhull-dev libgl-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
   libopenmpi-dev openmpi-bin libtbb-dev gnuplot-nox

@@ -5,6 +5,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt 2.7 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
+find_package(urdfdom REQUIRED)  # liburdfdom-dev 3.0: a robot.yaml may name a URDF
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)

@@ -1,7 +1,9 @@
-# Robot descriptions (MJCF) and their per-robot settings, and the ZTK -> MJCF converter that makes
-# the MJCF from the committed source model (so no number is hand-copied).
+# Robot descriptions (MJCF, URDF) and their per-robot settings, and the ZTK -> MJCF / URDF converter
+# that makes them from the committed source model (so no number is hand-copied).
 add_library(pedilab_ztk STATIC
+  tools/chain_text.cpp
   tools/mjcf_writer.cpp
+  tools/urdf_writer.cpp
   tools/ztk_parser.cpp
 )
 target_include_directories(pedilab_ztk PUBLIC ${PROJECT_SOURCE_DIR})
@@ -18,16 +20,20 @@ set(PEDILAB_UT_MU2_CONVERTER_ARGS
   --licence ${PEDILAB_UT_MU2_DIR}/LICENSE
   CACHE INTERNAL "pedilab-ztk2mjcf arguments for models/ut-mu2/ut-mu2.xml")
 set(PEDILAB_UT_MU2_MJCF ${PEDILAB_UT_MU2_DIR}/ut-mu2.xml CACHE INTERNAL "committed UT-mu2 MJCF")
+set(PEDILAB_UT_MU2_URDF ${PEDILAB_UT_MU2_DIR}/ut-mu2.urdf CACHE INTERNAL "committed UT-mu2 URDF")
 
-# `cmake --build <build> --target regenerate-models` rewrites the committed MJCF in the source tree.
+# `cmake --build <build> --target regenerate-models` rewrites the committed MJCF and URDF in the
+# source tree.
 add_custom_target(regenerate-models
   COMMAND pedilab-ztk2mjcf ${PEDILAB_UT_MU2_CONVERTER_ARGS} --output ${PEDILAB_UT_MU2_MJCF}
+  COMMAND pedilab-ztk2mjcf ${PEDILAB_UT_MU2_CONVERTER_ARGS} --urdf --output ${PEDILAB_UT_MU2_URDF}
   DEPENDS pedilab-ztk2mjcf
-  COMMENT "Regenerating models/ut-mu2/ut-mu2.xml from magnum.ztk"
+  COMMENT "Regenerating models/ut-mu2/ut-mu2.xml and ut-mu2.urdf from magnum.ztk"
   VERBATIM)
 
 # Installed beside the executable's share folder, where an installed pedilab looks for its default
 # robot (<prefix>/share/pedilab/models/ut-mu2/robot.yaml).
 include(GNUInstallDirs)
-install(FILES ut-mu2/robot.yaml ut-mu2/ut-mu2.xml ut-mu2/LICENSE ut-mu2/NOTICE ut-mu2/README.md
+install(FILES ut-mu2/robot.yaml ut-mu2/ut-mu2.xml ut-mu2/robot-urdf.yaml ut-mu2/ut-mu2.urdf
+  ut-mu2/LICENSE ut-mu2/NOTICE ut-mu2/README.md
   DESTINATION ${CMAKE_INSTALL_DATADIR}/pedilab/models/ut-mu2)

@@ -1,4 +1,5 @@
-// Loads the MJCF named by robot.yaml and checks that the two describe the same free-floating robot.
+// Loads the MJCF (or URDF) named by robot.yaml and checks that the two describe the same
+// free-floating robot.
 #include "core/robot/robot_model.hpp"
 
 #include <algorithm>
@@ -6,6 +7,8 @@
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "core/robot/urdf_model.hpp"
 
 namespace pedilab {
 
@@ -15,7 +18,11 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::filesystem::path& 
 
 RobotModel::RobotModel(RobotSettings settings) : settings_(std::move(settings)) {
   std::array<char, 1024> error{};
-  model_ = mj_loadXML(settings_.model.string().c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  if (is_urdf(settings_.model)) {
+    model_ = load_urdf_model(settings_);
+  } else {
+    model_ = mj_loadXML(settings_.model.string().c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  }
   if (!model_) {
     throw ConfigError(fmt::format("{}: MuJoCo cannot load '{}': {}", settings_.where("model"),
                                          settings_.model.string(), error.data()));

@@ -1,5 +1,5 @@
 #pragma once
-// The robot model: an immutable MuJoCo model (MJCF) plus its robot.yaml settings, checked once at
+// The robot model: an immutable MuJoCo model (MJCF, or converted from a URDF) plus its robot.yaml settings, checked once at
 // load. Shared read-only between threads; each thread computes in its own RobotData.
 
 #include <filesystem>
@@ -33,7 +33,7 @@ struct RobotJoint {
 
 class RobotModel {
  public:
-  // Reads robot.yaml, then the MJCF it names (path relative to the yaml). Throws
+  // Reads robot.yaml, then the MJCF or URDF it names (path relative to the yaml). Throws
   // ConfigError naming the file, the key and the value on any mismatch.
   static std::shared_ptr<const RobotModel> load(const std::filesystem::path& robot_yaml);
 

@@ -21,16 +21,11 @@ class SettingsParser {
 
   RobotSettings parse() {
     const YAML::Node& root = yaml_.root();
+    if (root.IsMap() && root["extends"]) return extended(root);
     yaml_.expect_map(root, "",
                      {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints", "driver"});
 
-    const YAML::Node model = yaml_.required(root, "", "model");
-    const std::filesystem::path path = yaml_.string(model, "model");
-    settings_.model = path.is_absolute() ? path : settings_.file.parent_path() / path;
-    if (!std::filesystem::is_regular_file(settings_.model)) {
-      yaml_.fail(model, "model", fmt::format("no such file '{}'", settings_.model.string()));
-    }
-    note("model", model);
+    settings_.model = existing_file(yaml_.required(root, "", "model"), "model");
     settings_.trunk = name(root, "", "trunk");
 
     const YAML::Node feet = yaml_.required(root, "", "feet");
@@ -71,7 +66,35 @@ class SettingsParser {
   }
 
  private:
-  void note(const std::string& key, const YAML::Node& node) { settings_.lines[key] = line_of(node); }
+  void note(const std::string& key, const YAML::Node& node) { settings_.locations[key] = {settings_.file, line_of(node)}; }
+
+  // A path relative to this file's folder, which must name a file.
+  std::filesystem::path existing_file(const YAML::Node& node, const std::string& key) {
+    const std::filesystem::path path = yaml_.string(node, key);
+    const std::filesystem::path resolved = path.is_absolute() ? path : settings_.file.parent_path() / path;
+    if (!std::filesystem::is_regular_file(resolved)) {
+      yaml_.fail(node, key, fmt::format("no such file '{}'", resolved.string()));
+    }
+    note(key, node);
+    return resolved;
+  }
+
+  // `extends: base.yaml` and optionally `model:`: the base's settings, with this file's model.
+  RobotSettings extended(const YAML::Node& root) {
+    yaml_.expect_map(root, "", {"extends", "model"});
+    const YAML::Node extends = root["extends"];
+    const std::filesystem::path base = existing_file(extends, "extends");
+    RobotSettings settings = SettingsParser(base).parse();
+    if (!settings.base.empty()) yaml_.fail(extends, "extends", fmt::format("'{}' extends another file: one level only", base.string()));
+    settings.file = settings_.file;
+    settings.base = base;
+    settings.locations["extends"] = settings_.locations.at("extends");
+    if (const auto model = yaml_.optional(root, "", "model")) {
+      settings.model = existing_file(*model, "model");
+      settings.locations["model"] = settings_.locations.at("model");
+    }
+    return settings;
+  }
 
   std::string name(const YAML::Node& map, const std::string& path, const std::string& key) {
     const YAML::Node node = yaml_.required(map, path, key);
@@ -181,8 +204,9 @@ const ServoGains& RobotDriverSettings::gains_of(std::string_view joint) const {
 }
 
 std::string RobotSettings::where(const std::string& key) const {
-  const auto it = lines.find(key);
-  return fmt::format("{}:{}: {}", file.string(), it == lines.end() ? 0 : it->second, key);
+  const auto it = locations.find(key);
+  if (it == locations.end()) return fmt::format("{}:0: {}", (base.empty() ? file : base).string(), key);
+  return fmt::format("{}:{}: {}", it->second.file.string(), it->second.line, key);
 }
 
 RobotSettings load_robot_settings(const std::filesystem::path& file) { return SettingsParser(file).parse(); }

@@ -1,5 +1,5 @@
 #pragma once
-// The per-robot settings file (robot.yaml): which MJCF, which bodies are the trunk and the feet,
+// The per-robot settings file (robot.yaml): which MJCF or URDF, which bodies are the trunk and the feet,
 // the sole rectangles, the nominal posture, the joints the IK holds, the rated torque and how a
 // robot driver runs the robot (servo gains, the soles' contact, the physics step).
 
@@ -55,9 +55,16 @@ struct RobotDriverSettings {
   const ServoGains& gains_of(std::string_view joint) const;
 };
 
+// Where a key's value was read: its file and line.
+struct SettingLocation {
+  std::filesystem::path file;
+  int line = 0;
+};
+
 struct RobotSettings {
   std::filesystem::path file;   // the robot.yaml it was read from
-  std::filesystem::path model;  // the MJCF, resolved against the folder of `file`
+  std::filesystem::path base;   // the settings file `file` extends (`extends:`), empty if none
+  std::filesystem::path model;  // the MJCF or URDF, resolved against the folder of the file naming it
   std::string trunk;
   FootSettings left;
   FootSettings right;
@@ -65,7 +72,7 @@ struct RobotSettings {
   std::vector<std::pair<std::string, double>> nominal_posture;  // joint name -> angle [rad]
   std::vector<std::string> held_joints;                        // kept at the nominal posture by IK
   RobotDriverSettings driver;
-  std::map<std::string, int> lines;  // key as written (e.g. "feet.left.body") -> its line in `file`
+  std::map<std::string, SettingLocation> locations;  // key as written (e.g. "feet.left.body") -> where
 
   const FootSettings& foot(StepFoot f) const { return f == StepFoot::Left ? left : right; }
   // "file:line: key" for messages about a value read from `key`.
@@ -74,6 +81,8 @@ struct RobotSettings {
 
 // Reads and checks robot.yaml. Unknown and missing keys, wrong types and out-of-range values are
 // refused with ConfigError "file:line: key: reason", as every settings file of the project.
+// A file with `extends: other.yaml` is that file's robot with its own `model:` (the only other key
+// it may give), e.g. the same robot from a URDF; one level only.
 RobotSettings load_robot_settings(const std::filesystem::path& file);
 
 }  // namespace pedilab

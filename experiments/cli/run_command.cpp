@@ -162,6 +162,7 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
                     fingerprint_of(spec.text)});
   for (const auto& file : spec.scenario_files) inputs.push_back(file_input("scenario", file));
   inputs.push_back(file_input("robot", settings.robot->settings().file));
+  if (!settings.robot->settings().base.empty()) inputs.push_back(file_input("robot base", settings.robot->settings().base));
   inputs.push_back(file_input("model", settings.robot->settings().model));
   inputs.push_back(program_input());
   if (root) {

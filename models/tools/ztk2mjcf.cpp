@@ -1,5 +1,6 @@
-// pedilab-ztk2mjcf: converts a RoKi ZTK robot model into the MuJoCo MJCF model pedilab loads.
-//   pedilab-ztk2mjcf INPUT.ztk --output OUT.xml --model-name NAME --rated-torque N_M [--licence FILE]
+// pedilab-ztk2mjcf: converts a RoKi ZTK robot model into the MuJoCo MJCF model pedilab loads, or
+// (--urdf) into a URDF of the same robot.
+//   pedilab-ztk2mjcf INPUT.ztk --output OUT.xml --model-name NAME --rated-torque N_M [--licence FILE] [--urdf]
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "models/tools/mjcf_writer.hpp"
+#include "models/tools/urdf_writer.hpp"
 
 namespace {
 
@@ -16,7 +18,7 @@ constexpr int kExitBadInput = 2;
 int usage(const std::string& problem) {
   std::cerr << "pedilab-ztk2mjcf: " << problem << "\n"
             << "usage: pedilab-ztk2mjcf INPUT.ztk --output OUT.xml --model-name NAME --rated-torque N_M "
-               "[--licence FILE]\n";
+               "[--licence FILE] [--urdf]\n";
   return kExitBadInput;
 }
 
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   std::string input, output, licence_file;
   pedilab::ztk::MjcfOptions options;
+  bool urdf = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : std::string(); };
@@ -33,6 +36,8 @@ int main(int argc, char** argv) {
       output = value();
     } else if (arg == "--model-name") {
       options.model_name = value();
+    } else if (arg == "--urdf") {
+      urdf = true;
     } else if (arg == "--licence") {
       licence_file = value();
     } else if (arg == "--rated-torque") {
@@ -62,9 +67,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> warnings;
     const pedilab::ztk::Chain chain = pedilab::ztk::parse_chain(in, options.source_name, warnings);
     for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
-    const std::string mjcf = pedilab::ztk::write_mjcf(chain, options);
+    const std::string text =
+        urdf ? pedilab::ztk::write_urdf(chain, {options.model_name, options.source_name, options.licence_text,
+                                                options.rated_torque})
+             : pedilab::ztk::write_mjcf(chain, options);
     std::ofstream out(output, std::ios::binary);
-    out << mjcf;
+    out << text;
     if (!out) {
       std::cerr << output << ": cannot write\n";
       return 1;

@@ -1,6 +1,7 @@
 // Every command of the real executable against a table of bad inputs: missing, unreadable and
 // malformed files of every kind (scenario, experiment, robot.yaml, planner options, solve's JSON),
-// a robot.yaml naming an absent body, an option out of range, an output folder that cannot be
+// a robot.yaml naming an absent body, bad URDFs (a revolute joint without <limit>, no link for
+// robot.yaml's foot, malformed XML), an option out of range, an output folder that cannot be
 // created. Each must end with its exit status (2: refused input) and exactly one line on stderr,
 // never in std::terminate or a signal.
 #include <gtest/gtest.h>
@@ -30,6 +31,7 @@ struct BadCall {
   int status = 2;
   bool unreadable = false;        // relies on chmod 000 (skipped as root, who reads anyway)
   bool one_line = true;           // CLI11's own parse errors keep their usage hint
+  std::vector<std::string> mentions = {};  // what the line must name (the file, the element)
 };
 
 void PrintTo(const BadCall& c, std::ostream* os) { *os << c.name; }
@@ -60,6 +62,16 @@ class BadInputs : public ::testing::TestWithParam<BadCall> {
     robot = replace_all(robot, "body: left_foot", "body: no_such_foot");
     write(dir_ / "absent-body" / "robot.yaml", robot);
     fs::copy_file(fs::path(test::robot_yaml()).parent_path() / "ut-mu2.xml", dir_ / "absent-body" / "ut-mu2.xml");
+    // URDF robots: the shipped robot (extends) from a broken copy of the shipped URDF.
+    const std::string urdf = test::read_file(fs::path(test::robot_yaml()).parent_path() / "ut-mu2.urdf");
+    const auto urdf_robot = [&](const std::string& name, const std::string& text) {
+      write(dir_ / (name + ".urdf"), text);
+      write(dir_ / (name + ".yaml"), "extends: " + test::robot_yaml() + "\nmodel: " + name + ".urdf\n");
+    };
+    const std::size_t limit = urdf.find("<limit ");
+    urdf_robot("urdf-no-limit", urdf.substr(0, limit) + urdf.substr(urdf.find("/>", limit) + 2));
+    urdf_robot("urdf-no-foot", replace_all(urdf, "\"left_foot\"", "\"left_toe\""));
+    urdf_robot("urdf-malformed", urdf.substr(0, urdf.size() / 2));
     write(dir_ / "bad-options.yaml", "weights.x.q1: [1, 2\n");
     write(dir_ / "range-options.yaml", "weights.x.q1: -5\n");
     write(dir_ / "locked-options.yaml", "weights.x.q1: 5\n");
@@ -104,6 +116,7 @@ TEST_P(BadInputs, ExitWithTheirStatusAndOneLine) {
   } else {
     EXPECT_FALSE(r.err.empty());
   }
+  for (const std::string& m : c.mentions) EXPECT_NE(r.err.find(m), std::string::npos) << m << " in " << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing is written for refused input";
   EXPECT_FALSE(fs::exists(dir_ / "a-file" / "out"));
 }
@@ -127,6 +140,12 @@ std::vector<BadCall> bad_calls() {
       {"PlanUnreadableRobot", with(plan, {"{S}", "--robot", "{D}/locked-robot.yaml"}), "", 2, true},
       {"PlanMalformedRobot", with(plan, {"{S}", "--robot", "{D}/bad-robot.yaml"}), "", 2},
       {"PlanRobotNamingAnAbsentBody", with(plan, {"{S}", "--robot", "{D}/absent-body/robot.yaml"}), "", 2},
+      {"PlanUrdfRevoluteWithoutLimit", with(plan, {"{S}", "--robot", "{D}/urdf-no-limit.yaml"}), "", 2, false, true,
+       {"urdf-no-limit.urdf", "left_shoulder_flexion", "limits"}},
+      {"PlanUrdfWithoutTheFootLink", with(plan, {"{S}", "--robot", "{D}/urdf-no-foot.yaml"}), "", 2, false, true,
+       {"urdf-no-foot.urdf", "feet.left.body", "no link 'left_foot'"}},
+      {"PlanMalformedUrdf", with(plan, {"{S}", "--robot", "{D}/urdf-malformed.yaml"}), "", 2, false, true,
+       {"urdf-malformed.urdf"}},
       {"PlanMissingOptionsFile", with(plan, {"{S}", "--planner-options", "{D}/none.yaml"}), "", 2},
       {"PlanUnreadableOptionsFile", with(plan, {"{S}", "--planner-options", "{D}/locked-options.yaml"}), "", 2, true},
       {"PlanMalformedOptionsFile", with(plan, {"{S}", "--planner-options", "{D}/bad-options.yaml"}), "", 2},
@@ -143,6 +162,10 @@ std::vector<BadCall> bad_calls() {
       {"DriveMalformedRobot", with(drive, {"{S}", "--robot", "{D}/bad-robot.yaml"}), "", 2},
       {"DriveUnreadableRobot", with(drive, {"{S}", "--robot", "{D}/locked-robot.yaml"}), "", 2, true},
       {"DriveRobotNamingAnAbsentBody", with(drive, {"{S}", "--robot", "{D}/absent-body/robot.yaml"}), "", 2},
+      {"DriveUrdfRevoluteWithoutLimit", with(drive, {"{S}", "--robot", "{D}/urdf-no-limit.yaml"}), "", 2, false, true,
+       {"urdf-no-limit.urdf", "left_shoulder_flexion", "limits"}},
+      {"DriveMalformedUrdf", with(drive, {"{S}", "--robot", "{D}/urdf-malformed.yaml"}), "", 2, false, true,
+       {"urdf-malformed.urdf"}},
       {"DriveMalformedOptionsFile", with(drive, {"{S}", "--planner-options", "{D}/bad-options.yaml"}), "", 2},
       {"DriveOptionOutOfRange", with(drive, {"{S}", "--option", "weights.x.q1=-5"}), "", 2},
       {"DriveBadPush", with(drive, {"{S}", "--push", "1,2,x,0.1"}), "", 2},

@@ -6,6 +6,7 @@ pedilab_test(wholebody_tests
   violation_convergence_test.cpp
   model_conversion_test.cpp
   robot_model_test.cpp
+  urdf_model_test.cpp
   whole_body_ik_test.cpp
   whole_body_output_test.cpp
 )

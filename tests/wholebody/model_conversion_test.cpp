@@ -1,5 +1,5 @@
-// The ZTK -> MJCF converter: the committed MJCF is exactly what the converter makes from the
-// committed ZTK, the known defect of the source is repaired (and reported), bad input is refused
+// The ZTK -> MJCF / URDF converter: the committed MJCF and URDF are exactly what the converter makes
+// from the committed ZTK, the known defect of the source is repaired (and reported), bad input is refused
 // with file, line and key.
 #include <gtest/gtest.h>
 
@@ -34,17 +34,26 @@ std::string error_of(const std::string& text) {
   return "(accepted)";
 }
 
-TEST(ModelConversion, ConverterRegeneratesTheCommittedMjcfByteForByte) {
-  const fs::path out = fs::temp_directory_path() / ("pedilab-ut-mu2-" + std::to_string(::getpid()) + ".xml");
-  const std::string command = std::string(PEDILAB_ZTK2MJCF) + " " + PEDILAB_UT_MU2_CONVERTER_ARGS + " --output '" +
-                              out.string() + "' 2>/dev/null";
+// Runs the converter with the arguments models/CMakeLists.txt uses (plus `extra`) and compares its
+// output with the committed file.
+void expect_regenerates(const std::string& extra, const std::string& committed_name) {
+  const fs::path out = fs::temp_directory_path() / ("pedilab-" + std::to_string(::getpid()) + "-" + committed_name);
+  const std::string command = std::string(PEDILAB_ZTK2MJCF) + " " + PEDILAB_UT_MU2_CONVERTER_ARGS + extra +
+                              " --output '" + out.string() + "' 2>/dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   const std::string regenerated = test::read_file(out);
   fs::remove(out);
-  const std::string committed = test::read_file(kModelDir / "ut-mu2.xml");
+  const std::string committed = test::read_file(kModelDir / committed_name);
   ASSERT_FALSE(committed.empty());
-  EXPECT_TRUE(regenerated == committed)
-      << "models/ut-mu2/ut-mu2.xml is stale or edited by hand: run `cmake --build <build> --target regenerate-models`";
+  EXPECT_TRUE(regenerated == committed) << "models/ut-mu2/" << committed_name
+                                        << " is stale or edited by hand: run `cmake --build <build> --target "
+                                           "regenerate-models`";
+}
+
+TEST(ModelConversion, ConverterRegeneratesTheCommittedMjcfByteForByte) { expect_regenerates("", "ut-mu2.xml"); }
+
+TEST(ModelConversion, ConverterRegeneratesTheCommittedUrdfByteForByte) {
+  expect_regenerates(" --urdf", "ut-mu2.urdf");
 }
 
 TEST(ModelConversion, MissingClosingBraceOfTheSourceIsRepairedAndReported) {
