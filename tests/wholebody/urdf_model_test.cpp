@@ -99,7 +99,8 @@ TEST(UrdfModel, ShippedUrdfGivesTheMjcfsModel) {
   ASSERT_EQ(mjcf->joints().size(), urdf->joints().size());
   for (std::size_t j = 0; j < mjcf->joints().size(); ++j) EXPECT_EQ(mjcf->joints()[j].name, urdf->joints()[j].name);
   for (StepFoot f : {StepFoot::Left, StepFoot::Right}) {
-    EXPECT_TRUE(std::ranges::equal(mjcf->leg_joints(f), urdf->leg_joints(f)));
+    const auto a_leg = mjcf->leg_joints(f), b_leg = urdf->leg_joints(f);
+    EXPECT_TRUE(std::equal(a_leg.begin(), a_leg.end(), b_leg.begin(), b_leg.end()));
   }
   Difference nominal{1.0};
   nominal.add_all(mjcf->nominal_configuration(), urdf->nominal_configuration());
