@@ -17,7 +17,15 @@ option(PEDILAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PEDILAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PEDILAB_BUILD_BENCHMARKS "Build pedilab-bench (Google Benchmark)" ON)
 option(PEDILAB_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+# Optional backends: with one OFF the project builds without that dependency, its planners vanish
+# from the registry (an experiment naming one skips it with a message) and its tests are skipped.
+option(PEDILAB_WITH_IPOPT "Ipopt baselines (ipopt cross-check, nlp-ipopt)" ON)
+option(PEDILAB_WITH_NLOPT "NLopt baselines (nlopt cross-check, nlp-nlopt)" ON)
+option(PEDILAB_WITH_CERES "Ceres baselines (ceres cross-check, nls-ceres)" ON)
+option(PEDILAB_WITH_MPI "MPI for `mpirun -np N pedilab run` (without it a run is one process)" ON)
+set(PEDILAB_WITH_MUJOCO ON)  # the robot layer: not optional yet (see README, "Libraries")
 
+include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
 
@@ -30,6 +38,7 @@ add_subdirectory(baselines)
 add_subdirectory(reports)
 add_subdirectory(models)
 add_subdirectory(experiments)
+include(cmake/Install.cmake)
 
 if(PEDILAB_BUILD_TESTS)
   enable_testing()

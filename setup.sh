@@ -11,7 +11,7 @@ packages=(
   libmujoco-dev libqhull-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
-  libopenmpi-dev openmpi-bin libtbb-dev gnuplot-nox
+  libopenmpi-dev openmpi-bin gnuplot-nox
 )
 
 missing=()

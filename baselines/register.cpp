@@ -1,16 +1,10 @@
-// Registration of every baseline by name, with its traits and options: the only place that knows
-// the baselines' names.
+// Registration of the backend-free baselines by name, with their traits and options.
 #include "baselines/register.hpp"
 
-#include "baselines/ceres/ceres_interval_solver.hpp"
-#include "baselines/ceres/ceres_spline_planner.hpp"
+#include "baselines/common/baseline_traits.hpp"
 #include "baselines/dcm/dcm_options.hpp"
 #include "baselines/dcm/dcm_planner.hpp"
-#include "baselines/ipopt/ipopt_interval_solver.hpp"
-#include "baselines/ipopt/ipopt_spline_planner.hpp"
 #include "baselines/mpc/mpc_planner.hpp"
-#include "baselines/nlopt/nlopt_interval_solver.hpp"
-#include "baselines/nlopt/nlopt_spline_planner.hpp"
 #include "baselines/preview/preview_planner.hpp"
 #include "baselines/qp/box_qp_planner.hpp"
 #include "baselines/qp/kkt_ldlt_solver.hpp"
@@ -18,51 +12,13 @@
 
 namespace pedilab {
 
-namespace {
-
-// The paper's relaxed QP (16)-(20) posed to a generic solver: must reproduce bcr.
-PlannerTraits cross_check(double agreement, bool allocation_free, std::string iterations) {
-  PlannerTraits t;
-  t.family = PlannerFamily::CrossCheck;
-  t.reference = "Sugihara & Nakamura 2009, the relaxed QP (16)-(20) solved generically";
-  t.agreement_with_bcr = agreement;
-  t.allocation_free_when_warm = allocation_free;
-  t.iterations = std::move(iterations);
-  return t;
-}
-
-// The spline-ZMP QP of baselines/spline, one trait set for every solver of it.
-PlannerTraits spline_nlp(std::string solver, std::string iterations) {
-  PlannerTraits t;
-  t.family = PlannerFamily::SplineNlp;
-  t.reference = "spline-ZMP optimisation with the exact LIPM COM (as in Nishiwaki & Kagami 2002), support polygon "
-                "shrunk by a margin at samples, the paper's goal terms, ZMP centring and smoothness; " +
-                std::move(solver);
-  // The region shrunk by the margin is imposed at 33 samples per interval; between them the ZMP
-  // may cross a shrunk edge by a fraction of a millimetre (the cubic's bulge over a quarter
-  // segment): measured 0.37 mm at most on the shipped scenarios with the defaults, the same for
-  // all four solvers (spline_planner_test, against the region the formulation imposes at each
-  // sample, every 0.1 ms).
-  t.zmp_constraint = ZmpConstraintTrait{SplineZmpOptions{}.support_margin, "support_margin", 5e-4};
-  t.iterations = std::move(iterations);
-  return t;
-}
-
-}  // namespace
-
 void register_baseline_solvers(Registries& registries) {
   auto& solvers = registries.solvers;
   solvers.add({"qp-ldlt", "relaxed QP (16)-(20) as a generic equality QP, KKT system by Eigen LDLT",
-               cross_check(1e-9, true, ""), {},
+               cross_check_traits(1e-9, true, ""), {},
                [](const SolverSettings&, const OptionValues&) -> std::unique_ptr<const IntervalSolver> {
                  return std::make_unique<KktLdltSolver>();
                }});
-  solvers.add({"ipopt", "relaxed QP (16)-(20) posed to Ipopt (interior point, exact Hessian)",
-               cross_check(1e-6, false, "Ipopt iterations"), {}, plain_factory<IpoptIntervalSolver>()});
-  solvers.add({"nlopt", "relaxed QP (16)-(20) posed to NLopt SLSQP, analytic gradients",
-               cross_check(1e-6, false, "SLSQP objective evaluations"), {}, plain_factory<NloptIntervalSolver>()});
-  solvers.add({"ceres", "relaxed QP (16)-(20) as least squares on D xi = s, solved by Ceres",
-               cross_check(1e-6, false, "Ceres trust-region steps"), {}, plain_factory<CeresIntervalSolver>()});
 }
 
 void register_baseline_planners(Registries& registries) {
@@ -77,27 +33,12 @@ void register_baseline_planners(Registries& registries) {
   planners.add({"qp-box", "stepwise relaxed QP, ZMP ends held in the support region, active set on LDLT", box,
                 box_qp_options_schema().descriptors(), typed_factory<BoxQpPlanner>(box_qp_options_schema())});
 
-  planners.add({"nlp-ipopt", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, Ipopt",
-                spline_nlp("Ipopt (interior point)", "Ipopt iterations"), spline_zmp_options_schema().descriptors(),
-                typed_factory<IpoptSplinePlanner>(spline_zmp_options_schema())});
-  planners.add({"nlp-nlopt", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, SLSQP",
-                spline_nlp("NLopt SLSQP", "SLSQP objective evaluations"), spline_zmp_options_schema().descriptors(),
-                typed_factory<NloptSplinePlanner>(spline_zmp_options_schema())});
-
-  planners.add({"nls-ceres", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, Ceres in an "
-                "augmented Lagrangian",
-                spline_nlp("Ceres least squares in an augmented Lagrangian",
-                           "Ceres trust-region steps, summed over the semismooth Newton steps and "
-                           "augmented-Lagrangian rounds"),
-                spline_zmp_options_schema().descriptors(),
-                typed_factory<CeresSplinePlanner>(spline_zmp_options_schema())});
-
   // ---- nlp-qp: the same spline-ZMP QP by the project's dense active-set solver ----
-  PlannerTraits spline_qp = spline_nlp("dense Goldfarb-Idnani dual active set (baselines/qp/dense_qp.hpp)",
-                                       "active-set changes (rows added or dropped)");
+  PlannerTraits spline_qp = spline_nlp_traits("dense Goldfarb-Idnani dual active set (baselines/qp/dense_qp.hpp)",
+                                              "active-set changes (rows added or dropped)");
   spline_qp.allocation_free_when_warm = true;
-  planners.add({"nlp-qp", "spline ZMP (9 knots/axis), exact LIPM COM, support polygon constraints, dense "
-                "Goldfarb-Idnani QP", spline_qp, spline_zmp_options_schema().descriptors(),
+  planners.add({"nlp-qp", spline_nlp_description("dense Goldfarb-Idnani QP"), spline_qp,
+                spline_zmp_options_schema().descriptors(),
                 typed_factory<QpSplinePlanner>(spline_zmp_options_schema())});
 
   PlannerTraits preview;

@@ -1,13 +1,21 @@
 #pragma once
-// Entry points that add the baselines to the registries (names and factories in register.cpp).
+// Entry points that add the baselines to the registries: the only place that knows their names.
+// The solvers' entries come before the stepwise planners are made from them, the planners' after.
+// Each optional backend (Ipopt, NLopt, Ceres) has its pair in its own library; a build without the
+// backend links a pair that lists the same names as unavailable (baselines/<backend>/*_unavailable.cpp).
 #include "core/planning/registry.hpp"
 
 namespace pedilab {
 
-// Adds the cross-check interval solvers of baselines/ to the registries.
+// The backend-free baselines: the LDLT cross-check, qp-box, nlp-qp, preview, mpc, dcm.
 void register_baseline_solvers(Registries& registries);
-
-// Adds the planners with their own formulations (called after the stepwise planners exist).
 void register_baseline_planners(Registries& registries);
+
+void register_ipopt_solvers(Registries& registries);   // ipopt
+void register_ipopt_planners(Registries& registries);  // nlp-ipopt
+void register_nlopt_solvers(Registries& registries);   // nlopt
+void register_nlopt_planners(Registries& registries);  // nlp-nlopt
+void register_ceres_solvers(Registries& registries);   // ceres
+void register_ceres_planners(Registries& registries);  // nls-ceres
 
 }  // namespace pedilab

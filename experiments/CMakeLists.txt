@@ -1,4 +1,5 @@
-# pedilab_experiments: the registries' assembly and the command-line front end. Links everything.
+# pedilab_experiments: the registries' assembly, the experiment runner and the command-line front
+# end. The top of the dependency direction: it links every layer and backend of this build.
 add_library(pedilab_experiments
   cli/exit_status.cpp
   cli/list_command.cpp
@@ -21,7 +22,6 @@ add_library(pedilab_experiments
   run/figures/lipm_figures.cpp
   run/journal.cpp
   run/version.cpp
-  run/mpi_session.cpp
   run/point_evaluator.cpp
   run/points.cpp
   run/progress.cpp
@@ -45,12 +45,20 @@ add_library(pedilab_experiments
   run/study/study_candidates.cpp
   run/study/study_points.cpp
   run/study/study_run.cpp
+  $<IF:$<BOOL:${PEDILAB_WITH_NLOPT}>,run/study/optimiser_search.cpp,run/study/optimiser_search_unavailable.cpp>
+  $<IF:$<BOOL:${PEDILAB_WITH_MPI}>,run/mpi_session.cpp,run/mpi_session_single.cpp>
   scenario/scenario.cpp
 )
 target_link_libraries(pedilab_experiments
-  PUBLIC pedilab_core pedilab_planners pedilab_baselines pedilab_reports
-         nlohmann_json::nlohmann_json MPI::MPI_CXX NLopt::nlopt
+  PUBLIC pedilab_config pedilab_robot pedilab_planners pedilab_baselines pedilab_ipopt pedilab_nlopt pedilab_ceres
+         pedilab_reports pedilab_robot_reports nlohmann_json::nlohmann_json
   PRIVATE pedilab_options)
+if(PEDILAB_WITH_NLOPT)
+  target_link_libraries(pedilab_experiments PRIVATE NLopt::nlopt)  # the study's optimisers
+endif()
+if(PEDILAB_WITH_MPI)
+  target_link_libraries(pedilab_experiments PUBLIC MPI::MPI_CXX)
+endif()
 # For the report's "reproducing this run" table: versions known at configure time.
 set(PEDILAB_DEPENDENCY_VERSIONS "Eigen ${Eigen3_VERSION}, MuJoCo ${mujoco_VERSION}, Ipopt ${IPOPT_VERSION}, NLopt ${NLopt_VERSION}, Ceres ${Ceres_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, fmt ${fmt_VERSION}, nlohmann-json ${nlohmann_json_VERSION}, MPI ${MPI_CXX_VERSION}")
 # The commit built, recorded at configure time ("unknown" outside a git checkout of this source
@@ -94,9 +102,9 @@ add_executable(pedilab cli/main.cpp)
 # MPI first: Ipopt's sequential MUMPS (libdmumps_seq) exports stub MPI_Init / MPI_Comm_rank that
 # always answer rank 0. The dynamic linker binds each symbol to the first library that defines
 # it, in link order, so libmpi must precede libdmumps_seq among the executable's libraries.
-target_link_libraries(pedilab PRIVATE MPI::MPI_CXX pedilab_experiments CLI11::CLI11 pedilab_options)
+target_link_libraries(pedilab PRIVATE $<$<BOOL:${PEDILAB_WITH_MPI}>:MPI::MPI_CXX> pedilab_experiments CLI11::CLI11
+  pedilab_options)
 set_target_properties(pedilab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PEDILAB_TOP_BINARY_DIR})
-include(GNUInstallDirs)
 install(TARGETS pedilab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_subdirectory(whole_body)
 add_subdirectory(drive)

@@ -28,6 +28,5 @@ add_custom_target(regenerate-models
 
 # Installed beside the executable's share folder, where an installed pedilab looks for its default
 # robot (<prefix>/share/pedilab/models/ut-mu2/robot.yaml).
-include(GNUInstallDirs)
 install(FILES ut-mu2/robot.yaml ut-mu2/ut-mu2.xml ut-mu2/LICENSE ut-mu2/NOTICE ut-mu2/README.md
   DESTINATION ${CMAKE_INSTALL_DATADIR}/pedilab/models/ut-mu2)

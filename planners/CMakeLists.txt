@@ -11,4 +11,4 @@ add_library(pedilab_planners
   stepwise/stepwise_options.cpp
   stepwise/stepwise_planner.cpp
 )
-target_link_libraries(pedilab_planners PUBLIC pedilab_core PRIVATE pedilab_options)
+target_link_libraries(pedilab_planners PUBLIC pedilab_planning PRIVATE pedilab_options)

@@ -1,4 +1,6 @@
-# pedilab_reports: tables and plots (gnuplot), reused by `pedilab plan` and the experiment runner.
+# pedilab_reports: tables and plots (gnuplot) of plans and results, reused by `pedilab plan` and the
+# experiment runner; pedilab_robot_reports: the plots of whole-body checks and drives (the robot
+# layer's results).
 add_library(pedilab_reports
   gnuplot.cpp
   plan/plan_plots.cpp
@@ -12,7 +14,11 @@ add_library(pedilab_reports
   report/table_column.cpp
   zmp_figure.cpp
 )
-target_link_libraries(pedilab_reports PUBLIC pedilab_core PRIVATE pedilab_options)
+target_link_libraries(pedilab_reports PUBLIC pedilab_planning PRIVATE pedilab_options)
 target_compile_definitions(pedilab_reports PRIVATE PEDILAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")
-add_subdirectory(whole_body)
-add_subdirectory(drive)
+if(PEDILAB_WITH_MUJOCO)
+  add_library(pedilab_robot_reports)
+  target_link_libraries(pedilab_robot_reports PUBLIC pedilab_reports pedilab_robot PRIVATE pedilab_options)
+  add_subdirectory(whole_body)
+  add_subdirectory(drive)
+endif()

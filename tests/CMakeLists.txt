@@ -13,10 +13,15 @@ target_compile_definitions(pedilab_test_support INTERFACE
 # one process each).
 option(PEDILAB_TEST_PER_CASE "Register every GoogleTest case as its own CTest test" ON)
 
+# pedilab_test(name [LAYER library] source...): a test executable linking the layer it tests (the
+# whole framework, pedilab_experiments, by default).
 function(pedilab_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pedilab_experiments pedilab_test_support GTest::gtest_main
-    GTest::gmock pedilab_options)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LAYER" "")
+  if(NOT arg_LAYER)
+    set(arg_LAYER pedilab_experiments)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${arg_LAYER} pedilab_test_support GTest::gtest_main GTest::gmock pedilab_options)
   add_dependencies(${name} pedilab)
   # Under the sanitizers the test code itself is built unoptimised: it runs little of its own (the
   # libraries under test keep their optimisation), and instrumented optimised builds of GoogleTest
@@ -58,3 +63,4 @@ add_subdirectory(drive)
 add_subdirectory(options)
 add_subdirectory(mpc)
 add_subdirectory(adaptive)
+add_subdirectory(plugin)

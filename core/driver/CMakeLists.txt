@@ -1,6 +1,6 @@
 # driver: the robot driver contract, its MuJoCo implementation, fall detection, the drive loop
 # (playback and online replanning) and its metrics.
-target_sources(pedilab_core PRIVATE
+target_sources(pedilab_robot PRIVATE
   drive.cpp
   drive_metrics.cpp
   drive_settings.cpp

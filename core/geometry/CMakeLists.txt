@@ -1,1 +1,1 @@
-target_sources(pedilab_core PRIVATE support_region.cpp)
+target_sources(pedilab_planning PRIVATE support_region.cpp)

@@ -1,4 +1,4 @@
-target_sources(pedilab_core PRIVATE
+target_sources(pedilab_planning PRIVATE
   axis_trajectory.cpp
   boundary_map.cpp
   interval_problem_check.cpp

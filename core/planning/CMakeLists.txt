@@ -1,4 +1,4 @@
-target_sources(pedilab_core PRIVATE
+target_sources(pedilab_planning PRIVATE
   interval_plan.cpp
   options.cpp
   plan_sequence.cpp

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -55,6 +56,20 @@ class Registry {
               [make = std::move(make)](const Settings& s, const OptionValues&) { return make(s); }});
   }
 
+  // A name this build knows but does not have (its backend is configured out), and why: looking
+  // it up says so instead of "unknown", and an experiment naming it skips it with that reason.
+  void add_unavailable(std::string name, std::string reason) {
+    if (find(name) || unavailable_reason(name)) throw std::logic_error(fmt::format("{} '{}' registered twice", kind_, name));
+    unavailable_.push_back({std::move(name), std::move(reason)});
+  }
+  const std::string* unavailable_reason(std::string_view name) const {
+    for (const auto& [known, reason] : unavailable_) {
+      if (known == name) return &reason;
+    }
+    return nullptr;
+  }
+  const std::vector<std::pair<std::string, std::string>>& unavailable() const { return unavailable_; }
+
   const Entry* find(std::string_view name) const {
     for (const Entry& e : entries_) {
       if (e.name == name) return &e;
@@ -64,6 +79,9 @@ class Registry {
 
   const Entry& at(std::string_view name) const {
     if (const Entry* e = find(name)) return *e;
+    if (const std::string* reason = unavailable_reason(name)) {
+      throw UnknownName(fmt::format("{} '{}' is not in this build: {}", kind_, name, *reason));
+    }
     throw UnknownName(fmt::format("unknown {} '{}' (known: {})", kind_, name, fmt::join(names(), ", ")));
   }
 
@@ -84,6 +102,7 @@ class Registry {
  private:
   std::string kind_;
   std::vector<Entry> entries_;
+  std::vector<std::pair<std::string, std::string>> unavailable_;
 };
 
 using IntervalSolverRegistry = Registry<IntervalSolver, SolverSettings>;

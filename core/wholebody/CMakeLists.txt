@@ -1,5 +1,5 @@
 # wholebody: IK including the COM, the inverse-dynamics checker and the pipeline running both.
-target_sources(pedilab_core PRIVATE
+target_sources(pedilab_robot PRIVATE
   inverse_dynamics.cpp
   joint_trajectory.cpp
   whole_body_ik.cpp

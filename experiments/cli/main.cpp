@@ -14,6 +14,7 @@
 #include "experiments/cli/run_command.hpp"
 #include "experiments/run/mpi_session.hpp"
 #include "experiments/cli/solve_command.hpp"
+#include "experiments/registry/default_registries.hpp"
 #include "experiments/run/version.hpp"
 
 namespace {
@@ -75,6 +76,13 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   drive->add_option("--robot", drive_options.robot, "robot settings (robot.yaml; default: models/ut-mu2)");
   drive->add_flag("!--no-plots", drive_options.plots, "skip the gnuplot figures");
 
+  // Plugins (core/planning/plugin.hpp) add planners before the command looks any up.
+  std::vector<std::string> plugins;
+  for (CLI::App* command : {list, plan, run, drive}) {
+    command->add_option("--plugin", plugins, "a shared library of planners to load (PEDILAB_PLUGIN); repeatable")
+        ->allow_extra_args(false);
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -82,6 +90,13 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
     return code == 0 ? pedilab::kExitOk : pedilab::kExitBadInput;
   }
   using pedilab::run_guarded;
+  if (!plugins.empty()) {
+    const int status = run_guarded("pedilab", std::cerr, [&] {
+      for (const std::string& plugin : plugins) pedilab::load_plugin(plugin);
+      return pedilab::kExitOk;
+    });
+    if (status != pedilab::kExitOk) return status;
+  }
   if (*solve) return run_guarded("pedilab solve", std::cerr, [&] { return pedilab::run_solve(solver, std::cin, std::cout, std::cerr); });
   if (*list) return run_guarded("pedilab list", std::cerr, [&] { return pedilab::run_list(list_options, std::cout); });
   if (*plan) {

@@ -117,6 +117,9 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   check_output_folder(o.out);  // before any work
   std::vector<std::string> stage_names = default_stages().names();
   const ExperimentSpec spec = load_experiment(o.experiment, default_registries(), stage_names);
+  if (root) {
+    for (const std::string& line : spec.skipped) err << "pedilab run: " << line << "\n";
+  }
   for (const auto& [name, figure] : spec.figures) {
     if (!figure_makers().count(name)) {
       throw ConfigError(fmt::format("{}:{}: figures.{}: this build cannot draw it", o.experiment.string(),
@@ -163,6 +166,7 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   for (const auto& file : spec.scenario_files) inputs.push_back(file_input("scenario", file));
   inputs.push_back(file_input("robot", settings.robot->settings().file));
   inputs.push_back(file_input("model", settings.robot->settings().model));
+  for (const auto& plugin : loaded_plugins()) inputs.push_back(file_input("plugin", plugin));
   inputs.push_back(program_input());
   if (root) {
     try {

@@ -1,6 +1,12 @@
 #include "experiments/registry/default_registries.hpp"
 
+#include <dlfcn.h>
+
+#include <fmt/format.h>
+
 #include "baselines/register.hpp"
+#include "core/config/yaml_reader.hpp"
+#include "core/planning/plugin.hpp"
 #include "planners/register.hpp"
 #include "planners/stepwise/stepwise_planner.hpp"
 
@@ -12,17 +18,79 @@ Registries build() {
   Registries r;
   register_paper_solvers(r);
   register_baseline_solvers(r);
+  register_ipopt_solvers(r);
+  register_nlopt_solvers(r);
+  register_ceres_solvers(r);
   register_stepwise_planners(r);
   register_paper_planners(r);
   register_baseline_planners(r);
+  register_ipopt_planners(r);
+  register_nlopt_planners(r);
+  register_ceres_planners(r);
   return r;
+}
+
+Registries& registries() {
+  static Registries r = build();
+  return r;
+}
+
+std::vector<std::filesystem::path>& plugin_files() {
+  static std::vector<std::filesystem::path> loaded;
+  return loaded;
 }
 
 }  // namespace
 
-const Registries& default_registries() {
-  static const Registries registries = build();
-  return registries;
+const Registries& default_registries() { return registries(); }
+
+const std::vector<std::filesystem::path>& loaded_plugins() { return plugin_files(); }
+
+std::vector<std::string> load_plugin(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::canonical(path, ec);
+  if (ec) throw ConfigError(fmt::format("{}: plugin: no such file", file));
+  for (const auto& loaded : plugin_files()) {
+    if (loaded == canonical) return {};
+  }
+  void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw ConfigError(fmt::format("{}: plugin: cannot load: {}", file, dlerror()));
+  using VersionFn = const char* (*)();
+  using RegisterFn = void (*)(Registries&);
+  const auto version = reinterpret_cast<VersionFn>(dlsym(handle, PEDILAB_PLUGIN_VERSION_SYMBOL));
+  const auto add = reinterpret_cast<RegisterFn>(dlsym(handle, PEDILAB_PLUGIN_REGISTER_SYMBOL));
+  if (!version || !add) {
+    dlclose(handle);
+    throw ConfigError(fmt::format("{}: plugin: not a pedilab plugin (no {} / {}: define it with PEDILAB_PLUGIN, "
+                                  "core/planning/plugin.hpp)",
+                                  file, PEDILAB_PLUGIN_VERSION_SYMBOL, PEDILAB_PLUGIN_REGISTER_SYMBOL));
+  }
+  const std::string built_against = version();
+  if (built_against != PEDILAB_VERSION_STRING) {
+    dlclose(handle);
+    throw ConfigError(fmt::format("{}: plugin: built against pedilab {}, this is pedilab {}: rebuild it", file,
+                                  built_against, PEDILAB_VERSION_STRING));
+  }
+  // Registered into a copy first: a plugin that fails half-way leaves the registries as they were.
+  Registries& live = registries();
+  Registries candidate = live;
+  const std::size_t before = candidate.planners.entries().size();
+  try {
+    add(candidate);
+  } catch (const std::exception& e) {
+    throw ConfigError(fmt::format("{}: plugin: its registration failed: {}", file, e.what()));
+  }
+  if (candidate.solvers.entries().size() != live.solvers.entries().size()) {
+    throw ConfigError(fmt::format("{}: plugin: registers interval solvers; a plugin registers planners only", file));
+  }
+  std::vector<std::string> added;
+  for (std::size_t i = before; i < candidate.planners.entries().size(); ++i) {
+    added.push_back(candidate.planners.entries()[i].name);
+  }
+  live = std::move(candidate);
+  plugin_files().push_back(canonical);  // never closed: the registries hold its factories
+  return added;
 }
 
 }  // namespace pedilab

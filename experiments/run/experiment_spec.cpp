@@ -10,6 +10,8 @@
 #include "core/config/option_reader.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/registry.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "experiments/run/study/optimiser_search.hpp"
 #include "experiments/run/study/sobol.hpp"
 
 namespace pedilab {
@@ -111,7 +113,15 @@ PlannerVariant read_variant(const YamlReader& r, const YAML::Node& node, const s
   return v;
 }
 
-std::vector<PlannerVariant> read_planners(const YamlReader& r, const YAML::Node& node, const Registries& registries) {
+// The registered planner a `planners` item names, if this build lacks it: the reason.
+const std::string* unbuilt_planner(const YAML::Node& item, const Registries& registries) {
+  const YAML::Node planner = item.IsMap() ? item["planner"] : item;
+  if (!planner || !planner.IsScalar()) return nullptr;
+  return registries.planners.unavailable_reason(planner.Scalar());
+}
+
+std::vector<PlannerVariant> read_planners(const YamlReader& r, const YAML::Node& node, const Registries& registries,
+                                          ExperimentSpec& spec) {
   std::vector<PlannerVariant> out;
   if (node.IsScalar() && node.Scalar() == "all") {
     for (const auto& name : registries.planners.names()) out.push_back({name, name, {}});
@@ -121,6 +131,13 @@ std::vector<PlannerVariant> read_planners(const YamlReader& r, const YAML::Node&
     r.fail(node, "planners", "must be 'all' or a non-empty list of planners and variants");
   }
   for (std::size_t i = 0; i < node.size(); ++i) {
+    if (const std::string* reason = unbuilt_planner(node[i], registries)) {
+      const YAML::Node name = node[i].IsMap() ? node[i]["name"] : node[i];
+      spec.unbuilt_variants.push_back(name && name.IsScalar() ? name.Scalar() : "");
+      spec.skipped.push_back(fmt::format("{}: {}: '{}' skipped: {}", r.file(), index_path("planners", i),
+                                         spec.unbuilt_variants.back(), *reason));
+      continue;
+    }
     PlannerVariant v = read_variant(r, node[i], index_path("planners", i), registries);
     for (const PlannerVariant& earlier : out) {
       if (earlier.name == v.name) r.fail(node[i], index_path("planners", i), fmt::format("'{}' is named twice", v.name));
@@ -204,12 +221,23 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     ss << in.rdbuf();
     spec.text = ss.str();
   }
-  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "dt", "robot", "threads",
+  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "dt", "robot", "threads", "plugins",
                           "variations", "figures", "study", "robustness"});
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
 
-  spec.planners = read_planners(r, r.required(root, "", "planners"), registries);
+  if (auto plugins = r.optional(root, "", "plugins")) {
+    const auto files = r.strings(*plugins, "plugins");
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      spec.plugins.push_back(path.parent_path() / files[i]);
+      if (!std::filesystem::exists(spec.plugins.back())) {
+        r.fail((*plugins)[i], index_path("plugins", i), fmt::format("no such file {}", spec.plugins.back().string()));
+      }
+      load_plugin(spec.plugins.back());  // into default_registries(), before the planners are read
+    }
+  }
+  spec.planners = read_planners(r, r.required(root, "", "planners"), registries, spec);
+  if (spec.planners.empty()) r.fail(root["planners"], "planners", "none of the planners is in this build");
 
   const YAML::Node scenarios = r.required(root, "", "scenarios");
   const auto scenario_paths = r.strings(scenarios, "scenarios");
@@ -266,6 +294,11 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
       if (std::find(interval_keys.begin(), interval_keys.end(), key) != interval_keys.end()) {
         spec.variations.push_back(read_variation(r, item.second, key, p));
       } else if (key.find('.') != std::string::npos) {
+        const std::string variant = key.substr(0, key.find('.'));
+        if (std::count(spec.unbuilt_variants.begin(), spec.unbuilt_variants.end(), variant)) {
+          spec.skipped.push_back(fmt::format("{}: {}: skipped with its planner '{}'", r.file(), p, variant));
+          continue;
+        }
         spec.variations.push_back(read_option_variation(r, item.second, key, p, spec, registries));
       } else {
         r.fail(item.first, p,
@@ -287,6 +320,11 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
       }
       FigureCase c;
       c.planner = r.string(r.required(item.second, p, "planner"), child_path(p, "planner"));
+      const std::string* unbuilt = registries.planners.unavailable_reason(c.planner);
+      if (unbuilt || std::count(spec.unbuilt_variants.begin(), spec.unbuilt_variants.end(), c.planner)) {
+        spec.skipped.push_back(fmt::format("{}: {}: skipped with its planner '{}'", r.file(), p, c.planner));
+        continue;
+      }
       require_planner(r, item.second, child_path(p, "planner"), c.planner, registries, spec);
       const YAML::Node scenario = r.required(item.second, p, "scenario");
       c.scenario = r.string(scenario, child_path(p, "scenario"));
@@ -467,6 +505,11 @@ StudySpec read_study(const YamlReader& r, const YAML::Node& node, ExperimentSpec
     }
   }
   if (!known) r.fail(method, "study.method", "must be grid, random, lhs, sobol, bobyqa, sbplx, crs2, isres, direct-l, esch or mlsl");
+  if (!is_sampler(s.method) && !optimisers_available()) {
+    r.fail(method, "study.method",
+           fmt::format("'{}' is an NLopt optimiser, and this build has none (PEDILAB_WITH_NLOPT=OFF): use grid, random, "
+                       "lhs or sobol", m));
+  }
   const auto count = r.optional(node, p, "count");
   const auto evaluations = r.optional(node, p, "evaluations");
   if (s.method == StudyMethod::Grid) {

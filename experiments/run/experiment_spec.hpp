@@ -88,6 +88,7 @@ struct ExperimentSpec {
   std::string text;  // the file itself, for the report and the resume check
   std::string name;
   std::string description;
+  std::vector<std::filesystem::path> plugins;  // loaded before the planners are looked up (load_experiment)
   std::vector<PlannerVariant> planners;
   std::vector<Scenario> scenarios;
   std::vector<std::filesystem::path> scenario_files;
@@ -101,6 +102,10 @@ struct ExperimentSpec {
   std::vector<PlannerVariant> extra_planners;
   std::optional<StudySpec> study;
   std::optional<RobustnessSpec> robustness;
+  // What was left out because this build lacks a planner's backend (PEDILAB_WITH_<X>=OFF): the
+  // variants' names, and one line each for the variants, variations and figures skipped.
+  std::vector<std::string> unbuilt_variants;
+  std::vector<std::string> skipped;
 
   const Scenario& scenario_named(const std::string& name) const;
   // A variant of `planners`, or else a registered planner with its defaults (figures and studies
@@ -109,6 +114,7 @@ struct ExperimentSpec {
 };
 
 // `stage_names` are the stages the runner knows (validated here so that a typo fails early).
+// `load_plugins` loads the file's `plugins:` into `registries` before its planners are read.
 ExperimentSpec load_experiment(const std::filesystem::path& path, const Registries& registries,
                                const std::vector<std::string>& stage_names);
 

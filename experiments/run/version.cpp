@@ -3,7 +3,6 @@
 #include <Eigen/Core>
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
-#include <nlopt.h>
 
 #include "experiments/run/build_info.hpp"
 
@@ -12,6 +11,9 @@ namespace pedilab {
 namespace {
 
 std::string or_unknown(const char* text) { return *text ? std::string(text) : std::string("unknown"); }
+
+// An optional dependency configured out of this build (PEDILAB_WITH_<X>=OFF) has no version.
+std::string or_not_built(const char* text) { return *text ? std::string(text) : std::string("not built"); }
 
 }  // namespace
 
@@ -30,18 +32,16 @@ std::string compiler_description() {
 }
 
 std::vector<std::pair<std::string, std::string>> dependency_versions() {
-  int major = 0, minor = 0, bugfix = 0;
-  nlopt_version(&major, &minor, &bugfix);
   return {
       {"Eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
       {"MuJoCo", or_unknown(mj_versionString())},
-      {"Ipopt", or_unknown(PEDILAB_IPOPT_VERSION)},
-      {"NLopt", fmt::format("{}.{}.{}", major, minor, bugfix)},
-      {"Ceres", or_unknown(PEDILAB_CERES_VERSION)},
+      {"Ipopt", or_not_built(PEDILAB_IPOPT_VERSION)},
+      {"NLopt", or_not_built(PEDILAB_NLOPT_VERSION)},
+      {"Ceres", or_not_built(PEDILAB_CERES_VERSION)},
       {"yaml-cpp", or_unknown(PEDILAB_YAML_CPP_VERSION)},
       {"fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)},
       {"nlohmann-json", or_unknown(PEDILAB_NLOHMANN_JSON_VERSION)},
-      {"MPI", or_unknown(PEDILAB_MPI_VERSION)},
+      {"MPI", or_not_built(PEDILAB_MPI_VERSION)},
   };
 }
 

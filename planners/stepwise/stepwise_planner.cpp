@@ -52,6 +52,7 @@ void register_stepwise_planners(Registries& registries) {
                                                            schema.build(options));
          }});
   }
+  for (const auto& [name, reason] : registries.solvers.unavailable()) registries.planners.add_unavailable(name, reason);
 }
 
 }  // namespace pedilab

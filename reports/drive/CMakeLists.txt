@@ -1,2 +1,2 @@
 # drive: the measured ZMP against the planned one (cf. Fig. 7) and the COM of a drive.
-target_sources(pedilab_reports PRIVATE drive_plots.cpp)
+target_sources(pedilab_robot_reports PRIVATE drive_plots.cpp)

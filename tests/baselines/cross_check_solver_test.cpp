@@ -16,6 +16,7 @@
 #include "tests/support/random_problems.hpp"
 #include "tests/support/reference_relaxed.hpp"
 #include "tests/support/registry_cases.hpp"
+#include "tests/support/skip_unless_built.hpp"
 
 namespace pedilab {
 namespace {
@@ -122,17 +123,28 @@ IntervalSolution solve_once(const char* name, const SolverSettings& settings, co
   return solve_with(*solver, *ws, p);
 }
 
-TEST(CrossCheckStatus, IterationLimitIsReportedNotPassedAsSolved) {
+TEST(CrossCheckStatus, NloptIterationLimitIsReportedNotPassedAsSolved) {
+  PEDILAB_SKIP_UNLESS_SOLVER_BUILT("nlopt");
   SolverSettings one;
   one.max_iterations = 1;
   const IntervalSolution nlopt = solve_once("nlopt", one, test::paper_example());
   EXPECT_EQ(nlopt.diagnostics.status, SolveStatus::IterationLimit) << nlopt.diagnostics.detail;
   EXPECT_STREQ(nlopt.diagnostics.detail, "MAXEVAL_REACHED");
+}
+
+TEST(CrossCheckStatus, IpoptIterationLimitIsReportedNotPassedAsSolved) {
+  PEDILAB_SKIP_UNLESS_SOLVER_BUILT("ipopt");
   SolverSettings none;
   none.max_iterations = 0;
   const IntervalSolution ipopt = solve_once("ipopt", none, test::paper_example());
   EXPECT_EQ(ipopt.diagnostics.status, SolveStatus::IterationLimit) << ipopt.diagnostics.detail;
   EXPECT_STREQ(ipopt.diagnostics.detail, "Maximum_Iterations_Exceeded");
+}
+
+TEST(CrossCheckStatus, CeresIterationLimitIsReportedNotPassedAsSolved) {
+  PEDILAB_SKIP_UNLESS_SOLVER_BUILT("ceres");
+  SolverSettings none;
+  none.max_iterations = 0;
   const IntervalSolution ceres = solve_once("ceres", none, test::paper_example());
   EXPECT_EQ(ceres.diagnostics.status, SolveStatus::IterationLimit) << ceres.diagnostics.detail;
   EXPECT_STREQ(ceres.diagnostics.detail, "NO_CONVERGENCE");
@@ -151,6 +163,7 @@ TEST(CrossCheckStatus, ALibrarySuccessAtAnInfeasiblePointIsInfeasible) {
 
 TEST(CrossCheckStatus, IpoptSolvesFromSeveralThreadsAtOnce) {
   // MUMPS is not thread-safe: the Ipopt lock must make concurrent workspaces safe and exact.
+  PEDILAB_SKIP_UNLESS_SOLVER_BUILT("ipopt");
   const auto solver = default_registries().solvers.create("ipopt", SolverSettings{});
   test::ProblemGenerator gen(31);
   std::vector<IntervalProblem> problems;

@@ -13,6 +13,7 @@
 #include "tests/baselines/spline_cases.hpp"
 #include "tests/support/lipm_integration.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tests/support/skip_unless_built.hpp"
 
 namespace pedilab {
 namespace {
@@ -135,6 +136,7 @@ TEST_P(SplinePlanner, AgreesWithIpoptOnTheirCommonProblem) {
   // distance from the exact optimum; its objective scaling matters: unscaled, Ipopt and NLopt
   // differed by 2e-6 m).
   if (GetParam() == "nlp-ipopt") GTEST_SKIP() << "the reference";
+  PEDILAB_SKIP_UNLESS_PLANNER_BUILT("nlp-ipopt");
   const std::vector<IntervalPlan> ipopt = test::plan_walk("nlp-ipopt", test::forward_walk());
   const auto planner = default_registries().planners.create(GetParam(), test::robot_planner_settings());
   auto ws = planner->make_workspace();
@@ -159,6 +161,7 @@ TEST(SplinePlanners, TheActiveSetAndTheAugmentedLagrangianFindTheSameOptimum) {
   // nlp-qp stops at the exact active-set optimum (rows to 1e-9 m), nls-ceres when its rows hold to
   // 1e-9 m with converged multipliers: the two meet far closer than either meets Ipopt (measured
   // 2e-13 m on the forward walk).
+  PEDILAB_SKIP_UNLESS_PLANNER_BUILT("nls-ceres");
   const std::vector<IntervalPlan> qp = test::plan_walk("nlp-qp", test::forward_walk());
   const auto ceres = default_registries().planners.create("nls-ceres", test::robot_planner_settings());
   auto ws = ceres->make_workspace();

@@ -1,4 +1,4 @@
-pedilab_test(lipm_tests
+pedilab_test(lipm_tests LAYER pedilab_planning
   axis_trajectory_test.cpp
   boundary_map_test.cpp
   polynomial_entry_test.cpp
