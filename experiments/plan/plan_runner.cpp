@@ -1,10 +1,8 @@
 #include "experiments/plan/plan_runner.hpp"
 
-#include <span>
-
 #include <fmt/format.h>
 
-#include "core/metrics/lock_wait.hpp"
+#include "core/planning/plan_sequence.hpp"
 
 namespace pedilab {
 
@@ -20,24 +18,10 @@ PlanRun run_plan(const std::string& planner_name, const Planner& planner, Planne
                  const Scenario& scenario) {
   PlanRun run;
   run.planner = planner_name;
-  run.plans.resize(scenario.steps.size());
-  run.plan_seconds.resize(scenario.steps.size());
-  const std::span<const StepCommand> commands(scenario.steps);
-  PlannerState state = scenario.initial;
-  for (std::size_t k = 0; k < commands.size(); ++k) {
-    const auto start = std::chrono::steady_clock::now();
-    const double waited_before = lock_wait_seconds();
-    try {
-      planner.plan({state, commands.subspan(k)}, workspace, run.plans[k]);
-    } catch (const InvalidCommand& e) {
-      throw InvalidCommand(fmt::format("steps[{}].{}", k, e.key()), e.what());
-    } catch (const NumericalError& e) {
-      throw NumericalError(fmt::format("{} at steps[{}]: {}", planner_name, k, e.what()));
-    }
-    // Without the time spent waiting for another thread's Ipopt solve (the MUMPS lock).
-    run.plan_seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
-                          (lock_wait_seconds() - waited_before);
-    state = run.plans[k].end_state();
+  try {
+    plan_sequence(planner, workspace, scenario.initial, scenario.steps, run.plans, &run.plan_seconds);
+  } catch (const NumericalError& e) {
+    throw NumericalError(fmt::format("{} {}", planner_name, e.what()));
   }
   return run;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Plans a scenario with a planner, interval by interval, timing each interval's plan() call.
+// A scenario planned by a named planner (plan_sequence, timed per interval): what the front ends,
+// stages and figures keep of a plan.
 
 #include <chrono>
 #include <string>
@@ -21,7 +22,7 @@ struct PlanRun {
   std::vector<int> unsolved() const;
 };
 
-// Throws InvalidCommand (with the step index in its message) or NumericalError.
+// Throws InvalidCommand (keyed steps[k].<key>) or NumericalError (naming the planner and the step).
 PlanRun run_plan(const std::string& planner_name, const Planner& planner, PlannerWorkspace& workspace,
                  const Scenario& scenario);
 
