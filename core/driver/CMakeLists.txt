@@ -6,6 +6,7 @@ target_sources(pedilab_core PRIVATE
   drive_settings.cpp
   fall_detector.cpp
   joint_references.cpp
+  joint_servo.cpp
   kinematic_com_estimator.cpp
   mujoco_robot.cpp
   mujoco_robot_perturbation.cpp

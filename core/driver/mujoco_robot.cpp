@@ -109,13 +109,29 @@ void MujocoRobot::servo() {
   references_.at(d_->time - perturbation_.latency, servo_position_, servo_velocity_);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);
-    const double q = d_->qpos[joints[j].qpos];
-    const double qd = d_->qvel[joints[j].dof];
-    const double tau = std::clamp(kp_(i) * (servo_position_(i) - q) + kd_(i) * (servo_velocity_(i) - qd),
-                                  tau_lower_(i), tau_upper_(i));
-    const int a = actuator_of_joint_[j];
-    d_->ctrl[a] = tau / m_->actuator_gear[6 * a];
-    torque_sum_(i) += tau;
+    const JointServo& s = servos_[j];
+    switch (s.kind) {
+      case ServoKind::TorqueMotor: {
+        const double q = d_->qpos[joints[j].qpos];
+        const double qd = d_->qvel[joints[j].dof];
+        const double tau = std::clamp(s.kp * (servo_position_(i) - q) + s.kd * (servo_velocity_(i) - qd), s.tau_lower,
+                                      s.tau_upper);
+        d_->ctrl[s.actuator] = tau / s.gear;
+        break;
+      }
+      case ServoKind::PositionServo:
+        // The actuator's length is gear q; MuJoCo clamps ctrl to its ctrlrange and the force to forcerange.
+        d_->ctrl[s.actuator] = s.gear * servo_position_(i);
+        break;
+    }
+  }
+}
+
+void MujocoRobot::accumulate_torques() {
+  // The actuator forces mj_step2 applied in the step just taken (both kinds: what MuJoCo applied).
+  for (std::size_t j = 0; j < servos_.size(); ++j) {
+    const JointServo& s = servos_[j];
+    torque_sum_(static_cast<Eigen::Index>(j)) += s.gear * d_->actuator_force[s.actuator];
   }
 }
 
@@ -183,6 +199,7 @@ void MujocoRobot::step() {
     servo();
     mj_step2(m_, d_);
     check_state();
+    accumulate_torques();
     accumulate_contacts();
     mj_step1(m_, d_);  // the new state's kinematics and contacts, for the next servo step and the measurement
     check_state();

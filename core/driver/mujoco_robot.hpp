@@ -4,9 +4,11 @@
 // per-trial perturbation) and its mjData: one instance per run and thread; the RobotModel it
 // starts from is shared read-only.
 //
-// Servos: per physics step, tau = kp (q_ref - q) + kd (qd_ref - qd) on each joint, saturated at
-// its motor's control range (the model's actuator limits), held for that step; within a control
-// period the position reference moves on with the velocity reference from the time it was given.
+// Servos (core/driver/joint_servo.hpp), per physics step on each joint: on a torque motor the
+// driver's tau = kp (q_ref - q) + kd (qd_ref - qd), saturated at the motor's limits; on a position
+// servo the reference as the control (ctrl = gear q_ref), the actuator's own loop doing the rest;
+// held for that step. Within a control period the position reference moves on with the velocity
+// reference from the time it was given.
 // With a latency L (a perturbation), the servos at time t track the references as they were at
 // t - L (ReferenceHistory: exact, not rounded to a period).
 // Contacts: the floor plane and both soles get the settings' friction and softness; every link
@@ -15,13 +17,14 @@
 // Measurements (simulation truth): the COM is the true multibody COM and its velocity
 // (mj_subtreeVel), the contact forces are MuJoCo's constraint forces of every floor contact,
 // averaged over the control period, and the ZMP is their centre of pressure on the floor plane;
-// the torques are the applied (saturated) ones, averaged over the control period.
+// the torques are the applied (saturated) actuator torques, averaged over the control period.
 
 #include <memory>
 #include <vector>
 
 #include <mujoco/mujoco.h>
 
+#include "core/driver/joint_servo.hpp"
 #include "core/driver/model_perturbation.hpp"
 #include "core/driver/mujoco_robot_settings.hpp"
 #include "core/driver/reference_history.hpp"
@@ -36,8 +39,10 @@ class MujocoRobot final : public RobotDriver {
  public:
   // With the robot's own settings (robot.yaml `driver:`, mujoco_robot_settings_for).
   explicit MujocoRobot(std::shared_ptr<const RobotModel> model);
-  // Throws ConfigError if the MJCF has no floor plane or a joint has no limited motor, and
-  // std::invalid_argument for bad settings (naming the setting).
+  // Throws ConfigError if the MJCF has no floor plane, a joint has no actuator the driver can run
+  // (joint_servo.hpp), a motor joint has no gains or a position-servo joint is given gains in the
+  // settings (ambiguous: the MJCF's are used, never overridden), and std::invalid_argument for bad
+  // settings (naming the setting).
   MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings);
   ~MujocoRobot() override;
   MujocoRobot(const MujocoRobot&) = delete;
@@ -63,13 +68,9 @@ class MujocoRobot final : public RobotDriver {
   const ModelPerturbation& perturbation() const { return perturbation_; }
 
   const MujocoRobotSettings& settings() const { return settings_; }
-  // The gains each joint's servo uses: the robot's after the stability reduction, times the
-  // perturbation's gain scale (model().joints() order).
-  const Eigen::VectorXd& stiffness() const { return kp_; }
-  const Eigen::VectorXd& damping() const { return kd_; }
-  // The saturation of each joint's torque [N m] (model().joints() order).
-  const Eigen::VectorXd& torque_lower() const { return tau_lower_; }
-  const Eigen::VectorXd& torque_upper() const { return tau_upper_; }
+  // Each joint's servo as it runs (model().joints() order): its kind, actuator, torque saturation
+  // and gains, the robot's after the stability reduction times the perturbation's gain scale.
+  const std::vector<JointServo>& servos() const { return servos_; }
   // The references the servos tracked in the last physics step (latency applied).
   const Eigen::VectorXd& servo_position_reference() const { return servo_position_; }
   const Eigen::VectorXd& servo_velocity_reference() const { return servo_velocity_; }
@@ -79,12 +80,13 @@ class MujocoRobot final : public RobotDriver {
  private:
   enum GeomRole : unsigned char { kFloorGeom, kLeftSoleGeom, kRightSoleGeom, kBodyGeom };
   void configure_contacts();    // timestep, floor, friction, contact softness, collision filter
-  void configure_servos();      // motors, torque limits, gains
+  void configure_servos();      // each joint's actuator, torque limits, gains
   void apply(const ModelPerturbation& p);  // onto the robot's own model (perturb's work)
   // Throws std::invalid_argument if a servo loop is unstable on the current model (resets mjData).
   void check_servo_stability(double gain_scale);
   void clear_period_sums();
   void servo();                 // writes ctrl from the references and the current state
+  void accumulate_torques();    // the joint torques applied during the step just taken
   void accumulate_contacts();   // the floor's wrench on the robot during the step just taken
   void check_state() const;     // throws SimulationDiverged
   void measure();               // fills measurement_ from the state (after mj_step1)
@@ -95,10 +97,9 @@ class MujocoRobot final : public RobotDriver {
   mjData* d_ = nullptr;
   double ground_height_ = 0.0;
   double contact_threshold_ = 0.0;
-  std::vector<int> actuator_of_joint_;  // model().joints() order -> actuator id
   std::vector<GeomRole> geom_role_;
-  Eigen::VectorXd robot_kp_, robot_kd_;  // the robot's gains after the stability reduction
-  Eigen::VectorXd kp_, kd_, tau_lower_, tau_upper_;
+  std::vector<JointServo> robot_servos_;  // as modelled, gains after the stability reduction
+  std::vector<JointServo> servos_;        // as running: robot_servos_ with the perturbation's gain scale
   ModelPerturbation perturbation_;
   ReferenceHistory references_;          // as commanded; the servos track them perturbation_.latency late
   Eigen::VectorXd servo_position_, servo_velocity_;

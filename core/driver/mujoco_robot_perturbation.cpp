@@ -86,8 +86,14 @@ void MujocoRobot::apply(const ModelPerturbation& p) {
       if (geom_role_[static_cast<std::size_t>(g)] != kBodyGeom) m_->geom_friction[3 * g] = *p.friction;
     }
   }
-  kp_ = p.servo_gain_scale * robot_kp_;
-  kd_ = p.servo_gain_scale * robot_kd_;
+  // Both kinds alike: a motor's PD gains, or a position servo's actuator gains (the copy above
+  // restored the model's).
+  servos_ = robot_servos_;  // same size: no allocation
+  for (JointServo& servo : servos_) {
+    servo.kp *= p.servo_gain_scale;
+    servo.kd *= p.servo_gain_scale;
+    write_actuator_gains(m_, servo);
+  }
 }
 
 void MujocoRobot::check_servo_stability(double gain_scale) {
@@ -98,14 +104,14 @@ void MujocoRobot::check_servo_stability(double gain_scale) {
   const double h = settings_.driver.timestep;
   const auto joints = model_->joints();
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    const auto i = static_cast<Eigen::Index>(j);
+    const JointServo& servo = servos_[j];
     const double inertia = d_->qM[m_->dof_Madr[joints[j].dof]];
-    const double load = (h * h * kp_(i) + 2.0 * h * kd_(i)) / inertia;
+    const double load = (h * h * servo.kp + 2.0 * h * servo.kd) / inertia;
     if (!(load < 4.0)) {
       throw std::invalid_argument(fmt::format(
-          "perturbation servo_gain_scale {}: joint '{}' (kp {:.4g}, kd {:.4g}, inertia {:.4g} kg m^2) would be unstable "
-          "at the {} s timestep: h^2 kp / I + 2 h kd / I = {:.3g} >= 4",
-          gain_scale, joints[j].name, kp_(i), kd_(i), inertia, h, load));
+          "perturbation servo_gain_scale {}: joint '{}' ({}, kp {:.4g}, kd {:.4g}, inertia {:.4g} kg m^2) would be "
+          "unstable at the {} s timestep: h^2 kp / I + 2 h kd / I = {:.3g} >= 4",
+          gain_scale, joints[j].name, to_string(servo.kind), servo.kp, servo.kd, inertia, h, load));
     }
   }
 }

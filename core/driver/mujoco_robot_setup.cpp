@@ -1,6 +1,6 @@
 // MujocoRobot's simulation model: its copy of the robot's MJCF with the driver's timestep, the
-// floor, sole friction and contact softness, the collision filter, and each joint's motor and
-// servo gains.
+// floor, sole friction and contact softness, the collision filter, and each joint's servo (its
+// actuator, torque limits and gains).
 #include "core/driver/mujoco_robot.hpp"
 
 #include <algorithm>
@@ -34,8 +34,10 @@ void check_mujoco_robot_settings(const MujocoRobotSettings& s) {
   };
   positive(d.timestep, "timestep");
   if (d.substeps < 1) throw std::invalid_argument(fmt::format("driver setting substeps: must be >= 1, got {}", d.substeps));
-  positive(d.servo.kp, "servo.kp");
-  non_negative(d.servo.kd, "servo.kd");
+  if (d.servo) {
+    positive(d.servo->kp, "servo.kp");
+    non_negative(d.servo->kd, "servo.kd");
+  }
   for (const auto& [joint, gains] : d.joint_servos) {
     non_negative(gains.kp, "joint_servos." + joint + ".kp");
     non_negative(gains.kd, "joint_servos." + joint + ".kd");
@@ -128,57 +130,60 @@ void MujocoRobot::configure_contacts() {
 
 void MujocoRobot::configure_servos() {
   const std::string mjcf = model_->settings().model.filename().string();
-  // One torque motor per joint; its control range is the joint's torque saturation.
+  const RobotDriverSettings& driver = settings_.driver;
+  const auto where = [&](const std::string& key) { return model_->settings().where(key); };
   const auto joints = model_->joints();
-  const auto n = static_cast<Eigen::Index>(joints.size());
-  actuator_of_joint_.assign(joints.size(), -1);
-  tau_lower_.resize(n);
-  tau_upper_.resize(n);
-  for (std::size_t j = 0; j < joints.size(); ++j) {
-    for (int a = 0; a < m_->nu; ++a) {
-      if (m_->actuator_trntype[a] != mjTRN_JOINT || m_->actuator_trnid[2 * a] != joints[j].id) continue;
-      if (actuator_of_joint_[j] >= 0) {
-        throw ConfigError(fmt::format("{}: joint '{}' has more than one actuator", mjcf, joints[j].name));
+  robot_servos_.clear();
+  bool any_motor = false;
+  for (const RobotJoint& joint : joints) {
+    JointServo servo = read_joint_servo(m_, joint, mjcf);
+    const char* actuator = mj_id2name(m_, mjOBJ_ACTUATOR, servo.actuator);
+    if (servo.kind == ServoKind::TorqueMotor) {
+      const ServoGains* gains = driver.gains_of(joint.name);
+      if (!gains) {
+        throw ConfigError(fmt::format("{}: missing: joint '{}' is driven by the torque motor '{}' of {}, whose servo gains "
+                                      "the driver needs (driver.servo or driver.joint_servos.{})",
+                                      where("driver.servo"), joint.name, actuator ? actuator : "?", mjcf, joint.name));
       }
-      actuator_of_joint_[j] = a;
+      servo.kp = gains->kp;
+      servo.kd = gains->kd;
+      any_motor = true;
+    } else if (driver.overrides(joint.name)) {
+      // Ambiguous: two servo loops, or a silent edit of the model's gains. The MJCF's are the robot's.
+      throw ConfigError(fmt::format("{}: joint '{}' is driven by the position servo '{}' of {} (kp {:.6g}, kv {:.6g}): the "
+                                    "driver adds no PD to it and does not override the model's gains; change them in the "
+                                    "MJCF and remove this entry",
+                                    where("driver.joint_servos." + joint.name), joint.name, actuator ? actuator : "?",
+                                    mjcf, m_->actuator_gainprm[mjNGAIN * servo.actuator],
+                                    -m_->actuator_biasprm[mjNBIAS * servo.actuator + 2]));
     }
-    const int a = actuator_of_joint_[j];
-    if (a < 0) throw ConfigError(fmt::format("{}: joint '{}' has no actuator", mjcf, joints[j].name));
-    const char* name = mj_id2name(m_, mjOBJ_ACTUATOR, a);
-    const double gear = m_->actuator_gear[6 * a];
-    if (m_->actuator_dyntype[a] != mjDYN_NONE || m_->actuator_gaintype[a] != mjGAIN_FIXED ||
-        m_->actuator_gainprm[mjNGAIN * a] != 1.0 || m_->actuator_biastype[a] != mjBIAS_NONE || !(gear > 0.0)) {
-      throw ConfigError(fmt::format("{}: actuator '{}' of joint '{}' is not a torque motor (gain 1, no bias, gear > 0)",
-                                    mjcf, name ? name : "?", joints[j].name));
-    }
-    if (!m_->actuator_ctrllimited[a]) {
-      throw ConfigError(fmt::format("{}: actuator '{}' has no ctrlrange: the joint torque must saturate", mjcf,
-                                    name ? name : "?"));
-    }
-    const auto i = static_cast<Eigen::Index>(j);
-    tau_lower_(i) = gear * m_->actuator_ctrlrange[2 * a];
-    tau_upper_(i) = gear * m_->actuator_ctrlrange[2 * a + 1];
+    robot_servos_.push_back(servo);
+  }
+  if (driver.servo && !any_motor) {
+    throw ConfigError(fmt::format("{}: every joint of {} has its own position servo: these gains would drive nothing; "
+                                  "remove driver.servo",
+                                  where("driver.servo"), mjcf));
   }
 
-  // Servo gains, reduced where the explicit loop would be unstable: h^2 kp / I + 2 h kd / I < 4.
+  // Gains reduced where the explicit loop would be unstable: h^2 kp / I + 2 h kd / I < 4. A position
+  // servo's actuator is as explicit as the driver's PD (MuJoCo evaluates its bias from the step's
+  // start state), so the same bound holds for both kinds.
   mjData* nominal = mj_makeData(m_);
   if (!nominal) throw std::bad_alloc();
   Eigen::Map<Eigen::VectorXd>(nominal->qpos, m_->nq) = model_->nominal_configuration();
   mj_fwdPosition(m_, nominal);
-  robot_kp_.resize(n);
-  robot_kd_.resize(n);
-  const double h = settings_.driver.timestep;
+  const double h = driver.timestep;
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    const ServoGains& gains = settings_.driver.gains_of(joints[j].name);
+    JointServo& servo = robot_servos_[j];
     const double inertia = nominal->qM[m_->dof_Madr[joints[j].dof]];
-    const double load = (h * h * gains.kp + 2.0 * h * gains.kd) / inertia;
+    const double load = (h * h * servo.kp + 2.0 * h * servo.kd) / inertia;
     const double scale = load > 0.0 ? std::min(1.0, 4.0 * settings_.stability_share / load) : 1.0;
-    robot_kp_(static_cast<Eigen::Index>(j)) = scale * gains.kp;
-    robot_kd_(static_cast<Eigen::Index>(j)) = scale * gains.kd;
+    servo.kp *= scale;
+    servo.kd *= scale;
   }
-  kp_ = robot_kp_;
-  kd_ = robot_kd_;
   mj_deleteData(nominal);
+  servos_ = robot_servos_;
+  for (const JointServo& servo : servos_) write_actuator_gains(m_, servo);
 }
 
 }  // namespace pedilab

@@ -1,6 +1,7 @@
 // robot.yaml -> RobotSettings through the project's YamlReader (refusals: file:line: key: reason).
 #include "core/robot/robot_settings.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -104,18 +105,21 @@ class SettingsParser {
     return f;
   }
 
-  // `path: {kp, kd}`; a key left out keeps its value in `gains` (the default, for a joint's override).
-  ServoGains servo_gains(const YAML::Node& node, const std::string& path, ServoGains gains, bool both_required) {
+  // `path: {kp, kd}`. With `inherited` (a joint's override of the default servo) a key left out
+  // keeps the default's value; without it both are required.
+  ServoGains servo_gains(const YAML::Node& node, const std::string& path, const std::optional<ServoGains>& inherited,
+                         bool kp_positive) {
     yaml_.expect_map(node, path, {"kp", "kd"});
     note(path, node);
+    ServoGains gains = inherited.value_or(ServoGains{});
     const auto read = [&](const char* key, double& value, bool positive) {
       const std::string where = child_path(path, key);
-      const auto v = both_required ? std::optional(yaml_.required(node, path, key)) : yaml_.optional(node, path, key);
+      const auto v = inherited ? yaml_.optional(node, path, key) : std::optional(yaml_.required(node, path, key));
       if (!v) return;
       value = positive ? yaml_.positive(*v, where) : yaml_.non_negative(*v, where);
       note(where, *v);
     };
-    read("kp", gains.kp, both_required);  // the default servo must be stiff; one joint may be limp
+    read("kp", gains.kp, kp_positive);  // the default servo must be stiff; one joint may be limp
     read("kd", gains.kd, false);
     return gains;
   }
@@ -132,7 +136,10 @@ class SettingsParser {
       note(child_path(path, key), v);
       return v;
     };
-    d.servo = servo_gains(yaml_.required(node, path, "servo"), child_path(path, "servo"), {}, true);
+    // Optional: a robot whose MJCF drives every joint with position servos needs no driver gains.
+    if (const auto servo = yaml_.optional(node, path, "servo")) {
+      d.servo = servo_gains(*servo, child_path(path, "servo"), std::nullopt, true);
+    }
     if (const auto joints = yaml_.optional(node, path, "joint_servos")) {
       const std::string joints_path = child_path(path, "joint_servos");
       if (!joints->IsMap()) yaml_.fail(*joints, joints_path, "must be a map of joint: {kp, kd}");
@@ -173,11 +180,15 @@ class SettingsParser {
 
 }  // namespace
 
-const ServoGains& RobotDriverSettings::gains_of(std::string_view joint) const {
+const ServoGains* RobotDriverSettings::gains_of(std::string_view joint) const {
   for (const auto& [name, gains] : joint_servos) {
-    if (name == joint) return gains;
+    if (name == joint) return &gains;
   }
-  return servo;
+  return servo ? &*servo : nullptr;
+}
+
+bool RobotDriverSettings::overrides(std::string_view joint) const {
+  return std::any_of(joint_servos.begin(), joint_servos.end(), [&](const auto& entry) { return entry.first == joint; });
 }
 
 std::string RobotSettings::where(const std::string& key) const {

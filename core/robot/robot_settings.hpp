@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -33,7 +34,9 @@ struct FootSettings {
   SoleRectangle sole;
 };
 
-// Joint servo gains: tau = kp (q_ref - q) + kd (qd_ref - qd).
+// The driver's servo gains for a joint driven by a torque motor: tau = kp (q_ref - q) + kd (qd_ref -
+// qd). A joint with a position servo in the MJCF runs on the actuator's own gains, and robot.yaml
+// may not give it any (core/driver/joint_servo.hpp).
 struct ServoGains {
   double kp = 0.0;  // [N m/rad]
   double kd = 0.0;  // [N m s/rad]
@@ -43,7 +46,7 @@ struct ServoGains {
 // simulation, the soles' contact with the floor and the physics step. The zero defaults are not
 // values: a driver refuses them (the robot's file gives them).
 struct RobotDriverSettings {
-  ServoGains servo;                                              // every joint's, unless overridden
+  std::optional<ServoGains> servo;                               // every motor joint's, unless overridden
   std::vector<std::pair<std::string, ServoGains>> joint_servos;  // joint name -> its own gains
   double friction = 0.0;               // sliding friction of the soles on the floor
   double torsional_friction = 0.0;     // [m] resists a sole spinning about its normal (0: none)
@@ -51,8 +54,10 @@ struct RobotDriverSettings {
   double timestep = 0.0005;            // physics step [s]; the servos run at this rate
   int substeps = 2;                    // physics steps per control period
 
-  // The gains of `joint`: its override, else the default.
-  const ServoGains& gains_of(std::string_view joint) const;
+  // The gains of `joint`: its override, else the default; nullptr if neither is given.
+  const ServoGains* gains_of(std::string_view joint) const;
+  // Whether robot.yaml names `joint` in joint_servos.
+  bool overrides(std::string_view joint) const;
 };
 
 struct RobotSettings {

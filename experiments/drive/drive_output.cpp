@@ -160,15 +160,19 @@ nlohmann::json driver_settings_json(const MujocoRobot& robot) {
   nlohmann::json gains = nlohmann::json::object();
   const auto joints = robot.model().joints();
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    const auto i = static_cast<Eigen::Index>(j);
-    gains[joints[j].name] = {{"kp", robot.stiffness()(i)}, {"kd", robot.damping()(i)},
-                             {"torque_limit", {robot.torque_lower()(i), robot.torque_upper()(i)}}};
+    const JointServo& servo = robot.servos()[j];
+    gains[joints[j].name] = {{"kind", to_string(servo.kind)}, {"kp", servo.kp}, {"kd", servo.kd},
+                             {"torque_limit", {servo.tau_lower, servo.tau_upper}}};
   }
+  // The robot.yaml default for its torque-motor joints (null: every joint has a position servo).
+  const auto default_gain = [&](double ServoGains::*gain) {
+    return s.driver.servo ? nlohmann::json((*s.driver.servo).*gain) : nlohmann::json(nullptr);
+  };
   return {{"timestep", s.driver.timestep},
           {"substeps", s.driver.substeps},
           {"control_period", robot.control_period()},
-          {"stiffness", s.driver.servo.kp},
-          {"damping", s.driver.servo.kd},
+          {"stiffness", default_gain(&ServoGains::kp)},
+          {"damping", default_gain(&ServoGains::kd)},
           {"stability_share", s.stability_share},
           {"friction", s.driver.friction},
           {"torsional_friction", s.driver.torsional_friction},

@@ -74,8 +74,8 @@ TEST_P(PlannerDrive, AShortDriveRunsToItsEndAndReportsHowItEnded) {
     }
     const auto tau = r.torques.col(static_cast<Eigen::Index>(k));
     ASSERT_TRUE(tau.head(n).allFinite());
-    ASSERT_TRUE((tau.head(n).array() <= sim.robot.torque_upper().array() + 1e-12).all());
-    ASSERT_TRUE((tau.head(n).array() >= sim.robot.torque_lower().array() - 1e-12).all());
+    ASSERT_TRUE((tau.head(n).array() <= test::servo_field(sim.robot, &JointServo::tau_upper).array() + 1e-12).all());
+    ASSERT_TRUE((tau.head(n).array() >= test::servo_field(sim.robot, &JointServo::tau_lower).array() - 1e-12).all());
   }
   const DriveMetrics m = measure_drive(*model, r, sim.robot.contact_threshold());
   for (double v : {m.zmp_error_max, m.zmp_error_rms, m.com_error_max, m.com_error_rms, m.foot_slip_max,

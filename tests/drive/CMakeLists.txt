@@ -10,6 +10,8 @@ pedilab_test(drive_tests
   drive_cli_test.cpp
   drive_metrics_test.cpp
   drive_test.cpp
+  joint_servo_test.cpp
+  mujoco_humanoid_test.cpp
   model_perturbation_test.cpp
   mujoco_robot_test.cpp
   push_test.cpp

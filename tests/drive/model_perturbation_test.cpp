@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "core/driver/mujoco_robot.hpp"
+#include "tests/support/joint_servos.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 
 namespace pedilab {
@@ -112,8 +113,9 @@ TEST(ModelPerturbation, TheGainScaleReachesTheServosAndAStandingJointSagsLessByI
   ModelPerturbation p;
   p.servo_gain_scale = 1.2;
   stiffer.perturb(p);
-  EXPECT_TRUE(stiffer.stiffness().isApprox(1.2 * nominal.stiffness(), 1e-15));
-  EXPECT_TRUE(stiffer.damping().isApprox(1.2 * nominal.damping(), 1e-15));
+  for (double JointServo::*gain : {&JointServo::kp, &JointServo::kd}) {
+    EXPECT_TRUE(test::servo_field(stiffer, gain).isApprox(1.2 * test::servo_field(nominal, gain), 1e-15));
+  }
   // Standing, a knee carries the same gravity torque: its servo error shrinks by the gain.
   const int knee = model->joint_index("left_knee_flexion");
   const auto sag = [&](MujocoRobot& robot) {
@@ -177,7 +179,7 @@ TEST(ModelPerturbation, ADefaultPerturbationRestoresTheRobotAsModelledBitForBit)
   const mjModel* b = restored.mj_model();
   ASSERT_EQ(a->nbuffer, b->nbuffer);
   EXPECT_EQ(std::memcmp(a->buffer, b->buffer, static_cast<std::size_t>(a->nbuffer)), 0) << "the whole model";
-  EXPECT_EQ(fresh.stiffness(), restored.stiffness());
+  EXPECT_EQ(test::servo_field(fresh, &JointServo::kp), test::servo_field(restored, &JointServo::kp));
   EXPECT_EQ(restored.perturbation().latency, 0.0);
   const RobotMeasurement& x = stand(fresh, 0.3);
   const RobotMeasurement& y = stand(restored, 0.3);
@@ -188,7 +190,7 @@ TEST(ModelPerturbation, ADefaultPerturbationRestoresTheRobotAsModelledBitForBit)
 TEST(ModelPerturbation, BadPerturbationsAreRefusedNamingTheFieldAndLeaveTheRobotUnperturbed) {
   const auto model = test::shipped_robot();
   MujocoRobot robot(model);
-  const Eigen::VectorXd robot_kp = robot.stiffness();
+  const Eigen::VectorXd robot_kp = test::servo_field(robot, &JointServo::kp);
   const auto refused = [&](const ModelPerturbation& p) -> std::string {
     try {
       robot.perturb(p);
@@ -226,7 +228,7 @@ TEST(ModelPerturbation, BadPerturbationsAreRefusedNamingTheFieldAndLeaveTheRobot
   const std::string unstable = refused(p);
   EXPECT_EQ(unstable.rfind("perturbation servo_gain_scale 3: joint '", 0), 0u) << unstable;
   EXPECT_NE(unstable.find("would be unstable at the 0.0005 s timestep"), std::string::npos) << unstable;
-  EXPECT_EQ(robot.stiffness(), robot_kp);
+  EXPECT_EQ(test::servo_field(robot, &JointServo::kp), robot_kp);
   EXPECT_EQ(robot.perturbation().servo_gain_scale, 1.0);
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/driver/fall_detector.hpp"
 #include "core/driver/mujoco_robot.hpp"
+#include "tests/support/joint_servos.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 #include "tests/support/cli_runner.hpp"
 
@@ -118,23 +119,25 @@ TEST(MujocoRobot, SaturatesJointTorquesAtTheActuatorLimits) {
     robot.step();
     const Eigen::VectorXd& tau = robot.measurement().joint_torques;
     for (Eigen::Index j = 0; j < tau.size(); ++j) {
-      ASSERT_GE(tau(j), robot.torque_lower()(j) - 1e-12) << model->joints()[j].name;
-      ASSERT_LE(tau(j), robot.torque_upper()(j) + 1e-12) << model->joints()[j].name;
+      ASSERT_GE(tau(j), test::servo_field(robot, &JointServo::tau_lower)(j) - 1e-12) << model->joints()[j].name;
+      ASSERT_LE(tau(j), test::servo_field(robot, &JointServo::tau_upper)(j) + 1e-12) << model->joints()[j].name;
       peak = std::max(peak, std::abs(tau(j)));
     }
     if (k < 5) {
-      EXPECT_DOUBLE_EQ(tau(knee), robot.torque_upper()(knee)) << "saturated at the motor's ctrlrange";
-      EXPECT_DOUBLE_EQ(tau(ankle), robot.torque_lower()(ankle));
+      EXPECT_DOUBLE_EQ(tau(knee), robot.servos()[static_cast<std::size_t>(knee)].tau_upper) << "saturated at the ctrlrange";
+      EXPECT_DOUBLE_EQ(tau(ankle), robot.servos()[static_cast<std::size_t>(ankle)].tau_lower);
     }
   }
-  EXPECT_DOUBLE_EQ(robot.torque_upper()(knee), model->joints()[static_cast<std::size_t>(knee)].rated_torque)
+  EXPECT_DOUBLE_EQ(robot.servos()[static_cast<std::size_t>(knee)].tau_upper,
+                   model->joints()[static_cast<std::size_t>(knee)].rated_torque)
       << "the MJCF's ctrlrange is the rating of robot.yaml";
   // The simulation applied exactly the saturated torque.
   const mjModel* m = robot.mj_model();
   for (int a = 0; a < m->nu; ++a) {
-    EXPECT_LE(std::abs(robot.mj_data()->actuator_force[a]), robot.torque_upper().maxCoeff() + 1e-12);
+    EXPECT_LE(std::abs(robot.mj_data()->actuator_force[a]),
+              test::servo_field(robot, &JointServo::tau_upper).maxCoeff() + 1e-12);
   }
-  EXPECT_DOUBLE_EQ(peak, robot.torque_upper().maxCoeff());
+  EXPECT_DOUBLE_EQ(peak, test::servo_field(robot, &JointServo::tau_upper).maxCoeff());
 }
 
 TEST(MujocoRobot, ADivergingSimulationStopsWithAnError) {
@@ -189,8 +192,8 @@ TEST(MujocoRobot, RefusesBadReferencesAndSettings) {
   s = robot_settings;
   s.max_latency = -0.1;
   EXPECT_EQ(refused(s), "driver setting max_latency: must be >= 0, got -0.1");
-  // Settings not from a robot have no servo gains: nothing robot-specific is a default.
-  EXPECT_EQ(refused(MujocoRobotSettings{}), "driver setting servo.kp: must be a positive number, got 0");
+  // Settings not from a robot have no friction (nor servo gains): nothing robot-specific is a default.
+  EXPECT_EQ(refused(MujocoRobotSettings{}), "driver setting friction: must be a positive number, got 0");
 }
 
 TEST(MujocoRobot, ReducesServoGainsOnlyWhereTheExplicitLoopWouldBeUnstable) {
@@ -206,12 +209,12 @@ TEST(MujocoRobot, ReducesServoGainsOnlyWhereTheExplicitLoopWouldBeUnstable) {
   const double h = settings.driver.timestep;
   int reduced = 0;
   for (std::size_t j = 0; j < model->joints().size(); ++j) {
-    const auto i = static_cast<Eigen::Index>(j);
+    const JointServo& servo = robot.servos()[j];
     const double inertia = d->qM[m->dof_Madr[model->joints()[j].dof]];
-    const double load = (h * h * robot.stiffness()(i) + 2.0 * h * robot.damping()(i)) / inertia;
+    const double load = (h * h * servo.kp + 2.0 * h * servo.kd) / inertia;
     EXPECT_LE(load, 4.0 * settings.stability_share + 1e-9) << model->joints()[j].name;
-    EXPECT_DOUBLE_EQ(robot.stiffness()(i) / settings.driver.servo.kp, robot.damping()(i) / settings.driver.servo.kd);
-    if (robot.stiffness()(i) < settings.driver.servo.kp) {
+    EXPECT_DOUBLE_EQ(servo.kp / settings.driver.servo->kp, servo.kd / settings.driver.servo->kd);
+    if (servo.kp < settings.driver.servo->kp) {
       ++reduced;
       EXPECT_NEAR(load, 4.0 * settings.stability_share, 1e-9) << "reduced no more than needed";
     }

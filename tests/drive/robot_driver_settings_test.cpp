@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/driver/simulated_drive.hpp"
+#include "tests/support/joint_servos.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/robot_settings.hpp"
 
@@ -59,8 +60,8 @@ class RobotDriverSettingsFile : public ::testing::Test {
 
 TEST_F(RobotDriverSettingsFile, TheShippedRobotCarriesUtMu2sDriverValues) {
   const RobotDriverSettings& d = test::shipped_robot()->settings().driver;
-  EXPECT_EQ(d.servo.kp, 3000.0);
-  EXPECT_EQ(d.servo.kd, 2.0);
+  EXPECT_EQ(d.servo->kp, 3000.0);
+  EXPECT_EQ(d.servo->kd, 2.0);
   EXPECT_TRUE(d.joint_servos.empty());
   EXPECT_EQ(d.friction, 0.9);
   EXPECT_EQ(d.torsional_friction, 0.005);
@@ -73,13 +74,13 @@ TEST_F(RobotDriverSettingsFile, TheSimulatedRobotRunsWithTheRobotsSettingsByDefa
   const auto model = test::shipped_robot();
   SimulatedDrive sim(model);
   const RobotDriverSettings& used = sim.robot.settings().driver;
-  EXPECT_EQ(used.servo.kp, 3000.0);
+  EXPECT_EQ(used.servo->kp, 3000.0);
   EXPECT_EQ(used.friction, 0.9);
   EXPECT_DOUBLE_EQ(sim.robot.control_period(), 1e-3);
   EXPECT_EQ(sim.robot.mj_model()->opt.timestep, 0.0005);
   const int knee = model->joint_index("left_knee_flexion");
-  EXPECT_EQ(sim.robot.stiffness()(knee), 3000.0) << "a knee keeps the robot's gains (no stability reduction)";
-  EXPECT_EQ(sim.robot.damping()(knee), 2.0);
+  EXPECT_EQ(test::servo_field(sim.robot, &JointServo::kp)(knee), 3000.0) << "a knee keeps the robot's gains (no stability reduction)";
+  EXPECT_EQ(test::servo_field(sim.robot, &JointServo::kd)(knee), 2.0);
   const mjModel* m = sim.robot.mj_model();
   const int left_sole_geom = m->body_geomadr[model->foot_body(StepFoot::Left)];
   EXPECT_EQ(m->geom_friction[3 * left_sole_geom], 0.9);
@@ -93,14 +94,14 @@ TEST_F(RobotDriverSettingsFile, AJointsOwnGainsReachItsServo) {
   const auto model = RobotModel::load(write(text));
   const RobotDriverSettings& d = model->settings().driver;
   ASSERT_EQ(d.joint_servos.size(), 2u);
-  EXPECT_EQ(d.gains_of("left_knee_flexion").kp, 1500.0);
-  EXPECT_EQ(d.gains_of("left_knee_flexion").kd, 2.0) << "kd left out: the default's";
-  EXPECT_EQ(d.gains_of("left_hip_flexion").kp, 3000.0);
+  EXPECT_EQ(d.gains_of("left_knee_flexion")->kp, 1500.0);
+  EXPECT_EQ(d.gains_of("left_knee_flexion")->kd, 2.0) << "kd left out: the default's";
+  EXPECT_EQ(d.gains_of("left_hip_flexion")->kp, 3000.0);
   MujocoRobot robot(model);
-  EXPECT_EQ(robot.stiffness()(model->joint_index("left_knee_flexion")), 1500.0);
-  EXPECT_EQ(robot.stiffness()(model->joint_index("right_knee_flexion")), 1200.0);
-  EXPECT_EQ(robot.damping()(model->joint_index("right_knee_flexion")), 1.5);
-  EXPECT_EQ(robot.stiffness()(model->joint_index("right_hip_flexion")), 3000.0);
+  EXPECT_EQ(test::servo_field(robot, &JointServo::kp)(model->joint_index("left_knee_flexion")), 1500.0);
+  EXPECT_EQ(test::servo_field(robot, &JointServo::kp)(model->joint_index("right_knee_flexion")), 1200.0);
+  EXPECT_EQ(test::servo_field(robot, &JointServo::kd)(model->joint_index("right_knee_flexion")), 1.5);
+  EXPECT_EQ(test::servo_field(robot, &JointServo::kp)(model->joint_index("right_hip_flexion")), 3000.0);
 }
 
 TEST_F(RobotDriverSettingsFile, RefusalsNameFileLineKeyAndValue) {

@@ -60,7 +60,9 @@ TEST(ShippedExperiments, EveryExperimentFileLoads) {
   const auto root = std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments";
   int loaded = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
-    if (e.path().extension() != ".yaml" || e.path().parent_path().filename() == "scenarios") continue;
+    // Scenario files (experiments/scenarios and its per-robot folders) are not experiments.
+    const auto relative = std::filesystem::relative(e.path(), root);
+    if (e.path().extension() != ".yaml" || *relative.begin() == "scenarios") continue;
     SCOPED_TRACE(e.path().string());
     EXPECT_NO_THROW(load_experiment(e.path(), default_registries(), default_stages().names()));
     ++loaded;

@@ -1,0 +1,270 @@
+// The MJCF actuator kinds the driver runs (core/driver/joint_servo.hpp), on UT-mu2 and on a variant
+// of it generated here whose joints have position servos with the same gains as the driver's PD:
+// both have the same servos, both walk the forward walk, a position servo applies exactly
+// kp (q_ref - q) - kv qd within its ctrlrange and forcerange, a gain perturbation reaches its
+// actuator, and every other kind (and gains given twice) is refused naming file, actuator and joint.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "core/driver/drive_metrics.hpp"
+#include "core/driver/simulated_drive.hpp"
+#include "tests/drive/drive_fixtures.hpp"
+#include "tests/support/cli_runner.hpp"
+
+namespace pedilab {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kKnee = "left_knee_flexion";
+
+// A copy of UT-mu2 (robot.yaml and MJCF) in a temporary folder, with edits.
+class UtMu2Variant : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pedilab-actuators-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    mjcf_ = test::read_file(fs::path(PEDILAB_SOURCE_DIR) / "models/ut-mu2/ut-mu2.xml");
+    yaml_ = test::read_file(test::robot_yaml());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Every joint's torque motor as a position servo with the gains of robot.yaml's driver.servo
+  // (kp 3000, kd 2) and the motor's limit as its forcerange; driver.servo removed from robot.yaml.
+  void use_position_servos() {
+    static const std::regex motor(
+        R"re(<motor name="(\w+)" joint="(\w+)" gear="1" ctrllimited="true" ctrlrange="-4.8 4.8"/>)re");
+    const std::string before = mjcf_;
+    mjcf_ = std::regex_replace(mjcf_, motor,
+                               R"(<general name="$1" joint="$2" gaintype="fixed" biastype="affine" gainprm="3000" )"
+                               R"(biasprm="0 -3000 -2" ctrllimited="true" ctrlrange="-3 3" forcelimited="true" )"
+                               R"(forcerange="-4.8 4.8"/>)");
+    ASSERT_NE(mjcf_, before);
+    ASSERT_EQ(mjcf_.find("<motor"), std::string::npos);
+    replace_yaml("  servo: {kp: 3000, kd: 2}", "");
+  }
+  // The actuator of `joint` replaced by `element` (empty: removed).
+  void replace_actuator(const std::string& joint, const std::string& element) {
+    const std::regex line("<(motor|general) name=\"" + joint + "\"[^>]*/>");
+    ASSERT_TRUE(std::regex_search(mjcf_, line)) << joint;
+    mjcf_ = std::regex_replace(mjcf_, line, element);
+  }
+  void insert_before_actuators(const std::string& text) {
+    mjcf_.insert(mjcf_.find("  <actuator>"), text);
+  }
+  void replace_yaml(const std::string& from, const std::string& to) {
+    const auto at = yaml_.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml_.replace(at, from.size(), to);
+  }
+  std::shared_ptr<const RobotModel> load() const {
+    std::ofstream(dir_ / "ut-mu2.xml") << mjcf_;
+    std::ofstream(dir_ / "robot.yaml") << yaml_;
+    return RobotModel::load(dir_ / "robot.yaml");
+  }
+  // The driver's ConfigError on the variant ("(accepted)" if none).
+  std::string refusal() const {
+    const auto model = load();
+    try {
+      MujocoRobot robot(model);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  }
+
+  fs::path dir_;
+  std::string mjcf_, yaml_;
+};
+
+void expect_walks(const std::shared_ptr<const RobotModel>& model, const std::string& what) {
+  const test::PlannedScenario walk = test::planned("walk-forward");
+  SimulatedDrive sim(model);
+  const DriveResult& r = sim.drive.playback(walk.run.plans, DriveSettings{});
+  const DriveMetrics m = measure_drive(*model, r, sim.robot.contact_threshold());
+  std::cout << fmt::format("{}: {} at {:.3f} s; ZMP error RMS {:.1f} mm; COM error max {:.2f} mm; peak torque {:.0f} %\n",
+                           what, to_string(r.end), r.end_time, 1e3 * m.zmp_error_rms, 1e3 * m.com_error_max,
+                           100 * m.torque_ratio_max);
+  ASSERT_EQ(r.end, DriveEnd::Completed) << what << ": " << (r.fall ? r.fall->detail : r.failure);
+  EXPECT_FALSE(r.fell());
+  // Reached (both kinds, the same loop): COM error max 5.3 mm as in drive_test.
+  EXPECT_LT(m.com_error_max, 0.008) << what;
+  EXPECT_LE(m.torque_ratio_max, 1.0 + 1e-12) << what;
+}
+
+TEST_F(UtMu2Variant, PositionServosWithTheDriversGainsGiveTheSameJointServos) {
+  const auto motors = test::shipped_robot();
+  use_position_servos();
+  const auto servos = load();
+  const MujocoRobot a(motors), b(servos);
+  ASSERT_EQ(a.servos().size(), b.servos().size());
+  for (std::size_t j = 0; j < a.servos().size(); ++j) {
+    const std::string& joint = motors->joints()[j].name;
+    EXPECT_EQ(a.servos()[j].kind, ServoKind::TorqueMotor) << joint;
+    EXPECT_EQ(b.servos()[j].kind, ServoKind::PositionServo) << joint;
+    // The stability reduction treats both alike (the explicit loop is the same).
+    EXPECT_DOUBLE_EQ(a.servos()[j].kp, b.servos()[j].kp) << joint;
+    EXPECT_DOUBLE_EQ(a.servos()[j].kd, b.servos()[j].kd) << joint;
+    EXPECT_EQ(a.servos()[j].tau_lower, b.servos()[j].tau_lower) << joint;
+    EXPECT_EQ(a.servos()[j].tau_upper, b.servos()[j].tau_upper) << joint;
+  }
+}
+
+TEST_F(UtMu2Variant, MotorAndPositionServoModelsBothWalkTheForwardWalk) {
+  expect_walks(test::shipped_robot(), "walk-forward / bcr playback, torque motors");
+  use_position_servos();
+  expect_walks(load(), "walk-forward / bcr playback, position servos");
+}
+
+TEST_F(UtMu2Variant, APositionServoAppliesKpErrorMinusKvVelocityWithinItsRanges) {
+  use_position_servos();
+  // A shoulder whose reference MuJoCo clamps to ctrlrange, the rest as generated; geared 2 to check
+  // the actuator units (length = 2 q; kp, kv and forcerange scaled to keep the joint's the same).
+  replace_actuator("right_shoulder_flexion",
+                   R"(<general name="right_shoulder_flexion" joint="right_shoulder_flexion" gear="2" gaintype="fixed" )"
+                   R"(biastype="affine" gainprm="750" biasprm="0 -750 -0.5" ctrllimited="true" ctrlrange="-0.002 0.002" )"
+                   R"(forcelimited="true" forcerange="-2.4 2.4"/>)");
+  const auto model = load();
+  MujocoRobotSettings settings = mujoco_robot_settings_for(*model);
+  settings.driver.substeps = 1;  // one physics step per command: the torque of that one step
+  MujocoRobot robot(model, settings);
+  robot.reset(test::nominal_on_floor(model));
+  const auto n = static_cast<Eigen::Index>(model->joints().size());
+  for (int k = 0; k < 20; ++k) robot.step();  // settling: the joints move
+  const RobotMeasurement before = robot.measurement();
+  ASSERT_GT(before.joint_velocities.cwiseAbs().maxCoeff(), 1e-4) << "a velocity for kv to act on";
+  const int knee = model->joint_index(kKnee);
+  const int shoulder = model->joint_index("right_shoulder_flexion");
+  Eigen::VectorXd position = before.joint_positions;
+  position(knee) += 0.5;        // saturates at the forcerange
+  position(shoulder) = 0.3;     // clamped to ctrlrange / gear = 0.001 rad
+  position(model->joint_index("left_hip_flexion")) += 2e-4;  // within every range
+  // The velocity reference does not reach a position servo (its loop damps towards rest).
+  robot.command(position, Eigen::VectorXd::Constant(n, 1.0));
+  robot.step();
+  const RobotMeasurement& after = robot.measurement();
+  int saturated = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const JointServo& s = robot.servos()[static_cast<std::size_t>(j)];
+    const std::string& joint = model->joints()[static_cast<std::size_t>(j)].name;
+    ASSERT_EQ(s.kind, ServoKind::PositionServo) << joint;
+    const int a = s.actuator;
+    const double reference = std::clamp(position(j), robot.mj_model()->actuator_ctrlrange[2 * a] / s.gear,
+                                        robot.mj_model()->actuator_ctrlrange[2 * a + 1] / s.gear);
+    const double unsaturated = s.kp * (reference - before.joint_positions(j)) - s.kd * before.joint_velocities(j);
+    const double expected = std::clamp(unsaturated, s.tau_lower, s.tau_upper);
+    EXPECT_NEAR(after.joint_torques(j), expected, 1e-9 * (1.0 + std::abs(expected))) << joint;
+    saturated += unsaturated != expected ? 1 : 0;
+  }
+  EXPECT_GE(saturated, 1) << "the knee saturated";
+  const JointServo& s = robot.servos()[static_cast<std::size_t>(shoulder)];
+  EXPECT_DOUBLE_EQ(s.gear, 2.0);
+  EXPECT_DOUBLE_EQ(s.kp, 3000.0) << "gear^2 x the actuator's kp";
+  EXPECT_DOUBLE_EQ(s.tau_upper, 4.8) << "gear x forcerange";
+  EXPECT_LT(std::abs(after.joint_torques(shoulder)), 4.0) << "clamped reference: not saturated";
+}
+
+TEST_F(UtMu2Variant, AGainPerturbationScalesAPositionServosActuatorAndIsUndone) {
+  use_position_servos();
+  const auto model = load();
+  MujocoRobot robot(model);
+  const int a = robot.servos()[static_cast<std::size_t>(model->joint_index(kKnee))].actuator;
+  const double kp = robot.mj_model()->actuator_gainprm[mjNGAIN * a];
+  const double kv = -robot.mj_model()->actuator_biasprm[mjNBIAS * a + 2];
+  ModelPerturbation p;
+  p.servo_gain_scale = 1.2;
+  robot.perturb(p);
+  EXPECT_DOUBLE_EQ(robot.mj_model()->actuator_gainprm[mjNGAIN * a], 1.2 * kp);
+  EXPECT_DOUBLE_EQ(robot.mj_model()->actuator_biasprm[mjNBIAS * a + 1], -1.2 * kp);
+  EXPECT_DOUBLE_EQ(robot.mj_model()->actuator_biasprm[mjNBIAS * a + 2], -1.2 * kv);
+  robot.perturb({});
+  EXPECT_EQ(robot.mj_model()->actuator_gainprm[mjNGAIN * a], kp);
+}
+
+TEST_F(UtMu2Variant, OtherActuatorKindsAreRefusedNamingFileActuatorAndJoint) {
+  const std::string accepted =
+      "not accepted (accepted: <motor> (gain 1, no bias: the driver's PD) or a position servo (<position>, or "
+      "<general> with gaintype fixed, biastype affine, biasprm [0, -kp, -kv]), without activation dynamics, on the "
+      "joint itself, gear > 0)";
+  // The knee's motor replaced by `element`, last (MuJoCo wants stateful actuators after the rest).
+  const auto refused_as = [&](const std::string& element) {
+    SetUp();
+    replace_actuator(kKnee, "");
+    mjcf_.insert(mjcf_.find("  </actuator>"), "    " + element + "\n");
+    return refusal();
+  };
+  EXPECT_EQ(refused_as(R"(<velocity name="v" joint="left_knee_flexion" kv="10" ctrllimited="true" ctrlrange="-1 1"/>)"),
+            "ut-mu2.xml: actuator 'v' of joint 'left_knee_flexion' is a velocity servo (<velocity>): " + accepted);
+  EXPECT_EQ(refused_as(R"(<cylinder name="c" joint="left_knee_flexion" ctrllimited="true" ctrlrange="0 1"/>)"),
+            "ut-mu2.xml: actuator 'c' of joint 'left_knee_flexion' is an actuator with activation dynamics (e.g. "
+            "<cylinder>, or a <position> with a timeconst): " + accepted);
+  EXPECT_EQ(refused_as(R"(<motor name="m" joint="left_knee_flexion" gear="-1" ctrllimited="true" ctrlrange="-1 1"/>)"),
+            "ut-mu2.xml: actuator 'm' of joint 'left_knee_flexion' is geared -1: " + accepted);
+  const std::string affine = refused_as(
+      R"(<general name="g" joint="left_knee_flexion" gaintype="fixed" biastype="affine" gainprm="100" biasprm="0.5 -100 -1" )"
+      R"(forcelimited="true" forcerange="-1 1"/>)");
+  EXPECT_EQ(affine.rfind("ut-mu2.xml: actuator 'g' of joint 'left_knee_flexion' is an actuator with gaintype 0", 0), 0u)
+      << affine;
+  // A position servo without a force limit: the torque must saturate.
+  EXPECT_EQ(refused_as(R"(<position name="p" joint="left_knee_flexion" kp="100"/>)"),
+            "ut-mu2.xml: position servo 'p' of joint 'left_knee_flexion' has no forcerange: the joint torque must "
+            "saturate (forcelimited=\"true\" forcerange=\"..\")");
+  // MuJoCo 2.2's <position> (no kv) with a forcerange is accepted, undamped by the actuator.
+  SetUp();
+  replace_actuator(kKnee, R"(<position name="p" joint="left_knee_flexion" kp="100" forcelimited="true" forcerange="-4 4"/>)");
+  {
+    const auto model = load();
+    const MujocoRobot robot(model);
+    const JointServo& s = robot.servos()[static_cast<std::size_t>(model->joint_index(kKnee))];
+    EXPECT_EQ(s.kind, ServoKind::PositionServo);
+    EXPECT_EQ(s.kp, 100.0);
+    EXPECT_EQ(s.kd, 0.0);
+    EXPECT_EQ(s.tau_upper, 4.0);
+  }
+  // A tendon transmission on a walking joint.
+  SetUp();
+  replace_actuator(kKnee, R"(<motor name="t" tendon="knee_tendon" ctrllimited="true" ctrlrange="-1 1"/>)");
+  insert_before_actuators(
+      "  <tendon><fixed name=\"knee_tendon\"><joint joint=\"left_knee_flexion\" coef=\"1\"/></fixed></tendon>\n");
+  EXPECT_EQ(refusal(), "ut-mu2.xml: actuator 't' of joint 'left_knee_flexion' acts through tendon 'knee_tendon': " +
+                           accepted);
+  // No actuator at all.
+  EXPECT_EQ(refused_as(""), "ut-mu2.xml: joint 'left_knee_flexion' has no actuator (" +
+                                accepted.substr(std::string("not accepted (").size()));
+}
+
+TEST_F(UtMu2Variant, GainsForAPositionServoInRobotYamlAreRefusedAsAmbiguous) {
+  use_position_servos();
+  replace_yaml("  # joint_servos:", "  joint_servos:\n    left_knee_flexion: {kp: 100, kd: 1}\n  #");
+  const std::string twice = refusal();
+  EXPECT_NE(twice.find("robot.yaml:"), std::string::npos) << twice;
+  EXPECT_NE(twice.find(": driver.joint_servos.left_knee_flexion: joint 'left_knee_flexion' is driven by the position "
+                       "servo 'left_knee_flexion' of ut-mu2.xml (kp 3000, kv 2): the driver adds no PD to it and does "
+                       "not override the model's gains; change them in the MJCF and remove this entry"),
+            std::string::npos)
+      << twice;
+  // The default servo gains with no motor to drive: a setting that does nothing.
+  SetUp();
+  use_position_servos();
+  replace_yaml("driver:\n", "driver:\n  servo: {kp: 3000, kd: 2}\n");
+  const std::string unused = refusal();
+  EXPECT_NE(unused.find(": driver.servo: every joint of ut-mu2.xml has its own position servo: these gains would "
+                        "drive nothing; remove driver.servo"),
+            std::string::npos)
+      << unused;
+  // A motor with no gains at all.
+  SetUp();
+  replace_yaml("  servo: {kp: 3000, kd: 2}", "");
+  const std::string missing = refusal();
+  EXPECT_NE(missing.find(": driver.servo: missing: joint '"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("' is driven by the torque motor '"), std::string::npos) << missing;
+}
+
+}  // namespace
+}  // namespace pedilab

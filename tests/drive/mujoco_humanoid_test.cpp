@@ -1,0 +1,96 @@
+// The second robot, MuJoCo's humanoid (models/mujoco-humanoid: 40.8 kg, position servos in its
+// MJCF, no driver gains), on its own scenario (experiments/scenarios/mujoco-humanoid): bcr plans it,
+// the whole-body check runs (IK converges on every sample, the inverse-dynamics ZMP inside the
+// support nearly all the time), and the online drive walks it without falling.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "core/driver/drive_metrics.hpp"
+#include "core/driver/simulated_drive.hpp"
+#include "core/robot/planner_settings.hpp"
+#include "core/wholebody/whole_body_pipeline.hpp"
+#include "experiments/plan/plan_runner.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace pedilab {
+namespace {
+
+std::shared_ptr<const RobotModel> humanoid() {
+  static const auto model = RobotModel::load(std::string(PEDILAB_SOURCE_DIR) + "/models/mujoco-humanoid/robot.yaml");
+  return model;
+}
+
+Scenario humanoid_walk() { return load_scenario(test::scenario_folder() / "mujoco-humanoid" / "walk-forward.yaml"); }
+
+struct Planned {
+  std::unique_ptr<const Planner> planner;
+  std::unique_ptr<PlannerWorkspace> workspace;
+  PlanRun run;
+};
+
+Planned planned() {
+  Planned p;
+  p.planner = default_registries().planners.create("bcr", planner_settings_for(*humanoid()));
+  p.workspace = p.planner->make_workspace();
+  p.run = run_plan("bcr", *p.planner, *p.workspace, humanoid_walk());
+  return p;
+}
+
+TEST(MujocoHumanoid, LoadsWithPositionServosOnEveryJoint) {
+  const auto model = humanoid();
+  EXPECT_NEAR(model->total_mass(), 40.844, 1e-3) << "the original's masses (the feet's inertials as given)";
+  EXPECT_EQ(model->joints().size(), 21u);
+  const MujocoRobot robot(model);
+  for (std::size_t j = 0; j < robot.servos().size(); ++j) {
+    EXPECT_EQ(robot.servos()[j].kind, ServoKind::PositionServo) << model->joints()[j].name;
+  }
+  const JointServo& hip = robot.servos()[static_cast<std::size_t>(model->joint_index("left_hip_y"))];
+  EXPECT_EQ(hip.tau_upper, 120.0) << "the original motor's gear x ctrlrange";
+  EXPECT_EQ(hip.kp, 12000.0) << "no stability reduction on a hip";
+}
+
+TEST(MujocoHumanoid, PlansAndPassesTheWholeBodyCheck) {
+  const Planned p = planned();
+  ASSERT_TRUE(p.run.unsolved().empty());
+  std::vector<WholeBodyTarget> targets;
+  sample_plan_targets(p.run.plans, kWholeBodySamplePeriod, targets);
+  const WholeBodyResult r = run_whole_body(humanoid(), targets);
+  const WholeBodyMetrics& m = r.metrics;
+  std::cout << fmt::format("humanoid walk-forward / bcr whole body: ZMP error RMS {:.1f} mm, outside the support {:.3f} "
+                           "of {:.2f} s, least margin {:.1f} mm, peak torque {:.0f} % ({})\n",
+                           1e3 * m.zmp_error_rms, m.zmp_violation_time, m.duration, 1e3 * m.zmp_margin_min,
+                           100 * m.torque_ratio_max, m.torque_ratio_max_joint);
+  ASSERT_TRUE(r.ik_ok()) << r.metrics.ik_failures.front().message;
+  EXPECT_FALSE(m.fz_negative());
+  // Reached: 0.037 s of 4.1 s outside (0.9 %), least margin -6.8 mm; ZMP error RMS 21.9 mm.
+  EXPECT_LT(m.zmp_violation_time, 0.05 * m.duration) << "inverse-dynamics ZMP outside the support [s]";
+  EXPECT_GT(m.zmp_margin_min, -0.02) << "[m]";
+  EXPECT_LT(m.zmp_error_rms, 0.03) << "[m]";
+  EXPECT_EQ(m.joints_over_rating, 0u);
+}
+
+TEST(MujocoHumanoid, WalksItsScenarioOnlineWithoutFalling) {
+  const auto model = humanoid();
+  Planned p = planned();
+  SimulatedDrive sim(model);
+  const Scenario scenario = humanoid_walk();
+  const DriveResult& r = sim.drive.online(*p.planner, *p.workspace, scenario.initial, scenario.steps, DriveSettings{});
+  const DriveMetrics m = measure_drive(*model, r, sim.robot.contact_threshold());
+  std::cout << fmt::format("humanoid walk-forward / bcr online: {} at {:.3f} s; ZMP error RMS {:.1f} mm; COM error max "
+                           "{:.1f} mm; slip max {:.1f} mm; peak torque {:.0f} % ({})\n",
+                           to_string(r.end), r.end_time, 1e3 * m.zmp_error_rms, 1e3 * m.com_error_max,
+                           1e3 * m.foot_slip_max, 100 * m.torque_ratio_max, m.torque_ratio_max_joint);
+  ASSERT_EQ(r.end, DriveEnd::Completed) << (r.fall ? r.fall->detail : r.failure);
+  EXPECT_FALSE(r.fell());
+  // Reached: COM error max 18.8 mm, foot slip max 9.6 mm.
+  EXPECT_LT(m.com_error_max, 0.03) << "[m]";
+  EXPECT_LT(m.foot_slip_max, 0.015) << "[m]";
+  EXPECT_LE(m.torque_ratio_max, 1.0 + 1e-12) << "the servos saturate at their forcerange";
+}
+
+}  // namespace
+}  // namespace pedilab
