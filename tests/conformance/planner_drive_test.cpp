@@ -16,6 +16,7 @@
 #include "core/robot/planner_settings.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "tests/support/joint_servos.hpp"
 #include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
 
