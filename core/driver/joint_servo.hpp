@@ -4,8 +4,10 @@
 // - a torque motor (<motor>: gain 1, no bias): the driver's PD, tau = kp (q_ref - q) + kd (qd_ref -
 //   qd) with the robot.yaml gains, saturated at gear x ctrlrange (and gear x forcerange if given);
 // - a position servo (<position>, or <general> with gaintype fixed, biastype affine and biasprm
-//   [0, -kp, -kv]): the robot's own loop; the driver sends ctrl = gear q_ref (MuJoCo clamps it to
-//   ctrlrange) and adds no PD: tau = gear^2 (kp (q_ref - q) - kv qd), saturated at gear x forcerange.
+//   [0, -kp, -kv]): the robot's own loop; the driver adds no PD and sends the velocity reference as
+//   the standard feed-forward through the servo's setpoint, ctrl = gear (q_ref + (kv/kp) qd_ref)
+//   (MuJoCo clamps it to ctrlrange): tau = gear^2 (kp (q_ref - q) + kv (qd_ref - qd)), the same PD as
+//   the motor path's, saturated at gear x forcerange.
 // Anything else (velocity servos, activation dynamics such as cylinders, muscles, tendon or site
 // transmissions) is refused naming the file, the actuator and the joint.
 
@@ -25,7 +27,8 @@ struct JointServo {
   int actuator = -1;  // MuJoCo actuator id
   double gear = 1.0;  // > 0
   // Joint-space gains [N m/rad], [N m s/rad]: the driver's PD on a motor; gear^2 times the
-  // actuator's kp and kv on a position servo (whose velocity reference is zero).
+  // actuator's kp and kv on a position servo (the velocity reference reaches it as kd/kp qd_ref in
+  // the setpoint).
   double kp = 0.0;
   double kd = 0.0;
   double tau_lower = 0.0;  // the joint torque's saturation [N m]

@@ -120,8 +120,11 @@ void MujocoRobot::servo() {
         break;
       }
       case ServoKind::PositionServo:
-        // The actuator's length is gear q; MuJoCo clamps ctrl to its ctrlrange and the force to forcerange.
-        d_->ctrl[s.actuator] = s.gear * servo_position_(i);
+        // Velocity feed-forward through the servo's own loop: its force is kp (ctrl - gear q) - kv gear qd
+        // (actuator units), so ctrl = gear (q_ref + (kv/kp) qd_ref) gives the joint
+        // kp (q_ref - q) + kd (qd_ref - qd) in joint-space gains, the motor path's PD exactly; the
+        // gains stay the model's. MuJoCo clamps ctrl to its ctrlrange and the force to forcerange.
+        d_->ctrl[s.actuator] = s.gear * (servo_position_(i) + s.kd / s.kp * servo_velocity_(i));
         break;
     }
   }

@@ -1,7 +1,8 @@
 // The MJCF actuator kinds the driver runs (core/driver/joint_servo.hpp), on UT-mu2 and on a variant
 // of it generated here whose joints have position servos with the same gains as the driver's PD:
-// both have the same servos, both walk the forward walk, a position servo applies exactly
-// kp (q_ref - q) - kv qd within its ctrlrange and forcerange, a gain perturbation reaches its
+// both have the same servos, both walk the forward walk, a position servo applies exactly the
+// motor path's kp (q_ref - q) + kv (qd_ref - qd) (velocity feed-forward in its setpoint) within its
+// ctrlrange and forcerange, a gain perturbation reaches its
 // actuator, and every other kind (and gains given twice) is refused naming file, actuator and joint.
 #include <gtest/gtest.h>
 
@@ -122,7 +123,7 @@ TEST_F(UtMu2Variant, MotorAndPositionServoModelsBothWalkTheForwardWalk) {
   expect_walks(load(), "walk-forward / bcr playback, position servos");
 }
 
-TEST_F(UtMu2Variant, APositionServoAppliesKpErrorMinusKvVelocityWithinItsRanges) {
+TEST_F(UtMu2Variant, APositionServoAppliesTheMotorsPdWithinItsRanges) {
   use_position_servos();
   // A shoulder whose reference MuJoCo clamps to ctrlrange, the rest as generated; geared 2 to check
   // the actuator units (length = 2 q; kp, kv and forcerange scaled to keep the joint's the same).
@@ -145,8 +146,10 @@ TEST_F(UtMu2Variant, APositionServoAppliesKpErrorMinusKvVelocityWithinItsRanges)
   position(knee) += 0.5;        // saturates at the forcerange
   position(shoulder) = 0.3;     // clamped to ctrlrange / gear = 0.001 rad
   position(model->joint_index("left_hip_flexion")) += 2e-4;  // within every range
-  // The velocity reference does not reach a position servo (its loop damps towards rest).
-  robot.command(position, Eigen::VectorXd::Constant(n, 1.0));
+  // A velocity reference on every joint, of both signs: it reaches the servo as feed-forward.
+  Eigen::VectorXd velocity(n);
+  for (Eigen::Index j = 0; j < n; ++j) velocity(j) = j % 2 == 0 ? 1.0 : -0.7;
+  robot.command(position, velocity);
   robot.step();
   const RobotMeasurement& after = robot.measurement();
   int saturated = 0;
@@ -155,9 +158,13 @@ TEST_F(UtMu2Variant, APositionServoAppliesKpErrorMinusKvVelocityWithinItsRanges)
     const std::string& joint = model->joints()[static_cast<std::size_t>(j)].name;
     ASSERT_EQ(s.kind, ServoKind::PositionServo) << joint;
     const int a = s.actuator;
-    const double reference = std::clamp(position(j), robot.mj_model()->actuator_ctrlrange[2 * a] / s.gear,
-                                        robot.mj_model()->actuator_ctrlrange[2 * a + 1] / s.gear);
-    const double unsaturated = s.kp * (reference - before.joint_positions(j)) - s.kd * before.joint_velocities(j);
+    // The motor path's PD, plus what MuJoCo's clamp of the setpoint q_ref + (kv/kp) qd_ref to
+    // ctrlrange / gear takes off (zero but on the shoulder).
+    const double setpoint = position(j) + s.kd / s.kp * velocity(j);
+    const double clamped = std::clamp(setpoint, robot.mj_model()->actuator_ctrlrange[2 * a] / s.gear,
+                                      robot.mj_model()->actuator_ctrlrange[2 * a + 1] / s.gear);
+    const double unsaturated = s.kp * (position(j) - before.joint_positions(j)) +
+                               s.kd * (velocity(j) - before.joint_velocities(j)) + s.kp * (clamped - setpoint);
     const double expected = std::clamp(unsaturated, s.tau_lower, s.tau_upper);
     EXPECT_NEAR(after.joint_torques(j), expected, 1e-9 * (1.0 + std::abs(expected))) << joint;
     saturated += unsaturated != expected ? 1 : 0;

@@ -86,7 +86,7 @@ TEST(MujocoHumanoid, WalksItsScenarioOnlineWithoutFalling) {
                            1e3 * m.foot_slip_max, 100 * m.torque_ratio_max, m.torque_ratio_max_joint);
   ASSERT_EQ(r.end, DriveEnd::Completed) << (r.fall ? r.fall->detail : r.failure);
   EXPECT_FALSE(r.fell());
-  // Reached: COM error max 18.8 mm, foot slip max 9.6 mm.
+  // Reached (velocity feed-forward in the servos' setpoints): COM error max 18.0 mm, foot slip max 11.0 mm.
   EXPECT_LT(m.com_error_max, 0.03) << "[m]";
   EXPECT_LT(m.foot_slip_max, 0.015) << "[m]";
   EXPECT_LE(m.torque_ratio_max, 1.0 + 1e-12) << "the servos saturate at their forcerange";
