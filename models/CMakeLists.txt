@@ -36,3 +36,6 @@ add_custom_target(regenerate-models
 install(FILES ut-mu2/robot.yaml ut-mu2/ut-mu2.xml ut-mu2/robot-urdf.yaml ut-mu2/ut-mu2.urdf
   ut-mu2/LICENSE ut-mu2/NOTICE ut-mu2/README.md
   DESTINATION ${CMAKE_INSTALL_DATADIR}/pedilab/models/ut-mu2)
+install(FILES mujoco-humanoid/robot.yaml mujoco-humanoid/humanoid.xml mujoco-humanoid/LICENSE
+  mujoco-humanoid/README.md
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/pedilab/models/mujoco-humanoid)
