@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
   libopenmpi-dev openmpi-bin libtbb-dev gnuplot-nox
+  libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev ffmpeg
 )
 
 missing=()

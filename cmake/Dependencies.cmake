@@ -12,6 +12,10 @@ find_package(fmt 9 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(TBB REQUIRED)
 find_program(GNUPLOT_EXECUTABLE gnuplot REQUIRED)
+# Off-screen rendering (reports/render): EGL (Mesa's software renderer without a GPU) and zlib for
+# PNG; ffmpeg is looked for at run time (videos fall back to animated PNG without it).
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(ZLIB REQUIRED)
 if(PEDILAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -36,6 +36,7 @@ add_library(pedilab_experiments
   run/robustness/trial_runner.cpp
   run/study_spec.cpp
   run/point_pool.cpp
+  run/figures/strip_figures.cpp
   run/figures/whole_body_figures.cpp
   run/stages/lipm_stage.cpp
   run/stages/whole_body_stage.cpp
@@ -100,3 +101,4 @@ include(GNUInstallDirs)
 install(TARGETS pedilab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_subdirectory(whole_body)
 add_subdirectory(drive)
+add_subdirectory(render)

@@ -16,3 +16,4 @@ target_link_libraries(pedilab_reports PUBLIC pedilab_core PRIVATE pedilab_option
 target_compile_definitions(pedilab_reports PRIVATE PEDILAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 add_subdirectory(whole_body)
 add_subdirectory(drive)
+add_subdirectory(render)

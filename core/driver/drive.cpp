@@ -195,7 +195,9 @@ void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, c
   s.right_sole = m.right.sole_centre;
   s.push = push;
   s.self_contact = m.self_contact;
-  result_.torques.col(static_cast<Eigen::Index>(result_.samples.size() - 1)) = m.joint_torques;
+  const auto column = static_cast<Eigen::Index>(result_.samples.size() - 1);
+  result_.torques.col(column) = m.joint_torques;
+  result_.joint_positions.col(column) = m.joint_positions;
 }
 
 bool Drive::check_fall() {
@@ -251,7 +253,9 @@ void Drive::begin_result(const Source& source, const DriveSettings& settings) {
   int total = static_cast<int>(std::lround(settings.hold_time / dt));
   for (std::size_t k = 0; k < source.size(); ++k) total += steps_of(source.duration(k), dt);
   result_.samples.reserve(static_cast<std::size_t>(total));
-  if (result_.torques.cols() < total || result_.torques.rows() != hold_.size()) result_.torques.resize(hold_.size(), total);
+  for (Eigen::MatrixXd* per_joint : {&result_.torques, &result_.joint_positions}) {
+    if (per_joint->cols() < total || per_joint->rows() != hold_.size()) per_joint->resize(hold_.size(), total);
+  }
 }
 
 bool Drive::control_step(const DriveSettings& settings, int interval, bool holding) {

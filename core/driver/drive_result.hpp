@@ -72,6 +72,7 @@ struct DriveResult {
   ComEstimatorKind estimator = ComEstimatorKind::Simulator;  // what fed online replanning
   std::vector<DriveSample> samples;
   Eigen::MatrixXd torques;     // joints x samples.size() (columns beyond are unused capacity)
+  Eigen::MatrixXd joint_positions;  // measured, the same layout [rad] (with the base pose: the posture)
   std::vector<IntervalRecord> intervals;
   // What was executed: the caller's plans (playback) or the Drive's replanned ones (online); valid
   // while those live and until the next run.

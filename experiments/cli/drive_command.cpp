@@ -22,6 +22,8 @@
 #include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/drive/drive_plots.hpp"
+#include "reports/render/drive_video.hpp"
+#include "reports/render/snapshot_strip.hpp"
 
 namespace pedilab {
 
@@ -31,6 +33,21 @@ const DriveResult& drive_in(DriveMode mode, SimulatedDrive& sim, const Planner& 
                             const Scenario& scenario, const PlanRun& run, const DriveSettings& settings) {
   if (mode == DriveMode::Playback) return sim.drive.playback(run.plans, settings);
   return sim.drive.online(planner, workspace, scenario.initial, scenario.steps, settings);
+}
+
+void render_drive(RobotRenderer& renderer, const RobotModel& model, const DriveResult& r, const RenderOptions& o,
+                  std::ostream& out) {
+  if (!o.strip.empty()) {
+    const StripReport strip = write_snapshot_strip(renderer, model, postures_of(model, r), o.strip_every, o.strip);
+    out << fmt::format("rendered {} snapshots every {} s into {} ({:.2f} s)\n", strip.panels, o.strip_every,
+                       o.strip.string(), strip.seconds);
+  }
+  if (!o.video.empty()) {
+    const VideoReport video = write_drive_video(renderer, model, r, o.video, o.video_fps);
+    out << fmt::format("rendered {} frames at {} fps into {} ({:.2f} s){}\n", video.frames, o.video_fps,
+                       video.file.string(), video.seconds,
+                       video.file == o.video ? "" : ": no ffmpeg on PATH, an animated PNG instead");
+  }
 }
 
 }  // namespace
@@ -56,10 +73,12 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
       return kExitBadInput;
     }
   }
+  check_render_options(o.render);
   check_output_folder(o.out);  // before any work
   const Scenario scenario = load_scenario(o.scenario);
   const std::shared_ptr<const RobotModel> model =
       RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
+  const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1 now
   const PlannerSettings planner_settings = planner_settings_for(*model);  // as `pedilab plan` plans
   const ConfiguredPlanner configured = configure_planner(o.planner, planner_settings, default_registries());
   const Planner& planner = *configured.planner;
@@ -124,6 +143,7 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
       plot_drive_zmp(folder.path() / "plots", r, settings.pushes, model->sole_geometry(), title);
       plot_drive_com(folder.path() / "plots", r, settings.pushes, title);
     }
+    if (renderer) render_drive(*renderer, *model, r, o.render, out);
     folder.commit();
   }
   const double simulated = static_cast<double>(r.samples.size()) * r.control_period;

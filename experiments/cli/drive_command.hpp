@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "experiments/plan/planner_choice.hpp"
+#include "experiments/render/render_request.hpp"
 
 namespace pedilab {
 
@@ -28,6 +29,7 @@ struct DriveOptions {
   std::vector<std::string> pushes;  // each T,FX,FY,DUR
   std::filesystem::path robot;      // robot.yaml; empty: the default robot
   bool plots = true;
+  RenderOptions render;             // strip (and video): rendered only when a file is given
 };
 
 int run_drive_command(const DriveOptions& options, std::ostream& out, std::ostream& err);

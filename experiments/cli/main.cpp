@@ -18,6 +18,17 @@
 
 namespace {
 
+// The render options, the same for plan and drive (drive also has the video).
+void add_render_options(CLI::App* command, pedilab::RenderOptions& o, bool video) {
+  command->add_option("--render-strip", o.strip, "render a snapshot strip (PNG): the robot every --strip-every");
+  command->add_option("--strip-every", o.strip_every, "period of the strip's snapshots [s]")->capture_default_str();
+  if (video) {
+    command->add_option("--render-video", o.video,
+                        "render a video of the drive: FILE.mp4 (ffmpeg; animated PNG beside it without) or FILE.png");
+  }
+  command->add_option("--render-size", o.size, "size of a frame or panel, WxH [px]")->capture_default_str();
+}
+
 int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   CLI::App app{"pedilab: biped walking pattern planning after Sugihara & Nakamura (T-RO 2009)"};
   app.require_subcommand(1);
@@ -48,6 +59,7 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   plan->add_flag("!--no-plots", plan_options.plots, "skip the gnuplot figures");
   plan->add_flag("--whole-body", plan_options.whole_body, "also run IK and the inverse-dynamics check");
   plan->add_option("--robot", plan_options.robot, "robot settings (default models/ut-mu2/robot.yaml)");
+  add_render_options(plan, plan_options.render, false);
 
   auto* run = app.add_subcommand("run", "run an experiment: planners x scenarios x variations, report");
   pedilab::RunOptions run_options;
@@ -74,6 +86,7 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
       ->allow_extra_args(false);
   drive->add_option("--robot", drive_options.robot, "robot settings (robot.yaml; default: models/ut-mu2)");
   drive->add_flag("!--no-plots", drive_options.plots, "skip the gnuplot figures");
+  add_render_options(drive, drive_options.render, true);
 
   try {
     app.parse(argc, argv);

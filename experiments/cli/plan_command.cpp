@@ -19,6 +19,7 @@
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/plan/plan_plots.hpp"
+#include "reports/render/snapshot_strip.hpp"
 
 namespace pedilab {
 
@@ -29,6 +30,11 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     err << fmt::format("pedilab plan: --dt: must be > 0, got {}\n", o.dt);
     return kExitBadInput;
   }
+  check_render_options(o.render);
+  if (!o.render.strip.empty() && !o.whole_body) {
+    throw ConfigError("--render-strip: needs --whole-body (the strip shows the whole-body check's postures)");
+  }
+  if (!o.render.video.empty()) throw ConfigError("--render-video: only `pedilab drive` renders videos");
   check_output_folder(o.out);  // before any work
   const Scenario scenario = load_scenario(o.scenario);
   std::shared_ptr<const RobotModel> robot;
@@ -37,6 +43,7 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("--robot: {}", e.what()));
   }
+  const std::unique_ptr<RobotRenderer> renderer = open_renderer(*robot, o.render);  // without GL: exit 1 now
   const PlannerSettings settings = planner_settings_for(*robot);
   const ConfiguredPlanner configured = configure_planner(o.planner, settings, default_registries());
   const Planner& planner = *configured.planner;
@@ -72,6 +79,12 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
         // The plan cannot be realised by this robot: a failure, with where and why.
         err << "pedilab plan: --whole-body: " << check.result.metrics.ik_failures.front().message << '\n';
         return kExitFailure;
+      }
+      if (renderer) {
+        const StripReport strip = write_snapshot_strip(*renderer, *robot, postures_of(check.result.joints),
+                                                       o.render.strip_every, o.render.strip);
+        out << fmt::format("rendered {} snapshots every {} s into {} ({:.2f} s)\n", strip.panels, o.render.strip_every,
+                           o.render.strip.string(), strip.seconds);
       }
     }
     write_file_atomically(folder.path() / "metrics.json", json.dump(2) + "\n");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "experiments/plan/planner_choice.hpp"
+#include "experiments/render/render_request.hpp"
 
 namespace pedilab {
 
@@ -19,6 +20,7 @@ struct PlanOptions {
   bool plots = true;
   bool whole_body = false;          // also IK + inverse-dynamics check (joints.csv, dynamics.csv)
   std::filesystem::path robot;      // robot.yaml; empty: models/ut-mu2/robot.yaml
+  RenderOptions render;             // strip (and video): rendered only when a file is given
 };
 
 int run_plan_command(const PlanOptions& options, std::ostream& out, std::ostream& err);

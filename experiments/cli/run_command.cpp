@@ -21,6 +21,7 @@
 #include "experiments/run/environment.hpp"
 #include "experiments/run/executor.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
+#include "reports/render/offscreen_context.hpp"
 #include "experiments/run/journal.hpp"
 #include "experiments/run/report_columns.hpp"
 #include "experiments/run/robustness/robustness_report.hpp"
@@ -122,6 +123,9 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
       throw ConfigError(fmt::format("{}:{}: figures.{}: this build cannot draw it", o.experiment.string(),
                                     line_mentioning(spec.text, name + ":"), name));
     }
+  }
+  if (!spec.strips.empty() && root) {
+    const OffscreenContext probe;  // the report renders strips: without GL, exit 1 before any work
   }
   StageSettings settings;
   settings.dt = spec.dt;
@@ -234,6 +238,10 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     report.agreement = cross_check_agreement(figure_context);
     for (const auto& [name, figure] : spec.figures) {
       FigureSection section = figure_makers().at(name)(figure, figure_context);
+      report.figures.push_back({section.title, std::move(section.body)});
+    }
+    if (!spec.strips.empty()) {
+      FigureSection section = make_strips(spec.strips, figure_context);
       report.figures.push_back({section.title, std::move(section.body)});
     }
     if (robustness) {

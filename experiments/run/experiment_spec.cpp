@@ -10,6 +10,7 @@
 #include "core/config/option_reader.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/registry.hpp"
+#include "experiments/render/render_request.hpp"
 #include "experiments/run/study/sobol.hpp"
 
 namespace pedilab {
@@ -190,6 +191,46 @@ void require_planner(const YamlReader& r, const YAML::Node& at, const std::strin
   spec.extra_planners.push_back({name, name, {}});
 }
 
+// A chosen case's planner (one of the experiment's, or a registered one) and scenario (one of
+// the experiment's, by name).
+void read_case(const YamlReader& r, const YAML::Node& node, const std::string& p, const Registries& registries,
+               ExperimentSpec& spec, std::string& planner, std::string& scenario_name) {
+  planner = r.string(r.required(node, p, "planner"), child_path(p, "planner"));
+  require_planner(r, node, child_path(p, "planner"), planner, registries, spec);
+  const YAML::Node scenario = r.required(node, p, "scenario");
+  scenario_name = r.string(scenario, child_path(p, "scenario"));
+  if (std::none_of(spec.scenarios.begin(), spec.scenarios.end(),
+                   [&](const Scenario& s) { return s.name == scenario_name; })) {
+    r.fail(scenario, child_path(p, "scenario"), fmt::format("'{}' is not one of the experiment's scenarios", scenario_name));
+  }
+}
+
+void read_report(const YamlReader& r, const YAML::Node& report, const Registries& registries, ExperimentSpec& spec) {
+  r.expect_map(report, "report", {"strips"});
+  const YAML::Node strips = r.required(report, "report", "strips");
+  if (!strips.IsSequence()) r.fail(strips, "report.strips", "must be a list of {planner, scenario, source, every}");
+  for (std::size_t i = 0; i < strips.size(); ++i) {
+    const std::string p = index_path("report.strips", i);
+    r.expect_map(strips[i], p, {"planner", "scenario", "source", "every", "size"});
+    StripCase c;
+    read_case(r, strips[i], p, registries, spec, c.planner, c.scenario);
+    if (auto source = r.optional(strips[i], p, "source")) {
+      c.source = r.string(*source, child_path(p, "source"));
+      if (c.source != "whole-body" && c.source != "drive") {
+        r.fail(*source, child_path(p, "source"), fmt::format("must be whole-body or drive, got '{}'", c.source));
+      }
+    }
+    if (auto every = r.optional(strips[i], p, "every")) c.every = r.positive(*every, child_path(p, "every"));
+    if (auto size = r.optional(strips[i], p, "size")) {
+      c.size = r.string(*size, child_path(p, "size"));
+      if (!parse_render_size(c.size)) {
+        r.fail(*size, child_path(p, "size"), fmt::format("must be WxH, each 16 to {} pixels, got '{}'", kMaxRenderSide, c.size));
+      }
+    }
+    spec.strips.push_back(c);
+  }
+}
+
 }  // namespace
 
 ExperimentSpec load_experiment(const std::filesystem::path& path, const Registries& registries,
@@ -205,7 +246,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     spec.text = ss.str();
   }
   r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "dt", "robot", "threads",
-                          "variations", "figures", "study", "robustness"});
+                          "variations", "figures", "study", "robustness", "report"});
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
 
@@ -286,20 +327,13 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
         r.expect_map(item.second, p, {"planner", "scenario"});
       }
       FigureCase c;
-      c.planner = r.string(r.required(item.second, p, "planner"), child_path(p, "planner"));
-      require_planner(r, item.second, child_path(p, "planner"), c.planner, registries, spec);
-      const YAML::Node scenario = r.required(item.second, p, "scenario");
-      c.scenario = r.string(scenario, child_path(p, "scenario"));
-      if (std::none_of(spec.scenarios.begin(), spec.scenarios.end(),
-                       [&](const Scenario& s) { return s.name == c.scenario; })) {
-        r.fail(scenario, child_path(p, "scenario"),
-               fmt::format("'{}' is not one of the experiment's scenarios", c.scenario));
-      }
+      read_case(r, item.second, p, registries, spec, c.planner, c.scenario);
       if (sweep_key) c.sweep = read_sweep(r, r.required(item.second, p, sweep_key), child_path(p, sweep_key));
       spec.figures[key] = c;
     }
   }
 
+  if (auto report = r.optional(root, "", "report")) read_report(r, *report, registries, spec);
   if (auto study = r.optional(root, "", "study")) spec.study = read_study(r, *study, spec, registries);
   if (auto robustness = r.optional(root, "", "robustness")) {
     spec.robustness = read_robustness(r, *robustness, spec, registries);

@@ -27,6 +27,10 @@
 //     fig14: {planner: bcr, scenario: walk-forward}
 //     fig15: {planner: bcr, scenario: step-variation}
 //     fig16: {planner: bcr, scenario: walk-forward, beta: [0.5, 0.6, ...]}
+//   report:                                   # optional; snapshot strips (cf. Fig. 8) in the report
+//     strips:
+//       - {planner: bcr, scenario: walk-forward, source: drive, every: 0.2, size: 480x360}
+//                                             # source: whole-body (default) or drive; every [s]
 //   study: {...}                              # optional, see study_spec.hpp
 //   robustness: {...}                         # optional, see robustness/robustness_spec.hpp
 //
@@ -77,6 +81,16 @@ struct FigureCase {
   std::vector<double> sweep;
 };
 
+// A snapshot strip for the report: the robot every `every` seconds of a case, from the
+// whole-body check's postures or from the simulated drive (playback).
+struct StripCase {
+  std::string planner;
+  std::string scenario;
+  std::string source = "whole-body";  // or "drive"
+  double every = 0.2;                 // [s]
+  std::string size = "480x360";       // of each panel, WxH [px]
+};
+
 // Figure keys in the paper's order: fig6 < fig7 < fig10 (by their number, not as strings), so the
 // report's sections follow the paper.
 struct PaperFigureOrder {
@@ -99,6 +113,7 @@ struct ExperimentSpec {
   std::map<std::string, FigureCase, PaperFigureOrder> figures;  // fig6, fig7, fig10, fig12, fig14, fig15, fig16
   // Registered planners named by figures or the study but not among `planners` (default options).
   std::vector<PlannerVariant> extra_planners;
+  std::vector<StripCase> strips;  // report.strips
   std::optional<StudySpec> study;
   std::optional<RobustnessSpec> robustness;
 

@@ -43,5 +43,7 @@ FigureSection make_fig10(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig12(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig14(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig15(const FigureCase& c, const FigureContext& context);
+// The report's snapshot strips (report.strips); throws RenderUnavailable without GL.
+FigureSection make_strips(const std::vector<StripCase>& strips, const FigureContext& context);
 
 }  // namespace pedilab
