@@ -21,6 +21,10 @@ endif()
 if(PEDILAB_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
+# Off-screen rendering (reports/render): EGL (Mesa's software renderer without a GPU) and zlib for
+# PNG; ffmpeg is looked for at run time (videos fall back to animated PNG without it).
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(ZLIB REQUIRED)
 if(PEDILAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

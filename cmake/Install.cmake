@@ -4,7 +4,7 @@
 include(CMakePackageConfigHelpers)
 
 set(pedilab_libraries pedilab_planning pedilab_config pedilab_robot pedilab_planners pedilab_baselines
-  pedilab_ipopt pedilab_nlopt pedilab_ceres pedilab_reports pedilab_robot_reports pedilab_experiments)
+  pedilab_ipopt pedilab_nlopt pedilab_ceres pedilab_reports pedilab_robot_reports pedilab_render pedilab_experiments)
 foreach(library IN LISTS pedilab_libraries)
   string(REPLACE "pedilab_" "" exported ${library})
   set_target_properties(${library} PROPERTIES EXPORT_NAME ${exported})
