@@ -10,5 +10,7 @@ target_sources(pedilab_core PRIVATE
   mujoco_robot.cpp
   mujoco_robot_perturbation.cpp
   mujoco_robot_setup.cpp
+  plan_ahead.cpp
   reference_history.cpp
+  tick_statistics.cpp
 )

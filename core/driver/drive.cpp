@@ -19,6 +19,12 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 int steps_of(double duration, double dt) { return std::max(1, static_cast<int>(std::lround(duration / dt))); }
 
+struct PlanCall {
+  double seconds = 0.0;  // the planner's wall time
+  bool ahead = false;    // planned ahead in the second thread
+  bool late = false;     // ... and not ready at the boundary: the tick waited for it
+};
+
 }  // namespace
 
 struct Drive::Source {
@@ -29,10 +35,13 @@ struct Drive::Source {
   virtual WholeBodyTarget first_target(StepFoot pivot) const = 0;
   // True if plan() plans from the robot's state (then it is given the COM noise).
   virtual bool replans() const = 0;
-  // The plan of interval k, started from the estimated state `observed`; nullptr (with `error`
-  // set) if the planner refuses it.
-  virtual const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, double& seconds) = 0;
+  // The plan of interval k, started from the estimated state `observed` (or picked up from the
+  // plan-ahead thread); nullptr (with `error` set) if the planner refuses it.
+  virtual const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, PlanCall& call) = 0;
   virtual std::span<const IntervalPlan> plans() const = 0;
+  // Plan-ahead mode: starts planning interval k + 1 from interval k's predicted end (no-op else).
+  virtual void look_ahead(std::size_t) {}
+  virtual bool plans_ahead() const { return false; }
 };
 
 namespace {
@@ -44,8 +53,8 @@ struct PlaybackSource final : Drive::Source {
   StepFoot first_pivot() const override { return interval_pivot(plans_[0], StepFoot::Left); }
   WholeBodyTarget first_target(StepFoot pivot) const override { return plan_target(plans_[0], 0.0, 0.0, pivot); }
   bool replans() const override { return false; }
-  const IntervalPlan* plan(std::size_t k, const ComEstimate&, std::string&, double& seconds) override {
-    seconds = 0.0;
+  const IntervalPlan* plan(std::size_t k, const ComEstimate&, std::string&, PlanCall& call) override {
+    call = {};
     return &plans_[k];
   }
   std::span<const IntervalPlan> plans() const override { return plans_; }
@@ -53,9 +62,10 @@ struct PlaybackSource final : Drive::Source {
 };
 
 struct OnlineSource final : Drive::Source {
+  // `ahead`: plan each next interval ahead in that thread (nullptr: at the boundary).
   OnlineSource(const Planner& planner, PlannerWorkspace& workspace, const PlannerState& initial,
-               std::span<const StepCommand> commands, std::vector<IntervalPlan>& plans)
-      : planner_(planner), workspace_(workspace), initial_(initial), commands_(commands), plans_(plans) {
+               std::span<const StepCommand> commands, std::vector<IntervalPlan>& plans, PlanAhead* ahead)
+      : planner_(planner), workspace_(workspace), initial_(initial), commands_(commands), plans_(plans), ahead_(ahead) {
     plans_.resize(commands.size());
   }
   std::size_t size() const override { return commands_.size(); }
@@ -73,7 +83,17 @@ struct OnlineSource final : Drive::Source {
     return t;
   }
   bool replans() const override { return true; }
-  const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, double& seconds) override {
+  bool plans_ahead() const override { return ahead_ != nullptr; }
+  void look_ahead(std::size_t k) override {
+    // The predicted state at the boundary is what the boundary would be given if the robot
+    // tracked the plan exactly: the plan's end state (COM, landed feet, acceleration).
+    if (ahead_ && k + 1 < commands_.size()) {
+      ahead_->submit(planner_, workspace_, plans_[k].end_state(), commands_.subspan(k + 1), plans_[k + 1]);
+    }
+  }
+  const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, PlanCall& call) override {
+    call = {};
+    if (ahead_ && k > 0) return pick_up(k, error, call);
     PlannerState state;
     state.com = observed.com;
     // Measured sole centres on the floor: their heights are the plan's (the feet stand on it).
@@ -87,11 +107,26 @@ struct OnlineSource final : Drive::Source {
     try {
       planner_.plan({state, commands_.subspan(k)}, workspace_, plans_[k]);
     } catch (const std::exception& e) {  // InvalidCommand, NumericalError: the run's result
-      seconds = seconds_since(start);
+      call.seconds = seconds_since(start);
       error = fmt::format("steps[{}]: the planner refused the measured state: {}", k, e.what());
       return nullptr;
     }
-    seconds = seconds_since(start);
+    call.seconds = seconds_since(start);
+    return checked(k, error);
+  }
+  // The plan-ahead result: waited for if it is not ready (the late boundary tick's time has it).
+  const IntervalPlan* pick_up(std::size_t k, std::string& error, PlanCall& call) {
+    call.ahead = true;
+    call.late = !ahead_->ready();
+    const bool planned = ahead_->pick_up();
+    call.seconds = ahead_->seconds();
+    if (!planned) {
+      error = fmt::format("steps[{}]: the planner refused the predicted state: {}", k, ahead_->error());
+      return nullptr;
+    }
+    return checked(k, error);
+  }
+  const IntervalPlan* checked(std::size_t k, std::string& error) const {
     const PlanDiagnostics& d = plans_[k].diagnostics;
     if (d.status != SolveStatus::Solved) {  // never tracked as if it were a valid plan
       error = fmt::format("steps[{}]: the planner did not converge ({}: {})", k, to_string(d.status), d.detail);
@@ -106,6 +141,7 @@ struct OnlineSource final : Drive::Source {
   PlannerState initial_;
   std::span<const StepCommand> commands_;
   std::vector<IntervalPlan>& plans_;
+  PlanAhead* ahead_;
 };
 
 }  // namespace
@@ -133,7 +169,10 @@ const DriveResult& Drive::playback(std::span<const IntervalPlan> plans, const Dr
 const DriveResult& Drive::online(const Planner& planner, PlannerWorkspace& workspace, const PlannerState& initial,
                                  std::span<const StepCommand> commands, const DriveSettings& settings) {
   if (commands.empty()) throw std::invalid_argument("online: no command to drive");
-  OnlineSource source(planner, workspace, initial, commands, online_plans_);
+  if (plan_ahead_ && plan_ahead_->busy()) plan_ahead_->pick_up();  // left by a run that threw
+  if (settings.plan_ahead && !plan_ahead_) plan_ahead_ = std::make_unique<PlanAhead>();
+  OnlineSource source(planner, workspace, initial, commands, online_plans_,
+                      settings.plan_ahead ? plan_ahead_.get() : nullptr);
   run(source, settings);
   return result_;
 }
@@ -251,6 +290,9 @@ void Drive::begin_result(const Source& source, const DriveSettings& settings) {
   int total = static_cast<int>(std::lround(settings.hold_time / dt));
   for (std::size_t k = 0; k < source.size(); ++k) total += steps_of(source.duration(k), dt);
   result_.samples.reserve(static_cast<std::size_t>(total));
+  result_.tick_seconds.clear();
+  result_.tick_seconds.reserve(static_cast<std::size_t>(total));
+  result_.plan_ahead_late = 0;
   if (result_.torques.cols() < total || result_.torques.rows() != hold_.size()) result_.torques.resize(hold_.size(), total);
 }
 
@@ -260,13 +302,18 @@ bool Drive::control_step(const DriveSettings& settings, int interval, bool holdi
   const auto start = Clock::now();
   driver_.step();
   result_.timing.simulation += seconds_since(start);
+  tick_.resume();  // the controller's part of the next tick starts with the measurement just taken
   update_estimate(settings);
+  tick_.pause();
   time_ = (++steps_done_) * driver_.control_period();
   record(last_target_, interval, holding, push);
   return !check_fall();
 }
 
 bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& settings, StepFoot& pivot) {
+  // The boundary tick: the estimate (timed in the last control step), the plan (or the plan-ahead
+  // result), the first postures' IK and the first joint references.
+  tick_.resume();
   IntervalRecord& record_k = result_.intervals[k];
   const RobotMeasurement& m = driver_.measurement();
   ComEstimate observed = estimate_;
@@ -274,27 +321,41 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
     for (int a = 0; a < 3; ++a) observed.com.position(a) += settings.com_noise.sd * com_noise_.next();
   }
   record_k.estimated_start = observed.com;
-  double plan_seconds = 0.0;
-  const IntervalPlan* plan = source.plan(k, observed, result_.failure, plan_seconds);
-  result_.timing.plan += plan_seconds;
+  PlanCall call;
+  const IntervalPlan* plan = source.plan(k, observed, result_.failure, call);
+  result_.timing.plan += call.seconds;
   if (!plan) {
     result_.end = DriveEnd::PlanFailed;
     return false;
   }
+  // Planning ahead, the first interval is planned before the motion starts (the robot standing).
+  if (k == 0 && source.plans_ahead()) {
+    tick_.reset();
+    tick_.resume();
+  }
+  if (call.late) ++result_.plan_ahead_late;
   if (k > 0) pivot = interval_pivot(*plan, pivot);
   if (settings.estimator.kind == ComEstimatorKind::Kinematic) {
     kinematic_estimator_.set_stance(pivot);
     estimate_ = kinematic_estimator_.estimate();
   }
-  const int steps = steps_of(plan->T, driver_.control_period());
+  const double dt = driver_.control_period();
+  const int steps = steps_of(plan->T, dt);
+  // Plan-ahead: the tick that starts the next interval's plan (the interval's first if it is
+  // shorter than the lead).
+  const int look_ahead_tick =
+      settings.plan_ahead ? std::max(0, steps - std::max(1, static_cast<int>(std::lround(settings.plan_ahead->lead / dt))))
+                          : -1;
   record_k.index = static_cast<int>(k);
   record_k.start_time = time_;
-  record_k.T = steps * driver_.control_period();
+  record_k.T = steps * dt;
   record_k.foot = plan->command.foot;
   record_k.planned_start = plan->start.com;
   record_k.measured_start = m.com;
   record_k.planned_end = plan->end_state().com;
-  record_k.plan_seconds = plan_seconds;
+  record_k.plan_seconds = call.seconds;
+  record_k.planned_ahead = call.ahead;
+  record_k.plan_ahead_late = call.late;
   const auto ik_failed = [&] {
     result_.end = DriveEnd::IkFailed;
     result_.failure = ik_.describe_failure(references_.failure(), references_.failed_target());
@@ -307,6 +368,8 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
   for (int i = 0; i < steps; ++i) {
     driver_.command(references_.position(), references_.velocity());
     last_target_ = references_.step_end_target();
+    if (i == look_ahead_tick) source.look_ahead(k);
+    result_.tick_seconds.push_back(tick_.finish());  // reserved for the whole run
     const bool standing = control_step(settings, static_cast<int>(k), false);
     const DriveSample& s = result_.samples.back();
     if (s.zmp_defined) record_k.zmp_error_max = std::max(record_k.zmp_error_max, (s.zmp - s.planned.zmp).norm());
@@ -314,6 +377,7 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
     record_k.measured_end = s.com;
     if (!standing) return false;
     if (i + 1 < steps) {
+      tick_.resume();  // the next tick: the IK step ahead, then (loop top) its joint references
       ik_start = Clock::now();
       const bool ok = references_.advance();
       result_.timing.ik += seconds_since(ik_start);
@@ -345,6 +409,7 @@ void Drive::run(Source& source, const DriveSettings& settings) {
   begin_result(source, settings);
   time_ = 0.0;
   steps_done_ = 0;
+  tick_.reset();
   StepFoot pivot = source.first_pivot();
   last_target_ = source.first_target(pivot);
   if (settle(settings, last_target_)) {
@@ -352,6 +417,8 @@ void Drive::run(Source& source, const DriveSettings& settings) {
     for (std::size_t k = 0; k < source.size() && going; ++k) going = run_interval(source, k, settings, pivot);
     if (going) hold(settings, static_cast<int>(source.size()) - 1);
   }
+  // A run that ended inside an interval may leave a plan in flight: it still uses the planner.
+  if (plan_ahead_ && plan_ahead_->busy()) plan_ahead_->pick_up();
   result_.end_time = result_.samples.empty() ? time_ : result_.samples.back().planned.t;
   result_.plans = source.plans();
   result_.timing.total = seconds_since(run_start);

@@ -23,8 +23,14 @@
 // fall, an IK failure and (online) a refused plan end the run as a result; a diverging
 // simulation throws SimulationDiverged.
 //
-// A Drive belongs to one thread; after the first run of a motion of a given length it runs the
-// same length again without allocating (planners permitting: online mode calls plan()).
+// Every control period of the motion is timed (DriveResult::tick_seconds): the controller's part
+// of it, what the robot's computer would do, without the driver's step. Online with
+// settings.plan_ahead, each next interval is planned in a second thread (PlanAhead) and the
+// boundary tick only picks it up.
+//
+// A Drive belongs to one thread (plan-ahead starts its own worker on first use); after the first
+// run of a motion of a given length it runs the same length again without allocating (planners
+// permitting: online mode calls plan()).
 
 #include <memory>
 #include <optional>
@@ -36,7 +42,9 @@
 #include "core/driver/gaussian_noise.hpp"
 #include "core/driver/joint_references.hpp"
 #include "core/driver/kinematic_com_estimator.hpp"
+#include "core/driver/plan_ahead.hpp"
 #include "core/driver/robot_driver.hpp"
+#include "core/driver/tick_clock.hpp"
 #include "core/planning/planner.hpp"
 
 namespace pedilab {
@@ -78,6 +86,8 @@ class Drive {
   IkWorkspace ik_workspace_;
   JointReferences references_;
   std::vector<IntervalPlan> online_plans_;
+  std::unique_ptr<PlanAhead> plan_ahead_;  // started on the first plan-ahead drive
+  TickClock tick_;
   std::optional<FallDetector> fall_detector_;
   KinematicComEstimator kinematic_estimator_;
   ComEstimate estimate_;  // this control step's, from the settings' estimator

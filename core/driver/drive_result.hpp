@@ -51,6 +51,10 @@ struct IntervalRecord {
   double zmp_error_max = 0.0;  // over its samples with a measured ZMP [m]
   double com_error_max = 0.0;  // [m]
   double plan_seconds = 0.0;   // wall time of its plan() call (online mode; 0 in playback)
+  // Plan-ahead mode: planned from the prediction (planned_start) in the second thread, and
+  // whether the loop had to wait for it at the boundary (a deadline miss).
+  bool planned_ahead = false;
+  bool plan_ahead_late = false;
 };
 
 enum class DriveEnd { Completed, Fell, IkFailed, PlanFailed };
@@ -77,6 +81,12 @@ struct DriveResult {
   // while those live and until the next run.
   std::span<const IntervalPlan> plans;
   DriveTiming timing;
+  // The controller's time in each control period of the motion (not the settling or the hold),
+  // in order [s]: the estimate, at a boundary the plan (unless planned ahead) and the first
+  // postures' IK, the warm-started IK step and the joint references; never the robot's own step
+  // (the simulator). Compare with control_period (tick_statistics()).
+  std::vector<double> tick_seconds;
+  int plan_ahead_late = 0;     // boundaries whose plan-ahead result was not ready
 
   bool fell() const { return end == DriveEnd::Fell; }
   // The whole motion driven and the robot standing: neither a fall nor a stop (IK failure,

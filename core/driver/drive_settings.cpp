@@ -34,6 +34,9 @@ void check_drive_settings(const DriveSettings& s) {
   if (!(s.com_noise.sd >= 0.0) || !std::isfinite(s.com_noise.sd)) {
     throw std::invalid_argument(fmt::format("com_noise.sd: must be >= 0 [m], got {}", s.com_noise.sd));
   }
+  if (s.plan_ahead && (!(s.plan_ahead->lead > 0.0) || !std::isfinite(s.plan_ahead->lead))) {
+    throw std::invalid_argument(fmt::format("plan_ahead.lead: must be > 0 [s], got {}", s.plan_ahead->lead));
+  }
 }
 
 const char* to_string(ComEstimatorKind kind) {

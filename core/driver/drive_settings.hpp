@@ -47,6 +47,15 @@ struct ComNoise {
   std::uint64_t seed = 0;
 };
 
+// Online mode: plan each next interval ahead of time in a second thread (PlanAhead), `lead` before
+// its boundary, from the predicted state there (the current plan's end state) instead of at the
+// boundary from the measured state: what a planner slower than the control period needs. The
+// first interval is planned before the motion starts (the robot standing). A plan not ready at
+// its boundary is waited for: that boundary tick misses its deadline (plan_ahead_late).
+struct PlanAheadSettings {
+  double lead = 0.05;  // [s] before the boundary; at least one control period
+};
+
 struct DriveSettings {
   // The robot stands in the IK posture of the first sample, holding it, this long before the
   // motion starts (t = 0): the contacts load and the servos take the weight.
@@ -58,6 +67,7 @@ struct DriveSettings {
   FallSettings fall;
   ComEstimatorSettings estimator;
   ComNoise com_noise;
+  std::optional<PlanAheadSettings> plan_ahead;  // online mode only; none: plan at the boundary
 };
 
 // Throws std::invalid_argument naming the setting (e.g. "pushes[1].duration: must be > 0").

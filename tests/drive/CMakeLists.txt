@@ -1,7 +1,7 @@
 # Robot driver tests: the simulated robot (standing, measurements, saturation, divergence), the
 # robot's driver settings (robot.yaml), per-trial model perturbations and reference latency, the
 # drive loop (the paper's walk in playback, online replanning under a push, falls, IK failures,
-# determinism, no allocation per step), pushes, the kinematic COM estimator and the COM noise,
+# determinism, no allocation per step), the control tick's timing and planning ahead, pushes, the kinematic COM estimator and the COM noise,
 # `pedilab drive` and the drive stage.
 pedilab_test(drive_tests
   com_estimator_test.cpp
@@ -15,6 +15,7 @@ pedilab_test(drive_tests
   push_test.cpp
   reference_history_test.cpp
   robot_driver_settings_test.cpp
+  tick_test.cpp
 )
-pedilab_bench_sources(drive_bench.cpp)
+pedilab_bench_sources(drive_bench.cpp tick_bench.cpp)
 

@@ -1,0 +1,95 @@
+// Tick/<planner>/walk-long: the online control loop as the robot's computer runs it, for every
+// registered planner: each 1 ms tick the estimate, at an interval boundary the plan of the next
+// interval from the measured state, the warm-started IK step and the joint references, timed per
+// tick (steady_clock) with the simulator's step left out (DriveResult::tick_seconds). The
+// shipped 10.2 s walk is repeated until at least PEDILAB_BENCH_TICKS ticks (default 10^5; .ci/run
+// sets 1: one walk). Counters: the tick time's p50, p99, p99.9 and max [us], the ticks over the
+// 1 ms deadline (misses), the longest boundary tick, the number of ticks, and the drive's COM and
+// ZMP tracking errors (RMS, mm) of the last walk.
+// Tick/<planner>/walk-long/plan-ahead: the same with each next interval planned 50 ms ahead in a
+// second thread from the predicted state (the plan's end); also the boundaries whose plan was not
+// ready (late) and the largest prediction error at a boundary (mm, mm/s).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "core/driver/drive_metrics.hpp"
+#include "core/driver/simulated_drive.hpp"
+#include "core/driver/tick_statistics.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "tests/support/robot_settings.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace pedilab {
+namespace {
+
+std::size_t ticks_wanted() {
+  const char* text = std::getenv("PEDILAB_BENCH_TICKS");
+  return text ? static_cast<std::size_t>(std::max(1L, std::atol(text))) : 100000;
+}
+
+void tick_walk(benchmark::State& state, const std::string& planner_name, bool ahead) {
+  const auto model = test::shipped_robot();
+  const Scenario s = test::shipped_scenario("walk-long");
+  const auto planner = default_registries().planners.create(planner_name, test::robot_planner_settings());
+  const auto workspace = planner->make_workspace();
+  SimulatedDrive sim(model);
+  DriveSettings settings;
+  if (ahead) settings.plan_ahead = PlanAheadSettings{0.05};
+  const std::size_t wanted = ticks_wanted();
+  std::vector<double> ticks;
+  double boundary_max = 0.0;
+  int late = 0, walks = 0;
+  PredictionError prediction;
+  for (auto _ : state) {
+    ticks.clear();
+    while (ticks.size() < wanted) {
+      const DriveResult& r = sim.drive.online(*planner, *workspace, s.initial, s.steps, settings);
+      if (!r.finished_standing()) {
+        state.SkipWithError(("the walk ended: " + std::string(to_string(r.end)) + " " + r.failure).c_str());
+        return;
+      }
+      ticks.insert(ticks.end(), r.tick_seconds.begin(), r.tick_seconds.end());
+      boundary_max = std::max(boundary_max, boundary_tick_max(r));
+      late += r.plan_ahead_late;
+      const PredictionError e = plan_ahead_prediction_error(r);
+      prediction.position = std::max(prediction.position, e.position);
+      prediction.velocity = std::max(prediction.velocity, e.velocity);
+      ++walks;
+    }
+  }
+  const DriveResult& last = sim.drive.result();
+  const TickStatistics t = tick_statistics(ticks, last.control_period);
+  const DriveMetrics m = measure_drive(*model, last, sim.robot.contact_threshold());
+  state.counters["p50_us"] = 1e6 * t.p50;
+  state.counters["p99_us"] = 1e6 * t.p99;
+  state.counters["p999_us"] = 1e6 * t.p999;
+  state.counters["max_us"] = 1e6 * t.max;
+  state.counters["misses"] = static_cast<double>(t.over_deadline);
+  state.counters["boundary_max_us"] = 1e6 * boundary_max;
+  state.counters["ticks"] = static_cast<double>(t.count);
+  state.counters["walks"] = walks;
+  state.counters["com_rms_mm"] = 1e3 * m.com_error_rms;
+  state.counters["zmp_rms_mm"] = 1e3 * m.zmp_error_rms;
+  if (ahead) {
+    state.counters["late"] = late;
+    state.counters["prediction_mm"] = 1e3 * prediction.position;
+    state.counters["prediction_mm_s"] = 1e3 * prediction.velocity;
+  }
+}
+
+const bool registered = [] {
+  for (const auto& name : default_registries().planners.names()) {
+    for (const bool ahead : {false, true}) {
+      const std::string label = "Tick/" + name + "/walk-long" + (ahead ? "/plan-ahead" : "");
+      benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, ahead)
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace pedilab
