@@ -38,6 +38,8 @@ add_library(pedilab_experiments
   run/point_pool.cpp
   run/figures/whole_body_figures.cpp
   run/stages/lipm_stage.cpp
+  run/stages/tick_stage.cpp
+  run/tick_report.cpp
   run/stages/whole_body_stage.cpp
   run/study/study_analysis.cpp
   run/study/study_objective.cpp

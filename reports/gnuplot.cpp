@@ -45,4 +45,10 @@ std::string gnuplot_preamble(const std::string& output_png, int width, int heigh
       width, height, output_png);
 }
 
+std::string gnuplot_quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
 }  // namespace pedilab

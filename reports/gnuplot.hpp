@@ -17,6 +17,9 @@ class PlotError : public std::runtime_error {
 void run_gnuplot(const std::filesystem::path& folder, const std::string& name,
                  const std::string& script);
 
+// A gnuplot single-quoted string literal of `text` (quotes doubled).
+std::string gnuplot_quoted(const std::string& text);
+
 // The common preamble: pngcairo terminal of the given size, grid, key placement.
 std::string gnuplot_preamble(const std::string& output_png, int width = 1100, int height = 700);
 

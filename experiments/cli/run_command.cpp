@@ -28,6 +28,7 @@
 #include "experiments/run/study/study_analysis.hpp"
 #include "experiments/run/study/study_objective.hpp"
 #include "experiments/run/study/study_run.hpp"
+#include "experiments/run/tick_report.hpp"
 #include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/report/column_units.hpp"
@@ -235,6 +236,9 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     for (const auto& [name, figure] : spec.figures) {
       FigureSection section = figure_makers().at(name)(figure, figure_context);
       report.figures.push_back({section.title, std::move(section.body)});
+    }
+    if (std::optional<FigureSection> ticks = tick_latency_section(report.results, o.out)) {
+      report.sections.push_back({ticks->title, std::move(ticks->body)});
     }
     if (robustness) {
       FigureSection section = report_robustness(*spec.robustness, *robustness, o.out);

@@ -2,6 +2,7 @@
 
 #include "experiments/run/stages/drive_stage.hpp"
 #include "experiments/run/stages/lipm_stage.hpp"
+#include "experiments/run/stages/tick_stage.hpp"
 #include "experiments/run/stages/whole_body_stage.hpp"
 
 namespace pedilab {
@@ -22,6 +23,8 @@ StageRegistry build() {
         [](const StageSettings& s) -> std::unique_ptr<const Stage> {
           return std::make_unique<DriveStage>(s, DriveMode::Online);
         });
+  r.add("tick", "the online control loop's latency per 1 ms tick, planning at the boundary and ahead (tick.*)",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<TickStage>(s); });
   return r;
 }
 

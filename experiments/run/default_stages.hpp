@@ -1,5 +1,5 @@
 #pragma once
-// The stages an experiment may name, built by name (lipm, whole-body, drive).
+// The stages an experiment may name, built by name (lipm, whole-body, drive, drive-online, tick).
 
 #include "experiments/run/stage.hpp"
 

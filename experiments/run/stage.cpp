@@ -15,7 +15,8 @@ std::string format_cell(const Cell& cell) {
 }
 
 bool is_timing_column(const std::string& name) {
-  return name.size() > 3 && name.compare(name.size() - 3, 3, "_us") == 0;
+  // The tick stage measures the machine's timing in every column (a deadline miss, a late plan).
+  return (name.size() > 3 && name.compare(name.size() - 3, 3, "_us") == 0) || name.rfind("tick.", 0) == 0;
 }
 
 }  // namespace pedilab

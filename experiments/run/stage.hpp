@@ -2,7 +2,8 @@
 // A stage of an experiment point: lipm (the plan and its LIPM-level checks), whole-body (IK and
 // the inverse-dynamics check), drive (the simulated robot). Each stage owns a fixed list of
 // result columns; stages are built by name from the stage registry. Columns whose name ends in
-// `_us` are timings (the only values allowed to differ between identical runs).
+// `_us`, and the tick stage's `tick.*`, are timings (the only values allowed to differ between
+// identical runs).
 
 #include <memory>
 #include <span>

@@ -15,7 +15,8 @@ std::string column_unit(const std::string& c) {
   if (c.ends_with("_us")) return "us";
   if (has(c, "torque_ratio")) return "1";
   if (has(c, "fell") || has(c, "unsolved") || has(c, "fallbacks") || has(c, "iterations") || has(c, "failures") ||
-      has(c, "over_rating") || has(c, "samples") || c.ends_with(".intervals")) {
+      has(c, "over_rating") || has(c, "samples") || c.ends_with(".intervals") || c.ends_with("_misses") ||
+      c.ends_with(".ahead_late") || c.ends_with(".ticks")) {
     return "count";
   }
   if (has(c, "_time") || c.ends_with(".duration")) return "s";
@@ -49,6 +50,7 @@ std::string column_meaning(const std::string& c) {
   }
   static const std::map<std::string, std::string> stages{
       {"lipm", "LIPM plan"}, {"wb", "whole-body check (IK, inverse dynamics)"}, {"drive", "simulated drive"},
+      {"tick", "control tick latency"},
       {"study", "weight study"}};
   std::string rest = c;
   std::string meaning;

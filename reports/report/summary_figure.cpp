@@ -18,12 +18,6 @@ namespace {
 // Values spanning more than this ratio get a log axis.
 constexpr double kDecadesForLog = 100.0;
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 // Fell, or stopped before the end (IK failure, unsolved plan): did not finish a driven motion.
 bool fell(const ResultsTable& t, std::size_t r) {
   for (const char* c : {"drive.fell", "drive_online.fell", "drive.unfinished", "drive_online.unfinished"}) {
@@ -137,7 +131,7 @@ Document summary_figure(const std::filesystem::path& report_folder, const Result
     const bool is_cross_check = points[i].family == cross_check;
     plots.push_back(fmt::format("$points every ::{0}::{0} using 1:2 with points pt {1} ps 2 lw 2 lc rgb '{2}' title {3}",
                                 i, is_cross_check ? open[i % 6] : filled[i % 6], colours[i % 10],
-                                quoted(points[i].planner + (is_cross_check ? " (cross-check)" : ""))));
+                                gnuplot_quoted(points[i].planner + (is_cross_check ? " (cross-check)" : ""))));
   }
   if (any_fell) {
     plots.push_back("$points using 1:(column(3) > 0 ? column(2) : 1/0) with points pt 6 ps 4.5 lw 3 lc rgb 'red' "
