@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/run/stage.hpp"
 #include "reports/report/results_table.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/scenarios.hpp"
@@ -182,6 +183,33 @@ TEST_F(DriveCli, TheDriveStageRunsInParallelThreadsAndIsDeterministic) {
       EXPECT_EQ(now, first) << "identical inputs, identical results apart from timings";
     }
   }
+}
+
+TEST_F(DriveCli, TheTickStageTimesEveryControlTickAndReportsTheDistribution) {
+  const fs::path file = dir_ / "tick.yaml";
+  std::ofstream(file) << "name: tick\nplanners: [bcr]\nscenarios: [" << scenario("walk-forward")
+                      << "]\nstages: [lipm, tick]\nthreads: 1\n";
+  const fs::path out = dir_ / "tick";
+  const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.text(0, "tick.status"), "completed");
+  EXPECT_EQ(t.number(0, "tick.ticks"), 2600.0) << "one tick per control period of the 2.6 s walk";
+  const double p50 = t.number(0, "tick.p50_us").value_or(-1.0);
+  EXPECT_GT(p50, 0.0);
+  EXPECT_LE(p50, t.number(0, "tick.p99_us").value_or(-1.0));
+  EXPECT_LE(t.number(0, "tick.p99_us").value_or(-1.0), t.number(0, "tick.p999_us").value_or(-1.0));
+  EXPECT_LE(t.number(0, "tick.p999_us").value_or(-1.0), t.number(0, "tick.max_us").value_or(-1.0));
+  // Planning ahead starts each interval from the prediction: off the measured state by the
+  // tracking error, millimetres, not zero and not a fall.
+  const double prediction = t.number(0, "tick.ahead_prediction_error").value_or(-1.0);
+  EXPECT_GT(prediction, 1e-5);
+  EXPECT_LT(prediction, 0.05);
+  EXPECT_TRUE(is_timing_column("tick.deadline_misses"));
+  const std::string report = test::read_file(out / "report.md");
+  EXPECT_NE(report.find("Control tick latency"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "figures" / "tick" / "tick_quantiles.png"));
 }
 
 }  // namespace
