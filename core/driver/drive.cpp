@@ -169,11 +169,15 @@ const DriveResult& Drive::playback(std::span<const IntervalPlan> plans, const Dr
 const DriveResult& Drive::online(const Planner& planner, PlannerWorkspace& workspace, const PlannerState& initial,
                                  std::span<const StepCommand> commands, const DriveSettings& settings) {
   if (commands.empty()) throw std::invalid_argument("online: no command to drive");
-  if (plan_ahead_ && plan_ahead_->busy()) plan_ahead_->pick_up();  // left by a run that threw
   if (settings.plan_ahead && !plan_ahead_) plan_ahead_ = std::make_unique<PlanAhead>();
   OnlineSource source(planner, workspace, initial, commands, online_plans_,
                       settings.plan_ahead ? plan_ahead_.get() : nullptr);
-  run(source, settings);
+  try {
+    run(source, settings);
+  } catch (...) {  // SimulationDiverged: no plan may stay in flight on the caller's planner
+    if (plan_ahead_ && plan_ahead_->busy()) plan_ahead_->pick_up();
+    throw;
+  }
   return result_;
 }
 
