@@ -11,5 +11,7 @@ target_sources(pedilab_robot PRIVATE
   mujoco_robot.cpp
   mujoco_robot_perturbation.cpp
   mujoco_robot_setup.cpp
+  plan_ahead.cpp
   reference_history.cpp
+  tick_statistics.cpp
 )
