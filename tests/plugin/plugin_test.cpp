@@ -97,6 +97,7 @@ TEST(PluginCli, AnotherVersionIsExitTwoWithOneLine) {
 
 TEST(PluginCli, AnExperimentFileLoadsItsPlugins) {
   const fs::path dir = fs::path(::testing::TempDir()) / "plugin-experiment";
+  fs::remove_all(dir);  // a journal left by an earlier run would be resumed
   fs::create_directories(dir);
   std::ofstream(dir / "experiment.yaml") << "name: plugin\nplugins: [" << RAMP_ZMP_PLUGIN
                                          << "]\nplanners: [bcr, ramp-zmp]\nscenarios: [" << kScenario
