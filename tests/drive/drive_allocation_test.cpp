@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/driver/simulated_drive.hpp"
+#include "tests/drive/allocation_check.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 #include "tests/support/allocation_counter.hpp"
 
@@ -36,16 +37,7 @@ TEST(DriveAllocation, ASecondOnlineDriveWithBcrAllocatesNothing) {
   test::PlannedScenario walk = test::planned("walk-forward");
   SimulatedDrive sim(model);
   const DriveSettings settings;
-  const auto run = [&] {
-    return sim.drive.online(*walk.planner, *walk.workspace, walk.scenario.initial, walk.scenario.steps, settings).end;
-  };
-  ASSERT_EQ(run(), DriveEnd::Completed);
-  const long before = test::allocations();
-  Eigen::internal::set_is_malloc_allowed(false);
-  const DriveEnd end = run();
-  Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(test::allocations() - before, 0);
-  EXPECT_EQ(end, DriveEnd::Completed);
+  test::expect_second_online_drive_allocates_nothing(sim, walk, settings);
 }
 
 TEST(DriveAllocation, APerturbedOnlineTrialAllocatesNothingPerturbationIncluded) {

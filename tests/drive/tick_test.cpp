@@ -15,6 +15,7 @@
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/tick_statistics.hpp"
 #include "core/planning/plan_sequence.hpp"
+#include "tests/drive/allocation_check.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 #include "tests/support/allocation_counter.hpp"
 
@@ -223,16 +224,7 @@ TEST(TickAllocation, ASecondOnlineDriveOfEveryAllocationFreePlannerAllocatesNoth
       SCOPED_TRACE(name + (ahead ? " planning ahead" : " at the boundary"));
       DriveSettings settings;
       if (ahead) settings.plan_ahead = PlanAheadSettings{0.05};
-      const auto run = [&] {
-        return sim.drive.online(*walk.planner, *walk.workspace, walk.scenario.initial, walk.scenario.steps, settings).end;
-      };
-      ASSERT_EQ(run(), DriveEnd::Completed);
-      const long before = test::allocations();
-      Eigen::internal::set_is_malloc_allowed(false);
-      const DriveEnd end = run();
-      Eigen::internal::set_is_malloc_allowed(true);
-      EXPECT_EQ(test::allocations() - before, 0);
-      EXPECT_EQ(end, DriveEnd::Completed);
+      test::expect_second_online_drive_allocates_nothing(sim, walk, settings);
     }
   }
   EXPECT_GE(planners, 1);
