@@ -62,6 +62,20 @@ class BadInputs : public ::testing::TestWithParam<BadCall> {
     robot = replace_all(robot, "body: left_foot", "body: no_such_foot");
     write(dir_ / "absent-body" / "robot.yaml", robot);
     fs::copy_file(fs::path(test::robot_yaml()).parent_path() / "ut-mu2.xml", dir_ / "absent-body" / "ut-mu2.xml");
+    // MJCF actuators the driver refuses: a joint without one, a velocity servo.
+    const std::string mjcf = test::read_file(fs::path(test::robot_yaml()).parent_path() / "ut-mu2.xml");
+    const std::string knee_motor = R"(<motor name="left_knee_flexion" joint="left_knee_flexion")";
+    const std::size_t motor = mjcf.find(knee_motor);
+    const std::size_t motor_end = mjcf.find("/>", motor) + 2;
+    const auto mjcf_robot = [&](const std::string& name, const std::string& text) {
+      fs::create_directories(dir_ / name);
+      write(dir_ / name / "ut-mu2.xml", text);
+      write(dir_ / name / "robot.yaml", test::read_file(test::robot_yaml()));
+    };
+    mjcf_robot("no-actuator", mjcf.substr(0, motor) + mjcf.substr(motor_end));
+    mjcf_robot("velocity-servo", mjcf.substr(0, motor) +
+                                     R"(<velocity name="left_knee_flexion" joint="left_knee_flexion" kv="1"/>)" +
+                                     mjcf.substr(motor_end));
     // URDF robots: the shipped robot (extends) from a broken copy of the shipped URDF.
     const std::string urdf = test::read_file(fs::path(test::robot_yaml()).parent_path() / "ut-mu2.urdf");
     const auto urdf_robot = [&](const std::string& name, const std::string& text) {
@@ -166,6 +180,10 @@ std::vector<BadCall> bad_calls() {
        {"urdf-no-limit.urdf", "left_shoulder_flexion", "limits"}},
       {"DriveMalformedUrdf", with(drive, {"{S}", "--robot", "{D}/urdf-malformed.yaml"}), "", 2, false, true,
        {"urdf-malformed.urdf"}},
+      {"DriveJointWithoutActuator", with(drive, {"{S}", "--robot", "{D}/no-actuator/robot.yaml"}), "", 2, false, true,
+       {"ut-mu2.xml", "left_knee_flexion", "no actuator"}},
+      {"DriveVelocityServo", with(drive, {"{S}", "--robot", "{D}/velocity-servo/robot.yaml"}), "", 2, false, true,
+       {"ut-mu2.xml", "left_knee_flexion"}},
       {"DriveMalformedOptionsFile", with(drive, {"{S}", "--planner-options", "{D}/bad-options.yaml"}), "", 2},
       {"DriveOptionOutOfRange", with(drive, {"{S}", "--option", "weights.x.q1=-5"}), "", 2},
       {"DriveBadPush", with(drive, {"{S}", "--push", "1,2,x,0.1"}), "", 2},
