@@ -10,6 +10,7 @@ add_library(pedilab_experiments
   output/output_folder.cpp
   output/plan_tables.cpp
   plan/plan_runner.cpp
+  plan/scenario_plan.cpp
   plan/planner_choice.cpp
   cli/run_command.cpp
   registry/default_registries.cpp

@@ -10,15 +10,13 @@
 #include "core/config/yaml_reader.hpp"
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
-#include "core/robot/planner_settings.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/drive/drive_mode.hpp"
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/drive/push_option.hpp"
 #include "experiments/output/options_json.hpp"
 #include "experiments/output/output_folder.hpp"
-#include "experiments/plan/plan_runner.hpp"
-#include "experiments/registry/default_registries.hpp"
+#include "experiments/plan/scenario_plan.hpp"
 #include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/drive/drive_plots.hpp"
@@ -75,21 +73,15 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   }
   check_render_options(o.render);
   check_output_folder(o.out);  // before any work
-  const Scenario scenario = load_scenario(o.scenario);
-  const std::shared_ptr<const RobotModel> model =
-      RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
-  const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1 now
-  const PlannerSettings planner_settings = planner_settings_for(*model);  // as `pedilab plan` plans
-  const ConfiguredPlanner configured = configure_planner(o.planner, planner_settings, default_registries());
+  ScenarioPlan planned = plan_scenario_file(o.scenario, o.robot, o.planner);  // as `pedilab plan` plans
+  const Scenario& scenario = planned.scenario;
+  const std::shared_ptr<const RobotModel>& model = planned.robot;
+  const ConfiguredPlanner& configured = planned.configured;
   const Planner& planner = *configured.planner;
+  PlannerWorkspace& workspace = *planned.workspace;
+  const PlanRun& run = planned.run;
   const std::string& name = o.planner.name;
-  auto workspace = planner.make_workspace();
-  PlanRun run;
-  try {
-    run = run_plan(name, planner, *workspace, scenario);
-  } catch (const InvalidCommand& e) {  // the scenario asks for what the planner cannot do
-    throw ConfigError(fmt::format("{}: {}", o.scenario.string(), e.what()));
-  }
+  const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1, nothing written
   if (const auto unsolved = run.unsolved(); !unsolved.empty()) {
     // Both modes are driven (for the comparison), and a plan whose solver did not converge is
     // never played back as if it were valid.
@@ -106,7 +98,7 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   const DriveResult* result = nullptr;
   DriveMetrics metrics;
   for (DriveMode m : {other, *mode}) {  // SimulationDiverged escapes: exit status 1
-    result = &drive_in(m, sim, planner, *workspace, scenario, run, settings);
+    result = &drive_in(m, sim, planner, workspace, scenario, run, settings);
     metrics = measure_drive(*model, *result, sim.robot.contact_threshold());
     comparison[to_string(m)] = drive_summary_json(*result, metrics);
   }

@@ -7,14 +7,12 @@
 
 #include "core/config/yaml_reader.hpp"
 #include "core/metrics/plan_metrics.hpp"
-#include "core/robot/planner_settings.hpp"
 #include "core/robot/robot_model.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/options_json.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/output/plan_tables.hpp"
-#include "experiments/plan/plan_runner.hpp"
-#include "experiments/registry/default_registries.hpp"
+#include "experiments/plan/scenario_plan.hpp"
 #include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/gnuplot.hpp"
@@ -36,25 +34,14 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
   }
   if (!o.render.video.empty()) throw ConfigError("--render-video: only `pedilab drive` renders videos");
   check_output_folder(o.out);  // before any work
-  const Scenario scenario = load_scenario(o.scenario);
-  std::shared_ptr<const RobotModel> robot;
-  try {
-    robot = RobotModel::load(o.robot.empty() ? default_robot_settings_path() : o.robot);
-  } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("--robot: {}", e.what()));
-  }
-  const std::unique_ptr<RobotRenderer> renderer = open_renderer(*robot, o.render);  // without GL: exit 1 now
-  const PlannerSettings settings = planner_settings_for(*robot);
-  const ConfiguredPlanner configured = configure_planner(o.planner, settings, default_registries());
-  const Planner& planner = *configured.planner;
+  const ScenarioPlan planned = plan_scenario_file(o.scenario, o.robot, o.planner);
+  const Scenario& scenario = planned.scenario;
+  const std::shared_ptr<const RobotModel>& robot = planned.robot;
+  const PlannerSettings& settings = planned.settings;
+  const ConfiguredPlanner& configured = planned.configured;
+  const PlanRun& run = planned.run;
   const std::string& name = o.planner.name;
-  auto workspace = planner.make_workspace();
-  PlanRun run;
-  try {
-    run = run_plan(name, planner, *workspace, scenario);
-  } catch (const InvalidCommand& e) {  // the scenario asks for what the planner cannot do
-    throw ConfigError(fmt::format("{}: {}", o.scenario.string(), e.what()));
-  }
+  const std::unique_ptr<RobotRenderer> renderer = open_renderer(*robot, o.render);  // without GL: exit 1, nothing written
   std::vector<TimedSample> samples;
   sample_plans(run.plans, o.dt, settings.sole, samples);
   const PlanMetrics metrics = compute_plan_metrics(run.plans, settings.sole);

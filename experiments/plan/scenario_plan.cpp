@@ -1,0 +1,32 @@
+#include "experiments/plan/scenario_plan.hpp"
+
+#include <fmt/format.h>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/robot/planner_settings.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "experiments/whole_body/whole_body_output.hpp"  // default_robot_settings_path
+
+namespace pedilab {
+
+ScenarioPlan plan_scenario_file(const std::filesystem::path& scenario_file, const std::filesystem::path& robot_file,
+                                const PlannerChoice& choice) {
+  ScenarioPlan p;
+  p.scenario = load_scenario(scenario_file);
+  try {
+    p.robot = RobotModel::load(robot_file.empty() ? default_robot_settings_path() : robot_file);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("--robot: {}", e.what()));
+  }
+  p.settings = planner_settings_for(*p.robot);
+  p.configured = configure_planner(choice, p.settings, default_registries());
+  p.workspace = p.configured.planner->make_workspace();
+  try {
+    p.run = run_plan(choice.name, *p.configured.planner, *p.workspace, p.scenario);
+  } catch (const InvalidCommand& e) {  // the scenario asks for what the planner cannot do
+    throw ConfigError(fmt::format("{}: {}", scenario_file.string(), e.what()));
+  }
+  return p;
+}
+
+}  // namespace pedilab

@@ -1,0 +1,29 @@
+#pragma once
+// The step `pedilab plan` and `pedilab drive` share before each does its own part: the scenario
+// and the robot loaded, the chosen planner configured for that robot, the scenario planned.
+
+#include <filesystem>
+#include <memory>
+
+#include "core/robot/robot_model.hpp"
+#include "experiments/plan/plan_runner.hpp"
+#include "experiments/plan/planner_choice.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace pedilab {
+
+struct ScenarioPlan {
+  Scenario scenario;
+  std::shared_ptr<const RobotModel> robot;
+  PlannerSettings settings;  // the robot's (planner_settings_for)
+  ConfiguredPlanner configured;
+  std::unique_ptr<PlannerWorkspace> workspace;  // the planner's, warm: drives replan with it
+  PlanRun run;
+};
+
+// `robot_file` empty: the default robot. Throws ConfigError naming the file (or flag) and key for
+// a bad scenario, robot or planner choice, and for a scenario the planner cannot accept.
+ScenarioPlan plan_scenario_file(const std::filesystem::path& scenario_file, const std::filesystem::path& robot_file,
+                                const PlannerChoice& choice);
+
+}  // namespace pedilab
