@@ -18,6 +18,7 @@
 #include "tests/drive/allocation_check.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 #include "tests/support/allocation_counter.hpp"
+#include "tests/support/skip_unless_built.hpp"
 
 namespace pedilab {
 namespace {
@@ -185,6 +186,7 @@ TEST(PlanAhead, GivesTheBoundaryPlansWhenThePredictionIsExact) {
 
 TEST(PlanAhead, APlanNotReadyAtItsBoundaryIsWaitedForAndCounted) {
   // nlp-ipopt takes milliseconds an interval: one control period of lead cannot hide it.
+  PEDILAB_SKIP_UNLESS_PLANNER_BUILT("nlp-ipopt");
   const auto model = test::shipped_robot();
   test::PlannedScenario walk = test::planned("walk-forward", "nlp-ipopt");
   SimulatedDrive sim(model);

@@ -254,6 +254,7 @@ TEST_F(RunCli, AChangedScenarioIsNeverReusedAndRestartRecomputes) {
 }
 
 TEST_F(RunCli, TwoMpiRanksWriteWhatOneProcessWrites) {
+  if (std::string(PEDILAB_MPIEXEC).empty()) GTEST_SKIP() << "no mpiexec: built with PEDILAB_WITH_MPI=OFF";
   const fs::path file = write_experiment("sweep", sweep_experiment(3));
   ASSERT_EQ(test::run_pedilab({"run", file.string(), "--out", (dir_ / "single").string()}, "").exit_code, 0);
   // OpenMPI's own start-up allocations are never freed (and its dlopen'ed components are gone by

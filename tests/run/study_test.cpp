@@ -12,6 +12,7 @@
 
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/run/experiment_spec.hpp"
+#include "experiments/run/study/optimiser_search.hpp"
 #include "experiments/run/study/sobol.hpp"
 #include "experiments/run/study/study_candidates.hpp"
 #include "reports/report/results_table.hpp"
@@ -81,6 +82,7 @@ class StudyRuns : public ::testing::Test {
 };
 
 TEST_F(StudyRuns, TheSearchNeverEvaluatesATestScenario) {
+  if (!optimisers_available()) GTEST_SKIP() << "the study's NLopt optimisers: built with PEDILAB_WITH_NLOPT=OFF";
   const fs::path out = run("split", experiment("sbplx", 30));
   const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
   std::map<std::string, int> search, test_rows;
@@ -109,6 +111,7 @@ TEST_F(StudyRuns, TheSearchNeverEvaluatesATestScenario) {
 }
 
 TEST_F(StudyRuns, AResumedStudyReplaysTheSamePathAndGivesTheSameStudyCsv) {
+  if (!optimisers_available()) GTEST_SKIP() << "the study's NLopt optimisers: built with PEDILAB_WITH_NLOPT=OFF";
   const std::string text = experiment("sbplx", 40);
   const fs::path whole = run("whole", text);
   // A run killed part-way leaves its journal holding the points it finished: keep a prefix of it.
@@ -127,6 +130,7 @@ TEST_F(StudyRuns, AResumedStudyReplaysTheSamePathAndGivesTheSameStudyCsv) {
 }
 
 TEST_F(StudyRuns, EveryMethodStaysInItsBoundsAndIsDeterministicForItsSeed) {
+  if (!optimisers_available()) GTEST_SKIP() << "the study's NLopt optimisers: built with PEDILAB_WITH_NLOPT=OFF";
   for (const char* method : {"random", "lhs", "sobol", "bobyqa", "sbplx", "crs2", "isres", "direct-l", "esch", "mlsl"}) {
     SCOPED_TRACE(method);
     const fs::path a = run(std::string(method) + "-a", experiment(method, 24));
@@ -152,7 +156,7 @@ TEST_F(StudyRuns, EveryMethodStaysInItsBoundsAndIsDeterministicForItsSeed) {
 TEST(StudySection, BadSectionsAreRefusedAtTheirLine) {
   const fs::path dir = fs::temp_directory_path() / ("pedilab-study-bad-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string head = "name: s\nplanners: [bcr, nlp-ipopt]\nscenarios: [" +
+  const std::string head = "name: s\nplanners: [bcr, nlp-qp]\nscenarios: [" +
                            (test::scenario_folder() / "walk-forward.yaml").string() + ", " +
                            (test::scenario_folder() / "side-step.yaml").string() + "]\nstages: [lipm]\nstudy:\n";
   const std::string tail = "  method: lhs\n  evaluations: 4\n  objective: {lipm.y.com_goal_gap_max: 1}\n"
@@ -168,9 +172,9 @@ TEST(StudySection, BadSectionsAreRefusedAtTheirLine) {
        ":9: study.variables.weights.y.bounds: must be four [lower, upper] pairs"},
       {"  planner: bcr\n  train: [walk-fwd]\n  variables:\n    beta: {bounds: [0.4, 1]}\n",
        ":7: study.train[0]: 'walk-fwd' is not one of the experiment's scenarios"},
-      {"  planner: nlp-ipopt\n  train: [walk-forward]\n  variables:\n    smoothness: {bounds: [1.0e-5, 1.0e4]}\n",
+      {"  planner: nlp-qp\n  train: [walk-forward]\n  variables:\n    smoothness: {bounds: [1.0e-5, 1.0e4]}\n",
        ":9: study.variables.smoothness.bounds: 10000 is outside [0, 1000]"},
-      {"  planner: nlp-ipopt\n  train: [walk-forward]\n  variables:\n    smoothness: {bounds: [0, 1], scale: log}\n",
+      {"  planner: nlp-qp\n  train: [walk-forward]\n  variables:\n    smoothness: {bounds: [0, 1], scale: log}\n",
        ":9: study.variables.smoothness.bounds: a log-scale variable needs bounds > 0"},
       {"  planner: bcr\n  train: [walk-forward]\n  variables:\n    beta: {bounds: [0.4, 1], scale: cubic}\n",
        ":9: study.variables.beta.scale: must be log or linear"},
