@@ -34,7 +34,7 @@ class MpiSession {
   std::optional<Message> poll() const;
 
  private:
-  bool initialised_ = false;
+  [[maybe_unused]] bool initialised_ = false;  // unused in a build without MPI (mpi_session_single.cpp)
   int rank_ = 0;
   int size_ = 1;
 };
