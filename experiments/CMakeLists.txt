@@ -63,6 +63,15 @@ endif()
 if(PEDILAB_WITH_MPI)
   target_link_libraries(pedilab_experiments PUBLIC MPI::MPI_CXX)
 endif()
+# A backend configured out has no version here, even if an earlier configuration cached one.
+foreach(backend_version IN ITEMS IPOPT:IPOPT_VERSION NLOPT:NLopt_VERSION CERES:Ceres_VERSION MPI:MPI_CXX_VERSION)
+  string(REPLACE ":" ";" pair ${backend_version})
+  list(GET pair 0 backend)
+  list(GET pair 1 variable)
+  if(NOT PEDILAB_WITH_${backend})
+    set(${variable} "")
+  endif()
+endforeach()
 # For the report's "reproducing this run" table: versions known at configure time.
 set(PEDILAB_DEPENDENCY_VERSIONS "Eigen ${Eigen3_VERSION}, MuJoCo ${mujoco_VERSION}, Ipopt ${IPOPT_VERSION}, NLopt ${NLopt_VERSION}, Ceres ${Ceres_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, fmt ${fmt_VERSION}, nlohmann-json ${nlohmann_json_VERSION}, MPI ${MPI_CXX_VERSION}")
 # The commit built, recorded at configure time ("unknown" outside a git checkout of this source
