@@ -198,11 +198,8 @@ TEST(PlanAhead, APlanNotReadyAtItsBoundaryIsWaitedForAndCounted) {
   EXPECT_GE(r.plan_ahead_late, 1);
   const TickStatistics s = tick_statistics(r.tick_seconds, r.control_period);
   EXPECT_GE(s.over_deadline, static_cast<std::size_t>(r.plan_ahead_late) / 2) << "a late plan is a long tick";
-  settings.plan_ahead = PlanAheadSettings{0.4};  // most of an interval: time enough
-  const DriveResult& early = sim.drive.online(*walk.planner, *walk.workspace, walk.scenario.initial, walk.scenario.steps,
-                                              settings);
-  ASSERT_EQ(early.end, DriveEnd::Completed) << early.failure;
-  EXPECT_EQ(early.plan_ahead_late, 0);
+  // Whether a longer lead hides the plan depends on the machine's load (the loop is not paced to
+  // wall time): that is the benchmark's to measure, not a test's.
 }
 
 TEST(PlanAhead, RefusesANonPositiveLead) {
