@@ -22,8 +22,8 @@ add_library(pedilab_baselines
   qp/box_qp.cpp
   qp/box_qp_planner.cpp
   qp/dense_qp.cpp
-  qp/kkt_ldlt_solver.cpp
-  qp/qp_spline_planner.cpp
+  qp/kkt_ldlt_backend.cpp
+  qp/qp_spline_backend.cpp
   spline/spline_zmp_options.cpp
   spline/spline_zmp_problem.cpp
 )
@@ -33,7 +33,7 @@ target_link_libraries(pedilab_baselines PUBLIC pedilab_planning PRIVATE pedilab_
 function(pedilab_baseline_backend name enabled)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LIBRARIES")
   if(${enabled})
-    add_library(pedilab_${name} ${arg_SOURCES} ${name}/register_${name}.cpp)
+    add_library(pedilab_${name} ${arg_SOURCES})
     target_link_libraries(pedilab_${name} PUBLIC pedilab_baselines PRIVATE ${arg_LIBRARIES} pedilab_options)
   else()
     add_library(pedilab_${name} ${name}/${name}_unavailable.cpp)
@@ -42,11 +42,11 @@ function(pedilab_baseline_backend name enabled)
 endfunction()
 
 pedilab_baseline_backend(ipopt PEDILAB_WITH_IPOPT
-  SOURCES ipopt/ipopt_session.cpp ipopt/ipopt_interval_solver.cpp ipopt/ipopt_spline_planner.cpp
+  SOURCES ipopt/ipopt_session.cpp ipopt/ipopt_relaxed_backend.cpp ipopt/ipopt_spline_backend.cpp
   LIBRARIES PkgConfig::IPOPT)
 pedilab_baseline_backend(nlopt PEDILAB_WITH_NLOPT
-  SOURCES nlopt/nlopt_status.cpp nlopt/nlopt_interval_solver.cpp nlopt/nlopt_spline_planner.cpp
+  SOURCES nlopt/nlopt_status.cpp nlopt/nlopt_relaxed_backend.cpp nlopt/nlopt_spline_backend.cpp
   LIBRARIES NLopt::nlopt)
 pedilab_baseline_backend(ceres PEDILAB_WITH_CERES
-  SOURCES ceres/ceres_status.cpp ceres/ceres_interval_solver.cpp ceres/ceres_spline_planner.cpp
+  SOURCES ceres/ceres_status.cpp ceres/ceres_relaxed_backend.cpp ceres/ceres_spline_backend.cpp
   LIBRARIES Ceres::ceres)

@@ -1,24 +1,25 @@
 // Registration of the backend-free baselines by name, with their traits and options.
 #include "baselines/register.hpp"
 
+#include "baselines/common/backend_registration.hpp"
 #include "baselines/common/baseline_traits.hpp"
 #include "baselines/dcm/dcm_options.hpp"
 #include "baselines/dcm/dcm_planner.hpp"
 #include "baselines/mpc/mpc_planner.hpp"
 #include "baselines/preview/preview_planner.hpp"
 #include "baselines/qp/box_qp_planner.hpp"
-#include "baselines/qp/kkt_ldlt_solver.hpp"
-#include "baselines/qp/qp_spline_planner.hpp"
+#include "baselines/qp/kkt_ldlt_backend.hpp"
+#include "baselines/qp/qp_spline_backend.hpp"
 
 namespace pedilab {
 
 void register_baseline_solvers(Registries& registries) {
-  auto& solvers = registries.solvers;
-  solvers.add({"qp-ldlt", "relaxed QP (16)-(20) as a generic equality QP, KKT system by Eigen LDLT",
-               cross_check_traits(1e-9, true, ""), {},
-               [](const SolverSettings&, const OptionValues&) -> std::unique_ptr<const IntervalSolver> {
-                 return std::make_unique<KktLdltSolver>();
-               }});
+  add_cross_check<KktLdltBackend>(
+      registries, {.name = "qp-ldlt",
+                   .description = "relaxed QP (16)-(20) as a generic equality QP, KKT system by Eigen LDLT",
+                   .iterations = "",
+                   .agreement = 1e-9,
+                   .allocation_free = true});
 }
 
 void register_baseline_planners(Registries& registries) {
@@ -34,12 +35,12 @@ void register_baseline_planners(Registries& registries) {
                 box_qp_options_schema().descriptors(), typed_factory<BoxQpPlanner>(box_qp_options_schema())});
 
   // ---- nlp-qp: the same spline-ZMP QP by the project's dense active-set solver ----
-  PlannerTraits spline_qp = spline_nlp_traits("dense Goldfarb-Idnani dual active set (baselines/qp/dense_qp.hpp)",
-                                              "active-set changes (rows added or dropped)");
-  spline_qp.allocation_free_when_warm = true;
-  planners.add({"nlp-qp", spline_nlp_description("dense Goldfarb-Idnani QP"), spline_qp,
-                spline_zmp_options_schema().descriptors(),
-                typed_factory<QpSplinePlanner>(spline_zmp_options_schema())});
+  add_spline_planner<DenseQpSplineBackend>(registries,
+                                           {.name = "nlp-qp",
+                                            .solver = "dense Goldfarb-Idnani QP",
+                                            .method = "dense Goldfarb-Idnani dual active set (baselines/qp/dense_qp.hpp)",
+                                            .iterations = "active-set changes (rows added or dropped)",
+                                            .allocation_free = true});
 
   PlannerTraits preview;
   preview.family = PlannerFamily::Preview;

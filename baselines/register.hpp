@@ -1,8 +1,10 @@
 #pragma once
-// Entry points that add the baselines to the registries: the only place that knows their names.
+// Entry points that add the baselines to the registries, with their names (listed here).
 // The solvers' entries come before the stepwise planners are made from them, the planners' after.
-// Each optional backend (Ipopt, NLopt, Ceres) has its pair in its own library; a build without the
-// backend links a pair that lists the same names as unavailable (baselines/<backend>/*_unavailable.cpp).
+// Each optional backend (Ipopt, NLopt, Ceres) is its own library: one file per formulation
+// (baselines/<backend>/<backend>_relaxed_backend.cpp, _spline_backend.cpp: the formulation in the
+// library's terms, ending with its registration; see common/solver_backend.hpp). A build without
+// the backend links a pair that lists the same names as unavailable (<backend>_unavailable.cpp).
 #include "core/planning/registry.hpp"
 
 namespace pedilab {

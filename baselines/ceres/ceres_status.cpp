@@ -37,4 +37,10 @@ ceres::Solver::Options ceres_options(const SolverSettings& settings) {
   return options;
 }
 
+ceres::Problem::Options borrowing_problem_options() {
+  ceres::Problem::Options options;
+  options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  return options;
+}
+
 }  // namespace pedilab

@@ -1,6 +1,7 @@
 #pragma once
-// Ceres' verdict as a SolveStatus, and the solver options every Ceres baseline shares.
+// Ceres' verdict as a SolveStatus, and the solver and problem options every Ceres baseline shares.
 
+#include <ceres/problem.h>
 #include <ceres/solver.h>
 
 #include "core/lipm/interval_solution.hpp"
@@ -15,5 +16,8 @@ SolveStatus to_solve_status(ceres::TerminationType termination);
 // Silent trust-region (Levenberg-Marquardt) with a dense QR linear solver on one thread, the
 // tolerances and iteration limit of `settings`.
 ceres::Solver::Options ceres_options(const SolverSettings& settings);
+
+// A ceres::Problem that borrows its cost functions (they live in the backend beside it).
+ceres::Problem::Options borrowing_problem_options();
 
 }  // namespace pedilab

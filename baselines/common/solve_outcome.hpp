@@ -4,6 +4,9 @@
 // whatever the library claimed (NLopt's SLSQP reports XTOL_REACHED at such points, see
 // /work/shared/notes/dependencies.md); otherwise the library's own verdict stands.
 
+#include <Eigen/Core>
+
+#include "baselines/common/solver_backend.hpp"
 #include "core/lipm/interval_solution.hpp"
 
 namespace pedilab {
@@ -16,5 +19,11 @@ inline constexpr double kRelaxedConstraintTolerance = 1e-9;
 inline constexpr double kSupportConstraintTolerance = 1e-7;
 
 SolveStatus classify_outcome(SolveStatus reported, bool finite, double violation, double tolerance);
+
+// The shared end of a relaxed-QP solve: the solution of xi (C1, C2, |D xi - s|) and its
+// diagnostics, classified against kRelaxedConstraintTolerance.
+struct RelaxedProblem;
+void finish_relaxed_solve(const RelaxedProblem& problem, const Eigen::Vector4d& xi, const BackendReport& report,
+                          IntervalSolution& out);
 
 }  // namespace pedilab

@@ -29,6 +29,8 @@ MpcPlanner::MpcPlanner(const PlannerSettings& settings, const MpcOptions& option
 
 namespace {
 
+constexpr const char* kSolverName = "Goldfarb-Idnani dual active set";
+
 // Whether the foot lifts at t = 0 by the contract's rule (finish_interval): the ZMP is in the
 // support sole's range on both axes already.
 bool starts_in_support_sole(const IntervalPlan& plan, const Eigen::RowVector2d& zmp, const SoleGeometry& sole) {
@@ -61,7 +63,6 @@ void MpcPlanner::plan_axes(const PlanRequest& request, MpcWorkspace& ws, Interva
                           options_.double_support_share, lifts_at_start, ws.schedule);
   for (AxisPlan& axis : out.axes) axis.trajectory.reset(w, out.T);
   PlanDiagnostics& diagnostics = out.diagnostics;
-  diagnostics.detail = "Goldfarb-Idnani dual active set";
   ws.active.clear();
   double mismatch = 0.0;
   for (int j = 0; j < periods; ++j) {
@@ -80,12 +81,10 @@ void MpcPlanner::plan_axes(const PlanRequest& request, MpcWorkspace& ws, Interva
     const DenseQpSolver& solver = ws.qp.solver();
     const bool finite = solver.solution().allFinite();
     const SolveStatus status = classify_outcome(reported, finite, solver.violation(), kSupportConstraintTolerance);
-    diagnostics.iterations += solver.iterations();
-    if (finite) diagnostics.constraint_violation = std::max(diagnostics.constraint_violation, solver.violation());
-    if (diagnostics.status == SolveStatus::Solved && status != SolveStatus::Solved) {
-      diagnostics.status = status;  // keep the first failure
-      diagnostics.detail = to_string(status);
-    }
+    diagnostics.merge({.status = status,
+                       .iterations = solver.iterations(),
+                       .constraint_violation = finite ? solver.violation() : 0.0,
+                       .detail = status == SolveStatus::Solved ? kSolverName : to_string(status)});
     ws.active.clear();
     for (const int row : solver.active_inequalities()) {
       ws.active.push_back({j + ws.qp.row_sample(row), ws.qp.row_edge(row)});

@@ -24,7 +24,7 @@ SolveStatus to_solve_status(nlopt::result result) {
 
 }  // namespace
 
-NloptOutcome run_nlopt(nlopt::opt& optimizer, std::vector<double>& x) {
+BackendReport run_nlopt(nlopt::opt& optimizer, std::vector<double>& x) {
   double value = 0.0;
   nlopt::result result = nlopt::FAILURE;
   // nlopt.hpp throws for the negative codes; x then holds the last point NLopt reached.
@@ -41,8 +41,7 @@ NloptOutcome run_nlopt(nlopt::opt& optimizer, std::vector<double>& x) {
   } catch (const std::runtime_error&) {
     result = nlopt::FAILURE;
   }
-  return {to_solve_status(result), nlopt_result_to_string(static_cast<nlopt_result>(result)),
-          optimizer.get_numevals()};
+  return {to_solve_status(result), optimizer.get_numevals(), nlopt_result_to_string(static_cast<nlopt_result>(result))};
 }
 
 }  // namespace pedilab

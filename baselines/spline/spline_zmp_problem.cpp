@@ -304,14 +304,14 @@ void write_spline_trajectories(const SplineZmpProblem& problem, const SplineVari
   }
 }
 
-void finish_spline_plan(const SplineZmpProblem& problem, const SplineVariables& p, SolveStatus reported,
-                        int iterations, const char* detail, IntervalPlan& plan) {
+void finish_spline_plan(const SplineZmpProblem& problem, const SplineVariables& p, const BackendReport& report,
+                        IntervalPlan& plan) {
   write_spline_trajectories(problem, p, plan);
   const double violation = problem.support_violation(p);
-  plan.diagnostics.status = classify_outcome(reported, p.allFinite(), violation, kSupportConstraintTolerance);
-  plan.diagnostics.iterations = iterations;
+  plan.diagnostics.status = classify_outcome(report.status, p.allFinite(), violation, kSupportConstraintTolerance);
+  plan.diagnostics.iterations = report.iterations;
   plan.diagnostics.constraint_violation = violation;
-  plan.diagnostics.detail = detail;
+  plan.diagnostics.detail = report.detail;
 }
 
 }  // namespace pedilab

@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 
 #include "core/geometry/support_region.hpp"
+#include "baselines/common/solver_backend.hpp"
 #include "baselines/spline/spline_zmp_options.hpp"
 #include "core/planning/interval_plan.hpp"
 
@@ -125,9 +126,10 @@ void pose_spline_problem(const IntervalPlan& plan, const SoleGeometry& sole,
 void write_spline_trajectories(const SplineZmpProblem& problem, const SplineVariables& p,
                                IntervalPlan& plan);
 
-// Fills the plan's trajectories from p and its diagnostics: Solved only if `reported` is and the
-// support rows hold to kSupportConstraintTolerance at finite knots (classify_outcome).
-void finish_spline_plan(const SplineZmpProblem& problem, const SplineVariables& p, SolveStatus reported,
-                        int iterations, const char* detail, IntervalPlan& plan);
+// The shared end of a spline-ZMP solve: the plan's trajectories from p and its diagnostics, Solved
+// only if the backend reported it and the support rows hold to kSupportConstraintTolerance at
+// finite knots (classify_outcome).
+void finish_spline_plan(const SplineZmpProblem& problem, const SplineVariables& p, const BackendReport& report,
+                        IntervalPlan& plan);
 
 }  // namespace pedilab

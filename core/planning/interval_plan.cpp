@@ -88,4 +88,13 @@ PlannerState IntervalPlan::end_state() const {
   return next;
 }
 
+void PlanDiagnostics::merge(const SolveDiagnostics& part) {
+  iterations += part.iterations;
+  if (!(part.constraint_violation <= constraint_violation)) constraint_violation = part.constraint_violation;
+  if (status == SolveStatus::Solved) {
+    status = part.status;
+    detail = part.detail;
+  }
+}
+
 }  // namespace pedilab

@@ -60,6 +60,11 @@ struct PlanDiagnostics {
   const char* detail = "";
   bool zmp_entered_support = true;  // false: the ZMP never entered the support sole before T and
                                     // the foot lifted at the fallback time
+
+  // Adds one solve's diagnostics (an axis, or one of an interval's QPs): iterations summed, the
+  // largest violation (a NaN sticks), and the first failure's status and detail kept (while all
+  // are solved, the detail is the latest solve's).
+  void merge(const SolveDiagnostics& part);
 };
 
 struct PlanSample {

@@ -11,7 +11,16 @@ namespace pedilab {
 InvalidCommand::InvalidCommand(std::string key, const std::string& reason)
     : std::invalid_argument(fmt::format("{}: {}", key, reason)), key_(std::move(key)) {}
 
+std::unique_ptr<PlannerWorkspace> Planner::make_workspace() const {
+  std::unique_ptr<PlannerWorkspace> workspace = new_workspace();
+  workspace->owner_ = this;
+  return workspace;
+}
+
 void Planner::plan(const PlanRequest& request, PlannerWorkspace& workspace, IntervalPlan& out) const {
+  if (workspace.owner_ != this) {
+    throw ForeignWorkspace("Planner::plan: the workspace was made by another planner; use this planner's make_workspace()");
+  }
   begin_interval(request, settings_, out);
   plan_horizontal(request, workspace, out);
   finish_interval(settings_, out);

@@ -42,9 +42,22 @@ struct PlanRequest {
   std::span<const StepCommand> commands;  // front(): the interval to plan; the rest: look-ahead
 };
 
+class Planner;
+
+// A planner's scratch space. It belongs to the planner that made it: plan() refuses a workspace
+// another planner made (its layout would be another's; cf. Pinocchio's model.check(data)).
 class PlannerWorkspace {
  public:
   virtual ~PlannerWorkspace() = default;
+
+ private:
+  friend class Planner;
+  const Planner* owner_ = nullptr;
+};
+
+// plan() was given a workspace that another planner made.
+class ForeignWorkspace : public std::logic_error {
+  using std::logic_error::logic_error;
 };
 
 class Planner {
@@ -55,10 +68,12 @@ class Planner {
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
-  virtual std::unique_ptr<PlannerWorkspace> make_workspace() const = 0;
+  // A workspace for this planner (one per thread).
+  std::unique_ptr<PlannerWorkspace> make_workspace() const;
 
-  // Plans request.commands.front(). Throws InvalidCommand for a bad request, NumericalError if
-  // the result is not finite. A solver that did not converge is reported in out.diagnostics.
+  // Plans request.commands.front() in a workspace this planner made. Throws InvalidCommand for a
+  // bad request, NumericalError if the result is not finite, ForeignWorkspace for another
+  // planner's workspace. A solver that did not converge is reported in out.diagnostics.
   void plan(const PlanRequest& request, PlannerWorkspace& workspace, IntervalPlan& out) const;
 
   const PlannerSettings& settings() const { return settings_; }
@@ -68,6 +83,8 @@ class Planner {
   virtual bool constrains_zmp_to_support() const { return false; }
 
  protected:
+  virtual std::unique_ptr<PlannerWorkspace> new_workspace() const = 0;
+
   // Fill out.axes[a].trajectory and out.axes[a].planned (and out.diagnostics) for both axes. On
   // entry out.axes[a].problem holds the interval problem of eq. (23)-(26), out.start and
   // out.command are set.
@@ -83,7 +100,6 @@ template <class W>
 class PlannerWith : public Planner {
  public:
   using Planner::Planner;
-  std::unique_ptr<PlannerWorkspace> make_workspace() const override { return create_workspace(); }
 
  protected:
   // Planners whose workspace needs constructor arguments override this.
@@ -97,6 +113,8 @@ class PlannerWith : public Planner {
   virtual void plan_axes(const PlanRequest& request, W& workspace, IntervalPlan& out) const = 0;
 
  private:
+  std::unique_ptr<PlannerWorkspace> new_workspace() const final { return create_workspace(); }
+  // plan() has checked that this planner made the workspace, so it is a W.
   void plan_horizontal(const PlanRequest& request, PlannerWorkspace& workspace,
                        IntervalPlan& out) const final {
     plan_axes(request, static_cast<W&>(workspace), out);

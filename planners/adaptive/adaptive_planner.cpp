@@ -137,9 +137,9 @@ void AdaptiveWeightsPlanner::plan_axes(const PlanRequest&, AdaptiveWorkspace& wo
     axis.problem.weights = c.weights;
     axis.trajectory.set_exponential(axis.problem, c.solution);
     axis.planned = c.solution.boundary;
-    if (diagnostics.status == SolveStatus::Solved) diagnostics.status = c.solution.diagnostics.status;
+    diagnostics.merge(c.solution.diagnostics);
   }
-  diagnostics.iterations = choice.scored;
+  diagnostics.iterations = choice.scored;  // candidates scored, not the closed form's zero
   diagnostics.detail =
       candidate_steps_label(family_.step(static_cast<int>(choice.x)), family_.step(static_cast<int>(choice.y)));
 }

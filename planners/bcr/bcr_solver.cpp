@@ -38,9 +38,7 @@ void solve_bcr(const IntervalProblem& problem, IntervalSolution& out) {
   solve_bcr(problem, rows, out);
 }
 
-void BcrSolver::solve(const IntervalProblem& problem, IntervalSolverWorkspace& workspace,
-                      IntervalSolution& out) const {
-  auto& ws = static_cast<BcrWorkspace&>(workspace);
+void BcrSolver::solve_problem(const IntervalProblem& problem, BcrWorkspace& ws, IntervalSolution& out) const {
   if (!ws.has_rows || !ws.rows.same_interval(problem.omega, problem.T, problem.beta)) {
     compute_boundary_rows(problem.omega, problem.T, problem.beta, ws.rows);
     ws.has_rows = true;

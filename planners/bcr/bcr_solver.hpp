@@ -13,13 +13,9 @@ struct BcrWorkspace : IntervalSolverWorkspace {
   bool has_rows = false;
 };
 
-class BcrSolver final : public IntervalSolver {
- public:
-  std::unique_ptr<IntervalSolverWorkspace> make_workspace() const override {
-    return std::make_unique<BcrWorkspace>();
-  }
-  void solve(const IntervalProblem& problem, IntervalSolverWorkspace& workspace,
-             IntervalSolution& out) const override;
+class BcrSolver final : public IntervalSolverWith<BcrWorkspace> {
+ protected:
+  void solve_problem(const IntervalProblem& problem, BcrWorkspace& workspace, IntervalSolution& out) const override;
 };
 
 // The same computation as free functions (what the solver, the tests and the benchmark call).

@@ -1,7 +1,5 @@
 #include "planners/stepwise/stepwise_planner.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
 
 namespace pedilab {
@@ -18,7 +16,6 @@ std::unique_ptr<StepwiseWorkspace> StepwiseRelaxedPlanner::create_workspace() co
 
 void StepwiseRelaxedPlanner::plan_axes(const PlanRequest&, StepwiseWorkspace& workspace,
                                        IntervalPlan& out) const {
-  PlanDiagnostics& diagnostics = out.diagnostics;
   for (int a = 0; a < 2; ++a) {
     AxisPlan& axis = out.axes[static_cast<std::size_t>(a)];
     // A variant's fixed weights and beta replace the command's (the problem records what was used).
@@ -28,13 +25,7 @@ void StepwiseRelaxedPlanner::plan_axes(const PlanRequest&, StepwiseWorkspace& wo
     solver_->solve(axis.problem, *workspace.solver, solution);
     axis.trajectory.set_exponential(axis.problem, solution);
     axis.planned = solution.boundary;
-    diagnostics.iterations += solution.diagnostics.iterations;
-    diagnostics.constraint_violation =
-        std::max(diagnostics.constraint_violation, solution.diagnostics.constraint_violation);
-    if (diagnostics.status == SolveStatus::Solved) {  // keep the first failure
-      diagnostics.status = solution.diagnostics.status;
-      diagnostics.detail = solution.diagnostics.detail;
-    }
+    out.diagnostics.merge(solution.diagnostics);
   }
 }
 

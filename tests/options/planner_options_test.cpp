@@ -165,9 +165,10 @@ TEST(StepwiseOptions, FixedWeightsAndBetaEqualTheCommandsCarryingThem) {
     c.weights = {qx, qy};
     c.beta = 0.8;
   }
-  auto ws = variant->make_workspace();
-  const PlanRun a = run_plan("bcr", *variant, *ws, scenario);
-  const PlanRun b = run_plan("bcr", *plain, *ws, carrying);
+  auto variant_ws = variant->make_workspace();
+  auto plain_ws = plain->make_workspace();
+  const PlanRun a = run_plan("bcr", *variant, *variant_ws, scenario);
+  const PlanRun b = run_plan("bcr", *plain, *plain_ws, carrying);
   ASSERT_EQ(a.plans.size(), b.plans.size());
   for (std::size_t k = 0; k < a.plans.size(); ++k) {
     for (std::size_t ax = 0; ax < 2; ++ax) {

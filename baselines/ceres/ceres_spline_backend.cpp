@@ -1,8 +1,28 @@
-// nls-ceres: the spline-ZMP problem by Ceres in an augmented Lagrangian (see ceres_spline_planner.hpp).
+// nls-ceres: the spline-ZMP problem of spline/spline_zmp_problem.hpp, the same constrained problem
+// nlp-ipopt solves (the support rows at the same 33 samples), by Ceres inside an augmented
+// Lagrangian, since Ceres has no general inequalities (Powell-Hestenes-Rockafellar; Nocedal &
+// Wright, Sec. 17.4). Round k minimises over the knots p
+//   phi(p) = 1/2 |J p + r0|^2 + rho/2 sum_i max(0, a_i p - b_i + mu_i / rho)^2,
+// then mu_i <- max(0, mu_i + rho (a_i p - b_i)), and rho grows tenfold whenever the largest
+// violation has not fallen to a quarter.
+// phi is convex and C1 but its Hessian jumps where a row's max() switches: Ceres' Levenberg-
+// Marquardt on those residuals rejected 40 % of its steps and ran out of 200 iterations on the
+// first round of every walk-long interval (measured; with nonmonotonic steps, on some intervals
+// of each shipped scenario for every first penalty tried). So the switches are taken outside
+// Ceres, by a semismooth Newton method: with the rows whose max() is positive held as ordinary
+// residuals, Ceres solves the smooth least squares (two parameter blocks, the x and y knots; one
+// residual block per axis with the goal, smoothness and centring residuals, one over both with the
+// held rows; exact Jacobians); a backtracking (Armijo) line search on phi accepts the step; the
+// round ends when the held rows are those of the minimiser, which then minimises phi exactly.
+// Convergence: the largest row violation at most kAugmentedLagrangianTolerance (1e-9 m, a hundredth
+// of the tolerance classify_outcome applies) after an exactly minimised round: the knots then
+// satisfy the KKT conditions of the constrained problem with the updated multipliers to Ceres'
+// gradient tolerance. Status: Solved only then (and only if classify_outcome agrees); Ceres' own
+// failure as it reports it (NO_CONVERGENCE -> IterationLimit); IterationLimit if the Newton steps
+// or the rounds run out.
 // What Ceres allocates: the problem and its three residual blocks once per workspace; every
 // Solve() its reduced program, evaluator and dense QR workspace (inside Ceres, not avoidable
 // through its API).
-#include "baselines/ceres/ceres_spline_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,10 +32,16 @@
 #include <ceres/sized_cost_function.h>
 
 #include "baselines/ceres/ceres_status.hpp"
+#include "baselines/common/backend_registration.hpp"
+#include "baselines/register.hpp"
 
 namespace pedilab {
 
 namespace {
+
+constexpr double kAugmentedLagrangianTolerance = 1e-9;  // [m]
+constexpr int kAugmentedLagrangianRounds = 30;
+constexpr int kNewtonStepsPerRound = 50;
 
 // The first penalty relative to the cost's largest curvature, its growth factor and its largest
 // value (beyond it the least squares would lose the goal terms to rounding).
@@ -117,28 +143,24 @@ class HeldRowsCost final : public ceres::SizedCostFunction<kMaxSupportRows, kSpl
   const PenaltyState& state_;
 };
 
-ceres::Problem::Options borrowed_objects() {
-  ceres::Problem::Options options;
-  options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  return options;
-}
-
-}  // namespace
-
-struct CeresSplineWorkspace::Session {
-  explicit Session(const SolverSettings& settings)
-      : options(ceres_options(settings)),
+// Ceres' problem and the data its residual blocks read.
+struct CeresSplineSession {
+  CeresSplineSession(const SolverSettings& settings, const SplineZmpProblem& posed)
+      : problem(posed),
+        options(ceres_options(settings)),
         x_cost(problem.axes[0]),
         y_cost(problem.axes[1]),
         rows_cost(problem, state),
-        solver_problem(borrowed_objects()) {
+        solver_problem(borrowing_problem_options()) {
     solver_problem.AddResidualBlock(&x_cost, nullptr, block(0));
     solver_problem.AddResidualBlock(&y_cost, nullptr, block(1));
     solver_problem.AddResidualBlock(&rows_cost, nullptr, block(0), block(1));
   }
+  CeresSplineSession(const CeresSplineSession&) = delete;  // Ceres holds pointers into it
+  CeresSplineSession& operator=(const CeresSplineSession&) = delete;
   double* block(int axis) { return knots.data() + axis * kSplineKnots; }
 
-  SplineZmpProblem problem;
+  const SplineZmpProblem& problem;
   PenaltyState state;
   ceres::Solver::Options options;
   AxisResidualCost x_cost;  // declared before the ceres::Problem that borrows them
@@ -148,25 +170,14 @@ struct CeresSplineWorkspace::Session {
   ceres::Problem solver_problem;
 };
 
-CeresSplineWorkspace::CeresSplineWorkspace() = default;
-CeresSplineWorkspace::~CeresSplineWorkspace() = default;
-
-std::unique_ptr<CeresSplineWorkspace> CeresSplinePlanner::create_workspace() const {
-  auto workspace = std::make_unique<CeresSplineWorkspace>();
-  workspace->session = std::make_unique<CeresSplineWorkspace::Session>(settings().solver);
-  return workspace;
-}
-
-namespace {
-
 struct RoundResult {
   SolveStatus status = SolveStatus::Solved;  // Solved: phi minimised exactly
   const char* detail = "";
 };
 
 // Minimises phi for the state's multipliers and penalty from ws.knots (semismooth Newton, see the
-// header); counts Ceres' steps into `iterations`.
-RoundResult minimise_augmented_lagrangian(CeresSplineWorkspace::Session& ws, int& iterations) {
+// top of this file); counts Ceres' steps into `iterations`.
+RoundResult minimise_augmented_lagrangian(CeresSplineSession& ws, int& iterations) {
   const SplineZmpProblem& problem = ws.problem;
   PenaltyState& state = ws.state;
   ceres::Solver::Summary summary;
@@ -197,44 +208,60 @@ RoundResult minimise_augmented_lagrangian(CeresSplineWorkspace::Session& ws, int
   return {SolveStatus::IterationLimit, "semismooth Newton: steps exhausted"};
 }
 
+class CeresSplineBackend {
+ public:
+  CeresSplineBackend(const SolverSettings& settings, const SplineZmpProblem& problem) : session_(settings, problem) {}
+
+  BackendReport solve(SplineVariables& knots) {
+    CeresSplineSession& ws = session_;
+    const SplineZmpProblem& problem = ws.problem;
+    // Every solve starts from the given knots (the footstep reference) with no multipliers: a
+    // plan depends on its request only, never on what the workspace solved before.
+    ws.knots = knots;
+    ws.state.multipliers.setZero();
+    const double curvature = problem.hessian.diagonal().maxCoeff();
+    ws.state.penalty = kFirstPenalty * curvature;
+    RoundResult result{SolveStatus::IterationLimit, "augmented Lagrangian: rounds exhausted"};
+    int iterations = 0;
+    double previous_violation = std::numeric_limits<double>::infinity();
+    for (int round = 0; round < kAugmentedLagrangianRounds; ++round) {
+      const RoundResult minimised = minimise_augmented_lagrangian(ws, iterations);
+      if (minimised.status != SolveStatus::Solved) {
+        result = minimised;
+        break;
+      }
+      double violation = 0.0;
+      for (int i = 0; i < problem.support_rows; ++i) {
+        const double row = problem.support_matrix.row(i).dot(ws.knots) - problem.support_bound(i);
+        ws.state.multipliers(i) = std::max(0.0, ws.state.multipliers(i) + ws.state.penalty * row);
+        violation = std::max(violation, row);
+      }
+      if (violation <= kAugmentedLagrangianTolerance) {
+        result = {SolveStatus::Solved, "augmented Lagrangian converged"};
+        break;
+      }
+      if (violation > 0.25 * previous_violation) {
+        ws.state.penalty = std::min(kPenaltyGrowth * ws.state.penalty, kLargestPenalty * curvature);
+      }
+      previous_violation = violation;
+    }
+    knots = ws.knots;
+    return {result.status, iterations, result.detail};
+  }
+
+ private:
+  CeresSplineSession session_;
+};
+
 }  // namespace
 
-void CeresSplinePlanner::plan_axes(const PlanRequest&, CeresSplineWorkspace& workspace,
-                                   IntervalPlan& out) const {
-  CeresSplineWorkspace::Session& ws = *workspace.session;
-  SplineZmpProblem& problem = ws.problem;
-  pose_spline_problem(out, settings().sole, options_, problem);
-  // Every plan starts from the footstep reference with no multipliers: a plan depends on its
-  // request only, never on what the workspace solved before.
-  ws.knots = problem.initial_guess;
-  ws.state.multipliers.setZero();
-  const double curvature = problem.hessian.diagonal().maxCoeff();
-  ws.state.penalty = kFirstPenalty * curvature;
-  RoundResult result{SolveStatus::IterationLimit, "augmented Lagrangian: rounds exhausted"};
-  int iterations = 0;
-  double previous_violation = std::numeric_limits<double>::infinity();
-  for (int round = 0; round < kAugmentedLagrangianRounds; ++round) {
-    const RoundResult minimised = minimise_augmented_lagrangian(ws, iterations);
-    if (minimised.status != SolveStatus::Solved) {
-      result = minimised;
-      break;
-    }
-    double violation = 0.0;
-    for (int i = 0; i < problem.support_rows; ++i) {
-      const double row = problem.support_matrix.row(i).dot(ws.knots) - problem.support_bound(i);
-      ws.state.multipliers(i) = std::max(0.0, ws.state.multipliers(i) + ws.state.penalty * row);
-      violation = std::max(violation, row);
-    }
-    if (violation <= kAugmentedLagrangianTolerance) {
-      result = {SolveStatus::Solved, "augmented Lagrangian converged"};
-      break;
-    }
-    if (violation > 0.25 * previous_violation) {
-      ws.state.penalty = std::min(kPenaltyGrowth * ws.state.penalty, kLargestPenalty * curvature);
-    }
-    previous_violation = violation;
-  }
-  finish_spline_plan(problem, ws.knots, result.status, iterations, result.detail, out);
+void register_ceres_planners(Registries& registries) {
+  add_spline_planner<CeresSplineBackend>(
+      registries, {.name = "nls-ceres",
+                   .solver = "Ceres in an augmented Lagrangian",
+                   .method = "Ceres least squares in an augmented Lagrangian",
+                   .iterations = "Ceres trust-region steps, summed over the semismooth Newton steps and "
+                                 "augmented-Lagrangian rounds"});
 }
 
 }  // namespace pedilab

@@ -1,11 +1,15 @@
-// nlp-ipopt: the spline-ZMP problem as an Ipopt TNLP (see ipopt_spline_planner.hpp). What Ipopt
-// allocates: see ipopt_session.hpp.
-#include "baselines/ipopt/ipopt_spline_planner.hpp"
+// nlp-ipopt: the spline-ZMP problem of spline/spline_zmp_problem.hpp (18 knot values, goal terms
+// with the paper's q weights plus ZMP smoothness and centring, the ZMP inside the support region
+// shrunk by the margin at 33 samples) posed to Ipopt as an NLP with exact first and (constant)
+// second derivatives and the sparse constraint Jacobian, the objective scaled to O(1). Its status
+// is reported; a point outside the shrunk region beyond 1e-7 m is Infeasible whatever Ipopt says.
+// What Ipopt allocates: see ipopt_session.hpp.
 
 #include <bit>
-#include <limits>
 
+#include "baselines/common/backend_registration.hpp"
 #include "baselines/ipopt/ipopt_session.hpp"
+#include "baselines/register.hpp"
 
 namespace pedilab {
 
@@ -16,10 +20,10 @@ using Ipopt::Number;
 
 constexpr int kHessianEntries = 2 * kSplineKnots * (kSplineKnots + 1) / 2;  // two lower triangles
 
-class SplineZmpNlp final : public Ipopt::TNLP {
+class SplineZmpNlp final : public IpoptNlp<SplineZmpProblem, SplineVariables> {
  public:
-  SplineZmpProblem problem;
-  SplineVariables solution;
+  using IpoptNlp::IpoptNlp;
+  static constexpr bool kUserScaling = true;
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -59,12 +63,6 @@ class SplineZmpNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool,
-                          Number*) override {
-    SplineVariables::Map(x) = problem.initial_guess;
-    return true;
-  }
-
   bool eval_f(Index, const Number* x, bool, Number& value) override {
     value = problem.cost(SplineVariables::Map(x));
     return true;
@@ -85,18 +83,11 @@ class SplineZmpNlp final : public Ipopt::TNLP {
 
   bool eval_jac_g(Index, const Number*, bool, Index m, Index, Index* rows, Index* cols,
                   Number* values) override {
-    Index k = 0;
+    SparseEntries jacobian(rows, cols, values);  // a row holds the knots of the axes its normal involves
     for (Index i = 0; i < m; ++i) {
       for (int a = 0; a < 2; ++a) {
         if (!(problem.support_axes[static_cast<std::size_t>(i)] & (1 << a))) continue;
-        for (Index j = a * kSplineKnots; j < (a + 1) * kSplineKnots; ++j, ++k) {
-          if (values == nullptr) {
-            rows[k] = i;
-            cols[k] = j;
-          } else {
-            values[k] = problem.support_matrix(i, j);
-          }
-        }
+        for (Index j = a * kSplineKnots; j < (a + 1) * kSplineKnots; ++j) jacobian.add(i, j, problem.support_matrix(i, j));
       }
     }
     return true;
@@ -104,56 +95,22 @@ class SplineZmpNlp final : public Ipopt::TNLP {
 
   bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
               Index* rows, Index* cols, Number* values) override {
-    Index k = 0;  // lower triangles of the two axis blocks; the constraints are linear
+    SparseEntries hessian(rows, cols, values);  // lower triangles of the two axis blocks; the constraints are linear
     for (int a = 0; a < 2; ++a) {
-      for (int i = 0; i < kSplineKnots; ++i) {
-        for (int j = 0; j <= i; ++j, ++k) {
-          if (values == nullptr) {
-            rows[k] = a * kSplineKnots + i;
-            cols[k] = a * kSplineKnots + j;
-          } else {
-            values[k] = obj_factor * problem.hessian(a * kSplineKnots + i, a * kSplineKnots + j);
-          }
-        }
+      for (int i = a * kSplineKnots; i < (a + 1) * kSplineKnots; ++i) {
+        for (int j = a * kSplineKnots; j <= i; ++j) hessian.add(i, j, obj_factor * problem.hessian(i, j));
       }
     }
     return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*,
-                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
-    solution = SplineVariables::Map(x);
   }
 };
 
 }  // namespace
 
-struct IpoptSplineWorkspace::Session {
-  explicit Session(const SolverSettings& settings)
-      : application(settings, /*linear=*/true, /*user_scaling=*/true), nlp(new SplineZmpNlp) {}
-  IpoptSession application;
-  Ipopt::SmartPtr<SplineZmpNlp> nlp;
-};
-
-IpoptSplineWorkspace::IpoptSplineWorkspace() = default;
-IpoptSplineWorkspace::~IpoptSplineWorkspace() = default;
-
-std::unique_ptr<IpoptSplineWorkspace> IpoptSplinePlanner::create_workspace() const {
-  auto workspace = std::make_unique<IpoptSplineWorkspace>();
-  workspace->session = std::make_unique<IpoptSplineWorkspace::Session>(settings().solver);
-  return workspace;
-}
-
-void IpoptSplinePlanner::plan_axes(const PlanRequest&, IpoptSplineWorkspace& workspace,
-                                   IntervalPlan& out) const {
-  IpoptSplineWorkspace::Session& ws = *workspace.session;
-  SplineZmpNlp& nlp = *ws.nlp;
-  pose_spline_problem(out, settings().sole, options_, nlp.problem);
-  nlp.solution.setConstant(std::numeric_limits<double>::quiet_NaN());  // unless Ipopt returns one
-  const IpoptSession::Result result = ws.application.optimize(Ipopt::SmartPtr<Ipopt::TNLP>(ws.nlp));
-  finish_spline_plan(nlp.problem, nlp.solution, to_solve_status(result.status), result.iterations,
-                     ipopt_status_name(result.status), out);
+void register_ipopt_planners(Registries& registries) {
+  add_spline_planner<IpoptBackend<SplineZmpNlp>>(
+      registries,
+      {.name = "nlp-ipopt", .solver = "Ipopt", .method = "Ipopt (interior point)", .iterations = "Ipopt iterations"});
 }
 
 }  // namespace pedilab
