@@ -9,9 +9,11 @@
 
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/lipm/axis_types.hpp"
 #include "core/lipm/interval_solution.hpp"
+#include "core/planning/foreign_workspace.hpp"
 #include "core/planning/settings.hpp"
 
 namespace pedilab {
@@ -39,10 +41,10 @@ class IntervalSolver {
 
   // `problem` must pass check_interval_problem(). Never throws for a valid problem in this
   // solver's own workspace: failures are reported in out.diagnostics.status. Throws
-  // std::logic_error for a workspace another solver made.
+  // ForeignWorkspace for a workspace another solver made.
   void solve(const IntervalProblem& problem, IntervalSolverWorkspace& workspace, IntervalSolution& out) const {
     if (workspace.owner_ != this) {
-      throw std::logic_error("IntervalSolver::solve: the workspace was made by another solver; use its make_workspace()");
+      throw ForeignWorkspace("IntervalSolver::solve: the workspace was made by another solver; use its make_workspace()");
     }
     solve_in(problem, workspace, out);
   }

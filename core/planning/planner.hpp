@@ -15,6 +15,7 @@
 #include <string>
 #include <type_traits>
 
+#include "core/planning/foreign_workspace.hpp"
 #include "core/planning/interval_plan.hpp"
 #include "core/planning/settings.hpp"
 #include "core/planning/state.hpp"
@@ -45,7 +46,7 @@ struct PlanRequest {
 class Planner;
 
 // A planner's scratch space. It belongs to the planner that made it: plan() refuses a workspace
-// another planner made (its layout would be another's; cf. Pinocchio's model.check(data)).
+// another planner made (ForeignWorkspace).
 class PlannerWorkspace {
  public:
   virtual ~PlannerWorkspace() = default;
@@ -53,11 +54,6 @@ class PlannerWorkspace {
  private:
   friend class Planner;
   const Planner* owner_ = nullptr;
-};
-
-// plan() was given a workspace that another planner made.
-class ForeignWorkspace : public std::logic_error {
-  using std::logic_error::logic_error;
 };
 
 class Planner {

@@ -3,8 +3,6 @@
 // otherwise), and plans in its own.
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/paper_interval.hpp"
 #include "tests/support/robot_settings.hpp"
@@ -37,7 +35,7 @@ TEST(WorkspaceOwnership, EveryIntervalSolverRefusesAnotherSolversWorkspace) {
     const auto twin = default_registries().solvers.create(name, SolverSettings{});
     const auto foreign = twin->make_workspace();
     IntervalSolution out;
-    EXPECT_THROW(solver->solve(problem, *foreign, out), std::logic_error);
+    EXPECT_THROW(solver->solve(problem, *foreign, out), ForeignWorkspace);
     const auto own = solver->make_workspace();
     solver->solve(problem, *own, out);
     EXPECT_EQ(out.diagnostics.status, SolveStatus::Solved) << out.diagnostics.detail;
