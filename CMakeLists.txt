@@ -17,6 +17,7 @@ option(PEDILAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PEDILAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PEDILAB_BUILD_BENCHMARKS "Build pedilab-bench (Google Benchmark)" ON)
 option(PEDILAB_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(PEDILAB_BUILD_PYTHON "Build the Python module pedilab (pybind11; python/)" ON)
 # Optional backends: with one OFF the project builds without that dependency, its planners vanish
 # from the registry (an experiment naming one skips it with a message) and its tests are skipped.
 option(PEDILAB_WITH_IPOPT "Ipopt baselines (ipopt cross-check, nlp-ipopt)" ON)
@@ -28,6 +29,7 @@ set(PEDILAB_WITH_MUJOCO ON)  # the robot layer: not optional yet (see README, "L
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
+include(cmake/Python.cmake)
 
 # The CLI and the benchmark land at the top of the build tree (build/pedilab, build/pedilab-bench).
 set(PEDILAB_TOP_BINARY_DIR ${PROJECT_BINARY_DIR})
@@ -43,4 +45,8 @@ include(cmake/Install.cmake)
 if(PEDILAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(PEDILAB_PYTHON_ENABLED)
+  add_subdirectory(python)  # after tests: its pytest suite registers with CTest
 endif()

@@ -13,6 +13,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
   libopenmpi-dev openmpi-bin gnuplot-nox
   libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev ffmpeg
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-scipy python3-matplotlib python3-pandas python3-yaml
 )
 
 missing=()

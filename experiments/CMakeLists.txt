@@ -5,10 +5,12 @@ add_library(pedilab_experiments
   cli/list_command.cpp
   cli/plan_command.cpp
   cli/solve_command.cpp
+  conformance/conformance_checks.cpp
   output/csv_writer.cpp
   output/options_json.cpp
   output/output_folder.cpp
   output/plan_tables.cpp
+  plan/plan_outputs.cpp
   plan/plan_runner.cpp
   plan/scenario_plan.cpp
   plan/planner_choice.cpp

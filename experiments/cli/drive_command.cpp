@@ -1,23 +1,19 @@
 // `pedilab drive`: options, planning, both drives, the output folder.
 #include "experiments/cli/drive_command.hpp"
 
-#include <numbers>
 #include <optional>
 #include <ostream>
 
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
-#include "core/driver/drive_metrics.hpp"
-#include "core/driver/simulated_drive.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/drive/drive_mode.hpp"
+#include "experiments/drive/drive_run.hpp"
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/drive/push_option.hpp"
-#include "experiments/output/options_json.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/plan/scenario_plan.hpp"
-#include "experiments/run/version.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/drive/drive_plots.hpp"
 #include "reports/render/drive_video.hpp"
@@ -26,12 +22,6 @@
 namespace pedilab {
 
 namespace {
-
-const DriveResult& drive_in(DriveMode mode, SimulatedDrive& sim, const Planner& planner, PlannerWorkspace& workspace,
-                            const Scenario& scenario, const PlanRun& run, const DriveSettings& settings) {
-  if (mode == DriveMode::Playback) return sim.drive.playback(run.plans, settings);
-  return sim.drive.online(planner, workspace, scenario.initial, scenario.steps, settings);
-}
 
 void render_drive(RobotRenderer& renderer, const RobotModel& model, const DriveResult& r, const RenderOptions& o,
                   std::ostream& out) {
@@ -76,61 +66,17 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   ScenarioPlan planned = plan_scenario_file(o.scenario, o.robot, o.planner);  // as `pedilab plan` plans
   const Scenario& scenario = planned.scenario;
   const std::shared_ptr<const RobotModel>& model = planned.robot;
-  const ConfiguredPlanner& configured = planned.configured;
-  const Planner& planner = *configured.planner;
-  PlannerWorkspace& workspace = *planned.workspace;
-  const PlanRun& run = planned.run;
   const std::string& name = o.planner.name;
   const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1, nothing written
-  if (const auto unsolved = run.unsolved(); !unsolved.empty()) {
-    // Both modes are driven (for the comparison), and a plan whose solver did not converge is
-    // never played back as if it were valid.
-    const PlanDiagnostics& d = run.plans[static_cast<std::size_t>(unsolved.front())].diagnostics;
-    err << fmt::format("pedilab drive: {} did not converge at steps[{}] ({}: {}): nothing driven\n", name,
-                       unsolved.front(), to_string(d.status), d.detail);
-    return kExitFailure;
-  }
-
-  // The other mode first, for the comparison; then the chosen one, whose samples are written.
-  const DriveMode other = *mode == DriveMode::Playback ? DriveMode::Online : DriveMode::Playback;
-  SimulatedDrive sim(model);
-  nlohmann::json comparison;
-  const DriveResult* result = nullptr;
-  DriveMetrics metrics;
-  for (DriveMode m : {other, *mode}) {  // SimulationDiverged escapes: exit status 1
-    result = &drive_in(m, sim, planner, workspace, scenario, run, settings);
-    metrics = measure_drive(*model, *result, sim.robot.contact_threshold());
-    comparison[to_string(m)] = drive_summary_json(*result, metrics);
-  }
-  const DriveResult& r = *result;
+  const DrivenScenario driven = drive_scenario(planned, name, *mode, settings);  // SimulationDiverged: exit 1
+  const DriveResult& r = *driven.result;
+  const DriveMetrics& metrics = driven.metrics;
   const std::string title = fmt::format("{} / {} ({})", scenario.name, name, to_string(*mode));
   {  // I/O and plotting failures escape: exit status 1
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
     write_drive_intervals_csv(folder.path() / "intervals.csv", r);
-    nlohmann::json json = drive_metrics_json(*model, r, metrics);
-    json["scenario"] = scenario.name;
-    json["planner"] = name;
-    json["planner_options"] = options_json(configured.entry->options, configured.options);
-    json["mode"] = to_string(*mode);
-    json["pedilab_version"] = pedilab_version();
-    json["pedilab_commit"] = pedilab_commit();
-    json["schema_version"] = kMetricsSchemaVersion;
-    json["estimator"] = to_string(r.estimator);
-    if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
-    nlohmann::json pushes = nlohmann::json::array();
-    for (const Push& p : settings.pushes) {
-      pushes.push_back({{"start", p.start}, {"duration", p.duration}, {"force", {p.force.x(), p.force.y()}}});
-    }
-    json["pushes"] = pushes;
-    json["settle_time"] = settings.settle_time;
-    json["hold_time"] = settings.hold_time;
-    json["fall_criteria"] = {{"max_tilt_deg", settings.fall.max_tilt * 180.0 / std::numbers::pi},
-                             {"min_com_height_share", settings.fall.min_com_height_share},
-                             {"off_sole_contact", settings.fall.off_sole_contact}};
-    json["driver"] = driver_settings_json(sim.robot);
-    json["comparison"] = comparison;
-    write_file_atomically(folder.path() / "metrics.json", json.dump(2) + "\n");
+    write_file_atomically(folder.path() / "metrics.json", driven.document.dump(2) + "\n");
     if (o.plots) {
       plot_drive_zmp(folder.path() / "plots", r, settings.pushes, model->sole_geometry(), title);
       plot_drive_com(folder.path() / "plots", r, settings.pushes, title);

@@ -62,11 +62,14 @@ void print(std::ostream& out, const char* title, const R& registry, bool with_op
 
 }  // namespace
 
+nlohmann::json registries_json(const Registries& r) {
+  return {{"interval_solvers", registry_json(r.solvers)}, {"planners", registry_json(r.planners)}};
+}
+
 int run_list(const ListOptions& o, std::ostream& out) {
   const Registries& r = default_registries();
   if (o.json) {
-    out << nlohmann::json{{"interval_solvers", registry_json(r.solvers)}, {"planners", registry_json(r.planners)}}.dump(2)
-        << '\n';
+    out << registries_json(r).dump(2) << '\n';
     return kExitOk;
   }
   print(out, "interval solvers (pedilab solve --planner NAME)", r.solvers, false);

@@ -6,14 +6,11 @@
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
-#include "core/metrics/plan_metrics.hpp"
 #include "core/robot/robot_model.hpp"
 #include "experiments/cli/exit_codes.hpp"
-#include "experiments/output/options_json.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/output/plan_tables.hpp"
-#include "experiments/plan/scenario_plan.hpp"
-#include "experiments/run/version.hpp"
+#include "experiments/plan/plan_outputs.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/plan/plan_plots.hpp"
@@ -38,25 +35,16 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
   const Scenario& scenario = planned.scenario;
   const std::shared_ptr<const RobotModel>& robot = planned.robot;
   const PlannerSettings& settings = planned.settings;
-  const ConfiguredPlanner& configured = planned.configured;
   const PlanRun& run = planned.run;
   const std::string& name = o.planner.name;
   const std::unique_ptr<RobotRenderer> renderer = open_renderer(*robot, o.render);  // without GL: exit 1, nothing written
-  std::vector<TimedSample> samples;
-  sample_plans(run.plans, o.dt, settings.sole, samples);
-  const PlanMetrics metrics = compute_plan_metrics(run.plans, settings.sole);
+  const PlanOutputs outputs = plan_outputs(planned, name, o.dt);
+  const PlanMetrics& metrics = outputs.metrics;
   {
     StagedOutputFolder folder(o.out);
-    write_trajectory_csv(folder.path() / "trajectory.csv", samples);
+    write_trajectory_csv(folder.path() / "trajectory.csv", outputs.samples);
     write_intervals_csv(folder.path() / "intervals.csv", run);
-    nlohmann::json json = plan_metrics_json(metrics, run);
-    json["scenario"] = scenario.name;
-    json["planner"] = name;
-    json["planner_options"] = options_json(configured.entry->options, configured.options);
-    json["dt"] = o.dt;
-    json["pedilab_version"] = pedilab_version();
-    json["pedilab_commit"] = pedilab_commit();
-    json["schema_version"] = kMetricsSchemaVersion;
+    nlohmann::json json = outputs.document;
     const std::string title = scenario.name + " / " + name;
     if (o.whole_body) {
       const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, o.plots, title,

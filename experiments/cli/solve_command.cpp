@@ -5,11 +5,10 @@
 #include <iostream>
 #include <iterator>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
+#include "core/config/yaml_reader.hpp"
 #include "core/lipm/interval_problem_check.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/registry/default_registries.hpp"
@@ -18,44 +17,36 @@ namespace pedilab {
 
 namespace {
 
-struct InputError {
-  std::string message;
-};
-
 const std::array<const char*, 10> kKeys = {"omega", "T", "beta", "x0", "v0", "dxZ0", "dxZT",
                                            "dxGT", "dvT", "q"};
 
 double number_at(const nlohmann::json& object, const char* key) {
   const auto& value = object.at(key);
   if (!value.is_number()) {
-    throw InputError{fmt::format("{}: must be a number, got {}", key, value.dump())};
+    throw ConfigError(fmt::format("{}: must be a number, got {}", key, value.dump()));
   }
   return value.get<double>();
 }
 
-IntervalProblem parse_problem(const std::string& text) {
-  nlohmann::json object;
-  try {
-    object = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
-    throw InputError{fmt::format("input: unparsable JSON: {}", e.what())};
-  }
-  if (!object.is_object()) throw InputError{"input: must be one JSON object"};
+}  // namespace
+
+IntervalProblem interval_problem_from_json(const nlohmann::json& object) {
+  if (!object.is_object()) throw ConfigError("input: must be one JSON object");
   const std::set<std::string> known(kKeys.begin(), kKeys.end());
   for (const auto& item : object.items()) {
     if (!known.count(item.key())) {
-      throw InputError{fmt::format("{}: unknown key (expected: {})", item.key(), fmt::join(kKeys, ", "))};
+      throw ConfigError(fmt::format("{}: unknown key (expected: {})", item.key(), fmt::join(kKeys, ", ")));
     }
   }
   for (const char* key : kKeys) {
-    if (!object.contains(key)) throw InputError{fmt::format("{}: missing key", key)};
+    if (!object.contains(key)) throw ConfigError(fmt::format("{}: missing key", key));
   }
   const auto& q = object.at("q");
   if (!q.is_array() || q.size() != 4) {
-    throw InputError{fmt::format("q: must be an array of four numbers, got {}", q.dump())};
+    throw ConfigError(fmt::format("q: must be an array of four numbers, got {}", q.dump()));
   }
   for (const auto& qi : q) {
-    if (!qi.is_number()) throw InputError{fmt::format("q: must hold numbers only, got {}", q.dump())};
+    if (!qi.is_number()) throw ConfigError(fmt::format("q: must hold numbers only, got {}", q.dump()));
   }
   IntervalProblem p;
   p.omega = number_at(object, "omega");
@@ -66,16 +57,37 @@ IntervalProblem parse_problem(const std::string& text) {
                number_at(object, "dvT")};
   p.weights = {q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>()};
   if (auto error = check_interval_problem(p)) {
-    throw InputError{fmt::format("{}: {}", error->key, error->reason)};
+    throw ConfigError(fmt::format("{}: {}", error->key, error->reason));
   }
   return p;
 }
 
-}  // namespace
+SolveReport solve_interval(const std::string& solver_name, const IntervalProblem& problem) {
+  const auto solver = default_registries().solvers.at(solver_name).create(SolverSettings{});
+  auto workspace = solver->make_workspace();
+  IntervalSolution s;
+  solver->solve(problem, *workspace, s);
+  SolveReport r;
+  r.values = {{"xZ0", s.boundary.zmp_start}, {"xZT", s.boundary.zmp_end}, {"xGT", s.boundary.com_end},
+              {"vT", s.boundary.velocity_end}, {"C1", s.C1}, {"C2", s.C2}};
+  for (const auto& [key, value] : r.values) {
+    if (!std::isfinite(value)) {
+      throw NumericalError(fmt::format("{} solver produced a non-finite {} ({})", solver_name, key,
+                                       to_string(s.diagnostics.status)));
+    }
+  }
+  r.form = s.form == SolutionForm::General ? "general" : "beta1";
+  r.solver = solver_name;
+  r.status = to_string(s.diagnostics.status);
+  r.detail = s.diagnostics.detail;
+  r.iterations = s.diagnostics.iterations;
+  r.constraint_violation = s.diagnostics.constraint_violation;
+  r.solved = s.diagnostics.status == SolveStatus::Solved;
+  return r;
+}
 
 int run_solve(const std::string& solver_name, std::istream& in, std::ostream& out, std::ostream& err) {
-  const auto* entry = default_registries().solvers.find(solver_name);
-  if (!entry) {
+  if (!default_registries().solvers.find(solver_name)) {
     err << fmt::format("pedilab solve: --planner: unknown interval solver '{}' (known: {})\n", solver_name,
                        fmt::join(default_registries().solvers.names(), ", "));
     return kExitBadInput;
@@ -83,40 +95,33 @@ int run_solve(const std::string& solver_name, std::istream& in, std::ostream& ou
   IntervalProblem problem;
   try {
     const std::string text(std::istreambuf_iterator<char>(in), {});
-    problem = parse_problem(text);
-  } catch (const InputError& e) {
-    err << "pedilab solve: " << e.message << '\n';
+    nlohmann::json object;
+    try {
+      object = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
+      throw ConfigError(fmt::format("input: unparsable JSON: {}", e.what()));
+    }
+    problem = interval_problem_from_json(object);
+  } catch (const ConfigError& e) {
+    err << "pedilab solve: " << e.what() << '\n';
     return kExitBadInput;
   }
-  const auto solver = entry->create(SolverSettings{});
-  auto workspace = solver->make_workspace();
-  IntervalSolution s;
-  solver->solve(problem, *workspace, s);
-  const std::array<std::pair<const char*, double>, 6> values{{{"xZ0", s.boundary.zmp_start},
-                                                              {"xZT", s.boundary.zmp_end},
-                                                              {"xGT", s.boundary.com_end},
-                                                              {"vT", s.boundary.velocity_end},
-                                                              {"C1", s.C1},
-                                                              {"C2", s.C2}}};
-  for (const auto& [key, value] : values) {
-    if (!std::isfinite(value)) {
-      err << fmt::format("pedilab solve: {} solver produced a non-finite {} ({})\n", solver_name, key,
-                         to_string(s.diagnostics.status));
-      return kExitFailure;
-    }
+  SolveReport r;
+  try {
+    r = solve_interval(solver_name, problem);
+  } catch (const NumericalError& e) {
+    err << "pedilab solve: " << e.what() << '\n';
+    return kExitFailure;
   }
   std::string json = "{";  // every double with 17 significant digits
-  for (const auto& [key, value] : values) json += fmt::format("\"{}\": {:.16e}, ", key, value);
+  for (const auto& [key, value] : r.values) json += fmt::format("\"{}\": {:.16e}, ", key, value);
   json += fmt::format(
       "\"form\": \"{}\", \"solver\": \"{}\", \"status\": \"{}\", \"detail\": {}, "
       "\"iterations\": {}, \"constraint_violation\": {:.16e}}}",
-      s.form == SolutionForm::General ? "general" : "beta1", solver_name,
-      to_string(s.diagnostics.status), nlohmann::json(s.diagnostics.detail).dump(),
-      s.diagnostics.iterations, s.diagnostics.constraint_violation);
+      r.form, r.solver, r.status, nlohmann::json(r.detail).dump(), r.iterations, r.constraint_violation);
   out << json << '\n';
-  if (s.diagnostics.status != SolveStatus::Solved) {
-    err << fmt::format("pedilab solve: {} did not solve the problem: {} ({})\n", solver_name,
-                       to_string(s.diagnostics.status), s.diagnostics.detail);
+  if (!r.solved) {
+    err << fmt::format("pedilab solve: {} did not solve the problem: {} ({})\n", solver_name, r.status, r.detail);
     return kExitFailure;
   }
   return kExitOk;

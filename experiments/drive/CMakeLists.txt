@@ -3,6 +3,7 @@
 target_sources(pedilab_experiments PRIVATE
   drive_mode.cpp
   drive_output.cpp
+  drive_run.cpp
   push_option.cpp
   ../cli/drive_command.cpp
   ../run/stages/drive_stage.cpp

@@ -57,30 +57,34 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
   csv.close();
 }
 
-void write_drive_intervals_csv(const std::filesystem::path& path, const DriveResult& result) {
-  std::vector<std::string> header{"k", "t0", "T", "foot", "finished"};
+Table drive_intervals_table(const DriveResult& result) {
+  Table table;
+  table.header = {"k", "t0", "T", "foot", "finished"};
   for (const char* which : {"planned_start", "measured_start", "planned_end", "measured_end"}) {
-    for (const char* q : {"x", "y", "z", "vx", "vy", "vz"}) header.push_back(std::string(which) + "_" + q);
+    for (const char* q : {"x", "y", "z", "vx", "vy", "vz"}) table.header.push_back(std::string(which) + "_" + q);
   }
   for (const char* c : {"start_com_error", "end_com_error", "end_velocity_error", "zmp_error_max", "com_error_max",
                         "plan_us"}) {
-    header.emplace_back(c);
+    table.header.emplace_back(c);
   }
-  CsvWriter csv(path, header);
   for (const IntervalRecord& r : result.intervals) {
     if (r.T <= 0.0) continue;  // not reached
-    csv << r.index << r.start_time << r.T << to_string(r.foot) << (r.finished ? 1 : 0);
+    std::vector<TableCell> row{r.index, r.start_time, r.T, to_string(r.foot), r.finished ? 1 : 0};
     for (const ComState* s : {&r.planned_start, &r.measured_start, &r.planned_end, &r.measured_end}) {
-      for (int i = 0; i < 3; ++i) csv << s->position(i);
-      for (int i = 0; i < 3; ++i) csv << s->velocity(i);
+      for (int i = 0; i < 3; ++i) row.emplace_back(s->position(i));
+      for (int i = 0; i < 3; ++i) row.emplace_back(s->velocity(i));
     }
-    csv << (r.measured_start.position - r.planned_start.position).norm()
-        << (r.measured_end.position - r.planned_end.position).norm()
-        << (r.measured_end.velocity - r.planned_end.velocity).norm() << r.zmp_error_max << r.com_error_max
-        << r.plan_seconds * 1e6;
-    csv.end_row();
+    row.insert(row.end(), {(r.measured_start.position - r.planned_start.position).norm(),
+                           (r.measured_end.position - r.planned_end.position).norm(),
+                           (r.measured_end.velocity - r.planned_end.velocity).norm(), r.zmp_error_max,
+                           r.com_error_max, r.plan_seconds * 1e6});
+    table.rows.push_back(std::move(row));
   }
-  csv.close();
+  return table;
+}
+
+void write_drive_intervals_csv(const std::filesystem::path& path, const DriveResult& result) {
+  write_table_csv(path, drive_intervals_table(result));
 }
 
 nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {

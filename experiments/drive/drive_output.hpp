@@ -17,10 +17,14 @@
 #include "core/driver/drive_result.hpp"
 #include "core/driver/mujoco_robot.hpp"
 #include "core/robot/robot_model.hpp"
+#include "experiments/output/table.hpp"
 
 namespace pedilab {
 
 void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, const DriveResult& result);
+// intervals.csv: per interval k, t0, T, foot, finished, the planned and measured start and end
+// COM states, their errors, the ZMP and COM error maxima and the plan time.
+Table drive_intervals_table(const DriveResult& result);
 void write_drive_intervals_csv(const std::filesystem::path& path, const DriveResult& result);
 
 // How the run ended and its figures (SI units, the violation integral in mm s): fell, end, fall

@@ -42,6 +42,11 @@ CsvWriter& CsvWriter::operator<<(const std::string& word) {
   return *this;
 }
 
+CsvWriter& CsvWriter::operator<<(const TableCell& cell) {
+  std::visit([this](const auto& value) { *this << value; }, cell);
+  return *this;
+}
+
 void CsvWriter::end_row() {
   if (in_row_ != columns_) {
     throw std::logic_error(fmt::format("{}: row with {} fields, header has {}", path_.string(),
@@ -56,6 +61,15 @@ void CsvWriter::end_row() {
 void CsvWriter::close() {
   out_.close();
   if (!out_) throw std::runtime_error(fmt::format("{}: write failed", path_.string()));
+}
+
+void write_table_csv(const std::filesystem::path& path, const Table& table) {
+  CsvWriter csv(path, table.header);
+  for (const auto& row : table.rows) {
+    for (const TableCell& cell : row) csv << cell;
+    csv.end_row();
+  }
+  csv.close();
 }
 
 }  // namespace pedilab

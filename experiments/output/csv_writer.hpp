@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "experiments/output/table.hpp"
+
 namespace pedilab {
 
 class CsvWriter {
@@ -17,6 +19,7 @@ class CsvWriter {
   CsvWriter& operator<<(int value);
   CsvWriter& operator<<(const std::string& word);
   CsvWriter& operator<<(const char* word) { return *this << std::string(word); }
+  CsvWriter& operator<<(const TableCell& cell);
   void end_row();
   void close();  // flushes; throws if anything failed
 
@@ -28,5 +31,8 @@ class CsvWriter {
   std::size_t in_row_ = 0;
   std::string row_;
 };
+
+// The table's header and rows (non-finite numbers refused, as everywhere).
+void write_table_csv(const std::filesystem::path& path, const Table& table);
 
 }  // namespace pedilab

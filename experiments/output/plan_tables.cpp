@@ -35,8 +35,10 @@ void write_trajectory_csv(const std::filesystem::path& path, std::span<const Tim
   csv.close();
 }
 
-void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run) {
-  std::vector<std::string> header{"k", "t0", "T", "foot", "omega", "beta", "Ts"};
+Table intervals_table(const PlanRun& run) {
+  Table table;
+  std::vector<std::string>& header = table.header;
+  header = {"k", "t0", "T", "foot", "omega", "beta", "Ts"};
   for (const char* a : {"x", "y"}) {
     for (const char* key : {"xG0", "vG0", "dxZ0", "dxZT", "dxGT", "dvT", "xZ0", "xZT", "xGT", "vT", "q1", "q2", "q3", "q4"}) {
       header.push_back(std::string(a) + "." + key);
@@ -46,28 +48,33 @@ void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run) 
                           "detail", "plan_us"}) {
     header.emplace_back(key);
   }
-  CsvWriter csv(path, header);
   const std::vector<double> t0 = interval_start_times(run.plans);
   for (std::size_t k = 0; k < run.plans.size(); ++k) {
     const IntervalPlan& plan = run.plans[k];
     // beta and the weights as planned (a planner may choose its own: bcr-adaptive, a tuned variant).
-    csv << static_cast<int>(k) << t0[k] << plan.T << to_string(plan.command.foot) << plan.omega
-        << plan.axes[0].problem.beta << plan.lift_off_time;
+    std::vector<TableCell> row{static_cast<int>(k), t0[k], plan.T, to_string(plan.command.foot), plan.omega,
+                               plan.axes[0].problem.beta, plan.lift_off_time};
     for (const AxisPlan& axis : plan.axes) {
       const IntervalProblem& p = axis.problem;
-      csv << p.initial.position << p.initial.velocity << p.desired.zmp_start << p.desired.zmp_end
-          << p.desired.com_end << p.desired.velocity_end << axis.planned.zmp_start
-          << axis.planned.zmp_end << axis.planned.com_end << axis.planned.velocity_end << p.weights.q1 << p.weights.q2
-          << p.weights.q3 << p.weights.q4;
+      for (double value : {p.initial.position, p.initial.velocity, p.desired.zmp_start, p.desired.zmp_end,
+                           p.desired.com_end, p.desired.velocity_end, axis.planned.zmp_start, axis.planned.zmp_end,
+                           axis.planned.com_end, axis.planned.velocity_end, p.weights.q1, p.weights.q2,
+                           p.weights.q3, p.weights.q4}) {
+        row.emplace_back(value);
+      }
     }
     const PlanDiagnostics& d = plan.diagnostics;
     std::string detail = d.detail;
     for (char& c : detail) c = c == ',' ? ';' : c;
-    csv << to_string(d.status) << d.iterations << d.constraint_violation
-        << (d.zmp_entered_support ? "true" : "false") << detail << run.plan_seconds[k] * 1e6;
-    csv.end_row();
+    row.insert(row.end(), {to_string(d.status), d.iterations, d.constraint_violation,
+                           d.zmp_entered_support ? "true" : "false", detail, run.plan_seconds[k] * 1e6});
+    table.rows.push_back(std::move(row));
   }
-  csv.close();
+  return table;
+}
+
+void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run) {
+  write_table_csv(path, intervals_table(run));
 }
 
 nlohmann::json plan_metrics_json(const PlanMetrics& m, const PlanRun& run) {

@@ -8,6 +8,7 @@
 
 #include "core/metrics/plan_metrics.hpp"
 #include "core/planning/trajectory_sampling.hpp"
+#include "experiments/output/table.hpp"
 #include "experiments/plan/plan_runner.hpp"
 
 namespace pedilab {
@@ -18,7 +19,8 @@ void write_trajectory_csv(const std::filesystem::path& path, std::span<const Tim
 
 // One row per interval: k, t0, T, foot, omega, beta, Ts, per axis the initial state, the desired
 // and planned boundary values, then status, iterations, constraint_violation,
-// zmp_entered_support and plan_us (wall time, the only column that varies between runs).
+// zmp_entered_support, detail and plan_us (wall time, the only column that varies between runs).
+Table intervals_table(const PlanRun& run);
 void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run);
 
 // The PlanMetrics (README "Metrics"), SI units but the violation integral in mm s.

@@ -24,7 +24,12 @@ ConfiguredPlanner configure_planner(const PlannerChoice& choice, const PlannerSe
       throw ConfigError(fmt::format("--option: {}", e.what()));
     }
   }
-  out.options = out.entry->options.resolve(overrides);  // already checked key by key
+  for (const auto& [key, value] : choice.values.entries()) overrides.set(key, value);
+  try {
+    out.options = out.entry->options.resolve(overrides);
+  } catch (const OptionError& e) {  // only `values` can still be refused: the rest was checked
+    throw ConfigError(fmt::format("options: {}", e.what()));
+  }
   try {
     out.planner = out.entry->factory(settings, out.options);
   } catch (const std::invalid_argument& e) {  // a combination of options the planner refuses

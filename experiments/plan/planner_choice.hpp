@@ -18,6 +18,7 @@ struct PlannerChoice {
   std::string name = "bcr";
   std::filesystem::path options_file;    // empty: none
   std::vector<std::string> assignments;  // each key=value
+  OptionValues values;                    // applied last (the Python module's options dict)
 };
 
 struct ConfiguredPlanner {

@@ -11,8 +11,13 @@ namespace pedilab {
 
 ScenarioPlan plan_scenario_file(const std::filesystem::path& scenario_file, const std::filesystem::path& robot_file,
                                 const PlannerChoice& choice) {
+  return plan_scenario(load_scenario(scenario_file), scenario_file.string(), robot_file, choice);
+}
+
+ScenarioPlan plan_scenario(Scenario scenario, const std::string& source, const std::filesystem::path& robot_file,
+                           const PlannerChoice& choice) {
   ScenarioPlan p;
-  p.scenario = load_scenario(scenario_file);
+  p.scenario = std::move(scenario);
   try {
     p.robot = RobotModel::load(robot_file.empty() ? default_robot_settings_path() : robot_file);
   } catch (const ConfigError& e) {
@@ -24,7 +29,7 @@ ScenarioPlan plan_scenario_file(const std::filesystem::path& scenario_file, cons
   try {
     p.run = run_plan(choice.name, *p.configured.planner, *p.workspace, p.scenario);
   } catch (const InvalidCommand& e) {  // the scenario asks for what the planner cannot do
-    throw ConfigError(fmt::format("{}: {}", scenario_file.string(), e.what()));
+    throw ConfigError(fmt::format("{}: {}", source, e.what()));
   }
   return p;
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "core/robot/robot_model.hpp"
 #include "experiments/plan/plan_runner.hpp"
@@ -25,5 +26,8 @@ struct ScenarioPlan {
 // a bad scenario, robot or planner choice, and for a scenario the planner cannot accept.
 ScenarioPlan plan_scenario_file(const std::filesystem::path& scenario_file, const std::filesystem::path& robot_file,
                                 const PlannerChoice& choice);
+// The same for a scenario already loaded; `source` names it in messages (its file).
+ScenarioPlan plan_scenario(Scenario scenario, const std::string& source, const std::filesystem::path& robot_file,
+                           const PlannerChoice& choice);
 
 }  // namespace pedilab

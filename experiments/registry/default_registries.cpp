@@ -46,6 +46,27 @@ const Registries& default_registries() { return registries(); }
 
 const std::vector<std::filesystem::path>& loaded_plugins() { return plugin_files(); }
 
+std::vector<std::string> add_planners(const std::string& origin, const std::function<void(Registries&)>& add) {
+  // Registered into a copy first: a registration that fails half-way leaves the registries as they were.
+  Registries& live = registries();
+  Registries candidate = live;
+  const std::size_t before = candidate.planners.entries().size();
+  try {
+    add(candidate);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(fmt::format("{}: its registration failed: {}", origin, e.what()));
+  }
+  if (candidate.solvers.entries().size() != live.solvers.entries().size()) {
+    throw std::invalid_argument(fmt::format("{}: registers interval solvers; only planners can be added", origin));
+  }
+  std::vector<std::string> added;
+  for (std::size_t i = before; i < candidate.planners.entries().size(); ++i) {
+    added.push_back(candidate.planners.entries()[i].name);
+  }
+  live = std::move(candidate);
+  return added;
+}
+
 std::vector<std::string> load_plugin(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
@@ -72,23 +93,12 @@ std::vector<std::string> load_plugin(const std::filesystem::path& path) {
     throw ConfigError(fmt::format("{}: plugin: built against pedilab {}, this is pedilab {}: rebuild it", file,
                                   built_against, PEDILAB_VERSION_STRING));
   }
-  // Registered into a copy first: a plugin that fails half-way leaves the registries as they were.
-  Registries& live = registries();
-  Registries candidate = live;
-  const std::size_t before = candidate.planners.entries().size();
-  try {
-    add(candidate);
-  } catch (const std::exception& e) {
-    throw ConfigError(fmt::format("{}: plugin: its registration failed: {}", file, e.what()));
-  }
-  if (candidate.solvers.entries().size() != live.solvers.entries().size()) {
-    throw ConfigError(fmt::format("{}: plugin: registers interval solvers; a plugin registers planners only", file));
-  }
   std::vector<std::string> added;
-  for (std::size_t i = before; i < candidate.planners.entries().size(); ++i) {
-    added.push_back(candidate.planners.entries()[i].name);
+  try {
+    added = add_planners(file + ": plugin", add);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
   }
-  live = std::move(candidate);
   plugin_files().push_back(canonical);  // never closed: the registries hold its factories
   return added;
 }

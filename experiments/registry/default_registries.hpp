@@ -4,6 +4,7 @@
 // those of the plugins loaded.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ const Registries& default_registries();
 // twice. A plugin stays loaded until the process ends (its factories live in the registries);
 // loading the same file again does nothing. Returns the names of the planners it added.
 std::vector<std::string> load_plugin(const std::filesystem::path& path);
+
+// Adds planners to default_registries() at run time (what a plugin's entry point and the Python
+// module's register_planner do): `add` registers into a copy, which replaces the registries only
+// if it succeeded and added planners alone, so a failure leaves them as they were. Call when no
+// other thread uses the registries. Throws std::invalid_argument (a name registered twice, a
+// solver added) with `origin: ` before the reason. Returns the names of the planners added.
+std::vector<std::string> add_planners(const std::string& origin, const std::function<void(Registries&)>& add);
 
 // The plugins loaded so far (canonical paths): inputs of a run's results, like its files.
 const std::vector<std::filesystem::path>& loaded_plugins();

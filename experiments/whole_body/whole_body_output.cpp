@@ -38,9 +38,17 @@ bool inside(const fs::path& path, const fs::path& folder) {
   return end == f.end();
 }
 
+fs::path& host_default_robot() {
+  static fs::path path;
+  return path;
+}
+
 }  // namespace
 
+void set_default_robot_settings_path(const fs::path& path) { host_default_robot() = path; }
+
 fs::path default_robot_settings_path() {
+  if (!host_default_robot().empty()) return host_default_robot();
   const fs::path exe_dir = executable_folder();
   std::error_code ec;
   if (!exe_dir.empty()) {
@@ -132,18 +140,23 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
   };
 }
 
+WholeBodyCheck check_whole_body(std::shared_ptr<const RobotModel> model, std::span<const IntervalPlan> plans,
+                                const WholeBodyOptions& options) {
+  WholeBodyCheck check;
+  sample_plan_targets(plans, kWholeBodySamplePeriod, check.targets);
+  check.result = run_whole_body(model, check.targets, options);
+  check.metrics = whole_body_metrics_json(*model, check.result);
+  return check;
+}
+
 WholeBodyCheck run_whole_body_check(const std::filesystem::path& folder, std::shared_ptr<const RobotModel> model,
                                     std::span<const IntervalPlan> plans, bool plots, const std::string& title,
                                     const WholeBodyOptions& options) {
-  WholeBodyCheck check;
-  std::vector<WholeBodyTarget>& targets = check.targets;
-  sample_plan_targets(plans, kWholeBodySamplePeriod, targets);
-  check.result = run_whole_body(model, targets, options);
+  WholeBodyCheck check = check_whole_body(model, plans, options);
   write_joints_csv(folder / "joints.csv", *model, check.result.joints);
   write_dynamics_csv(folder / "dynamics.csv", *model, check.result);
-  check.metrics = whole_body_metrics_json(*model, check.result);
   if (plots) {
-    plot_zmp_check(folder / "plots", targets, check.result, model->sole_geometry(), title);
+    plot_zmp_check(folder / "plots", check.targets, check.result, model->sole_geometry(), title);
     const std::vector<double> seams = interval_start_times(plans);
     plot_leg_torques(folder / "plots", *model, check.result, StepFoot::Left, seams, title);
   }

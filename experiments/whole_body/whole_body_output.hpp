@@ -29,6 +29,9 @@ namespace pedilab {
 // executable lies in the build tree, the source tree's models/ut-mu2/robot.yaml (recorded at
 // configure time). Throws ConfigError if neither exists.
 std::filesystem::path default_robot_settings_path();
+// A host that is not a pedilab executable (the Python module, loaded by the Python interpreter)
+// says where its default robot is; default_robot_settings_path() returns it from then on.
+void set_default_robot_settings_path(const std::filesystem::path& path);
 
 void write_joints_csv(const std::filesystem::path& path, const RobotModel& model, const JointTrajectory& joints);
 void write_dynamics_csv(const std::filesystem::path& path, const RobotModel& model, const WholeBodyResult& result);
@@ -43,6 +46,11 @@ struct WholeBodyCheck {
   WholeBodyResult result;
   nlohmann::json metrics;  // whole_body_metrics_json
 };
+
+// The check of a planned run without files (the Python module's): targets every
+// kWholeBodySamplePeriod stretch by stretch (sample_plan_targets), the pipeline, the metrics.
+WholeBodyCheck check_whole_body(std::shared_ptr<const RobotModel> model, std::span<const IntervalPlan> plans,
+                                const WholeBodyOptions& options = {});
 
 // The whole check of a planned run, for `pedilab plan --whole-body`: targets every
 // kWholeBodySamplePeriod stretch by stretch (sample_plan_targets), the pipeline, joints.csv and

@@ -2,7 +2,9 @@
 // planner is tested the moment it registers) on every shipped scenario: no NaN, the initial state
 // of every interval met exactly, every interval an exact solution of eq. (3) with its own ZMP,
 // deterministic output, bad commands refused, and for planners that declare the trait, the LIPM
-// ZMP inside the support region between samples too.
+// ZMP inside the support region between samples too. The checks themselves are
+// experiments/conformance/conformance_checks (also pedilab.check_planner in Python); each test
+// here runs one of them and shows its failures.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -13,10 +15,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/planning/trajectory_sampling.hpp"
+#include "experiments/conformance/conformance_checks.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
-#include "tests/support/lipm_integration.hpp"
 #include "tests/support/registry_cases.hpp"
 #include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
@@ -79,122 +80,58 @@ class Conformance : public ::testing::TestWithParam<Case> {
   PlanRun run_;
 };
 
+using ::testing::IsEmpty;
+
 TEST_P(Conformance, EveryIntervalIsSolvedAndFinite) {
-  std::vector<TimedSample> samples;
-  sample_plans(run_.plans, 0.002, settings_.sole, samples);
-  for (const TimedSample& s : samples) {
-    ASSERT_TRUE(s.plan.com.allFinite() && s.plan.com_velocity.allFinite() && s.plan.zmp.allFinite() &&
-                s.plan.feet.left.allFinite() && s.plan.feet.right.allFinite())
-        << "t = " << s.t;
-  }
-  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
-    EXPECT_EQ(run_.plans[k].diagnostics.status, SolveStatus::Solved)
-        << "interval " << k << ": " << run_.plans[k].diagnostics.detail;
-  }
+  EXPECT_THAT(check_finite_and_solved(run_, settings_.sole), IsEmpty());
 }
 
 TEST_P(Conformance, MeetsTheInitialStateOfEveryIntervalExactly) {
-  PlannerState expected = scenario_.initial;
-  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
-    const IntervalPlan& plan = run_.plans[k];
-    for (std::size_t a = 0; a < 2; ++a) {
-      const AxisSample s = plan.axes[a].trajectory.evaluate(0.0);
-      EXPECT_NEAR(s.position, expected.com.position(a), 1e-12) << "interval " << k << " axis " << a;
-      EXPECT_NEAR(s.velocity, expected.com.velocity(a), 1e-11) << "interval " << k << " axis " << a;
-    }
-    expected = plan.end_state();
-  }
+  EXPECT_THAT(check_initial_states(scenario_, run_), IsEmpty());
 }
 
 TEST_P(Conformance, EveryIntervalSatisfiesTheModelWithItsOwnZmp) {
-  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
-    const IntervalPlan& plan = run_.plans[k];
-    for (std::size_t a = 0; a < 2; ++a) {
-      const AxisTrajectory& trajectory = plan.axes[a].trajectory;
-      const auto reached = test::integrate_lipm(trajectory, plan.start.com.position(a),
-                                                plan.start.com.velocity(a));
-      const AxisSample end = trajectory.evaluate(plan.T);
-      EXPECT_NEAR(reached.position, end.position, 1e-7) << "interval " << k << " axis " << a;
-      EXPECT_NEAR(reached.velocity, end.velocity, 1e-7) << "interval " << k << " axis " << a;
-      EXPECT_NEAR(plan.axes[a].planned.com_end, end.position, 1e-12);
-      EXPECT_NEAR(plan.axes[a].planned.velocity_end, end.velocity, 1e-12);
-      EXPECT_NEAR(plan.axes[a].planned.zmp_start, trajectory.zmp(0.0), 1e-12);
-    }
-  }
+  EXPECT_THAT(check_lipm_solution(run_), IsEmpty());
 }
 
 TEST_P(Conformance, IsDeterministic) {
-  // Whatever the workspace planned before (the experiment runner reuses workspaces across
-  // points), the same request gives the same plan: replan with the used workspace.
-  const PlanRun again = run_plan(GetParam().planner, *planner_, *workspace_, scenario_);
-  ASSERT_EQ(again.plans.size(), run_.plans.size());
-  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
-    for (std::size_t a = 0; a < 2; ++a) {
-      for (double t : {0.0, 0.3 * run_.plans[k].T, run_.plans[k].T}) {
-        const AxisSample x = run_.plans[k].axes[a].trajectory.evaluate(t);
-        const AxisSample y = again.plans[k].axes[a].trajectory.evaluate(t);
-        EXPECT_EQ(x.position, y.position);
-        EXPECT_EQ(x.velocity, y.velocity);
-        EXPECT_EQ(x.zmp, y.zmp);
-      }
-    }
-    EXPECT_EQ(run_.plans[k].lift_off_time, again.plans[k].lift_off_time);
-  }
+  EXPECT_THAT(check_deterministic(*planner_, *workspace_, scenario_, run_), IsEmpty());
 }
 
 TEST_P(Conformance, RefusesBadCommandsClearly) {
-  auto workspace = planner_->make_workspace();
-  IntervalPlan out;
-  std::vector<StepCommand> commands = scenario_.steps;
-  auto refused_key = [&](const PlannerState& state) -> std::string {
-    try {
-      planner_->plan({state, commands}, *workspace, out);
-    } catch (const InvalidCommand& e) {
-      return e.key();
-    }
-    return "(accepted)";
-  };
-  commands[0].T = -0.5;
-  EXPECT_EQ(refused_key(scenario_.initial), "T");
-  commands[0] = scenario_.steps[0];
-  commands[0].beta = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(refused_key(scenario_.initial), "beta");
-  commands[0] = scenario_.steps[0];
-  commands[0].weights[1].q2 = 0.0;
-  EXPECT_EQ(refused_key(scenario_.initial), "weights.y");
-  commands[0] = scenario_.steps[0];
-  PlannerState nan_state = scenario_.initial;
-  nan_state.com.velocity.x() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(refused_key(nan_state), "com");
-  PlannerState underground = scenario_.initial;
-  underground.com.position.z() = -0.1;
-  EXPECT_EQ(refused_key(underground), "com");
-  commands.clear();
-  EXPECT_EQ(refused_key(scenario_.initial), "steps");
+  EXPECT_THAT(check_bad_commands_refused(*planner_, scenario_), IsEmpty());
 }
 
-// The sole is the robot's: a planner configured without one (or with a bad setting) refuses at
-// construction, naming the setting, instead of planning against a zero-size support region.
 TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {
-  for (const std::string& name : default_registries().planners.names()) {
-    SCOPED_TRACE(name);
-    const auto refusal = [&](const PlannerSettings& settings) -> std::string {
-      try {
-        default_registries().planners.create(name, settings);
-      } catch (const std::invalid_argument& e) {
-        return e.what();
-      }
-      return "(accepted)";
-    };
-    EXPECT_THAT(refusal(PlannerSettings{}), ::testing::HasSubstr("sole.length"));
-    PlannerSettings narrow = test::robot_planner_settings();
-    narrow.sole.width = -0.01;
-    EXPECT_THAT(refusal(narrow), ::testing::HasSubstr("sole.width"));
-    PlannerSettings no_gravity = test::robot_planner_settings();
-    no_gravity.gravity = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_THAT(refusal(no_gravity), ::testing::HasSubstr("gravity"));
-    EXPECT_EQ(refusal(test::robot_planner_settings()), "(accepted)");
+  for (const auto& entry : default_registries().planners.entries()) {
+    EXPECT_THAT(check_settings_refused(entry, test::robot_planner_settings()), IsEmpty()) << entry.name;
   }
+}
+
+// The checks fail when they should: a trajectory that misses its initial state, one whose COM is
+// not the LIPM's response to its ZMP, an unsolved interval, a ZMP that leaves the support.
+TEST(ConformanceChecks, FailOnBrokenPlans) {
+  const Scenario scenario = test::shipped_scenario("walk-forward");
+  const auto planner = default_registries().planners.create("bcr", test::robot_planner_settings());
+  auto workspace = planner->make_workspace();
+  PlanRun run = run_plan("bcr", *planner, *workspace, scenario);
+  ASSERT_THAT(check_lipm_solution(run), IsEmpty());
+  PlanRun shifted = run;
+  AxisTrajectory& x = shifted.plans[2].axes[0].trajectory;
+  std::vector<LipmPiece> pieces = x.pieces();
+  pieces[0].C1 += 1e-6;  // the start moves by 1e-6 m and the end off the LIPM solution of the plan's start
+  x.reset(x.omega(), x.duration());
+  for (const LipmPiece& piece : pieces) x.add_piece(piece);
+  EXPECT_THAT(check_initial_states(scenario, shifted), ::testing::SizeIs(::testing::Ge(1u)));
+  EXPECT_THAT(check_lipm_solution(shifted), ::testing::SizeIs(::testing::Ge(1u)));
+  PlanRun unsolved = run;
+  unsolved.plans[1].diagnostics.status = SolveStatus::IterationLimit;
+  EXPECT_THAT(check_finite_and_solved(unsolved, test::robot_planner_settings().sole), ::testing::SizeIs(1u));
+  // bcr's relaxed ZMP leaves the sole by 1.3 mm on the step variation's outward kick (README).
+  const Scenario kick = test::shipped_scenario("step-variation");
+  const PlanRun kicked = run_plan("bcr", *planner, *workspace, kick);
+  EXPECT_THAT(check_zmp_in_support(ZmpConstraintTrait{}, kicked, test::robot_planner_settings().sole),
+              ::testing::Not(IsEmpty()));
 }
 
 // The planners that declare a hard support-region constraint (PlannerTraits::zmp_constraint).
@@ -208,27 +145,9 @@ std::vector<Case> constrained_cases() {
 
 class ConstrainedConformance : public Conformance {};
 
-// Between the samples too: the trajectory is evaluated every 0.1 ms, far finer than any
-// formulation's constraint samples (33 per interval for the spline planners, 2 ms apart at the
-// shortest), so a crossing between them shows.
 TEST_P(ConstrainedConformance, KeepsTheLipmZmpInTheSupportRegionBetweenSamplesToo) {
   const ZmpConstraintTrait& trait = *test::planner_traits(GetParam().planner).zmp_constraint;
-  const double margin = trait.margin;  // the default options' margin
-  constexpr double kDense = 1e-4;
-  for (std::size_t k = 0; k < run_.plans.size(); ++k) {
-    const IntervalPlan& plan = run_.plans[k];
-    const auto steps = static_cast<int>(std::ceil(plan.T / kDense));
-    double least = std::numeric_limits<double>::infinity(), least_t = 0.0;
-    for (int i = 0; i <= steps; ++i) {
-      const double t = plan.T * i / steps;
-      const double m = plan.support_region(t, settings_.sole).signed_distance(plan.sample(t).zmp);
-      if (m < least) least = m, least_t = t;
-    }
-    EXPECT_GE(least, -trait.between_samples - 1e-9) << "interval " << k << " at t = " << least_t;
-    // The formulation's end constraint: the ZMP ends the interval `margin` inside its region.
-    const double end = plan.support_region(plan.T, settings_.sole).signed_distance(plan.sample(plan.T).zmp);
-    EXPECT_GE(end, margin - trait.between_samples - 1e-9) << "interval " << k << " end";
-  }
+  EXPECT_THAT(check_zmp_in_support(trait, run_, settings_.sole), IsEmpty());
 }
 
 // The empty instantiation of a suite is a failure (GoogleTest reports a suite instantiated over

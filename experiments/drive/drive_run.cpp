@@ -1,0 +1,72 @@
+#include "experiments/drive/drive_run.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "experiments/drive/drive_output.hpp"
+#include "experiments/output/options_json.hpp"
+#include "experiments/run/version.hpp"
+
+namespace pedilab {
+
+namespace {
+
+const DriveResult& drive_in(DriveMode mode, SimulatedDrive& sim, ScenarioPlan& planned, const DriveSettings& settings) {
+  if (mode == DriveMode::Playback) return sim.drive.playback(planned.run.plans, settings);
+  return sim.drive.online(*planned.configured.planner, *planned.workspace, planned.scenario.initial,
+                          planned.scenario.steps, settings);
+}
+
+}  // namespace
+
+DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, DriveMode mode,
+                              const DriveSettings& settings) {
+  const PlanRun& run = planned.run;
+  if (const auto unsolved = run.unsolved(); !unsolved.empty()) {
+    // Both modes are driven (for the comparison), and a plan whose solver did not converge is
+    // never played back as if it were valid.
+    const PlanDiagnostics& d = run.plans[static_cast<std::size_t>(unsolved.front())].diagnostics;
+    throw std::runtime_error(fmt::format("{} did not converge at steps[{}] ({}: {}): nothing driven", name,
+                                         unsolved.front(), to_string(d.status), d.detail));
+  }
+  const RobotModel& model = *planned.robot;
+  DrivenScenario out;
+  out.sim = std::make_unique<SimulatedDrive>(planned.robot);
+  nlohmann::json comparison;
+  const DriveMode other = mode == DriveMode::Playback ? DriveMode::Online : DriveMode::Playback;
+  for (DriveMode m : {other, mode}) {
+    out.result = &drive_in(m, *out.sim, planned, settings);
+    out.metrics = measure_drive(model, *out.result, out.sim->robot.contact_threshold());
+    comparison[to_string(m)] = drive_summary_json(*out.result, out.metrics);
+  }
+  const DriveResult& r = *out.result;
+  const ConfiguredPlanner& configured = planned.configured;
+  nlohmann::json& json = out.document;
+  json = drive_metrics_json(model, r, out.metrics);
+  json["scenario"] = planned.scenario.name;
+  json["planner"] = name;
+  json["planner_options"] = options_json(configured.entry->options, configured.options);
+  json["mode"] = to_string(mode);
+  json["pedilab_version"] = pedilab_version();
+  json["pedilab_commit"] = pedilab_commit();
+  json["schema_version"] = kMetricsSchemaVersion;
+  json["estimator"] = to_string(r.estimator);
+  if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
+  nlohmann::json pushes = nlohmann::json::array();
+  for (const Push& p : settings.pushes) {
+    pushes.push_back({{"start", p.start}, {"duration", p.duration}, {"force", {p.force.x(), p.force.y()}}});
+  }
+  json["pushes"] = pushes;
+  json["settle_time"] = settings.settle_time;
+  json["hold_time"] = settings.hold_time;
+  json["fall_criteria"] = {{"max_tilt_deg", settings.fall.max_tilt * 180.0 / std::numbers::pi},
+                           {"min_com_height_share", settings.fall.min_com_height_share},
+                           {"off_sole_contact", settings.fall.off_sole_contact}};
+  json["driver"] = driver_settings_json(out.sim->robot);
+  json["comparison"] = comparison;
+  return out;
+}
+
+}  // namespace pedilab

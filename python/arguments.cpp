@@ -1,0 +1,42 @@
+// The arguments plan, drive and check_planner share: a scenario as a path or a dict, a planner
+// with its options dict.
+#include <fmt/format.h>
+
+#include "core/config/yaml_reader.hpp"
+#include "python/bindings.hpp"
+#include "python/json_convert.hpp"
+
+namespace pedilab::python {
+
+std::filesystem::path path_argument(const py::handle& value) {
+  if (value.is_none()) return {};
+  return py::module_::import("os").attr("fspath")(value).cast<std::string>();
+}
+
+std::pair<Scenario, std::string> load_scenario_argument(const py::handle& scenario) {
+  if (py::isinstance<py::dict>(scenario)) {
+    // JSON is YAML: the dict goes through the scenario file reader, so it is read and checked
+    // exactly like a file (its messages name the key, e.g. `steps[2].target`).
+    const std::string source = "scenario (dict)";
+    return {parse_scenario(to_json(scenario, "").dump(1), source), source};
+  }
+  const std::filesystem::path path = path_argument(scenario);
+  return {load_scenario(path), path.string()};
+}
+
+PlannerChoice planner_choice(const std::string& name, const py::handle& options) {
+  PlannerChoice choice;
+  choice.name = name;
+  if (options.is_none()) return choice;
+  if (!py::isinstance<py::dict>(options)) throw ConfigError("options: must be a dict of option: number");
+  for (const auto& [key, value] : options.cast<py::dict>()) {
+    const std::string k = py::str(key).cast<std::string>();
+    if (!(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) || py::hasattr(value, "__float__"))) {
+      throw ConfigError(fmt::format("options: {}: must be a number, got {}", k, py::repr(value).cast<std::string>()));
+    }
+    choice.values.set(k, value.cast<double>());
+  }
+  return choice;
+}
+
+}  // namespace pedilab::python

@@ -1,0 +1,36 @@
+#pragma once
+// The pieces of the extension module _pedilab, one file per purpose (module.cpp assembles them),
+// and the conversions they share. Every long call releases the GIL while C++ works; a Python
+// planner called from there takes it back (python_planner.cpp).
+
+#include <filesystem>
+#include <string>
+#include <utility>
+
+#include <pybind11/pybind11.h>
+
+#include "experiments/plan/planner_choice.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace pedilab::python {
+
+namespace py = pybind11;
+
+void bind_solve(py::module_& m);
+void bind_plan(py::module_& m);
+void bind_drive(py::module_& m);
+void bind_run(py::module_& m);
+void bind_python_planner(py::module_& m);
+void bind_conformance(py::module_& m);
+
+// A scenario given as a path (str or os.PathLike) or as a dict with the scenario file's
+// structure, loaded; .second names it in messages. Throws ConfigError naming the key.
+std::pair<Scenario, std::string> load_scenario_argument(const py::handle& scenario);
+
+// The planner `name` with the option values of `options` (a dict of option: number, or None).
+PlannerChoice planner_choice(const std::string& name, const py::handle& options);
+
+// A path argument that may be None (empty path) or os.PathLike.
+std::filesystem::path path_argument(const py::handle& value);
+
+}  // namespace pedilab::python

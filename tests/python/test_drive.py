@@ -1,0 +1,86 @@
+"""pedilab.drive against `pedilab drive`: the same simulated samples and metrics; bad input named."""
+
+import numpy as np
+import pytest
+
+import pedilab
+from conftest import read_csv, read_json
+
+
+@pytest.fixture(scope="module")
+def online(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("drive") / "walk"
+    push = (1.2, 8.0, -4.0, 0.1)
+    cli(["drive", pedilab.scenario("walk-forward"), "--mode", "online", "--push", ",".join(map(str, push)),
+         "--no-plots", "--out", str(out)])
+    return out, pedilab.drive(pedilab.scenario("walk-forward"), mode="online", pushes=[push])
+
+
+def test_the_samples_equal_the_clis(online):
+    out, result = online
+    sim = read_csv(out / "sim.csv")
+    n = len(sim["t"])
+    assert result.com.shape == (n, 3) and result.torques.shape == (n, len(result.joint_names))
+    assert np.array_equal(result.t, sim["t"])
+    assert np.array_equal(result.interval, sim["interval"]) and np.array_equal(result.holding, sim["holding"])
+    for i, axis in enumerate("xyz"):
+        assert np.array_equal(result.com[:, i], sim["com_" + axis])
+        assert np.array_equal(result.com_velocity[:, i], sim["com_v" + axis])
+        assert np.array_equal(result.planned_com[:, i], sim["planned_com_" + axis])
+        assert np.array_equal(result.base_position[:, i], sim["base_" + axis])
+    for i, q in enumerate(("qw", "qx", "qy", "qz")):
+        assert np.array_equal(result.base_orientation[:, i], sim["base_" + q])
+    for i, axis in enumerate("xy"):
+        assert np.array_equal(result.zmp[:, i], sim["zmp_" + axis], equal_nan=True)
+        assert np.array_equal(result.planned_zmp[:, i], sim["planned_zmp_" + axis])
+        assert np.array_equal(result.push[:, i], sim["push_" + axis])
+    assert np.array_equal(result.fz_left, sim["fz_left"]) and np.array_equal(result.fz_right, sim["fz_right"])
+    for j, name in enumerate(result.joint_names):
+        assert np.array_equal(result.torques[:, j], sim["tau_" + name]), name
+
+
+def test_the_metrics_equal_the_clis(online):
+    out, result = online
+    metrics = read_json(out / "metrics.json")
+    timing = {"timing", "wall_us", "tick", "plan_time_us"}
+
+    def strip(d):
+        return {k: strip(v) if isinstance(v, dict) else v for k, v in d.items()
+                if k not in timing and not k.endswith("_us") and "seconds" not in k}
+
+    assert strip(result.metrics) == strip(metrics)
+    assert len(result.intervals) == len(read_csv(out / "intervals.csv")["k"])
+
+
+def test_the_drive_is_physical(online):
+    _, result = online
+    # The push acts when asked; the robot walks on (no fall), carried by the floor: the soles'
+    # vertical forces add up to its weight (6.712 kg) on average over the motion.
+    active = np.abs(result.push[:, 0] - 8.0) < 1e-12
+    assert np.allclose(result.t[active].min(), 1.2, atol=2e-3) and np.allclose(result.t[active].max(), 1.3, atol=2e-3)
+    assert not result.fell and result.metrics["end"] == "completed"
+    weight = 6.712 * 9.80665
+    assert np.mean(result.fz_left + result.fz_right) == pytest.approx(weight, rel=0.05)
+    assert np.abs(result.com - result.planned_com).max() < 0.03
+
+
+def test_torques_are_a_view_of_the_drive():
+    result = pedilab.drive(pedilab.scenario("walk-forward"))
+    assert not result.torques.flags.owndata and result.torques.base is not None
+    torques = result.torques
+    del result  # the view keeps the drive alive
+    assert np.isfinite(torques).all() and np.abs(torques).max() <= 4.8 + 1e-9  # saturated at the rating
+
+
+@pytest.mark.parametrize("kwargs, key", [
+    ({"mode": "replay"}, "mode"),
+    ({"estimator": "oracle"}, "estimator"),
+    ({"pushes": [(1.0, 10.0, 0.0)]}, r"pushes\[0\]"),
+    ({"pushes": [(1.0, float("nan"), 0.0, 0.1)]}, r"pushes\[0\]"),
+    ({"pushes": [(1.0, 10.0, 0.0, -0.1)]}, r"pushes\[0\]"),
+    ({"pushes": ["strong"]}, r"pushes\[0\]"),
+    ({"planner": "nope"}, "nope"),
+])
+def test_bad_input_raises_value_error_naming_the_key(kwargs, key):
+    with pytest.raises(ValueError, match=key):
+        pedilab.drive(pedilab.scenario("walk-forward"), **kwargs)
