@@ -6,6 +6,9 @@ set(PEDILAB_PYTHON_ENABLED OFF)
 if(PEDILAB_BUILD_PYTHON AND PEDILAB_SANITIZE)
   # An instrumented extension cannot be loaded into an uninstrumented interpreter.
   message(STATUS "pedilab Python module: skipped in the sanitizer build")
+elseif(PEDILAB_BUILD_PYTHON AND NOT PEDILAB_WITH_MUJOCO)
+  # plan(whole_body=True), drive and run are built on the robot layer.
+  message(STATUS "pedilab Python module: skipped without the robot layer (PEDILAB_WITH_MUJOCO=OFF)")
 elseif(PEDILAB_BUILD_PYTHON)
   if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3)
