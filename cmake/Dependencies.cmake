@@ -6,8 +6,6 @@ find_package(fmt 9 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
-find_package(mujoco 2.2 REQUIRED)
-find_package(urdfdom REQUIRED)  # liburdfdom-dev 3.0: a robot.yaml may name a URDF
 find_program(GNUPLOT_EXECUTABLE gnuplot REQUIRED)
 if(PEDILAB_WITH_IPOPT)
   pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -21,10 +19,14 @@ endif()
 if(PEDILAB_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
-# Off-screen rendering (reports/render): EGL (Mesa's software renderer without a GPU) and zlib for
-# PNG; ffmpeg is looked for at run time (videos fall back to animated PNG without it).
-find_package(OpenGL REQUIRED COMPONENTS EGL)
-find_package(ZLIB REQUIRED)
+if(PEDILAB_WITH_MUJOCO)
+  find_package(mujoco 2.2 REQUIRED)
+  find_package(urdfdom REQUIRED)  # liburdfdom-dev 3.0: a robot.yaml may name a URDF
+  # Off-screen rendering (reports/render): EGL (Mesa's software renderer without a GPU) and zlib for
+  # PNG; ffmpeg is looked for at run time (videos fall back to animated PNG without it).
+  find_package(OpenGL REQUIRED COMPONENTS EGL)
+  find_package(ZLIB REQUIRED)
+endif()
 if(PEDILAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -3,8 +3,11 @@
 # and the CMake package: find_package(pedilab CONFIG REQUIRED) gives the pedilab::<layer> targets.
 include(CMakePackageConfigHelpers)
 
-set(pedilab_libraries pedilab_planning pedilab_config pedilab_robot pedilab_planners pedilab_baselines
-  pedilab_ipopt pedilab_nlopt pedilab_ceres pedilab_reports pedilab_robot_reports pedilab_render pedilab_experiments)
+set(pedilab_libraries pedilab_planning pedilab_config pedilab_planners pedilab_baselines
+  pedilab_ipopt pedilab_nlopt pedilab_ceres pedilab_reports pedilab_experiments)
+if(PEDILAB_WITH_MUJOCO)  # the robot layer and what is built on it
+  list(APPEND pedilab_libraries pedilab_robot pedilab_robot_reports pedilab_render)
+endif()
 foreach(library IN LISTS pedilab_libraries)
   string(REPLACE "pedilab_" "" exported ${library})
   set_target_properties(${library} PROPERTIES EXPORT_NAME ${exported})
@@ -16,8 +19,16 @@ install(TARGETS ${pedilab_libraries} pedilab_options EXPORT pedilabTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Without the robot layer its folders' headers are not installed (render_size.hpp is, for the
+# render options every build parses).
+set(robot_layer_folders "^$")
+if(NOT PEDILAB_WITH_MUJOCO)
+  set(robot_layer_folders "/(core/(robot|wholebody|driver)|reports/(whole_body|drive|render)|experiments/(whole_body|drive))/")
+  install(FILES reports/render/render_size.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pedilab/reports/render)
+endif()
 foreach(folder core planners baselines reports experiments)
-  install(DIRECTORY ${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pedilab FILES_MATCHING PATTERN "*.hpp")
+  install(DIRECTORY ${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pedilab FILES_MATCHING PATTERN "*.hpp"
+    REGEX "${robot_layer_folders}" EXCLUDE)
 endforeach()
 install(FILES ${PROJECT_BINARY_DIR}/generated/core/planning/pedilab_version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pedilab/core/planning)

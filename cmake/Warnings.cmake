@@ -20,3 +20,8 @@ if(PEDILAB_SANITIZE)
     -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(pedilab_options INTERFACE -fsanitize=address,undefined)
 endif()
+# Without the robot layer nothing may include MuJoCo, even where its headers are installed: its
+# main header is shadowed by one that stops the compiler.
+if(NOT PEDILAB_WITH_MUJOCO)
+  target_include_directories(pedilab_options INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cmake/no-mujoco>)
+endif()

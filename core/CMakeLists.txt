@@ -2,8 +2,10 @@
 # with only what it needs:
 #   pedilab_planning  the LIPM maths, the planner contract and registry, support geometry, plan
 #                     metrics, CSV (Eigen and fmt only): enough to write or run a planner;
-#   pedilab_config    configuration files: option and scenario readers (yaml-cpp);
-#   pedilab_robot     the robot model, whole-body IK, inverse dynamics and the driver (MuJoCo).
+#   pedilab_config    configuration files: option readers, robot.yaml and the planner settings it
+#                     gives (yaml-cpp);
+#   pedilab_robot     the robot model, whole-body IK, inverse dynamics and the driver (MuJoCo;
+#                     only with PEDILAB_WITH_MUJOCO).
 # Each subfolder adds its sources to its layer's library.
 add_library(pedilab_planning)
 target_include_directories(pedilab_planning PUBLIC
@@ -32,7 +34,7 @@ add_subdirectory(config)
 
 if(PEDILAB_WITH_MUJOCO)
   add_library(pedilab_robot)
-  # MuJoCo's types appear in the robot model's interface; yaml-cpp only inside robot_settings.cpp.
+  # MuJoCo's types appear in the robot model's interface.
   target_link_libraries(pedilab_robot PUBLIC pedilab_config mujoco::mujoco PRIVATE pedilab_options)
   add_subdirectory(robot)
   add_subdirectory(wholebody)

@@ -1,5 +1,7 @@
 # pedilab_experiments: the registries' assembly, the experiment runner and the command-line front
-# end. The top of the dependency direction: it links every layer and backend of this build.
+# end. The top of the dependency direction: it links every layer and backend of this build. What
+# it builds on the robot layer is added below only with PEDILAB_WITH_MUJOCO (robot/robot_layer.hpp
+# is the seam; robot/robot_layer_unavailable.cpp stands in without it).
 add_library(pedilab_experiments
   cli/exit_status.cpp
   cli/list_command.cpp
@@ -32,19 +34,12 @@ add_library(pedilab_experiments
   run/stage.cpp
   run/robustness/fall_statistics.cpp
   run/robustness/robustness_report.cpp
-  run/robustness/robustness_run.cpp
   run/robustness/robustness_spec.cpp
-  run/robustness/trial_conditions.cpp
   run/robustness/trial_draw.cpp
-  run/robustness/trial_runner.cpp
   run/study_spec.cpp
   run/point_pool.cpp
-  run/figures/strip_figures.cpp
-  run/figures/whole_body_figures.cpp
   run/stages/lipm_stage.cpp
-  run/stages/tick_stage.cpp
   run/tick_report.cpp
-  run/stages/whole_body_stage.cpp
   run/study/study_analysis.cpp
   run/study/study_objective.cpp
   run/study/sobol.cpp
@@ -53,12 +48,30 @@ add_library(pedilab_experiments
   run/study/study_run.cpp
   $<IF:$<BOOL:${PEDILAB_WITH_NLOPT}>,run/study/optimiser_search.cpp,run/study/optimiser_search_unavailable.cpp>
   $<IF:$<BOOL:${PEDILAB_WITH_MPI}>,run/mpi_session.cpp,run/mpi_session_single.cpp>
+  robot/default_robot.cpp
+  $<IF:$<BOOL:${PEDILAB_WITH_MUJOCO}>,robot/robot_layer.cpp,robot/robot_layer_unavailable.cpp>
+  render/render_request.cpp
   scenario/scenario.cpp
 )
 target_link_libraries(pedilab_experiments
-  PUBLIC pedilab_config pedilab_robot pedilab_planners pedilab_baselines pedilab_ipopt pedilab_nlopt pedilab_ceres
-         pedilab_reports pedilab_robot_reports nlohmann_json::nlohmann_json
+  PUBLIC pedilab_config pedilab_planners pedilab_baselines pedilab_ipopt pedilab_nlopt pedilab_ceres
+         pedilab_reports nlohmann_json::nlohmann_json
   PRIVATE pedilab_options)
+if(PEDILAB_WITH_MUJOCO)
+  target_sources(pedilab_experiments PRIVATE
+    cli/plan_whole_body.cpp
+    run/figures/strip_figures.cpp
+    run/figures/whole_body_figures.cpp
+    run/robustness/robustness_run.cpp
+    run/robustness/trial_conditions.cpp
+    run/robustness/trial_runner.cpp
+    run/stages/tick_stage.cpp
+    run/stages/whole_body_stage.cpp
+  )
+  target_link_libraries(pedilab_experiments PUBLIC pedilab_robot pedilab_robot_reports pedilab_render)
+  add_subdirectory(whole_body)
+  add_subdirectory(drive)
+endif()
 if(PEDILAB_WITH_NLOPT)
   target_link_libraries(pedilab_experiments PRIVATE NLopt::nlopt)  # the study's optimisers
 endif()
@@ -66,7 +79,8 @@ if(PEDILAB_WITH_MPI)
   target_link_libraries(pedilab_experiments PUBLIC MPI::MPI_CXX)
 endif()
 # A backend configured out has no version here, even if an earlier configuration cached one.
-foreach(backend_version IN ITEMS IPOPT:IPOPT_VERSION NLOPT:NLopt_VERSION CERES:Ceres_VERSION MPI:MPI_CXX_VERSION)
+foreach(backend_version IN ITEMS IPOPT:IPOPT_VERSION NLOPT:NLopt_VERSION CERES:Ceres_VERSION MPI:MPI_CXX_VERSION
+    MUJOCO:mujoco_VERSION)
   string(REPLACE ":" ";" pair ${backend_version})
   list(GET pair 0 backend)
   list(GET pair 1 variable)
@@ -121,6 +135,3 @@ target_link_libraries(pedilab PRIVATE $<$<BOOL:${PEDILAB_WITH_MPI}>:MPI::MPI_CXX
   pedilab_options)
 set_target_properties(pedilab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PEDILAB_TOP_BINARY_DIR})
 install(TARGETS pedilab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-add_subdirectory(whole_body)
-add_subdirectory(drive)
-add_subdirectory(render)

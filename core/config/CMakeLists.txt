@@ -1,1 +1,1 @@
-target_sources(pedilab_config PRIVATE option_reader.cpp yaml_reader.cpp)
+target_sources(pedilab_config PRIVATE option_reader.cpp planner_settings.cpp robot_settings.cpp yaml_reader.cpp)

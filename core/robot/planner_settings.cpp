@@ -3,8 +3,7 @@
 namespace pedilab {
 
 PlannerSettings planner_settings_for(const RobotModel& robot) {
-  PlannerSettings s;
-  s.sole = robot.sole_geometry();
+  PlannerSettings s = planner_settings_for(robot.settings());
   s.gravity = robot.gravity();
   return s;
 }

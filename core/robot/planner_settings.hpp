@@ -1,7 +1,8 @@
 #pragma once
-// Planner settings for a robot: what the planners need of it (the sole, gravity).
+// Planner settings for a loaded robot: its robot.yaml's (core/config/planner_settings.hpp) with the
+// gravity of its compiled model.
 
-#include "core/planning/settings.hpp"
+#include "core/config/planner_settings.hpp"
 #include "core/robot/robot_model.hpp"
 
 namespace pedilab {

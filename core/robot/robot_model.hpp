@@ -14,7 +14,7 @@
 
 #include "core/geometry/support_region.hpp"
 #include "core/planning/state.hpp"
-#include "core/robot/robot_settings.hpp"
+#include "core/config/robot_settings.hpp"
 
 namespace pedilab {
 
@@ -59,7 +59,7 @@ class RobotModel {
   int foot_body(StepFoot foot) const { return foot == StepFoot::Left ? left_foot_body_ : right_foot_body_; }
   // The sole centre (on the sole's bottom) in the foot frame.
   Eigen::Vector3d sole_centre_in_foot(StepFoot foot) const { return settings_.foot(foot).sole.centre(); }
-  SoleGeometry sole_geometry() const { return settings_.left.sole.geometry(); }
+  SoleGeometry sole_geometry() const { return settings_.sole_geometry(); }
 
   double total_mass() const { return total_mass_; }
   double gravity() const { return -model_->opt.gravity[2]; }  // [m/s^2], along -z

@@ -8,7 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "core/robot/robot_settings.hpp"
+#include "core/config/robot_settings.hpp"
 
 namespace pedilab {
 

@@ -14,7 +14,7 @@
 #include "experiments/drive/push_option.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/plan/scenario_plan.hpp"
-#include "experiments/whole_body/whole_body_output.hpp"
+#include "experiments/render/open_renderer.hpp"
 #include "reports/drive/drive_plots.hpp"
 #include "reports/render/drive_video.hpp"
 #include "reports/render/snapshot_strip.hpp"

@@ -6,15 +6,14 @@
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
-#include "core/robot/robot_model.hpp"
 #include "experiments/cli/exit_codes.hpp"
+#include "experiments/cli/plan_whole_body.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/output/plan_tables.hpp"
 #include "experiments/plan/plan_outputs.hpp"
-#include "experiments/whole_body/whole_body_output.hpp"
+#include "experiments/robot/robot_layer.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/plan/plan_plots.hpp"
-#include "reports/render/snapshot_strip.hpp"
 
 namespace pedilab {
 
@@ -25,6 +24,8 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     err << fmt::format("pedilab plan: --dt: must be > 0, got {}\n", o.dt);
     return kExitBadInput;
   }
+  if (o.whole_body) require_robot_layer("--whole-body");
+  if (o.render.any()) require_robot_layer(o.render.strip.empty() ? "--render-video" : "--render-strip");
   check_render_options(o.render);
   if (!o.render.strip.empty() && !o.whole_body) {
     throw ConfigError("--render-strip: needs --whole-body (the strip shows the whole-body check's postures)");
@@ -33,11 +34,11 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
   check_output_folder(o.out);  // before any work
   const ScenarioPlan planned = plan_scenario_file(o.scenario, o.robot, o.planner);
   const Scenario& scenario = planned.scenario;
-  const std::shared_ptr<const RobotModel>& robot = planned.robot;
   const PlannerSettings& settings = planned.settings;
   const PlanRun& run = planned.run;
   const std::string& name = o.planner.name;
-  const std::unique_ptr<RobotRenderer> renderer = open_renderer(*robot, o.render);  // without GL: exit 1, nothing written
+  const std::string title = scenario.name + " / " + name;
+  const WholeBodyPlanStep whole_body = o.whole_body ? prepare_whole_body_plan(planned, o, title, out, err) : nullptr;
   const PlanOutputs outputs = plan_outputs(planned, name, o.dt);
   const PlanMetrics& metrics = outputs.metrics;
   {
@@ -45,23 +46,8 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
     write_trajectory_csv(folder.path() / "trajectory.csv", outputs.samples);
     write_intervals_csv(folder.path() / "intervals.csv", run);
     nlohmann::json json = outputs.document;
-    const std::string title = scenario.name + " / " + name;
-    if (o.whole_body) {
-      const WholeBodyCheck check = run_whole_body_check(folder.path(), robot, run.plans, o.plots, title,
-                                                        {{}, settings.ground_height});
-      json["whole_body"] = check.metrics;
-      if (!check.result.ik_ok()) {
-        // The plan cannot be realised by this robot: a failure, with where and why.
-        err << "pedilab plan: --whole-body: " << check.result.metrics.ik_failures.front().message << '\n';
-        return kExitFailure;
-      }
-      if (renderer) {
-        const StripReport strip = write_snapshot_strip(*renderer, *robot, postures_of(check.result.joints),
-                                                       o.render.strip_every, o.render.strip);
-        out << fmt::format("rendered {} snapshots every {} s into {} ({:.2f} s)\n", strip.panels, o.render.strip_every,
-                           o.render.strip.string(), strip.seconds);
-      }
-    }
+    // The plan cannot be realised by this robot: a failure, with where and why.
+    if (whole_body && !whole_body(folder.path(), json)) return kExitFailure;
     write_file_atomically(folder.path() / "metrics.json", json.dump(2) + "\n");
     if (o.plots) plot_plan_figures(folder.path(), run.plans, settings.sole, title);
     folder.commit();

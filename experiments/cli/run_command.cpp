@@ -12,16 +12,16 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config/yaml_reader.hpp"
-#include "core/robot/planner_settings.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/robot/default_robot.hpp"
+#include "experiments/robot/robot_layer.hpp"
 #include "experiments/run/cross_check_agreement.hpp"
 #include "experiments/run/default_stages.hpp"
 #include "experiments/run/environment.hpp"
 #include "experiments/run/executor.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
-#include "reports/render/offscreen_context.hpp"
 #include "experiments/run/journal.hpp"
 #include "experiments/run/report_columns.hpp"
 #include "experiments/run/robustness/robustness_report.hpp"
@@ -31,7 +31,6 @@
 #include "experiments/run/study/study_run.hpp"
 #include "experiments/run/tick_report.hpp"
 #include "experiments/run/version.hpp"
-#include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/report/column_units.hpp"
 #include "reports/report/summary_figure.hpp"
 
@@ -117,8 +116,8 @@ int local_ranks() {
 int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostream& out, std::ostream& err) {
   const bool root = mpi.rank() == 0;
   check_output_folder(o.out);  // before any work
-  std::vector<std::string> stage_names = default_stages().names();
-  const ExperimentSpec spec = load_experiment(o.experiment, default_registries(), stage_names);
+  ExperimentSpec spec =
+      load_experiment(o.experiment, default_registries(), default_stages().names(), default_stages().unavailable());
   if (root) {
     for (const std::string& line : spec.skipped) err << "pedilab run: " << line << "\n";
   }
@@ -128,17 +127,17 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
                                     line_mentioning(spec.text, name + ":"), name));
     }
   }
-  if (!spec.strips.empty() && root) {
-    const OffscreenContext probe;  // the report renders strips: without GL, exit 1 before any work
-  }
-  StageSettings settings;
-  settings.dt = spec.dt;
+  if (!spec.strips.empty() && root) check_strips_renderable();  // without GL, exit 1 before any work
+  LoadedRobot robot;
   try {
-    settings.robot = RobotModel::load(spec.robot.empty() ? default_robot_settings_path() : spec.robot);
+    robot = load_robot(spec.robot.empty() ? default_robot_settings_path() : spec.robot);
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("robot: {}", e.what()));
   }
-  settings.planner = planner_settings_for(*settings.robot);
+  StageSettings settings;
+  settings.dt = spec.dt;
+  settings.robot = robot.model;
+  settings.planner = robot.planner;
   std::vector<ExperimentPoint> points = expand_points(spec);
   EvaluationContext context;
   try {
@@ -149,7 +148,15 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   const std::vector<std::string> header = context.header();
   if (spec.study) {
     const auto missing = missing_study_columns(*spec.study, header);
-    if (!missing.empty()) {
+    if (!missing.empty() && !spec.unbuilt_stages.empty()) {
+      // Its columns would come from a stage this build lacks: the study goes as that stage went.
+      if (root) {
+        err << fmt::format("pedilab run: {}: study: skipped with the stages {}: no column '{}' without them\n",
+                           o.experiment.string(), fmt::join(spec.unbuilt_stages, ", "), missing.front());
+      }
+      spec.study.reset();
+      points = expand_points(spec);  // without the study's
+    } else if (!missing.empty()) {
       if (root) {
         err << fmt::format("pedilab run: {}:{}: study: no result column '{}' with these stages (known: {})\n",
                            o.experiment.string(), line_mentioning(spec.text, missing.front()), missing.front(),
@@ -169,9 +176,9 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   inputs.push_back({"experiment", std::filesystem::absolute(spec.file).lexically_normal().string(),
                     fingerprint_of(spec.text)});
   for (const auto& file : spec.scenario_files) inputs.push_back(file_input("scenario", file));
-  inputs.push_back(file_input("robot", settings.robot->settings().file));
-  if (!settings.robot->settings().base.empty()) inputs.push_back(file_input("robot base", settings.robot->settings().base));
-  inputs.push_back(file_input("model", settings.robot->settings().model));
+  inputs.push_back(file_input("robot", robot.settings.file));
+  if (!robot.settings.base.empty()) inputs.push_back(file_input("robot base", robot.settings.base));
+  inputs.push_back(file_input("model", robot.settings.model));
   for (const auto& plugin : loaded_plugins()) inputs.push_back(file_input("plugin", plugin));
   inputs.push_back(program_input());
   if (root) {

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
-#include "core/robot/planner_settings.hpp"
 #include "experiments/registry/default_registries.hpp"
-#include "experiments/whole_body/whole_body_output.hpp"  // default_robot_settings_path
+#include "experiments/robot/default_robot.hpp"
+#include "experiments/robot/robot_layer.hpp"
 
 namespace pedilab {
 
@@ -19,11 +19,12 @@ ScenarioPlan plan_scenario(Scenario scenario, const std::string& source, const s
   ScenarioPlan p;
   p.scenario = std::move(scenario);
   try {
-    p.robot = RobotModel::load(robot_file.empty() ? default_robot_settings_path() : robot_file);
+    LoadedRobot robot = load_robot(robot_file.empty() ? default_robot_settings_path() : robot_file);
+    p.robot = std::move(robot.model);
+    p.settings = robot.planner;
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("--robot: {}", e.what()));
   }
-  p.settings = planner_settings_for(*p.robot);
   p.configured = configure_planner(choice, p.settings, default_registries());
   p.workspace = p.configured.planner->make_workspace();
   try {

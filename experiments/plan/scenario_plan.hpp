@@ -6,17 +6,18 @@
 #include <memory>
 #include <string>
 
-#include "core/robot/robot_model.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/plan/planner_choice.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab {
 
+class RobotModel;
+
 struct ScenarioPlan {
   Scenario scenario;
-  std::shared_ptr<const RobotModel> robot;
-  PlannerSettings settings;  // the robot's (planner_settings_for)
+  std::shared_ptr<const RobotModel> robot;  // nullptr without the robot layer (PEDILAB_WITH_MUJOCO=OFF)
+  PlannerSettings settings;  // the robot's (load_robot)
   ConfiguredPlanner configured;
   std::unique_ptr<PlannerWorkspace> workspace;  // the planner's, warm: drives replan with it
   PlanRun run;

@@ -71,9 +71,4 @@ RenderSize check_render_options(const RenderOptions& o) {
   return size;
 }
 
-std::unique_ptr<RobotRenderer> open_renderer(const RobotModel& model, const RenderOptions& options) {
-  if (!options.any()) return nullptr;
-  return std::make_unique<RobotRenderer>(model, check_render_options(options));
-}
-
 }  // namespace pedilab

@@ -1,16 +1,16 @@
 #pragma once
 // The render options of `pedilab plan --whole-body` and `pedilab drive`: a snapshot strip, a
 // video (drive only), the image size. Nothing is rendered unless a file is asked for. The
-// options are checked before any work (refused: ConfigError, exit 2); the renderer is made next,
-// also before any work, so a machine without GL fails at once (RenderUnavailable, exit 1).
+// options are checked before any work (refused: ConfigError, exit 2); the renderer is made next
+// (open_renderer.hpp), also before any work, so a machine without GL fails at once
+// (RenderUnavailable, exit 1).
 
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string_view>
 #include <string>
 
-#include "reports/render/robot_renderer.hpp"
+#include "reports/render/render_size.hpp"
 
 namespace pedilab {
 
@@ -30,8 +30,5 @@ std::optional<RenderSize> parse_render_size(std::string_view text);
 // Checks every option given (sizes, periods, extensions, that each file's folder exists and is
 // writable); throws ConfigError naming the option and the value.
 RenderSize check_render_options(const RenderOptions& options);
-
-// The renderer when anything is to be rendered. Throws RenderUnavailable without GL.
-std::unique_ptr<RobotRenderer> open_renderer(const RobotModel& model, const RenderOptions& options);
 
 }  // namespace pedilab

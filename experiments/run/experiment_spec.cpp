@@ -222,7 +222,29 @@ void read_case(const YamlReader& r, const YAML::Node& node, const std::string& p
   }
 }
 
-void read_report(const YamlReader& r, const YAML::Node& report, const Registries& registries, ExperimentSpec& spec) {
+// Why this build lacks `stage`, or nullptr.
+const std::string* unbuilt_reason(const UnbuiltNames& unbuilt, const std::string& stage) {
+  for (const auto& [name, reason] : unbuilt) {
+    if (name == stage) return &reason;
+  }
+  return nullptr;
+}
+
+// Whether what `path` names needs `stage`, which this build lacks: if so, the line saying it is skipped.
+bool skipped_with_stage(const YamlReader& r, const std::string& path, const std::string& stage,
+                        const UnbuiltNames& unbuilt, ExperimentSpec& spec) {
+  const std::string* reason = unbuilt_reason(unbuilt, stage);
+  if (reason) spec.skipped.push_back(fmt::format("{}: {}: skipped with the stage '{}': {}", r.file(), path, stage, *reason));
+  return reason != nullptr;
+}
+
+// The stage whose machinery a figure draws from: the whole-body check's figures need it built.
+const char* figure_stage(const std::string& key) {
+  return key == "fig7" || key == "fig10" || key == "fig14" || key == "fig15" ? "whole-body" : "lipm";
+}
+
+void read_report(const YamlReader& r, const YAML::Node& report, const Registries& registries,
+                 const UnbuiltNames& unbuilt, ExperimentSpec& spec) {
   r.expect_map(report, "report", {"strips"});
   const YAML::Node strips = r.required(report, "report", "strips");
   if (!strips.IsSequence()) r.fail(strips, "report.strips", "must be a list of {planner, scenario, source, every}");
@@ -244,14 +266,14 @@ void read_report(const YamlReader& r, const YAML::Node& report, const Registries
         r.fail(*size, child_path(p, "size"), fmt::format("must be WxH, each 16 to {} pixels, got '{}'", kMaxRenderSide, c.size));
       }
     }
-    spec.strips.push_back(c);
+    if (!skipped_with_stage(r, p, c.source, unbuilt, spec)) spec.strips.push_back(c);
   }
 }
 
 }  // namespace
 
 ExperimentSpec load_experiment(const std::filesystem::path& path, const Registries& registries,
-                               const std::vector<std::string>& stage_names) {
+                               const std::vector<std::string>& stage_names, const UnbuiltNames& unbuilt_stages) {
   const YamlReader r = YamlReader::from_file(path);
   const YAML::Node& root = r.root();
   ExperimentSpec spec;
@@ -298,15 +320,22 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   }
 
   const YAML::Node stages = r.required(root, "", "stages");
-  spec.stages = r.strings(stages, "stages");
-  for (std::size_t i = 0; i < spec.stages.size(); ++i) {
-    if (std::find(stage_names.begin(), stage_names.end(), spec.stages[i]) == stage_names.end()) {
-      r.fail(stages[i], index_path("stages", i),
-             fmt::format("unknown stage '{}' (known: {})", spec.stages[i], fmt::join(stage_names, ", ")));
-    }
-    if (std::count(spec.stages.begin(), spec.stages.end(), spec.stages[i]) > 1) {
+  const std::vector<std::string> named_stages = r.strings(stages, "stages");
+  for (std::size_t i = 0; i < named_stages.size(); ++i) {
+    const std::string& stage = named_stages[i];
+    if (std::count(named_stages.begin(), named_stages.end(), stage) > 1) {
       r.fail(stages[i], index_path("stages", i), "given twice");
     }
+    if (const std::string* reason = unbuilt_reason(unbuilt_stages, stage)) {
+      spec.unbuilt_stages.push_back(stage);
+      spec.skipped.push_back(fmt::format("{}: {}: '{}' skipped: {}", r.file(), index_path("stages", i), stage, *reason));
+      continue;
+    }
+    if (std::find(stage_names.begin(), stage_names.end(), stage) == stage_names.end()) {
+      r.fail(stages[i], index_path("stages", i),
+             fmt::format("unknown stage '{}' (known: {})", stage, fmt::join(stage_names, ", ")));
+    }
+    spec.stages.push_back(stage);
   }
   if (std::find(spec.stages.begin(), spec.stages.end(), "lipm") == spec.stages.end()) {
     spec.stages.insert(spec.stages.begin(), "lipm");  // every other stage checks the plan
@@ -369,14 +398,16 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
       }
       read_case(r, item.second, p, registries, spec, c.planner, c.scenario);
       if (sweep_key) c.sweep = read_sweep(r, r.required(item.second, p, sweep_key), child_path(p, sweep_key));
-      spec.figures[key] = c;
+      if (!skipped_with_stage(r, p, figure_stage(key), unbuilt_stages, spec)) spec.figures[key] = c;
     }
   }
 
-  if (auto report = r.optional(root, "", "report")) read_report(r, *report, registries, spec);
+  if (auto report = r.optional(root, "", "report")) read_report(r, *report, registries, unbuilt_stages, spec);
   if (auto study = r.optional(root, "", "study")) spec.study = read_study(r, *study, spec, registries);
   if (auto robustness = r.optional(root, "", "robustness")) {
-    spec.robustness = read_robustness(r, *robustness, spec, registries);
+    // The trials drive the robot as the drive stages do.
+    RobustnessSpec trials = read_robustness(r, *robustness, spec, registries);
+    if (!skipped_with_stage(r, "robustness", "drive", unbuilt_stages, spec)) spec.robustness = std::move(trials);
   }
   return spec;
 }

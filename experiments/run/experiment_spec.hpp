@@ -40,6 +40,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/planning/options.hpp"
@@ -117,9 +118,11 @@ struct ExperimentSpec {
   std::vector<StripCase> strips;  // report.strips
   std::optional<StudySpec> study;
   std::optional<RobustnessSpec> robustness;
-  // What was left out because this build lacks a planner's backend (PEDILAB_WITH_<X>=OFF): the
-  // variants' names, and one line each for the variants, variations and figures skipped.
+  // What was left out because this build lacks a backend (PEDILAB_WITH_<X>=OFF): the variants'
+  // and the stages' names, and one line each for the variants, stages, variations, figures, strips
+  // and robustness trials skipped.
   std::vector<std::string> unbuilt_variants;
+  std::vector<std::string> unbuilt_stages;
   std::vector<std::string> skipped;
 
   const Scenario& scenario_named(const std::string& name) const;
@@ -128,9 +131,15 @@ struct ExperimentSpec {
   const PlannerVariant* variant_named(const std::string& name) const;
 };
 
-// `stage_names` are the stages the runner knows (validated here so that a typo fails early).
-// `load_plugins` loads the file's `plugins:` into `registries` before its planners are read.
+// Names this build knows but lacks, each with why (as StageRegistry::unavailable() lists them).
+using UnbuiltNames = std::vector<std::pair<std::string, std::string>>;
+
+// `stage_names` are the stages the runner runs (validated here so that a typo fails early).
+// `unbuilt_stages` are those it knows but lacks: a file naming one skips it, and whatever else is
+// built on it (the whole-body check's figures, report.strips, robustness trials on the drive
+// stage's simulation) is skipped too, each with a line in `skipped`, wherever the file names it.
+// The file's `plugins:` are loaded into `registries` before its planners are read.
 ExperimentSpec load_experiment(const std::filesystem::path& path, const Registries& registries,
-                               const std::vector<std::string>& stage_names);
+                               const std::vector<std::string>& stage_names, const UnbuiltNames& unbuilt_stages = {});
 
 }  // namespace pedilab

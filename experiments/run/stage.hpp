@@ -12,12 +12,13 @@
 #include <vector>
 
 #include "core/planning/planner.hpp"
-#include "core/robot/robot_model.hpp"
 #include "core/planning/registry.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab {
+
+class RobotModel;
 
 // One cell of results.csv: empty (not available), a number, or a word.
 using Cell = std::variant<std::monostate, double, std::string>;
@@ -41,7 +42,7 @@ struct PointState {
 struct StageSettings {
   double dt = 0.005;
   PlannerSettings planner;
-  std::shared_ptr<const RobotModel> robot;  // shared read-only by every thread
+  std::shared_ptr<const RobotModel> robot;  // shared read-only by every thread; nullptr without the robot layer
 };
 
 class StageWorkspace {

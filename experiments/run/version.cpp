@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 #include <fmt/format.h>
-#include <mujoco/mujoco.h>
 
+#include "experiments/robot/robot_layer.hpp"
 #include "experiments/run/build_info.hpp"
 
 namespace pedilab {
@@ -13,7 +13,7 @@ namespace {
 std::string or_unknown(const char* text) { return *text ? std::string(text) : std::string("unknown"); }
 
 // An optional dependency configured out of this build (PEDILAB_WITH_<X>=OFF) has no version.
-std::string or_not_built(const char* text) { return *text ? std::string(text) : std::string("not built"); }
+std::string or_not_built(const char* text) { return text && *text ? std::string(text) : std::string("not built"); }
 
 }  // namespace
 
@@ -34,7 +34,7 @@ std::string compiler_description() {
 std::vector<std::pair<std::string, std::string>> dependency_versions() {
   return {
       {"Eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
-      {"MuJoCo", or_unknown(mj_versionString())},
+      {"MuJoCo", or_not_built(mujoco_version())},
       {"Ipopt", or_not_built(PEDILAB_IPOPT_VERSION)},
       {"NLopt", or_not_built(PEDILAB_NLOPT_VERSION)},
       {"Ceres", or_not_built(PEDILAB_CERES_VERSION)},

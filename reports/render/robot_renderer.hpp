@@ -15,15 +15,10 @@
 #include "core/robot/robot_model.hpp"
 #include "reports/render/offscreen_context.hpp"
 #include "reports/render/render_model.hpp"
+#include "reports/render/render_size.hpp"
 #include "reports/render/rgb_image.hpp"
 
 namespace pedilab {
-
-struct RenderSize {
-  int width = 640;
-  int height = 480;
-};
-inline constexpr int kMaxRenderSide = 4096;
 
 // The free camera: where it looks, from how far, and from which direction (MuJoCo's convention:
 // azimuth about +z from +x, elevation negative when looking down) [m, deg].

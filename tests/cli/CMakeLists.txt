@@ -2,7 +2,12 @@ pedilab_test(cli_tests
   csv_test.cpp
   default_robot_cli_test.cpp
   exit_status_cli_test.cpp
+  robot_layer_cli_test.cpp
   solve_cli_test.cpp
-  urdf_cli_test.cpp
   version_cli_test.cpp
 )
+if(PEDILAB_WITH_MUJOCO)  # the URDF robot through plan --whole-body and drive
+  target_sources(cli_tests PRIVATE urdf_cli_test.cpp)
+else()
+  message(STATUS "tests: urdf_cli_test skipped (PEDILAB_WITH_MUJOCO=OFF)")
+endif()

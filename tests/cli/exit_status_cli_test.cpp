@@ -18,6 +18,7 @@
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tests/support/skip_unless_built.hpp"
 
 namespace pedilab {
 namespace {
@@ -32,6 +33,7 @@ struct BadCall {
   bool unreadable = false;        // relies on chmod 000 (skipped as root, who reads anyway)
   bool one_line = true;           // CLI11's own parse errors keep their usage hint
   std::vector<std::string> mentions = {};  // what the line must name (the file, the element)
+  bool robot_layer = false;       // needs the robot layer: the model behind robot.yaml, the driver
 };
 
 void PrintTo(const BadCall& c, std::ostream* os) { *os << c.name; }
@@ -118,6 +120,7 @@ fs::path BadInputs::dir_;
 TEST_P(BadInputs, ExitWithTheirStatusAndOneLine) {
   const BadCall& c = GetParam();
   if (c.unreadable && ::geteuid() == 0) GTEST_SKIP() << "running as root: chmod 000 does not deny reading";
+  if (c.robot_layer) PEDILAB_SKIP_UNLESS_ROBOT_LAYER_BUILT();
   const std::string scenario = (test::scenario_folder() / "walk-forward.yaml").string();
   std::vector<std::string> args;
   for (const std::string& a : c.args) args.push_back(replace_all(replace_all(a, "{D}", dir_.string()), "{S}", scenario));
@@ -207,6 +210,12 @@ std::vector<BadCall> bad_calls() {
       {"UnknownFlag", {"list", "--nope"}, "", 2, false, false},
       {"MissingOut", {"plan", "{S}"}, "", 2, false, false},
   };
+  // Refused by the robot layer: the MJCF or URDF a robot.yaml names, checked when loaded, and
+  // everything `drive` reads (a build without the layer refuses `drive` as a whole).
+  for (BadCall& c : calls) {
+    c.robot_layer = (!c.args.empty() && c.args.front() == "drive") || c.name.find("AbsentBody") != std::string::npos ||
+                    c.name.find("Urdf") != std::string::npos;
+  }
   return calls;
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/robot/robot_layer.hpp"
 #include "experiments/run/version.hpp"
 #include "tests/support/cli_runner.hpp"
 
@@ -23,13 +24,14 @@ TEST(VersionCli, PrintsVersionCommitCompilerAndDependencies) {
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\ncommit: ([0-9a-f]{40}(-dirty)?|unknown)\n)"))) << r.out;
   EXPECT_NE(r.out.find(std::string("commit: ") + pedilab_commit() + "\n"), std::string::npos) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\ncompiler: (GCC|Clang) [0-9]+\.[0-9]+\.[0-9]+ \()"))) << r.out;
-  for (const char* dependency : {"Eigen", "MuJoCo", "yaml-cpp", "fmt"}) {
+  for (const char* dependency : {"Eigen", "yaml-cpp", "fmt"}) {
     EXPECT_TRUE(std::regex_search(r.out, std::regex(std::string("\n") + dependency + R"(: [0-9]+\.[0-9]+(\.[0-9]+)?)")))
         << dependency << " in\n" << r.out;
   }
   // An optional backend has its version, or "not built" when configured out (PEDILAB_WITH_<X>=OFF).
-  for (const auto& [dependency, solver] : {std::pair{"Ipopt", "ipopt"}, {"NLopt", "nlopt"}, {"Ceres", "ceres"}}) {
-    const bool built = !default_registries().solvers.unavailable_reason(solver);
+  const auto solver_built = [](const char* solver) { return !default_registries().solvers.unavailable_reason(solver); };
+  for (const auto& [dependency, built] : {std::pair{"Ipopt", solver_built("ipopt")}, {"NLopt", solver_built("nlopt")},
+                                          {"Ceres", solver_built("ceres")}, {"MuJoCo", !robot_layer_unbuilt_reason()}}) {
     const std::string version = built ? R"([0-9]+\.[0-9]+(\.[0-9]+)?)" : "not built\n";
     EXPECT_TRUE(std::regex_search(r.out, std::regex(std::string("\n") + dependency + ": " + version)))
         << dependency << " in\n" << r.out;

@@ -1,7 +1,11 @@
 # Both load the plugins PEDILAB_TEST_PLUGINS names before their suites are instantiated.
 pedilab_test(conformance_tests planner_conformance_test.cpp cross_check_plan_test.cpp workspace_ownership_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/test_plugins.cpp)
-pedilab_test(conformance_drive_tests planner_drive_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_plugins.cpp)
+if(PEDILAB_WITH_MUJOCO)  # every planner driven on the simulated robot
+  pedilab_test(conformance_drive_tests planner_drive_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_plugins.cpp)
+else()
+  message(STATUS "tests: conformance_drive_tests skipped (PEDILAB_WITH_MUJOCO=OFF)")
+endif()
 
 # A suite instantiated over zero planners must fail (GoogleTest's uninstantiated-suite check; no
 # suite here may opt out of it with GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST).

@@ -17,7 +17,7 @@
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/joint_servos.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab {

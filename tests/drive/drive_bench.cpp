@@ -15,7 +15,7 @@
 #include "core/driver/simulated_drive.hpp"
 #include "core/planning/plan_sequence.hpp"
 #include "tests/drive/drive_fixtures.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 
 namespace pedilab {
 namespace {

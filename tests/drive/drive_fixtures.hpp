@@ -9,7 +9,7 @@
 #include "core/robot/robot_model.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab::test {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/driver/drive_metrics.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 
 namespace pedilab {
 namespace {

@@ -12,7 +12,7 @@
 #include "core/driver/simulated_drive.hpp"
 #include "tests/support/joint_servos.hpp"
 #include "tests/support/cli_runner.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 
 namespace pedilab {
 namespace {

@@ -18,7 +18,7 @@
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/tick_statistics.hpp"
 #include "experiments/registry/default_registries.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace pedilab {

@@ -9,7 +9,7 @@
 #include "reports/render/png_file.hpp"
 #include "reports/render/robot_renderer.hpp"
 #include "tests/render/render_support.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 
 namespace pedilab {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "reports/render/snapshot_strip.hpp"
 #include "tests/render/render_support.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 
 namespace pedilab {
 namespace {

@@ -192,7 +192,7 @@ class FigureKeys : public ::testing::Test {
     const fs::path p = fs::temp_directory_path() / ("pedilab-report-test-" + std::to_string(::getpid()) + ".yaml");
     std::ofstream(p) << "name: f\nplanners: [bcr]\nscenarios: [" << (test::scenario_folder() / "walk-forward.yaml").string()
                      << ", " << (test::scenario_folder() / "step-variation.yaml").string()
-                     << "]\nstages: [lipm, whole-body]\nfigures:\n" << figures;
+                     << "]\nstages: [lipm]\nfigures:\n" << figures;
     path_ = p;
     return p;
   }

@@ -14,6 +14,7 @@
 #include "reports/report/results_table.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tests/support/skip_unless_built.hpp"
 
 namespace pedilab {
 namespace {
@@ -106,6 +107,7 @@ std::string without_timing(const fs::path& file) {
 }
 
 TEST_F(RobustnessRuns, RowsAreIdenticalWhateverTheThreadCountAndPairedAcrossPlanners) {
+  PEDILAB_SKIP_UNLESS_ROBOT_LAYER_BUILT();  // the trials drive the simulated robot
   const std::string scenario = (test::scenario_folder() / "walk-forward.yaml").string();
   const fs::path file = dir_ / "r.yaml";
   std::ofstream(file) << "name: r\nplanners: [bcr, qp-box]\nscenarios: [" << scenario << "]\nstages: [lipm]\n"

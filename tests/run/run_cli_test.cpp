@@ -1,5 +1,6 @@
 // `pedilab run` end to end through the real executable: content of results.csv and the report,
 // determinism, resuming after SIGKILL, MPI with two ranks against one process, and refused files.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -16,11 +17,14 @@
 #include "reports/report/results_table.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tests/support/skip_unless_built.hpp"
 
 namespace pedilab {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 // results.csv without its timing columns (names ending in _us): what must be identical.
 std::string without_timings(const fs::path& results) {
@@ -79,6 +83,7 @@ class RunCli : public ::testing::Test {
 };
 
 TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
+  PEDILAB_SKIP_UNLESS_ROBOT_LAYER_BUILT();  // the whole-body stage and its figures
   const fs::path file = write_experiment("small", small_experiment());
   const fs::path out = dir_ / "out";
   const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
@@ -146,6 +151,49 @@ TEST_F(RunCli, WritesResultsFiguresAndASelfContainedReport) {
   const std::string agreement_table = md.substr(agreement, md.find("## Planner variants") - agreement);
   EXPECT_NE(agreement_table.find("| qp-ldlt |"), std::string::npos);
   EXPECT_NE(agreement_table.find("| yes |"), std::string::npos);
+}
+
+// Without the robot layer the same experiment runs its LIPM parts: each part built on the layer
+// is skipped with one line naming it and why, and the report has no section of it.
+TEST_F(RunCli, WithoutTheRobotLayerItsStagesAndFiguresAreSkippedWithALineEach) {
+  const char* why = robot_layer_unbuilt_reason();
+  if (!why) GTEST_SKIP() << "this build has the robot layer (WritesResultsFiguresAndASelfContainedReport runs it)";
+  const fs::path file = write_experiment("small", small_experiment());
+  const fs::path out = dir_ / "out";
+  const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string prefix = "pedilab run: " + file.string() + ": ";
+  EXPECT_THAT(r.err, HasSubstr(prefix + "stages[1]: 'whole-body' skipped: " + why + "\n"));
+  for (const char* figure : {"fig7", "fig10", "fig14", "fig15"}) {
+    EXPECT_THAT(r.err, HasSubstr(prefix + "figures." + figure + ": skipped with the stage 'whole-body': " + why + "\n"));
+  }
+  const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+  ASSERT_EQ(t.rows.size(), 2u * 2u * 2u);
+  for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_EQ(t.text(i, "lipm.status"), "ok");
+  for (const std::string& c : t.header) EXPECT_NE(c.rfind("wb.", 0), 0u) << c;
+  const std::string md = test::read_file(out / "report.md");
+  for (const char* s : {"## Fig. 6", "## Fig. 12", "## Fig. 16", "| bcr |"}) EXPECT_THAT(md, HasSubstr(s));
+  for (const char* s : {"## Fig. 7", "## Fig. 10", "## Fig. 14", "## Fig. 15"}) EXPECT_THAT(md, Not(HasSubstr(s)));
+  EXPECT_FALSE(fs::exists(out / "figures" / "fig7"));
+}
+
+// The README's main job in a build without the robot layer: the default comparison's LIPM parts
+// and its report; the study (its objective is a whole-body column) goes with the whole-body stage.
+TEST_F(RunCli, TheDefaultExperimentRunsWithoutTheRobotLayer) {
+  const char* why = robot_layer_unbuilt_reason();
+  if (!why) GTEST_SKIP() << "this build has the robot layer: the default experiment is the README's main job";
+  const fs::path file = fs::path(PEDILAB_SOURCE_DIR) / "experiments" / "default.yaml";
+  const fs::path out = dir_ / "default";
+  const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("stages[1]: 'whole-body' skipped: " + std::string(why)));
+  EXPECT_THAT(r.err, HasSubstr("study: skipped with the stages whole-body, drive, drive-online: no column "
+                               "'wb.zmp_violation_integral' without them"));
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  EXPECT_FALSE(fs::exists(out / "study.csv"));
+  const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+  EXPECT_FALSE(t.rows.empty());
+  for (const std::string& c : t.header) EXPECT_TRUE(c.find('.') == std::string::npos || c.rfind("lipm.", 0) == 0) << c;
 }
 
 TEST_F(RunCli, SameInputsGiveTheSameResultsApartFromTimings) {

@@ -16,6 +16,11 @@
 namespace pedilab {
 namespace {
 
+// As `pedilab run` loads it: a stage this build lacks (and what is built on it) skipped.
+ExperimentSpec load_shipped(const std::filesystem::path& file) {
+  return load_experiment(file, default_registries(), default_stages().names(), default_stages().unavailable());
+}
+
 std::vector<std::filesystem::path> tuning_files() {
   std::vector<std::filesystem::path> out;
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments" / "tuning")) {
@@ -28,12 +33,12 @@ std::vector<std::filesystem::path> tuning_files() {
 TEST(TuningFiles, EveryFamilySpendsTheSameBudgetOnItsOwnOptions) {
   const auto files = tuning_files();
   ASSERT_GE(files.size(), 7u) << "one file per family: paper, adaptive, constrained QP, spline, preview, MPC, DCM";
-  const ExperimentSpec first = load_experiment(files.front(), default_registries(), default_stages().names());
+  const ExperimentSpec first = load_shipped(files.front());
   ASSERT_TRUE(first.study) << files.front();
   std::set<PlannerFamily> families;
   for (const auto& file : files) {
     SCOPED_TRACE(file.filename().string());
-    const ExperimentSpec spec = load_experiment(file, default_registries(), default_stages().names());
+    const ExperimentSpec spec = load_shipped(file);
     ASSERT_TRUE(spec.study);
     const StudySpec& s = *spec.study;
     const StudySpec& f = *first.study;
@@ -64,7 +69,7 @@ TEST(ShippedExperiments, EveryExperimentFileLoads) {
     const auto relative = std::filesystem::relative(e.path(), root);
     if (e.path().extension() != ".yaml" || *relative.begin() == "scenarios") continue;
     SCOPED_TRACE(e.path().string());
-    EXPECT_NO_THROW(load_experiment(e.path(), default_registries(), default_stages().names()));
+    EXPECT_NO_THROW(load_shipped(e.path()));
     ++loaded;
   }
   EXPECT_GE(loaded, 11);
@@ -72,7 +77,7 @@ TEST(ShippedExperiments, EveryExperimentFileLoads) {
 
 TEST(ShippedExperiments, TheHeldOutStudyKeepsTrainAndTestDisjoint) {
   const auto file = std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments" / "weights-heldout.yaml";
-  const ExperimentSpec spec = load_experiment(file, default_registries(), default_stages().names());
+  const ExperimentSpec spec = load_shipped(file);
   ASSERT_TRUE(spec.study);
   ASSERT_FALSE(spec.study->test.empty());
   for (const std::string& t : spec.study->test) {

@@ -10,7 +10,7 @@
 
 #include "core/robot/robot_data.hpp"
 #include "core/robot/robot_model.hpp"
-#include "core/robot/robot_settings.hpp"
+#include "core/config/robot_settings.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/wholebody/walk_scenarios.hpp"
 

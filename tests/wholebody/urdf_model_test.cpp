@@ -19,7 +19,7 @@
 
 #include "core/robot/robot_model.hpp"
 #include "core/robot/urdf_model.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 
 namespace pedilab {
 namespace {

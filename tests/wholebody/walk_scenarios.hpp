@@ -15,7 +15,7 @@
 #include "core/wholebody/whole_body_target.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/scenario/scenario.hpp"
-#include "tests/support/robot_settings.hpp"
+#include "tests/support/shipped_robot.hpp"
 
 namespace pedilab::test {
 

@@ -13,6 +13,7 @@
 
 #include "core/wholebody/whole_body_metrics.hpp"
 #include "experiments/output/plan_tables.hpp"
+#include "experiments/robot/default_robot.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "tests/wholebody/walk_scenarios.hpp"
 

@@ -1,17 +1,15 @@
 #include "experiments/run/figures/figure_registry.hpp"
 
+#include "experiments/robot/robot_layer.hpp"
+
 namespace pedilab {
 
 const std::map<std::string, FigureMaker>& figure_makers() {
-  static const std::map<std::string, FigureMaker> makers{
-      {"fig6", make_fig6},
-      {"fig7", make_fig7},
-      {"fig10", make_fig10},
-      {"fig12", make_fig12},
-      {"fig14", make_fig14},
-      {"fig15", make_fig15},
-      {"fig16", make_fig16},
-  };
+  static const std::map<std::string, FigureMaker> makers = [] {
+    std::map<std::string, FigureMaker> m{{"fig6", make_fig6}, {"fig12", make_fig12}, {"fig16", make_fig16}};
+    add_robot_figures(m);  // fig7, fig10, fig14, fig15: the whole-body check's
+    return m;
+  }();
   return makers;
 }
 

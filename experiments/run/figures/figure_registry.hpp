@@ -15,11 +15,13 @@
 
 namespace pedilab {
 
+class RobotModel;
+
 struct FigureContext {
   const ExperimentSpec* spec = nullptr;
   const EvaluationContext* evaluation = nullptr;  // shared planners
   PlannerSettings settings;
-  std::shared_ptr<const RobotModel> robot;
+  std::shared_ptr<const RobotModel> robot;  // nullptr without the robot layer
   std::filesystem::path report_folder;  // images are returned relative to it
 };
 
@@ -43,7 +45,9 @@ FigureSection make_fig10(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig12(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig14(const FigureCase& c, const FigureContext& context);
 FigureSection make_fig15(const FigureCase& c, const FigureContext& context);
-// The report's snapshot strips (report.strips); throws RenderUnavailable without GL.
+// The report's snapshot strips (report.strips); throws RenderUnavailable without GL, as
+// check_strips_renderable() does before any work.
 FigureSection make_strips(const std::vector<StripCase>& strips, const FigureContext& context);
+void check_strips_renderable();
 
 }  // namespace pedilab

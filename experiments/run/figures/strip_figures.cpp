@@ -8,6 +8,8 @@
 #include "core/wholebody/whole_body_pipeline.hpp"
 #include "experiments/render/render_request.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
+#include "reports/render/offscreen_context.hpp"
+#include "reports/render/robot_renderer.hpp"
 #include "reports/render/snapshot_strip.hpp"
 
 namespace pedilab {
@@ -25,6 +27,8 @@ PostureSeries case_postures(const StripCase& c, const FigureContext& context, co
 }
 
 }  // namespace
+
+void check_strips_renderable() { const OffscreenContext probe; }
 
 FigureSection make_strips(const std::vector<StripCase>& strips, const FigureContext& context) {
   const auto folder = context.report_folder / "figures" / "strips";

@@ -5,7 +5,7 @@
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/tick_statistics.hpp"
-#include "experiments/whole_body/whole_body_output.hpp"
+#include "experiments/robot/default_robot.hpp"
 
 namespace pedilab {
 

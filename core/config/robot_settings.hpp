@@ -80,6 +80,8 @@ struct RobotSettings {
   std::map<std::string, SettingLocation> locations;  // key as written (e.g. "feet.left.body") -> where
 
   const FootSettings& foot(StepFoot f) const { return f == StepFoot::Left ? left : right; }
+  // The sole the planners and the metrics take for both feet: the left one's rectangle.
+  SoleGeometry sole_geometry() const { return left.sole.geometry(); }
   // "file:line: key" for messages about a value read from `key`.
   std::string where(const std::string& key) const;
 };

@@ -1,5 +1,5 @@
 // robot.yaml -> RobotSettings through the project's YamlReader (refusals: file:line: key: reason).
-#include "core/robot/robot_settings.hpp"
+#include "core/config/robot_settings.hpp"
 
 #include <algorithm>
 #include <numbers>

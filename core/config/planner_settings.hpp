@@ -1,0 +1,14 @@
+#pragma once
+// Planner settings for a robot from its settings file alone (robot.yaml; no model needed): the
+// sole rectangle, and standard gravity. The robot layer's overload (core/robot/planner_settings.hpp)
+// takes the gravity of the compiled model instead; for a model stating standard gravity (UT-mu2) the
+// two agree exactly.
+
+#include "core/config/robot_settings.hpp"
+#include "core/planning/settings.hpp"
+
+namespace pedilab {
+
+PlannerSettings planner_settings_for(const RobotSettings& robot);
+
+}  // namespace pedilab

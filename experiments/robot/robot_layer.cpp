@@ -1,0 +1,49 @@
+// The robot layer of this build (PEDILAB_WITH_MUJOCO=ON): what the runner and the CLI build on it.
+#include "experiments/robot/robot_layer.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include "core/robot/planner_settings.hpp"
+#include "experiments/run/stages/drive_stage.hpp"
+#include "experiments/run/stages/tick_stage.hpp"
+#include "experiments/run/stages/whole_body_stage.hpp"
+
+namespace pedilab {
+
+const char* robot_layer_unbuilt_reason() { return nullptr; }
+
+void require_robot_layer(const std::string&) {}
+
+const char* mujoco_version() { return mj_versionString(); }
+
+LoadedRobot load_robot(const std::filesystem::path& robot_yaml) {
+  LoadedRobot robot;
+  robot.model = RobotModel::load(robot_yaml);
+  robot.settings = robot.model->settings();
+  robot.planner = planner_settings_for(*robot.model);
+  return robot;
+}
+
+void add_robot_stages(StageRegistry& r) {
+  r.add("whole-body", "IK of the plan on the robot and the inverse-dynamics ZMP and torque check",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<WholeBodyStage>(s); });
+  r.add("drive", "the plan played back on the simulated robot (MuJoCo): fall, measured ZMP and COM errors",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> {
+          return std::make_unique<DriveStage>(s, DriveMode::Playback);
+        });
+  r.add("drive-online", "each interval replanned on the simulated robot from the measured state (drive_online.*)",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> {
+          return std::make_unique<DriveStage>(s, DriveMode::Online);
+        });
+  r.add("tick", "the online control loop's latency per 1 ms tick, planning at the boundary and ahead (tick.*)",
+        [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<TickStage>(s); });
+}
+
+void add_robot_figures(std::map<std::string, FigureMaker>& makers) {
+  makers.emplace("fig7", make_fig7);
+  makers.emplace("fig10", make_fig10);
+  makers.emplace("fig14", make_fig14);
+  makers.emplace("fig15", make_fig15);
+}
+
+}  // namespace pedilab
