@@ -8,9 +8,10 @@
 #include <fstream>
 #include <numbers>
 
+#include "core/config/robot_settings.hpp"
+#include "core/robot/planner_settings.hpp"
 #include "core/robot/robot_data.hpp"
 #include "core/robot/robot_model.hpp"
-#include "core/config/robot_settings.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/wholebody/walk_scenarios.hpp"
 
@@ -179,6 +180,24 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 int line_of(const std::string& text, const std::string& what) {
   const auto at = text.find(what);
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// A build without the robot layer plans from robot.yaml alone (standard gravity): for the shipped
+// robot, from its MJCF and from its URDF, that is exactly what the loaded model gives the planners.
+TEST(RobotSettings, PlannerSettingsFromTheFileAloneAreTheModels) {
+  for (const char* file : {"robot.yaml", "robot-urdf.yaml"}) {
+    const fs::path yaml = fs::path(PEDILAB_SOURCE_DIR) / "models" / "ut-mu2" / file;
+    const PlannerSettings from_model = planner_settings_for(*RobotModel::load(yaml));
+    const PlannerSettings from_file = planner_settings_for(load_robot_settings(yaml));
+    EXPECT_EQ(from_file.gravity, from_model.gravity) << file;
+    EXPECT_EQ(from_file.sole.length, from_model.sole.length) << file;
+    EXPECT_EQ(from_file.sole.width, from_model.sole.width) << file;
+    EXPECT_EQ(from_file.ground_height, from_model.ground_height) << file;
+  }
+  // The humanoid's MJCF gives no gravity: MuJoCo's default, which the file alone cannot know.
+  const fs::path humanoid = fs::path(PEDILAB_SOURCE_DIR) / "models" / "mujoco-humanoid" / "robot.yaml";
+  EXPECT_EQ(planner_settings_for(*RobotModel::load(humanoid)).gravity, 9.81);
+  EXPECT_EQ(planner_settings_for(load_robot_settings(humanoid)).gravity, 9.80665);
 }
 
 TEST(RobotSettings, ShippedFileLoads) {
