@@ -52,6 +52,7 @@ endfunction()
 
 add_subdirectory(lipm)
 add_subdirectory(metrics)
+add_subdirectory(models)
 add_subdirectory(bcr)
 add_subdirectory(cli)
 add_subdirectory(conformance)
