@@ -114,13 +114,17 @@ def test_a_failing_python_planner_raises_a_clear_runtime_error(planner, message)
 
 
 class Noisy(pedilab.Planner):
-    """Not deterministic: the conformance checks must say so."""
+    """Not deterministic: each call moves the end ZMP of the scenario's last interval by another
+    micrometre (there only, where the unstable LIPM cannot amplify it into a divergence that other
+    checks would report too); the conformance checks must say so."""
 
     def __init__(self):
-        self.rng = np.random.default_rng()
+        self.calls = 0
 
     def plan(self, interval):
-        return np.array([interval.dxZ0, interval.dxZT + self.rng.normal(0, 1e-3, 2)])
+        self.calls += 1
+        last = len(interval.commands) == 1
+        return np.array([interval.dxZ0, interval.dxZT + (1e-6 * self.calls if last else 0.0)])
 
 
 def test_the_checks_catch_a_nondeterministic_planner_and_a_false_zmp_claim():
