@@ -1,6 +1,8 @@
 # driver: the robot driver contract, its MuJoCo implementation, fall detection, the drive loop
 # (playback and online replanning) and its metrics.
 target_sources(pedilab_robot PRIVATE
+  attitude_estimator.cpp
+  contact_detector.cpp
   drive.cpp
   drive_metrics.cpp
   drive_settings.cpp
@@ -8,10 +10,14 @@ target_sources(pedilab_robot PRIVATE
   joint_references.cpp
   joint_servo.cpp
   kinematic_com_estimator.cpp
+  landing_metrics.cpp
   mujoco_robot.cpp
+  mujoco_robot_floor.cpp
   mujoco_robot_perturbation.cpp
   mujoco_robot_setup.cpp
   plan_ahead.cpp
   reference_history.cpp
+  sensing_metrics.cpp
+  sensor_readout.cpp
   tick_statistics.cpp
 )

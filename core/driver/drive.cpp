@@ -152,7 +152,8 @@ Drive::Drive(std::shared_ptr<const RobotModel> model, RobotDriver& driver, const
       ik_(model_, ik),
       ik_workspace_(model_),
       references_(ik_, ik_workspace_, driver.control_period()),
-      kinematic_estimator_(model_, driver.control_period()) {
+      kinematic_estimator_(model_, driver.control_period()),
+      contact_detector_(model_->total_mass() * model_->gravity()) {
   if (&driver_.model() != model_.get()) throw std::invalid_argument("Drive: the driver runs another robot model");
   const auto n = static_cast<Eigen::Index>(model_->joints().size());
   hold_.setZero(n);
@@ -198,13 +199,27 @@ Eigen::Vector2d Drive::push_at(const DriveSettings& settings, double t) const {
   return force;
 }
 
-void Drive::start_estimate(const DriveSettings& settings, StepFoot stance, const Eigen::Vector3d& sole) {
+void Drive::start_estimate(const DriveSettings& settings, StepFoot stance, const Eigen::Vector3d& sole,
+                           const Eigen::Quaterniond& orientation) {
+  const RobotMeasurement& m = driver_.measurement();
+  contact_detector_ = ContactDetector(model_->total_mass() * model_->gravity(), settings.contact);
+  contact_detector_.start(m);
   if (settings.estimator.kind == ComEstimatorKind::Kinematic) {
-    kinematic_estimator_.start(driver_.measurement(), stance, sole, settings.estimator.velocity_cutoff);
+    kinematic_estimator_.start(m, stance, sole, settings.estimator.velocity_cutoff, settings.estimator.attitude,
+                               orientation);
     estimate_ = kinematic_estimator_.estimate();
   } else {
-    update_estimate(settings);
+    simulator_estimate(m);
   }
+  estimate_.contact = contact_detector_.contact();
+}
+
+void Drive::simulator_estimate(const RobotMeasurement& m) {
+  estimate_.com = m.com;
+  estimate_.soles.left = m.left.sole_centre;
+  estimate_.soles.right = m.right.sole_centre;
+  estimate_.trunk_orientation = m.base_orientation;
+  set_dcm(estimate_, model_->gravity(), driver_.ground_height());
 }
 
 void Drive::update_estimate(const DriveSettings& settings) {
@@ -213,10 +228,10 @@ void Drive::update_estimate(const DriveSettings& settings) {
     kinematic_estimator_.update(m);
     estimate_ = kinematic_estimator_.estimate();
   } else {
-    estimate_.com = m.com;
-    estimate_.soles.left = m.left.sole_centre;
-    estimate_.soles.right = m.right.sole_centre;
+    simulator_estimate(m);
   }
+  contact_detector_.update(m);
+  estimate_.contact = contact_detector_.contact();
 }
 
 void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, const Eigen::Vector2d& push) {
@@ -234,6 +249,18 @@ void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, c
   s.zmp_defined = m.zmp_defined;
   s.left_force = m.left.normal_force;
   s.right_force = m.right.normal_force;
+  s.zmp_sensed = m.zmp_sensed;
+  s.zmp_sensed_defined = m.zmp_sensed_defined;
+  s.left_sensed_force = m.left.wrench.force.z();
+  s.right_sensed_force = m.right.wrench.force.z();
+  s.contact = estimate_.contact;
+  // The detector's clock is the driver's; the record's the motion's.
+  const double offset = time_ - m.time;
+  for (StepFoot f : {StepFoot::Left, StepFoot::Right}) {
+    s.contact_since[f == StepFoot::Left ? 0 : 1] = contact_detector_.since(f) + offset;
+  }
+  s.estimated_orientation = estimate_.trunk_orientation;
+  s.estimated_dcm = estimate_.dcm;
   s.left_sole = m.left.sole_centre;
   s.right_sole = m.right.sole_centre;
   s.push = push;
@@ -266,7 +293,9 @@ bool Drive::settle(const DriveSettings& settings, const WholeBodyTarget& first) 
     hold_(static_cast<Eigen::Index>(j)) = ik_workspace_.configuration()(joints[j].qpos);
   }
   driver_.command(hold_, zero_);
-  start_estimate(settings, first.support, first.feet.of(first.support));
+  const auto base = ik_workspace_.configuration().segment<4>(model_->base_qpos() + 3);
+  start_estimate(settings, first.support, first.feet.of(first.support),
+                 Eigen::Quaterniond(base(0), base(1), base(2), base(3)));
   const double dt = driver_.control_period();
   const int steps = static_cast<int>(std::lround(settings.settle_time / dt));
   fall_detector_->start(driver_.measurement().com.position.z(), driver_.ground_height());
@@ -287,7 +316,9 @@ void Drive::begin_result(const Source& source, const DriveSettings& settings) {
   result_.fall.reset();
   result_.failure.clear();
   result_.control_period = dt;
+  result_.ground_height = driver_.ground_height();
   result_.estimator = settings.estimator.kind;
+  result_.contact = settings.contact;
   result_.timing = {};
   result_.samples.clear();
   result_.intervals.resize(source.size());

@@ -12,7 +12,8 @@
 // "Measured" is the settings' estimator: the simulator's truth, or KinematicComEstimator (joint
 // encoders and IMU, from the stance sole: the interval's pivot), run every control step; online,
 // the COM position given to the planner carries the settings' COM noise. Every sample records the
-// estimate beside the truth.
+// estimate beside the truth. The feet's contact state comes from their force sensors
+// (ContactDetector, every control step, either estimator) into ComEstimate::contact.
 //
 // Before t = 0 the robot stands for settle_time in the IK posture of the first sample (a fall
 // there has a negative time); after the last interval it holds the last posture for hold_time.
@@ -38,6 +39,7 @@
 #include <vector>
 
 #include "core/driver/drive_result.hpp"
+#include "core/driver/contact_detector.hpp"
 #include "core/driver/drive_settings.hpp"
 #include "core/driver/gaussian_noise.hpp"
 #include "core/driver/joint_references.hpp"
@@ -76,8 +78,11 @@ class Drive {
   bool control_step(const DriveSettings& settings, int interval, bool holding);
   void record(const WholeBodyTarget& planned, int interval, bool holding, const Eigen::Vector2d& push);
   Eigen::Vector2d push_at(const DriveSettings& settings, double t) const;
-  void start_estimate(const DriveSettings& settings, StepFoot stance, const Eigen::Vector3d& sole);
+  // `orientation`: the trunk's in the posture the robot was set down in.
+  void start_estimate(const DriveSettings& settings, StepFoot stance, const Eigen::Vector3d& sole,
+                      const Eigen::Quaterniond& orientation);
   void update_estimate(const DriveSettings& settings);  // after each driver step
+  void simulator_estimate(const RobotMeasurement& m);  // the simulation's truth
   bool check_fall();
 
   RobotDriver& driver_;
@@ -90,6 +95,7 @@ class Drive {
   TickClock tick_;
   std::optional<FallDetector> fall_detector_;
   KinematicComEstimator kinematic_estimator_;
+  ContactDetector contact_detector_;  // every control step, whatever the estimator
   ComEstimate estimate_;  // this control step's, from the settings' estimator
   GaussianNoise com_noise_;
   DriveResult result_;

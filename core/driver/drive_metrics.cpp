@@ -95,6 +95,8 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   m.zmp_violation_time = profile.violation_time();
   m.zmp_violation_integral = profile.violation_integral();
   m.zmp_margin_p5 = zmp_count > 0 ? profile.percentile(0.05) : 0.0;
+  m.landings = measure_landings(result, model.total_mass() * model.gravity());
+  m.sensing = measure_sensing(result, model.gravity());
   for (const DriveTorquePeak& p : m.torque_peaks) {
     const double ratio = p.peak / p.rated;
     if (ratio > m.torque_ratio_max) {

@@ -1,12 +1,15 @@
 #pragma once
 // The figures of a drive, whichever planner made the motion: measured against planned ZMP and COM,
 // the measured ZMP's margin to the planned support region, foot slip, peak joint torques against
-// the rating. Over the motion (t in (0, end]); the hold after it only counts for the fall.
+// the rating; the landings and the sensing. Over the motion (t in (0, end]); the hold after it only
+// counts for the fall (and a late last landing).
 
 #include <string>
 #include <vector>
 
 #include "core/driver/drive_result.hpp"
+#include "core/driver/landing_metrics.hpp"
+#include "core/driver/sensing_metrics.hpp"
 #include "core/robot/robot_model.hpp"
 
 namespace pedilab {
@@ -49,6 +52,8 @@ struct DriveMetrics {
   double torque_ratio_max = 0.0;              // max over joints of peak / rated
   std::string torque_ratio_max_joint;
   double self_contact_time = 0.0;             // time with two links of the robot touching [s]
+  LandingMetrics landings;                    // touchdowns against the plan, impacts, bounces
+  SensingMetrics sensing;                     // sensed ZMP and the estimator against the truth
 };
 
 // `contact_threshold`: the driver's (RobotDriver::contact_threshold()).

@@ -2,6 +2,7 @@
 // What a drive records: per control step the planned target and the measurements, per interval
 // the planned and measured boundary states, and how the run ended.
 
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -30,6 +31,16 @@ struct DriveSample {
   bool zmp_defined = false;
   double left_force = 0.0;  // floor's vertical force on each sole [N]
   double right_force = 0.0;
+  // From the ankle force/torque sensors (as sensed: any sensor perturbation included).
+  Eigen::Vector2d zmp_sensed = Eigen::Vector2d::Zero();  // meaningful when zmp_sensed_defined
+  bool zmp_sensed_defined = false;
+  double left_sensed_force = 0.0;   // sensed fz [N]
+  double right_sensed_force = 0.0;
+  std::array<bool, 2> contact{};    // [left, right]: the drive's ContactDetector
+  std::array<double, 2> contact_since{};  // when each foot's state began (its threshold crossing) [s]
+  // The estimator's trunk orientation and DCM (ComEstimate).
+  Eigen::Quaterniond estimated_orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector2d estimated_dcm = Eigen::Vector2d::Zero();
   Eigen::Vector3d left_sole = Eigen::Vector3d::Zero();  // measured sole centres
   Eigen::Vector3d right_sole = Eigen::Vector3d::Zero();
   Eigen::Vector2d push = Eigen::Vector2d::Zero();       // external force applied [N]
@@ -73,7 +84,9 @@ struct DriveResult {
   std::optional<Fall> fall;    // when end == Fell (time from the motion's start)
   std::string failure;         // the IK's or the planner's message for IkFailed / PlanFailed
   double control_period = 0.0;
+  double ground_height = 0.0;  // the driver's floor height [m]
   ComEstimatorKind estimator = ComEstimatorKind::Simulator;  // what fed online replanning
+  ContactDetectorSettings contact;  // the contact detector's, as run
   std::vector<DriveSample> samples;
   Eigen::MatrixXd torques;     // joints x samples.size() (columns beyond are unused capacity)
   Eigen::MatrixXd joint_positions;  // measured, the same layout [rad] (with the base pose: the posture)

@@ -31,6 +31,8 @@ void check_drive_settings(const DriveSettings& s) {
     throw std::invalid_argument(
         fmt::format("estimator.velocity_cutoff: must be a positive number [Hz], got {}", s.estimator.velocity_cutoff));
   }
+  check_attitude_filter_settings(s.estimator.attitude);
+  check_contact_detector_settings(s.contact);
   if (!(s.com_noise.sd >= 0.0) || !std::isfinite(s.com_noise.sd)) {
     throw std::invalid_argument(fmt::format("com_noise.sd: must be >= 0 [m], got {}", s.com_noise.sd));
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Settings of one drive (a planned motion run on a RobotDriver): settling before the motion,
 // holding after it, pushes, the fall criteria, and what online replanning is given of the robot's
-// state (the estimator, the noise of its COM).
+// state (the estimator, the noise of its COM), the contact detection from the foot sensors.
 
 #include <cstdint>
 #include <optional>
@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "core/driver/attitude_estimator.hpp"
+#include "core/driver/contact_detector.hpp"
 #include "core/driver/fall_detector.hpp"
 
 namespace pedilab {
@@ -37,6 +39,8 @@ struct ComEstimatorSettings {
   // Cutoff of the kinematic estimator's first-order low-pass on the COM velocity [Hz]; see
   // kinematic_com_estimator.hpp for the choice.
   double velocity_cutoff = 20.0;
+  // The kinematic estimator's trunk attitude from the IMU (attitude_estimator.hpp).
+  AttitudeFilterSettings attitude;
 };
 
 // Gaussian noise on the COM position given to online replanning at each interval boundary: sd per
@@ -66,6 +70,8 @@ struct DriveSettings {
   std::vector<Push> pushes;
   FallSettings fall;
   ComEstimatorSettings estimator;
+  // The feet's contact state from their sensors, every control step (ComEstimate::contact).
+  ContactDetectorSettings contact;
   ComNoise com_noise;
   std::optional<PlanAheadSettings> plan_ahead;  // online mode only; none: plan at the boundary
 };

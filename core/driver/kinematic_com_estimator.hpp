@@ -1,9 +1,13 @@
 #pragma once
 // The COM state and the sole centres from what a real robot measures: its joint encoders and its
-// trunk's orientation (an IMU), nothing of the simulation's truth.
+// trunk's IMU, nothing of the simulation's truth.
+//
+// Orientation: the IMU's gyro and accelerometer through AttitudeEstimator (a complementary filter,
+// attitude_estimator.hpp), started from the posture the robot is set down in (the drive's first
+// IK posture, which the controller commanded).
 //
 // Position: forward kinematics of the nominal model (the robot's own, not a perturbed copy) with
-// the trunk oriented as the IMU says gives the COM relative to each sole; the stance sole stands
+// the trunk oriented as estimated gives the COM relative to each sole; the stance sole stands
 // flat on the floor where it landed, so the COM is that sole's position plus the kinematic offset.
 // The first stance sole stands where the motion starts it (the plan's initial foot position); when
 // the support passes to the other foot, that foot's position is taken from the kinematics at that
@@ -19,12 +23,19 @@
 // error against the simulator's 5.2 mm/s RMS, against 8.4 at 10 Hz, 6.5 at 50 Hz and 10.8
 // unfiltered.
 //
+// DCM: xi = c + c' / omega (horizontal), omega = sqrt(g / (c_z - z_stance)) with z_stance the
+// stance sole's height; it carries the velocity's low-pass lag (8 ms at 20 Hz).
+//
 // One per drive and thread; update() allocates nothing.
 
+#include <array>
 #include <memory>
+#include <optional>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
+#include "core/driver/attitude_estimator.hpp"
 #include "core/driver/robot_driver.hpp"
 #include "core/robot/robot_data.hpp"
 
@@ -33,16 +44,27 @@ namespace pedilab {
 struct ComEstimate {
   ComState com;
   Feet soles;  // sole centres, world frame [m]
+  Eigen::Vector2d dcm = Eigen::Vector2d::Zero();  // com.xy + com_velocity.xy / omega [m]
+  Eigen::Quaterniond trunk_orientation = Eigen::Quaterniond::Identity();  // estimated (IMU filter) or true
+  std::array<bool, 2> contact{};  // [left, right] from the foot sensors (ContactDetector), hysteresis
+  double omega = 0.0;             // sqrt(g / (com.z - ground)) used for dcm [1/s]
 };
+
+// The DCM of `e` with omega from its COM height above `ground` (omega 0 and the DCM at the COM if
+// the COM is not above it).
+void set_dcm(ComEstimate& e, double gravity, double ground);
 
 class KinematicComEstimator {
  public:
   KinematicComEstimator(std::shared_ptr<const RobotModel> model, double control_period);
 
-  // From rest, with `stance` standing at `sole` (its sole centre, world frame) and the velocity's
-  // low-pass at `velocity_cutoff` [Hz]. Throws std::invalid_argument for a cutoff that is not a
-  // positive number.
-  void start(const RobotMeasurement& m, StepFoot stance, const Eigen::Vector3d& sole, double velocity_cutoff);
+  // From rest, with `stance` standing at `sole` (its sole centre, world frame), the velocity's
+  // low-pass at `velocity_cutoff` [Hz], the trunk's orientation from `orientation` (the posture it
+  // was set down in; none: m.base_orientation). Throws std::invalid_argument for a cutoff that is
+  // not a positive number or bad attitude settings.
+  void start(const RobotMeasurement& m, StepFoot stance, const Eigen::Vector3d& sole, double velocity_cutoff,
+             const AttitudeFilterSettings& attitude = {},
+             const std::optional<Eigen::Quaterniond>& orientation = std::nullopt);
   // The support passes to `stance` (nothing if it supports already), placed by the kinematics of
   // the last update.
   void set_stance(StepFoot stance);
@@ -53,11 +75,12 @@ class KinematicComEstimator {
   StepFoot stance() const { return stance_; }
 
  private:
-  void solve_kinematics(const RobotMeasurement& m);  // com_ and soles_ relative to the trunk origin
+  void solve_kinematics(const RobotMeasurement& m);  // com_ and soles_ relative to the trunk origin, attitude_'s axes
   void publish();                                    // estimate_ from the stance sole and the kinematics
   Eigen::Vector3d com_from(StepFoot foot) const { return com_ - soles_.of(foot); }
 
   RobotData data_;
+  AttitudeEstimator attitude_;
   double dt_;
   double alpha_ = 1.0;            // the low-pass's gain per control period
   StepFoot stance_ = StepFoot::Left;

@@ -1,5 +1,5 @@
 // MujocoRobot: reset, the servo loop, the floor's wrench on the robot, the divergence guard and
-// the measurements.
+// the measurements (the sensed ones through SensorReadout).
 #include "core/driver/mujoco_robot.hpp"
 
 #include <algorithm>
@@ -26,18 +26,23 @@ MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model)
 MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRobotSettings& settings)
     : model_(std::move(model)),
       settings_(checked(settings)),
-      references_(static_cast<Eigen::Index>(model_->joints().size()), settings_.max_latency, settings_.driver.timestep) {
+      references_(static_cast<Eigen::Index>(model_->joints().size()), settings_.max_latency, settings_.driver.timestep),
+      sensors_(model_->sensors(), settings_.control_period(), settings_.max_latency) {
   m_ = mj_copyModel(nullptr, model_->mj());
   if (!m_) throw std::bad_alloc();
   d_ = mj_makeData(m_);
-  if (!d_) {
+  scratch_ = d_ ? mj_makeData(m_) : nullptr;
+  if (!scratch_) {
+    mj_deleteData(d_);
     mj_deleteModel(m_);
     throw std::bad_alloc();
   }
   try {
     configure_contacts();
+    configure_floor(ModelPerturbation{});
     configure_servos();
   } catch (...) {
+    mj_deleteData(scratch_);
     mj_deleteData(d_);
     mj_deleteModel(m_);
     throw;
@@ -53,6 +58,7 @@ MujocoRobot::MujocoRobot(std::shared_ptr<const RobotModel> model, const MujocoRo
 }
 
 MujocoRobot::~MujocoRobot() {
+  mj_deleteData(scratch_);
   mj_deleteData(d_);
   mj_deleteModel(m_);
 }
@@ -64,6 +70,7 @@ void MujocoRobot::reset(const Eigen::Ref<const Eigen::VectorXd>& qpos) {
   if (!qpos.allFinite()) throw std::invalid_argument("reset: qpos is not finite");
   mj_resetData(m_, d_);
   Eigen::Map<Eigen::VectorXd>(d_->qpos, m_->nq) = qpos;
+  if (perturbation_.floor_tilt != 0.0) set_down_on_floor();
   const auto joints = model_->joints();
   for (std::size_t j = 0; j < joints.size(); ++j) servo_position_(static_cast<Eigen::Index>(j)) = qpos(joints[j].qpos);
   servo_velocity_.setZero();
@@ -74,7 +81,16 @@ void MujocoRobot::reset(const Eigen::Ref<const Eigen::VectorXd>& qpos) {
   mj_step1(m_, d_);
   check_state();
   clear_period_sums();
+  sense_at_rest();
   measure();
+}
+
+void MujocoRobot::sense_at_rest() {
+  // The acceleration-stage sensors need a whole forward pass: on a copy, so that d_ goes on exactly
+  // as without sensors.
+  mj_copyData(scratch_, m_, d_);
+  mj_forward(m_, scratch_);
+  sensors_.reset(m_, scratch_);
 }
 
 void MujocoRobot::clear_period_sums() {
@@ -204,6 +220,7 @@ void MujocoRobot::step() {
     check_state();
     accumulate_torques();
     accumulate_contacts();
+    sensors_.accumulate(m_, d_);  // at the state this step started from, as the contact forces
     mj_step1(m_, d_);  // the new state's kinematics and contacts, for the next servo step and the measurement
     check_state();
   }
@@ -250,6 +267,7 @@ void MujocoRobot::measure() {
   out.joint_torques = share * torque_sum_;
   out.off_sole_contact_body = off_sole_body_;
   out.self_contact = self_contact_;
+  sensors_.finish(m_, d_, d_->time, ground_height_, contact_threshold_, out);
 }
 
 }  // namespace pedilab

@@ -18,6 +18,10 @@
 // (mj_subtreeVel), the contact forces are MuJoCo's constraint forces of every floor contact,
 // averaged over the control period, and the ZMP is their centre of pressure on the floor plane;
 // the torques are the applied (saturated) actuator torques, averaged over the control period.
+// Sensed (core/driver/sensor_readout.hpp): the ankle force/torque sensors and the trunk IMU the
+// robot layer adds to the model, averaged over the control period alike, then the perturbation's
+// sensor latency, noise and bias; the ZMP from the sensed wrenches beside the true one.
+// Floor (a perturbation): the plane tilted, a box step on it (the model's disabled floor-step geom).
 
 #include <memory>
 #include <vector>
@@ -29,6 +33,7 @@
 #include "core/driver/mujoco_robot_settings.hpp"
 #include "core/driver/reference_history.hpp"
 #include "core/driver/robot_driver.hpp"
+#include "core/driver/sensor_readout.hpp"
 
 namespace pedilab {
 
@@ -82,6 +87,9 @@ class MujocoRobot final : public RobotDriver {
   void configure_contacts();    // timestep, floor, friction, contact softness, collision filter
   void configure_servos();      // each joint's actuator, torque limits, gains
   void apply(const ModelPerturbation& p);  // onto the robot's own model (perturb's work)
+  void configure_floor(const ModelPerturbation& p);  // the floor's tilt and step (after configure_contacts)
+  void set_down_on_floor();     // reset on a tilted floor: the base moved until the lowest sole corner is on it
+  void sense_at_rest();         // reset: the sensors' reading of the reset state (a forward pass on scratch_)
   // Throws std::invalid_argument if a servo loop is unstable on the current model (resets mjData).
   void check_servo_stability(double gain_scale);
   void clear_period_sums();
@@ -95,6 +103,8 @@ class MujocoRobot final : public RobotDriver {
   MujocoRobotSettings settings_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
+  mjData* scratch_ = nullptr;  // the reset state's forward pass for the sensors, apart from d_
+  int floor_geom_ = -1;
   double ground_height_ = 0.0;
   double contact_threshold_ = 0.0;
   std::vector<GeomRole> geom_role_;
@@ -110,6 +120,7 @@ class MujocoRobot final : public RobotDriver {
   Eigen::VectorXd torque_sum_;
   int off_sole_body_ = -1;
   bool self_contact_ = false;
+  SensorReadout sensors_;
   RobotMeasurement measurement_;
 };
 

@@ -1,6 +1,6 @@
 // MujocoRobot::perturb: a trial's perturbation onto the robot's own model, rebuilt from the shared
 // model each time (so one perturbation replaces the last), with MuJoCo's derived constants redone
-// after the masses change.
+// after the masses change; the floor's and the sensors' parts too.
 #include <cmath>
 #include <stdexcept>
 
@@ -40,6 +40,37 @@ void check_perturbation(const ModelPerturbation& p, const mjModel* m, double max
     throw std::invalid_argument(
         fmt::format("perturbation latency: must be in [0, {}] s (the driver's max_latency), got {}", max_latency, p.latency));
   }
+  const SensorPerturbation& s = p.sensors;
+  if (!(s.latency >= 0.0 && s.latency <= max_latency)) {
+    throw std::invalid_argument(fmt::format(
+        "perturbation sensors.latency: must be in [0, {}] s (the driver's max_latency), got {}", max_latency, s.latency));
+  }
+  const auto sd = [](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument(fmt::format("perturbation sensors.{}: must be >= 0, got {}", name, v));
+    }
+  };
+  sd(s.force_sd, "force_sd");
+  sd(s.torque_sd, "torque_sd");
+  sd(s.gyro_sd, "gyro_sd");
+  sd(s.accelerometer_sd, "accelerometer_sd");
+  if (!s.gyro_bias.allFinite() || !s.accelerometer_bias.allFinite()) {
+    throw std::invalid_argument("perturbation sensors: the IMU biases must be finite");
+  }
+  if (!(std::abs(p.floor_tilt) < 0.5) || !std::isfinite(p.floor_tilt_axis)) {
+    throw std::invalid_argument(fmt::format("perturbation floor_tilt: must be below 0.5 rad about a finite axis, got {} "
+                                            "rad about {} rad",
+                                            p.floor_tilt, p.floor_tilt_axis));
+  }
+  if (p.floor_step) {
+    const FloorStep& b = *p.floor_step;
+    if (!(b.height > 0.0) || !std::isfinite(b.height) || !b.min.allFinite() || !b.max.allFinite() ||
+        !(b.min.array() < b.max.array()).all()) {
+      throw std::invalid_argument(fmt::format("perturbation floor_step: needs a height > 0 and min < max, got height {} "
+                                              "over [{}, {}] x [{}, {}]",
+                                              b.height, b.min.x(), b.max.x(), b.min.y(), b.max.y()));
+    }
+  }
 }
 
 }  // namespace
@@ -52,16 +83,19 @@ void MujocoRobot::perturb(const ModelPerturbation& p) {
   } catch (...) {
     apply(ModelPerturbation{});
     perturbation_ = ModelPerturbation{};
+    sensors_.set_perturbation(perturbation_.sensors);
     reset(model_->nominal_configuration());
     throw;
   }
   perturbation_ = p;
+  sensors_.set_perturbation(perturbation_.sensors);
   reset(model_->nominal_configuration());
 }
 
 void MujocoRobot::apply(const ModelPerturbation& p) {
   mj_copyModel(m_, model_->mj());  // into the existing buffer: no allocation
   configure_contacts();
+  configure_floor(p);
 
   bool inertial = false;
   for (std::size_t i = 0; i < p.mass_scale.size(); ++i) {

@@ -124,6 +124,7 @@ void MujocoRobot::configure_contacts() {
   if (std::abs(q[1]) > 1e-12 || std::abs(q[2]) > 1e-12) {
     throw ConfigError(fmt::format("{}: the floor plane '{}' is not level", mjcf(), mj_id2name(m_, mjOBJ_GEOM, floor)));
   }
+  floor_geom_ = floor;
   ground_height_ = m_->geom_pos[3 * floor + 2];
   contact_threshold_ = settings_.contact_threshold_share * model_->total_mass() * model_->gravity();
 }

@@ -2,8 +2,9 @@
 // The robot driver contract: what a walking controller needs from a robot, simulated or real. A
 // fixed control period; reset to an initial posture; joint position (and velocity) references
 // that the robot's joint servos track; one control period at a time; and the measurements a
-// humanoid's sensors give (joints, base pose, COM, foot contact forces and the ZMP from them). An
-// external force on the trunk stands for a push (in simulation applied, on a real robot unused).
+// humanoid's sensors give (joints, base pose, COM, foot contact forces and the ZMP from them, the
+// ankles' force/torque sensors and the trunk's IMU). An external force on the trunk stands for a
+// push (in simulation applied, on a real robot unused).
 
 #include <stdexcept>
 
@@ -20,9 +21,32 @@ class SimulationDiverged : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A six-axis force/torque sensor at a foot's ankle: the wrench the foot receives from the floor
+// through the sole, as the sensor measures it (MuJoCo <force>/<torque> sensors at a site),
+// expressed in WORLD axes (rotated from the sensor frame), torque about `position`. What the foot
+// below the sensor weighs and accelerates is part of it: in the air it reads minus the foot's
+// weight (UT-mu2's foot link below its sensor is massless).
+struct FootWrench {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // sensor point, world [m]
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();     // [N], +z when the floor pushes the foot up
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();    // [N m] about `position`
+};
+
 struct FootMeasurement {
   Eigen::Vector3d sole_centre = Eigen::Vector3d::Zero();  // world [m]
-  double normal_force = 0.0;                              // vertical force of the floor on this sole [N]
+  double normal_force = 0.0;                              // vertical force of the floor on this sole [N] (true contact)
+  FootWrench wrench;                                      // sensed (after any sensor perturbation)
+  // The foot's ZMP from its sensor on the floor plane (z = ground height), world: the point where
+  // the sensed wrench's horizontal moment vanishes, p = s + (-tau_y - f_x d, tau_x - f_y d) / f_z with
+  // d the sensor's height above that plane (Kajita et al., Introduction to Humanoid Robotics, ch. 3).
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+  bool cop_defined = false;                               // sensed fz above the contact threshold
+};
+
+// The IMU on the trunk (a site at the trunk body's origin, trunk axes).
+struct ImuMeasurement {
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();           // [rad/s], trunk frame
+  Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();  // [m/s^2] specific force, trunk frame (+g up at rest)
 };
 
 // One measurement, taken at the end of a control period. Forces and torques are the means over
@@ -39,6 +63,11 @@ struct RobotMeasurement {
   // while the floor carries at least the driver's contact threshold.
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
   bool zmp_defined = false;
+  ImuMeasurement imu;                                         // sensed (after any sensor perturbation)
+  // The ZMP from both feet's sensors (Kajita ch. 3): p = (p_L f_zL + p_R f_zR) / (f_zL + f_zR) over
+  // the feet whose cop is defined; defined while at least one is.
+  Eigen::Vector2d zmp_sensed = Eigen::Vector2d::Zero();
+  bool zmp_sensed_defined = false;
   Eigen::VectorXd joint_positions;                            // model().joints() order [rad]
   Eigen::VectorXd joint_velocities;                           // [rad/s]
   Eigen::VectorXd joint_torques;                              // applied (after saturation) [N m]

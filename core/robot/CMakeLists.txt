@@ -3,6 +3,7 @@ target_sources(pedilab_robot PRIVATE
   planner_settings.cpp
   robot_data.cpp
   robot_model.cpp
+  robot_sensors.cpp
   urdf_model.cpp
 )
 target_link_libraries(pedilab_robot PRIVATE urdfdom::urdfdom_model)  # the URDF route (urdf_model.cpp)

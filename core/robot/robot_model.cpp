@@ -3,7 +3,6 @@
 #include "core/robot/robot_model.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -17,18 +16,15 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::filesystem::path& 
 }
 
 RobotModel::RobotModel(RobotSettings settings) : settings_(std::move(settings)) {
-  std::array<char, 1024> error{};
+  // Either way with the robot layer's sensors (robot_sensors.hpp).
   if (is_urdf(settings_.model)) {
     model_ = load_urdf_model(settings_);
   } else {
-    model_ = mj_loadXML(settings_.model.string().c_str(), nullptr, error.data(), static_cast<int>(error.size()));
-  }
-  if (!model_) {
-    throw ConfigError(fmt::format("{}: MuJoCo cannot load '{}': {}", settings_.where("model"),
-                                         settings_.model.string(), error.data()));
+    model_ = compile_mjcf_text(mjcf_with_robot_sensors(settings_), settings_.model, settings_);
   }
   try {
     check_and_index();
+    sensors_ = find_robot_sensors(model_, trunk_body_, left_foot_body_, right_foot_body_, settings_);
   } catch (...) {
     mj_deleteModel(model_);
     throw;

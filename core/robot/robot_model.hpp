@@ -15,6 +15,7 @@
 #include "core/geometry/support_region.hpp"
 #include "core/planning/state.hpp"
 #include "core/config/robot_settings.hpp"
+#include "core/robot/robot_sensors.hpp"
 
 namespace pedilab {
 
@@ -61,6 +62,10 @@ class RobotModel {
   Eigen::Vector3d sole_centre_in_foot(StepFoot foot) const { return settings_.foot(foot).sole.centre(); }
   SoleGeometry sole_geometry() const { return settings_.sole_geometry(); }
 
+  // The ankle force/torque sensors, the trunk IMU and the floor-step box the robot layer added
+  // (core/robot/robot_sensors.hpp).
+  const RobotSensors& sensors() const { return sensors_; }
+
   double total_mass() const { return total_mass_; }
   double gravity() const { return -model_->opt.gravity[2]; }  // [m/s^2], along -z
   // qpos with the base at the MJCF's initial pose and the joints at the nominal posture.
@@ -77,6 +82,7 @@ class RobotModel {
   int left_foot_body_ = -1;
   int right_foot_body_ = -1;
   double total_mass_ = 0.0;
+  RobotSensors sensors_;
   std::vector<RobotJoint> joints_;
   std::vector<int> left_leg_;
   std::vector<int> right_leg_;

@@ -22,6 +22,8 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "core/robot/robot_sensors.hpp"
+
 namespace pedilab {
 
 namespace {
@@ -297,7 +299,7 @@ std::string mjcf_from_urdf(const RobotSettings& settings) {
 }
 
 mjModel* load_urdf_model(const RobotSettings& settings) {
-  const std::string mjcf = mjcf_from_urdf(settings);
+  const std::string mjcf = with_robot_sensors(mjcf_from_urdf(settings), settings);
   // MuJoCo reads the text from its virtual file system: nothing touches the disk.
   const auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

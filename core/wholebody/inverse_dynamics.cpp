@@ -74,7 +74,7 @@ InverseDynamicsSample InverseDynamics::evaluate(const Eigen::Ref<const Eigen::Ve
     const double share = foot == StepFoot::Left ? s : 1.0 - s;
     if (share == 0.0) continue;
     const Eigen::Vector3d& centre = foot == StepFoot::Left ? left : right;
-    FootWrench& w = foot == StepFoot::Left ? out.left : out.right;
+    SoleWrench& w = foot == StepFoot::Left ? out.left : out.right;
     w.point = {centre.x() + offset.x(), centre.y() + offset.y(), h};
     w.force = share * f;
     w.moment = share * moment_at_reference;

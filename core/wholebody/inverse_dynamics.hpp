@@ -24,7 +24,7 @@ namespace pedilab {
 
 // What one foot carries: `force` and the moment `moment` about `point` (its centre of pressure on
 // the ground), world frame.
-struct FootWrench {
+struct SoleWrench {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
@@ -36,8 +36,8 @@ struct InverseDynamicsSample {
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();     // eq. (8); NaN unless zmp_defined
   bool zmp_defined = false;                          // fz > 0: the ground can push (fz <= 0 is flagged)
   double left_share = 0.0;                           // the left foot's share of the wrench
-  FootWrench left;
-  FootWrench right;
+  SoleWrench left;
+  SoleWrench right;
   // |generalized force left on the free joint| once the feet carry the wrench: 0 up to rounding,
   // the check that the sharing reproduces the whole wrench.
   double base_residual = 0.0;

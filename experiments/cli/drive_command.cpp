@@ -76,6 +76,7 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
     write_drive_intervals_csv(folder.path() / "intervals.csv", r);
+    write_footsteps_csv(folder.path() / "footsteps.csv", metrics, model->total_mass() * model->gravity());
     write_file_atomically(folder.path() / "metrics.json", driven.document.dump(2) + "\n");
     if (o.plots) {
       plot_drive_zmp(folder.path() / "plots", r, settings.pushes, model->sole_geometry(), title);

@@ -33,7 +33,8 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
   std::vector<std::string> header{"t", "interval", "holding", "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz",
                                   "planned_com_x", "planned_com_y", "planned_com_z", "base_x", "base_y", "base_z",
                                   "base_qw", "base_qx", "base_qy", "base_qz", "zmp_x", "zmp_y", "planned_zmp_x",
-                                  "planned_zmp_y", "fz_left", "fz_right", "push_x", "push_y"};
+                                  "planned_zmp_y", "fz_left", "fz_right", "push_x", "push_y", "zmp_sensed_x",
+                                  "zmp_sensed_y", "fz_sensed_left", "fz_sensed_right", "contact_left", "contact_right"};
   for (const RobotJoint& j : model.joints()) header.push_back("tau_" + j.name);
   CsvWriter csv(path, header);
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
@@ -50,11 +51,34 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
       csv << "nan" << "nan";
     }
     csv << s.planned.zmp.x() << s.planned.zmp.y() << s.left_force << s.right_force << s.push.x() << s.push.y();
+    if (s.zmp_sensed_defined) {
+      csv << s.zmp_sensed.x() << s.zmp_sensed.y();
+    } else {
+      csv << "nan" << "nan";
+    }
+    csv << s.left_sensed_force << s.right_sensed_force << (s.contact[0] ? 1 : 0) << (s.contact[1] ? 1 : 0);
     const auto tau = result.torques.col(static_cast<Eigen::Index>(k));
     for (Eigen::Index j = 0; j < tau.size(); ++j) csv << tau(j);
     csv.end_row();
   }
   csv.close();
+}
+
+Table footsteps_table(const DriveMetrics& metrics, double weight) {
+  Table table;
+  table.header = {"interval", "foot", "planned_time", "lift_off_time", "measured_time", "timing_error_ms",
+                  "peak_force", "peak_force_bw", "peak_sensed_force", "peak_sensed_force_bw", "peak_total_force",
+                  "peak_total_force_bw"};
+  for (const Touchdown& t : metrics.landings.touchdowns) {
+    table.rows.push_back({t.interval, to_string(t.foot), t.planned_time, t.lift_off_time, t.measured_time,
+                          1e3 * t.timing_error(), t.peak_force, t.peak_force / weight, t.peak_sensed_force,
+                          t.peak_sensed_force / weight, t.peak_total_force, t.peak_total_force / weight});
+  }
+  return table;
+}
+
+void write_footsteps_csv(const std::filesystem::path& path, const DriveMetrics& metrics, double weight) {
+  write_table_csv(path, footsteps_table(metrics, weight));
 }
 
 Table drive_intervals_table(const DriveResult& result) {
@@ -104,7 +128,46 @@ nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
       {"final_com_error", final_com_error(r)},
       {"foot_slip_max", m.foot_slip_max},
       {"torque_ratio_max", m.torque_ratio_max},
+      {"touchdown_timing_error_max_ms", 1e3 * m.landings.timing_error_max},
+      {"impact_force_max_bw", m.landings.peak_force_max},
+      {"impact_total_force_max_bw", m.landings.peak_total_force_max},
   };
+}
+
+nlohmann::json landings_json(const DriveResult& r, const LandingMetrics& l, double weight) {
+  return {{"touchdowns", l.touchdowns.size()},
+          {"landed", l.landed},
+          {"missed", l.missed},
+          {"timing_error_mean_ms", 1e3 * l.timing_error_mean},
+          {"timing_error_max_ms", 1e3 * l.timing_error_max},
+          {"impact_force_max_bw", l.peak_force_max},
+          {"impact_force_mean_bw", l.peak_force_mean},
+          {"impact_sensed_force_max_bw", l.peak_sensed_force_max},
+          {"impact_total_force_max_bw", l.peak_total_force_max},
+          {"impact_total_force_mean_bw", l.peak_total_force_mean},
+          {"impact_window_s", kImpactWindow},
+          {"bounces", l.bounces},
+          {"bounce_time_s", l.bounce_time},
+          {"bounce_max_s", l.bounce_max},
+          {"contact_detector",
+           {{"on_threshold_n", r.contact.on_share * weight},
+            {"off_threshold_n", r.contact.off_share * weight},
+            {"touchdown_dwell_s", r.contact.touchdown_dwell},
+            {"lift_off_dwell_s", r.contact.lift_off_dwell}}}};
+}
+
+nlohmann::json sensing_json(const SensingMetrics& s) {
+  return {{"zmp_sensed_difference_rms", s.zmp_difference_rms},
+          {"zmp_sensed_difference_max", s.zmp_difference_max},
+          {"zmp_sensed_undefined_time", s.zmp_sensed_undefined_time},
+          {"estimated_com_error_rms", s.com_error_rms},
+          {"estimated_com_error_max", s.com_error_max},
+          {"estimated_dcm_error_rms", s.dcm_error_rms},
+          {"estimated_dcm_error_max", s.dcm_error_max},
+          {"estimated_dcm_lag", s.dcm_lag},
+          {"attitude_error_rms_deg", s.attitude_error_rms * 180.0 / std::numbers::pi},
+          {"attitude_error_max_deg", s.attitude_error_max * 180.0 / std::numbers::pi},
+          {"tilt_error_max_deg", s.tilt_error_max * 180.0 / std::numbers::pi}};
 }
 
 nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r, const DriveMetrics& m) {
@@ -147,6 +210,8 @@ nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r,
       {"torque_peaks", peaks},
       {"torque_ratio_max_joint", m.torque_ratio_max_joint},
       {"self_contact_time", m.self_contact_time},
+      {"landings", landings_json(r, m.landings, model.total_mass() * model.gravity())},
+      {"sensing", sensing_json(m.sensing)},
       {"intervals", intervals},
       {"timing",
        {{"plan_s", r.timing.plan},

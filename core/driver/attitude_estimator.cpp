@@ -1,0 +1,54 @@
+// AttitudeEstimator: Mahony's explicit complementary filter, one IMU sample per update.
+#include "core/driver/attitude_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace pedilab {
+
+void check_attitude_filter_settings(const AttitudeFilterSettings& s) {
+  if (!(s.cutoff > 0.0) || !std::isfinite(s.cutoff)) {
+    throw std::invalid_argument(fmt::format("estimator.attitude_cutoff: must be a positive number [Hz], got {}", s.cutoff));
+  }
+  if (!(s.gate > 0.0) || !std::isfinite(s.gate)) {
+    throw std::invalid_argument(fmt::format("estimator.attitude_gate: must be a positive number, got {}", s.gate));
+  }
+}
+
+void AttitudeEstimator::start(const Eigen::Quaterniond& orientation, double dt, double gravity,
+                              const AttitudeFilterSettings& settings) {
+  check_attitude_filter_settings(settings);
+  if (!(dt > 0.0) || !(gravity > 0.0)) {
+    throw std::invalid_argument(fmt::format("attitude estimator: period {} s, gravity {} m/s^2", dt, gravity));
+  }
+  orientation_ = orientation.normalized();
+  bias_.setZero();
+  dt_ = dt;
+  gravity_ = gravity;
+  kp_ = 2.0 * std::numbers::pi * settings.cutoff;
+  ki_ = settings.estimate_gyro_bias ? 0.25 * kp_ * kp_ : 0.0;
+  gate_ = settings.gate;
+}
+
+void AttitudeEstimator::update(const ImuMeasurement& imu) {
+  Eigen::Vector3d correction = Eigen::Vector3d::Zero();
+  const double magnitude = imu.accelerometer.norm();
+  const double trust = std::max(0.0, 1.0 - std::abs(magnitude - gravity_) / (gate_ * gravity_));
+  if (trust > 0.0) {
+    const Eigen::Vector3d up_estimated = orientation_.conjugate() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d error = (imu.accelerometer / magnitude).cross(up_estimated);
+    correction = trust * error;
+  }
+  bias_ -= ki_ * dt_ * correction;
+  const Eigen::Vector3d rate = imu.gyro - bias_ + kp_ * correction;
+  // The exact rotation of a constant rate over the period.
+  const double angle = rate.norm() * dt_;
+  if (angle > 0.0) orientation_ = orientation_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, rate.normalized()));
+  orientation_.normalize();
+}
+
+}  // namespace pedilab
