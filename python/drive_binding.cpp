@@ -1,6 +1,6 @@
 // pedilab.drive: `pedilab drive` without files. The scenario planned and driven on the simulated
 // robot (both modes, the chosen one's samples returned: sim.csv's columns as arrays), intervals.csv
-// as dicts, metrics.json as a dict.
+// and footsteps.csv as dicts, metrics.json as a dict.
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
@@ -44,10 +44,12 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
   const DriveResult& r = *driven.result;
   const std::size_t n = r.samples.size();
   RowArray t(n, 1), com(n, 3), velocity(n, 3), planned_com(n, 3), base(n, 3), orientation(n, 4), zmp(n, 2),
-      planned_zmp(n, 2), fz_left(n, 1), fz_right(n, 1), push(n, 2);
-  std::vector<int> interval, holding;
+      planned_zmp(n, 2), fz_left(n, 1), fz_right(n, 1), push(n, 2), zmp_sensed(n, 2), fz_sensed_left(n, 1),
+      fz_sensed_right(n, 1);
+  std::vector<int> interval, holding, contact;
   interval.reserve(n);
   holding.reserve(n);
+  contact.reserve(2 * n);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const DriveSample& s : r.samples) {
     t.add(s.planned.t);
@@ -67,6 +69,15 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
     fz_left.add(s.left_force);
     fz_right.add(s.right_force);
     push.add_vector(s.push);
+    if (s.zmp_sensed_defined) {
+      zmp_sensed.add_vector(s.zmp_sensed);
+    } else {
+      zmp_sensed.add(nan, nan);
+    }
+    fz_sensed_left.add(s.left_sensed_force);
+    fz_sensed_right.add(s.right_sensed_force);
+    contact.push_back(s.contact[0] ? 1 : 0);
+    contact.push_back(s.contact[1] ? 1 : 0);
   }
   out["t"] = t.release();
   out["interval"] = adopt(std::move(interval), {static_cast<py::ssize_t>(n)});
@@ -81,6 +92,10 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
   out["fz_left"] = fz_left.release();
   out["fz_right"] = fz_right.release();
   out["push"] = push.release();
+  out["zmp_sensed"] = zmp_sensed.release();
+  out["fz_sensed_left"] = fz_sensed_left.release();
+  out["fz_sensed_right"] = fz_sensed_right.release();
+  out["contact"] = adopt(std::move(contact), {static_cast<py::ssize_t>(n), 2});
   // The applied torques, a view into the drive's own matrix (kept alive by `owner`).
   out["torques"] = view_columns(r.torques.data(), r.torques.rows(), static_cast<Eigen::Index>(n), owner);
 }
@@ -110,6 +125,8 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
   for (const RobotJoint& j : planned->robot->joints()) joints.append(j.name);
   out["joint_names"] = joints;
   out["intervals"] = table_rows(drive_intervals_table(*driven->result));
+  const RobotModel& model = *planned->robot;
+  out["footsteps"] = table_rows(footsteps_table(driven->metrics, model.total_mass() * model.gravity()));
   out["metrics"] = to_python(driven->document);
   // The drive (its simulator and recorded result) moves into the capsule the torque view keeps.
   auto [owner, kept] = capsule_owning(std::move(*driven));

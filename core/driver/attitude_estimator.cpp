@@ -14,6 +14,10 @@ void check_attitude_filter_settings(const AttitudeFilterSettings& s) {
   if (!(s.cutoff > 0.0) || !std::isfinite(s.cutoff)) {
     throw std::invalid_argument(fmt::format("estimator.attitude_cutoff: must be a positive number [Hz], got {}", s.cutoff));
   }
+  if (!(s.standing_cutoff > 0.0) || !std::isfinite(s.standing_cutoff)) {
+    throw std::invalid_argument(
+        fmt::format("estimator.attitude_standing_cutoff: must be a positive number [Hz], got {}", s.standing_cutoff));
+  }
   if (!(s.gate > 0.0) || !std::isfinite(s.gate)) {
     throw std::invalid_argument(fmt::format("estimator.attitude_gate: must be a positive number, got {}", s.gate));
   }
@@ -29,21 +33,36 @@ void AttitudeEstimator::start(const Eigen::Quaterniond& orientation, double dt, 
   bias_.setZero();
   dt_ = dt;
   gravity_ = gravity;
-  kp_ = 2.0 * std::numbers::pi * settings.cutoff;
-  ki_ = settings.estimate_gyro_bias ? 0.25 * kp_ * kp_ : 0.0;
-  gate_ = settings.gate;
+  settings_ = settings;
+  set_standing(false);
+}
+
+void AttitudeEstimator::set_standing(bool standing) {
+  standing_ = standing;
+  standing_gyro_sum_.setZero();
+  standing_samples_ = 0;
+  kp_ = 2.0 * std::numbers::pi * (standing ? settings_.standing_cutoff : settings_.cutoff);
+  const bool tilt_bias = settings_.estimate_gyro_bias && (!standing || settings_.standing_tilt_bias);
+  ki_ = tilt_bias ? 0.25 * kp_ * kp_ : 0.0;
 }
 
 void AttitudeEstimator::update(const ImuMeasurement& imu) {
   Eigen::Vector3d correction = Eigen::Vector3d::Zero();
   const double magnitude = imu.accelerometer.norm();
-  const double trust = std::max(0.0, 1.0 - std::abs(magnitude - gravity_) / (gate_ * gravity_));
+  const double trust = std::max(0.0, 1.0 - std::abs(magnitude - gravity_) / (settings_.gate * gravity_));
   if (trust > 0.0) {
     const Eigen::Vector3d up_estimated = orientation_.conjugate() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d error = (imu.accelerometer / magnitude).cross(up_estimated);
     correction = trust * error;
   }
-  bias_ -= ki_ * dt_ * correction;
+  bias_ -= ki_ * dt_ * correction;  // the correction is horizontal: the tilt axes' bias
+  if (standing_ && settings_.estimate_gyro_bias) {
+    // The vertical axis' bias, which the accelerometer cannot see: the gyro's mean along it.
+    const Eigen::Vector3d up = orientation_.conjugate() * Eigen::Vector3d::UnitZ();
+    standing_gyro_sum_ += imu.gyro;
+    const Eigen::Vector3d mean = standing_gyro_sum_ / ++standing_samples_;
+    bias_ += (mean - bias_).dot(up) * up;
+  }
   const Eigen::Vector3d rate = imu.gyro - bias_ + kp_ * correction;
   // The exact rotation of a constant rate over the period.
   const double angle = rate.norm() * dt_;

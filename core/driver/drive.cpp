@@ -207,6 +207,7 @@ void Drive::start_estimate(const DriveSettings& settings, StepFoot stance, const
   if (settings.estimator.kind == ComEstimatorKind::Kinematic) {
     kinematic_estimator_.start(m, stance, sole, settings.estimator.velocity_cutoff, settings.estimator.attitude,
                                orientation);
+    kinematic_estimator_.set_standing(true);  // until the motion starts
     estimate_ = kinematic_estimator_.estimate();
   } else {
     simulator_estimate(m);
@@ -307,6 +308,7 @@ bool Drive::settle(const DriveSettings& settings, const WholeBodyTarget& first) 
   }
   time_ = 0.0;
   fall_detector_->start(driver_.measurement().com.position.z(), driver_.ground_height());
+  kinematic_estimator_.set_standing(false);
   return true;
 }
 

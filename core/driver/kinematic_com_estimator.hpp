@@ -19,9 +19,10 @@
 // Unfiltered, the difference passes the stance sole's ringing in its soft contact, the landings'
 // impacts and, on a real robot, the encoders' quantisation amplified by 1/dt; the low-pass lags by
 // about 1/(2 pi fc). The default 20 Hz lags by 8 ms, 5 % of UT-mu2's LIPM time constant
-// sqrt(z/g) = 0.17 s, and is the best of 5 to 1e5 Hz on the forward walk: horizontal velocity
-// error against the simulator's 5.2 mm/s RMS, against 8.4 at 10 Hz, 6.5 at 50 Hz and 10.8
-// unfiltered.
+// sqrt(z/g) = 0.17 s, and was the best of 5 to 1e5 Hz on the forward walk with the simulator's
+// true trunk orientation: horizontal velocity error against the simulator's 5.2 mm/s RMS, against
+// 8.4 at 10 Hz, 6.5 at 50 Hz and 10.8 unfiltered. With the IMU's attitude it is 7.0 mm/s RMS (the
+// attitude's own ripple, differentiated), the position error 4.7 mm max (4.5 with the truth).
 //
 // DCM: xi = c + c' / omega (horizontal), omega = sqrt(g / (c_z - z_stance)) with z_stance the
 // stance sole's height; it carries the velocity's low-pass lag (8 ms at 20 Hz).
@@ -68,6 +69,8 @@ class KinematicComEstimator {
   // The support passes to `stance` (nothing if it supports already), placed by the kinematics of
   // the last update.
   void set_stance(StepFoot stance);
+  // Standing still (settling) or walking: the attitude filter's gain (attitude_estimator.hpp).
+  void set_standing(bool standing) { attitude_.set_standing(standing); }
   // The estimate from this control period's measurement (its encoders and IMU only).
   void update(const RobotMeasurement& m);
 

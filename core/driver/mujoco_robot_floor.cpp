@@ -26,6 +26,7 @@ void MujocoRobot::configure_floor(const ModelPerturbation& p) {
     q[1] = tilted.x();
     q[2] = tilted.y();
     q[3] = tilted.z();
+    m_->geom_sameframe[floor_geom_] = 0;  // MuJoCo copies the body's frame to a "same frame" geom
   }
   const int step = model_->sensors().floor_step_geom;
   if (!p.floor_step) {

@@ -29,8 +29,10 @@ class PlanResult(_Result):
 class DriveResult(_Result):
     """pedilab.drive's result: sim.csv's columns (t, interval, holding, com, com_velocity,
     planned_com, base_position, base_orientation (w, x, y, z), zmp (NaN while the floor carries
-    nothing), planned_zmp, fz_left, fz_right, push, torques), joint_names, intervals (the drive's
-    intervals.csv rows) and metrics (metrics.json: fell, end, comparison, ...)."""
+    nothing), planned_zmp, fz_left, fz_right, push, zmp_sensed (from the ankle sensors; NaN while
+    they carry nothing), fz_sensed_left, fz_sensed_right, contact (left, right: 1 in contact),
+    torques), joint_names, intervals and footsteps (the drive's intervals.csv and footsteps.csv
+    rows) and metrics (metrics.json: fell, end, landings, sensing, comparison, ...)."""
 
     @property
     def fell(self):

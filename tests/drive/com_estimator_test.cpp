@@ -80,8 +80,10 @@ TEST(KinematicComEstimator, MatchesTheSimulatorsComOnTheWalkingRobot) {
   for (const IntervalRecord& i : r.intervals) boundaries.add(i.estimated_start, i.measured_start);
   std::cout << "walk-forward, every sample: " << samples.show() << "\n  at the interval boundaries: "
             << boundaries.show() << "\n";
-  // Stated tolerances (reached: 4.6 mm; 5.2 mm/s RMS, 37 mm/s at a landing; 16 mm/s at the
-  // boundaries). Position: the leg odometry carries the stance soles' slip and roll over the walk.
+  // Stated tolerances (reached with the IMU's attitude: 4.7 mm; 7.0 mm/s RMS, 26 mm/s at a landing;
+  // 22 mm/s at the boundaries; with the simulator's true orientation, before the IMU, 4.6 mm,
+  // 5.2 mm/s, 37 mm/s and 16 mm/s). Position: the leg odometry carries the stance soles' slip and
+  // roll over the walk.
   // Velocity: the simulator's COM velocity jumps at each landing and rings with the soft contact,
   // which the low-pass neither follows nor should.
   EXPECT_LT(samples.position_max, 0.006);

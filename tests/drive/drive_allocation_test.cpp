@@ -1,9 +1,10 @@
 // The drive's per-step hot path (servo, physics, measurement, IK, recording; online also the
 // bcr plan of each interval) allocates nothing: a second drive of the same motion, with its
 // buffers sized by the first, counted with a replaced operator new (not under AddressSanitizer,
-// which owns the allocator) and under Eigen's runtime malloc guard. So does a perturbed online
-// trial with reference latency, the kinematic estimator and COM noise, the perturbation's
-// application included.
+// which owns the allocator) and under Eigen's runtime malloc guard (the sensors, the contact
+// detector and the attitude filter run in every one). So does a perturbed online trial with
+// reference latency, sensor latency, noise and bias, a tilted floor and a step, the kinematic
+// estimator and COM noise, the perturbation's application included.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -50,6 +51,18 @@ TEST(DriveAllocation, APerturbedOnlineTrialAllocatesNothingPerturbationIncluded)
   perturbation.friction = 0.7;
   perturbation.servo_gain_scale = 0.9;
   perturbation.latency = 0.0015;
+  // The sensors and the floor (the readout, its latency history and noise; the tilted floor and
+  // the step) per tick and in perturb() alike.
+  perturbation.sensors.latency = 0.0025;
+  perturbation.sensors.force_sd = 0.5;
+  perturbation.sensors.torque_sd = 0.01;
+  perturbation.sensors.gyro_sd = 0.002;
+  perturbation.sensors.accelerometer_sd = 0.02;
+  perturbation.sensors.gyro_bias = {0.001, -0.002, 0.003};
+  perturbation.sensors.noise_seed = 9;
+  perturbation.floor_tilt = 0.003;
+  perturbation.floor_tilt_axis = 1.0;
+  perturbation.floor_step = FloorStep{{0.5, 0.5}, {0.6, 0.6}, 0.003};  // out of the walk's way
   DriveSettings settings;
   settings.estimator.kind = ComEstimatorKind::Kinematic;
   settings.com_noise = {0.001, 3};

@@ -35,6 +35,11 @@ def test_the_samples_equal_the_clis(online):
         assert np.array_equal(result.planned_zmp[:, i], sim["planned_zmp_" + axis])
         assert np.array_equal(result.push[:, i], sim["push_" + axis])
     assert np.array_equal(result.fz_left, sim["fz_left"]) and np.array_equal(result.fz_right, sim["fz_right"])
+    for i, axis in enumerate("xy"):
+        assert np.array_equal(result.zmp_sensed[:, i], sim["zmp_sensed_" + axis], equal_nan=True)
+    for i, side in enumerate(("left", "right")):
+        assert np.array_equal(getattr(result, "fz_sensed_" + side), sim["fz_sensed_" + side])
+        assert np.array_equal(result.contact[:, i], sim["contact_" + side])
     for j, name in enumerate(result.joint_names):
         assert np.array_equal(result.torques[:, j], sim["tau_" + name]), name
 
@@ -50,6 +55,8 @@ def test_the_metrics_equal_the_clis(online):
 
     assert strip(result.metrics) == strip(metrics)
     assert len(result.intervals) == len(read_csv(out / "intervals.csv")["k"])
+    footsteps = read_csv(out / "footsteps.csv")
+    assert [f["measured_time"] for f in result.footsteps] == list(footsteps["measured_time"])
 
 
 def test_the_drive_is_physical(online):

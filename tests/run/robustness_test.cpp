@@ -1,5 +1,6 @@
 // Robustness trials: the Wilson interval and the exact McNemar test against hand-computed cases,
-// draws that depend on (seed, trial) alone, bad sections refused at their line, and a run whose
+// draws that depend on (seed, trial) alone (and old trials' draws unchanged by the sensor and
+// floor keys), the sensor and floor keys read, bad sections refused at their line, and a run whose
 // rows are identical whatever the thread count (paired: every planner meets trial i's push).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -81,6 +82,90 @@ TEST(TrialDraws, DependOnTheSeedAndTrialAloneAndStayInTheirRanges) {
   EXPECT_NE(draw_trial(other, 0, 22).impulse, draw_trial(s, 0, 22).impulse);
 }
 
+// Trials 3 and 17 of section() as drawn before the sensor and floor keys existed (main at
+// c98520f, printed with 17 digits): the new keys draw after every old one, so enabling them or not
+// changes none of these.
+TEST(TrialDraws, OldTrialsDrawTheSameWithOrWithoutTheSensorAndFloorKeys) {
+  RobustnessSpec with = section();
+  PerturbationDistribution& p = with.perturb;
+  p.sensor_latency = {0.0, 0.005};
+  p.force_noise = 1.0;
+  p.torque_noise = 0.02;
+  p.gyro_noise = 0.002;
+  p.accelerometer_noise = 0.02;
+  p.gyro_bias = 0.0087;
+  p.accelerometer_bias = 0.05;
+  p.floor_tilt_deg = {0.0, 2.0};
+  p.floor_step = {0.0, 0.005};
+  struct Old {
+    int trial;
+    double impulse, direction, time, mass_first, mass_last, com_x, com_y, friction, gain, latency;
+    std::uint64_t noise_seed;
+  };
+  const Old old[] = {
+      {3, 0.19667936632012403, 133.59600305387949, 0.85020177929753482, 0.97951156861881228, 0.98335755499265121,
+       0.00090975388529877061, -0.0024204581348389789, 0.99027565034285814, 0.86401648853857371,
+       0.00013481367748057027, 8964302677005503853ull},
+      {17, 1.7012132053804416, 5.3908404241217474, 0.57779603426031334, 0.97041119565495881, 0.94181934028381131,
+       0.0017996266268943727, -0.0024663322981636417, 0.69723131113348136, 1.0345363498405806,
+       0.0010786212785952021, 18398002372830988485ull},
+  };
+  for (const RobustnessSpec& spec : {section(), with}) {
+    for (const Old& o : old) {
+      const TrialDraw d = draw_trial(spec, o.trial, 22);
+      EXPECT_EQ(d.impulse, o.impulse);
+      EXPECT_EQ(d.direction_deg, o.direction);
+      EXPECT_EQ(d.push_time_share, o.time);
+      EXPECT_EQ(d.mass_scales.front(), o.mass_first);
+      EXPECT_EQ(d.mass_scales.back(), o.mass_last);
+      EXPECT_EQ(d.trunk_com_offset.x(), o.com_x);
+      EXPECT_EQ(d.trunk_com_offset.y(), o.com_y);
+      EXPECT_EQ(d.friction, o.friction);
+      EXPECT_EQ(d.servo_gain_scale, o.gain);
+      EXPECT_EQ(d.latency, o.latency);
+      EXPECT_EQ(d.noise_seed, o.noise_seed);
+    }
+  }
+  // The new draws: within their ranges, zero when not asked for.
+  for (int t = 0; t < 50; ++t) {
+    const TrialDraw d = draw_trial(with, t, 22), none = draw_trial(section(), t, 22);
+    EXPECT_TRUE(d.sensor_latency >= 0.0 && d.sensor_latency <= 0.005);
+    EXPECT_LE(d.gyro_bias.cwiseAbs().maxCoeff(), 0.0087);
+    EXPECT_LE(d.accelerometer_bias.cwiseAbs().maxCoeff(), 0.05);
+    EXPECT_TRUE(d.floor_tilt_deg >= 0.0 && d.floor_tilt_deg <= 2.0);
+    EXPECT_TRUE(d.floor_tilt_axis_deg >= 0.0 && d.floor_tilt_axis_deg < 360.0);
+    EXPECT_TRUE(d.floor_step >= 0.0 && d.floor_step <= 0.005);
+    EXPECT_EQ(d.force_noise, 1.0);
+    EXPECT_EQ(none.sensor_latency, 0.0);
+    EXPECT_EQ(none.gyro_bias, Eigen::Vector3d::Zero());
+    EXPECT_EQ(none.floor_tilt_deg, 0.0);
+    EXPECT_EQ(none.floor_step, 0.0);
+  }
+}
+
+TEST(RobustnessSection, TheSensorAndFloorKeysAreRead) {
+  const fs::path dir = fs::temp_directory_path() / ("pedilab-robustness-keys-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "keys.yaml";
+  std::ofstream(file) << "name: r\nplanners: [bcr]\nscenarios: [" << (test::scenario_folder() / "walk-forward.yaml").string()
+                      << "]\nstages: [lipm]\nrobustness:\n  trials: 5\n  modes: [online]\n  perturb:\n"
+                      << "    sensor_latency: [0.001, 0.004]\n    ft_noise: {force: 1.5, torque: 0.03}\n"
+                      << "    imu_noise: {gyro: 0.002}\n    imu_bias: {gyro: 0.01, accelerometer: 0.05}\n"
+                      << "    floor_tilt_deg: 2\n    floor_step: [0.002, 0.006]\n";
+  const ExperimentSpec spec = load_experiment(file, default_registries(), {"lipm"});
+  const PerturbationDistribution& p = spec.robustness->perturb;
+  EXPECT_EQ(p.sensor_latency, (UniformRange{0.001, 0.004}));
+  EXPECT_EQ(p.force_noise, 1.5);
+  EXPECT_EQ(p.torque_noise, 0.03);
+  EXPECT_EQ(p.gyro_noise, 0.002);
+  EXPECT_EQ(p.accelerometer_noise, 0.0);
+  EXPECT_EQ(p.gyro_bias, 0.01);
+  EXPECT_EQ(p.accelerometer_bias, 0.05);
+  EXPECT_EQ(p.floor_tilt_deg, (UniformRange{2.0, 2.0}));
+  EXPECT_EQ(p.floor_step, (UniformRange{0.002, 0.006}));
+  fs::remove_all(dir);
+}
+
 class RobustnessRuns : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -142,6 +227,19 @@ TEST(RobustnessSection, BadSectionsAreRefusedAtTheirLine) {
       {"  trials: 5\n  modes: [online]\n  perturb: {mass_scal: 0.1}\n", ":8: robustness.perturb.mass_scal: unknown key"},
       {"  trials: 5\n  modes: [online]\n  planners: [mpcc]\n", ":8: robustness.planners[0]: 'mpcc' is not one of"},
       {"  trials: 5\n  modes: [online]\n  estimator: kalman\n", ":8: robustness.estimator: must be simulator or kinematic"},
+      {"  trials: 5\n  modes: [online]\n  perturb:\n    sensor_latency: [0, 0.1]\n",
+       ":9: robustness.perturb.sensor_latency: must lie within [0, 0.05]"},
+      {"  trials: 5\n  modes: [online]\n  perturb:\n    ft_noise: {force: 200}\n",
+       ":9: robustness.perturb.ft_noise.force: must lie within [0, 100], got 200"},
+      {"  trials: 5\n  modes: [online]\n  perturb:\n    ft_noise: {forse: 1}\n",
+       ":9: robustness.perturb.ft_noise.forse: unknown key"},
+      {"  trials: 5\n  modes: [online]\n  perturb:\n    imu_noise: 0.01\n", ":9: robustness.perturb.imu_noise: must be a map"},
+      {"  trials: 5\n  modes: [online]\n  perturb:\n    imu_bias: {gyro: -0.1}\n",
+       ":9: robustness.perturb.imu_bias.gyro: must lie within [0, 0.5], got -0.1"},
+      {"  trials: 5\n  modes: [online]\n  perturb:\n    floor_tilt_deg: [0, 15]\n",
+       ":9: robustness.perturb.floor_tilt_deg: must lie within [0, 10]"},
+      {"  trials: 5\n  modes: [online]\n  perturb:\n    floor_step: [0.01, 0.002]\n",
+       ":9: robustness.perturb.floor_step: must be [lower, upper] with lower <= upper, got [0.01, 0.002]"},
   };
   for (const auto& [body, message] : cases) {
     const fs::path file = dir / "bad.yaml";
@@ -153,6 +251,13 @@ TEST(RobustnessSection, BadSectionsAreRefusedAtTheirLine) {
       EXPECT_THAT(e.what(), HasSubstr(file.string() + message));
     }
   }
+  // Through the command line: exit 2, one line naming the file, the line and the key.
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << head + "  trials: 5\n  modes: [online]\n  perturb:\n    imu_noise: {gyro: 5}\n";
+  const auto r = test::run_pedilab({"run", file.string(), "--out", (dir / "out").string()}, "");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "pedilab run: " + file.string() + ":9: robustness.perturb.imu_noise.gyro: must lie within [0, 1], got 5\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
 

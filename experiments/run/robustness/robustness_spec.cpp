@@ -32,6 +32,30 @@ double read_within(const YamlReader& r, const YAML::Node& node, const std::strin
   return v;
 }
 
+// A map {a: number, b: number} (either may be left out), each within [0, its most].
+void read_pair(const YamlReader& r, const YAML::Node& node, const std::string& path, const char* a, double& va,
+               double most_a, const char* b, double& vb, double most_b) {
+  r.expect_map(node, path, {a, b});
+  if (auto v = r.optional(node, path, a)) va = read_within(r, *v, path + "." + a, 0.0, most_a);
+  if (auto v = r.optional(node, path, b)) vb = read_within(r, *v, path + "." + b, 0.0, most_b);
+}
+
+// The sensor keys (the ranges: far beyond any real sensor, short of nonsense).
+void read_sensor_perturbations(const YamlReader& r, const YAML::Node& perturb, const std::string& pp,
+                               PerturbationDistribution& d) {
+  // The driver's reference history bounds a latency (MujocoRobotSettings::max_latency).
+  if (auto v = r.optional(perturb, pp, "sensor_latency")) d.sensor_latency = read_range(r, *v, pp + ".sensor_latency", 0.0, 0.05);
+  if (auto v = r.optional(perturb, pp, "ft_noise")) {
+    read_pair(r, *v, pp + ".ft_noise", "force", d.force_noise, 100.0, "torque", d.torque_noise, 10.0);
+  }
+  if (auto v = r.optional(perturb, pp, "imu_noise")) {
+    read_pair(r, *v, pp + ".imu_noise", "gyro", d.gyro_noise, 1.0, "accelerometer", d.accelerometer_noise, 10.0);
+  }
+  if (auto v = r.optional(perturb, pp, "imu_bias")) {
+    read_pair(r, *v, pp + ".imu_bias", "gyro", d.gyro_bias, 0.5, "accelerometer", d.accelerometer_bias, 5.0);
+  }
+}
+
 }  // namespace
 
 RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, const ExperimentSpec& spec,
@@ -95,7 +119,8 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
   }
   if (auto perturb = r.optional(node, p, "perturb")) {
     const std::string pp = "robustness.perturb";
-    r.expect_map(*perturb, pp, {"mass_scale", "trunk_com_offset", "friction", "servo_gain_scale", "latency", "com_noise"});
+    r.expect_map(*perturb, pp, {"mass_scale", "trunk_com_offset", "friction", "servo_gain_scale", "latency", "com_noise",
+                                "sensor_latency", "ft_noise", "imu_noise", "imu_bias", "floor_tilt_deg", "floor_step"});
     PerturbationDistribution& d = s.perturb;
     if (auto v = r.optional(*perturb, pp, "mass_scale")) d.mass_scale = read_within(r, *v, pp + ".mass_scale", 0.0, 0.9);
     if (auto v = r.optional(*perturb, pp, "trunk_com_offset")) d.trunk_com_offset = read_within(r, *v, pp + ".trunk_com_offset", 0.0, 0.1);
@@ -106,6 +131,9 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
     if (auto v = r.optional(*perturb, pp, "servo_gain_scale")) d.servo_gain_scale = read_within(r, *v, pp + ".servo_gain_scale", 0.0, 0.9);
     if (auto v = r.optional(*perturb, pp, "latency")) d.latency = read_range(r, *v, pp + ".latency", 0.0, 0.1);
     if (auto v = r.optional(*perturb, pp, "com_noise")) d.com_noise = read_within(r, *v, pp + ".com_noise", 0.0, 0.1);
+    read_sensor_perturbations(r, *perturb, pp, d);
+    if (auto v = r.optional(*perturb, pp, "floor_tilt_deg")) d.floor_tilt_deg = read_range(r, *v, pp + ".floor_tilt_deg", 0.0, 10.0);
+    if (auto v = r.optional(*perturb, pp, "floor_step")) d.floor_step = read_range(r, *v, pp + ".floor_step", 0.0, 0.05);
   }
   if (auto capacity = r.optional(node, p, "capacity")) {
     const std::string cp = "robustness.capacity";

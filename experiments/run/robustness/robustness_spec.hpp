@@ -21,6 +21,14 @@
 //       servo_gain_scale: 0.2      # kp and kd x U[1 - 0.2, 1 + 0.2]
 //       latency: [0.0, 0.002]      # s, delay of the joint references
 //       com_noise: 0.001           # m, sd of the measured COM position given to online replanning
+//       sensor_latency: [0, 0.005] # s, delay of the ankle force/torque sensors and the IMU, uniform
+//       ft_noise: {force: 1.0, torque: 0.02}         # N, N m: sd per component and control period
+//       imu_noise: {gyro: 0.002, accelerometer: 0.02}  # rad/s, m/s^2: likewise
+//       imu_bias: {gyro: 0.0087, accelerometer: 0.05}  # rad/s, m/s^2: per axis U[-b, b], per trial
+//       floor_tilt_deg: [0, 2]     # the floor tilted by U[range] deg about a horizontal axis at U[0, 360) deg
+//       floor_step: [0.0, 0.005]   # m, a box of U[range] height under one foot's footholds (L or R, 1/2 each)
+// The sensor keys act on the sensed values only (the estimator, the contact state, the sensed ZMP),
+// never on the true centre of pressure the metrics use; the floor keys on the simulated world.
 //     capacity:                    # optional: the largest push the robot survives, by bisection
 //       directions: 8
 //       tolerance: 0.1             # N s
@@ -57,6 +65,15 @@ struct PerturbationDistribution {
   double servo_gain_scale = 0.0;         // half-width
   UniformRange latency{0.0, 0.0};        // [s]
   double com_noise = 0.0;                // [m] sd
+  UniformRange sensor_latency{0.0, 0.0};  // [s]
+  double force_noise = 0.0;               // [N] sd
+  double torque_noise = 0.0;              // [N m] sd
+  double gyro_noise = 0.0;                // [rad/s] sd
+  double accelerometer_noise = 0.0;       // [m/s^2] sd
+  double gyro_bias = 0.0;                 // [rad/s] half-width per axis
+  double accelerometer_bias = 0.0;        // [m/s^2] half-width per axis
+  UniformRange floor_tilt_deg{0.0, 0.0};  // [deg]
+  UniformRange floor_step{0.0, 0.0};      // [m] height
 };
 
 struct CapacitySpec {

@@ -36,6 +36,19 @@ TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int links) {
   d.latency = uniform(p.latency);
   d.com_noise = p.com_noise;
   d.noise_seed = rng();
+  // The sensor and floor keys, added later: drawn after all of the above, a fixed number of draws.
+  d.sensor_latency = uniform(p.sensor_latency);
+  for (int k = 0; k < 3; ++k) d.gyro_bias(k) = p.gyro_bias * (2.0 * unit(rng) - 1.0);
+  for (int k = 0; k < 3; ++k) d.accelerometer_bias(k) = p.accelerometer_bias * (2.0 * unit(rng) - 1.0);
+  d.sensor_noise_seed = rng();
+  d.force_noise = p.force_noise;
+  d.torque_noise = p.torque_noise;
+  d.gyro_noise = p.gyro_noise;
+  d.accelerometer_noise = p.accelerometer_noise;
+  d.floor_tilt_deg = uniform(p.floor_tilt_deg);
+  d.floor_tilt_axis_deg = 360.0 * unit(rng);
+  d.floor_step = uniform(p.floor_step);
+  d.floor_step_foot = unit(rng) < 0.5 ? StepFoot::Left : StepFoot::Right;
   return d;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/planning/state.hpp"
 #include "experiments/run/robustness/robustness_spec.hpp"
 
 namespace pedilab {
@@ -25,6 +26,16 @@ struct TrialDraw {
   double latency = 0.0;        // [s]
   double com_noise = 0.0;      // [m] sd
   std::uint64_t noise_seed = 0;
+  // Drawn after everything above, so that a trial's draws of those never depend on these.
+  double sensor_latency = 0.0;  // [s]
+  double force_noise = 0.0, torque_noise = 0.0, gyro_noise = 0.0, accelerometer_noise = 0.0;  // sd, as the spec
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();           // [rad/s], trunk frame
+  Eigen::Vector3d accelerometer_bias = Eigen::Vector3d::Zero();  // [m/s^2]
+  std::uint64_t sensor_noise_seed = 0;
+  double floor_tilt_deg = 0.0;
+  double floor_tilt_axis_deg = 0.0;  // the tilt's horizontal axis, from +x toward +y
+  double floor_step = 0.0;           // [m] height; 0: none
+  StepFoot floor_step_foot = StepFoot::Left;  // whose footholds it lies under
 
   Eigen::Vector2d push_force() const;  // impulse / duration along the direction [N]
 };

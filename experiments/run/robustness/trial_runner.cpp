@@ -22,7 +22,9 @@ const std::vector<std::string>& trial_columns() {
   static const std::vector<std::string> columns{
       "planner", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration", "mass_scale_min",
       "mass_scale_max", "total_mass_scale", "trunk_com_offset_x", "trunk_com_offset_y", "friction", "servo_gain_scale",
-      "latency", "com_noise", "estimator", "end", "fell", "fall_time", "fall_cause", "com_error_max", "com_error_rms",
+      "latency", "com_noise", "sensor_latency", "gyro_bias_x", "gyro_bias_y", "gyro_bias_z", "accelerometer_bias_x",
+      "accelerometer_bias_y", "accelerometer_bias_z", "floor_tilt_deg", "floor_tilt_axis_deg", "floor_step",
+      "floor_step_foot", "estimator", "end", "fell", "fall_time", "fall_cause", "com_error_max", "com_error_rms",
       "zmp_error_rms", "zmp_margin_min", "foot_slip_max", "torque_ratio_max", "trial_us"};
   return columns;
 }
@@ -62,9 +64,9 @@ const PlanRun& TrialRunner::playback_plan(const TrialCase& c) {
 const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push>& pushes, const TrialDraw* draw) {
   DriveSettings settings;
   settings.pushes = pushes;
-  apply_trial_conditions(draw, context_.spec->robustness->estimator, sim_, settings);
-  if (c.mode == DriveMode::Playback) return sim_.drive.playback(playback_plan(c).plans, settings);
   const Scenario& scenario = context_.spec->scenario_named(c.scenario);
+  apply_trial_conditions(draw, context_.spec->robustness->estimator, scenario, sim_, settings);
+  if (c.mode == DriveMode::Playback) return sim_.drive.playback(playback_plan(c).plans, settings);
   return sim_.drive.online(context_.variant_planner(c.planner), workspace(c.planner), scenario.initial, scenario.steps,
                            settings);
 }
@@ -83,9 +85,17 @@ std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialD
     scaled += body_mass * scale;
   }
   for (double v : {lo, hi, scaled / mass, draw.trunk_com_offset.x(), draw.trunk_com_offset.y(), draw.friction,
-                   draw.servo_gain_scale, draw.latency, draw.com_noise}) {
+                   draw.servo_gain_scale, draw.latency, draw.com_noise, draw.sensor_latency}) {
     cells.push_back(cell(v));
   }
+  for (const Eigen::Vector3d* bias : {&draw.gyro_bias, &draw.accelerometer_bias}) {
+    for (int k = 0; k < 3; ++k) cells.push_back(cell((*bias)(k)));
+  }
+  const bool tilted = draw.floor_tilt_deg > 0.0, stepped = draw.floor_step > 0.0;
+  cells.push_back(cell(draw.floor_tilt_deg));
+  cells.push_back(tilted ? cell(draw.floor_tilt_axis_deg) : "");
+  cells.push_back(cell(draw.floor_step));
+  cells.push_back(stepped ? to_string(draw.floor_step_foot) : "");
   cells.push_back(context_.spec->robustness->estimator);
   const std::vector<Push> pushes{Push{push_time, draw.push_duration, draw.push_force()}};
   try {
