@@ -20,7 +20,7 @@ RobotModel::RobotModel(RobotSettings settings) : settings_(std::move(settings)) 
   if (is_urdf(settings_.model)) {
     model_ = load_urdf_model(settings_);
   } else {
-    model_ = compile_mjcf_text(mjcf_with_robot_sensors(settings_), settings_.model, settings_);
+    model_ = compile_mjcf_at(mjcf_with_robot_sensors(settings_), settings_.model, settings_);
   }
   try {
     check_and_index();

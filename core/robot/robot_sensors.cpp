@@ -184,7 +184,7 @@ std::string mjcf_with_robot_sensors(const RobotSettings& settings) {
   return with_robot_sensors(printer.Str(), settings);
 }
 
-mjModel* compile_mjcf_text(const std::string& mjcf, const std::filesystem::path& path, const RobotSettings& settings) {
+mjModel* compile_mjcf_at(const std::string& mjcf, const std::filesystem::path& path, const RobotSettings& settings) {
   // The virtual file system keeps file names without their folder and looks names up the same
   // way; mj_loadXML takes the folder of the name it is given for includes and assets.
   const std::string name = path.string();

@@ -56,7 +56,7 @@ std::string mjcf_with_robot_sensors(const RobotSettings& settings);
 
 // Compiles `mjcf` as if it were the file `path` (its folder resolves includes, meshes and
 // assets); the caller owns the model. Throws ConfigError naming robot.yaml's `model`.
-mjModel* compile_mjcf_text(const std::string& mjcf, const std::filesystem::path& path, const RobotSettings& settings);
+mjModel* compile_mjcf_at(const std::string& mjcf, const std::filesystem::path& path, const RobotSettings& settings);
 
 // The sensors' addresses in a model compiled from with_robot_sensors()'s text. Throws ConfigError
 // if one is missing or not on the body it belongs to.
