@@ -96,6 +96,8 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   m.torque_ratio_max_joint = worst.joint;
   m.torque_ratio_max_limit = worst.limit;
   m.torque_ratio_max_limit_source = worst.limit_source;
+  m.landings = measure_landings(result, model.total_mass() * model.gravity());
+  m.sensing = measure_sensing(result, model.gravity());
   return m;
 }
 

@@ -6,6 +6,7 @@ target_sources(pedilab_robot PRIVATE
   planner_settings.cpp
   robot_data.cpp
   robot_model.cpp
+  robot_sensors.cpp
   urdf_model.cpp
 )
 # The URDF route (urdf_model.cpp); TinyXML, which urdfdom parses with, also scans an MJCF's files.

@@ -3,7 +3,6 @@
 #include "core/robot/robot_model.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -72,23 +71,21 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::filesystem::path& 
 
 RobotModel::RobotModel(RobotSettings settings, std::vector<std::filesystem::path> package_path)
     : settings_(std::move(settings)) {
-  std::array<char, 1024> error{};
+  // Either way with the robot layer's sensors (robot_sensors.hpp).
   if (is_urdf(settings_.model)) {
     urdf_.emplace().package_path = std::move(package_path);
     ConvertedUrdf converted;
-    model_ = load_urdf_model(settings_, *urdf_, &converted);
+    model_ = load_urdf_model(settings_, *urdf_, &converted,
+                             [&](const std::string& mjcf) { return with_robot_sensors(mjcf, settings_); });
     model_files_ = std::move(converted.files);
     notes_ = std::move(converted.notes);
   } else {
-    model_ = mj_loadXML(settings_.model.string().c_str(), nullptr, error.data(), static_cast<int>(error.size()));
-    if (model_) model_files_ = mjcf_files(settings_.model);
-  }
-  if (!model_) {
-    throw ConfigError(fmt::format("{}: MuJoCo cannot load '{}': {}", settings_.where("model"),
-                                         settings_.model.string(), error.data()));
+    model_ = compile_mjcf_at(mjcf_with_robot_sensors(settings_), settings_.model, settings_);
+    model_files_ = mjcf_files(settings_.model);
   }
   try {
     check_and_index();
+    sensors_ = find_robot_sensors(model_, trunk_body_, left_foot_body_, right_foot_body_, settings_);
   } catch (...) {
     mj_deleteModel(model_);
     throw;
