@@ -30,6 +30,7 @@ add_subdirectory(geometry)
 add_subdirectory(lipm)
 add_subdirectory(metrics)
 add_subdirectory(planning)
+add_subdirectory(stabiliser)
 add_subdirectory(config)
 
 if(PEDILAB_WITH_MUJOCO)

@@ -6,6 +6,8 @@ target_sources(pedilab_robot PRIVATE
   drive_settings.cpp
   fall_detector.cpp
   joint_references.cpp
+  stabilised_references.cpp
+  stabiliser_settings_for.cpp
   joint_servo.cpp
   kinematic_com_estimator.cpp
   mujoco_robot.cpp

@@ -152,7 +152,8 @@ Drive::Drive(std::shared_ptr<const RobotModel> model, RobotDriver& driver, const
       ik_(model_, ik),
       ik_workspace_(model_),
       references_(ik_, ik_workspace_, driver.control_period()),
-      kinematic_estimator_(model_, driver.control_period()) {
+      kinematic_estimator_(model_, driver.control_period()),
+      stabilised_(ik_, ik_workspace_, driver.control_period()) {
   if (&driver_.model() != model_.get()) throw std::invalid_argument("Drive: the driver runs another robot model");
   const auto n = static_cast<Eigen::Index>(model_->joints().size());
   hold_.setZero(n);
@@ -238,6 +239,13 @@ void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, c
   s.right_sole = m.right.sole_centre;
   s.push = push;
   s.self_contact = m.self_contact;
+  if (result_.closed_loop) {
+    const BalanceCommand& c = balance_command_;
+    s.stabiliser = {c.desired_zmp, c.dcm_error, c.com_offset.head<2>(), c.foot_tilt, c.foot_height_difference,
+                    c.zmp_saturated, contact_};
+  } else {
+    s.stabiliser = {};
+  }
   const auto column = static_cast<Eigen::Index>(result_.samples.size() - 1);
   result_.torques.col(column) = m.joint_torques;
   result_.joint_positions.col(column) = m.joint_positions;
@@ -299,6 +307,7 @@ void Drive::begin_result(const Source& source, const DriveSettings& settings) {
   result_.tick_seconds.clear();
   result_.tick_seconds.reserve(static_cast<std::size_t>(total));
   result_.plan_ahead_late = 0;
+  result_.closed_loop = closed_loop(settings);
   for (Eigen::MatrixXd* per_joint : {&result_.torques, &result_.joint_positions}) {
     if (per_joint->cols() < total || per_joint->rows() != hold_.size()) per_joint->resize(hold_.size(), total);
   }
@@ -312,6 +321,7 @@ bool Drive::control_step(const DriveSettings& settings, int interval, bool holdi
   result_.timing.simulation += seconds_since(start);
   tick_.resume();  // the controller's part of the next tick starts with the measurement just taken
   update_estimate(settings);
+  update_contacts();
   tick_.pause();
   time_ = (++steps_done_) * driver_.control_period();
   record(last_target_, interval, holding, push);
@@ -369,6 +379,9 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
     result_.failure = ik_.describe_failure(references_.failure(), references_.failed_target());
     return false;
   };
+  if (closed_loop(settings)) {
+    return run_closed_loop_interval(source, *plan, k, settings, pivot, steps, look_ahead_tick, record_k);
+  }
   auto ik_start = Clock::now();
   const bool started = references_.begin(*plan, time_, pivot, steps);
   result_.timing.ik += seconds_since(ik_start);
@@ -397,6 +410,23 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
 }
 
 void Drive::hold(const DriveSettings& settings, int last_interval) {
+  if (closed_loop(settings)) {
+    // Still stabilised, about the last plan's end at rest.
+    const int steps = static_cast<int>(std::lround(settings.hold_time / driver_.control_period()));
+    for (int i = 0; i < steps; ++i) {
+      tick_.resume();
+      const bool ok = stabilise(settings, *last_plan_, last_plan_->T, last_pivot_, true);
+      tick_.pause();
+      if (!ok) {
+        result_.end = DriveEnd::IkFailed;
+        result_.failure = ik_.describe_failure(stabilised_.failure(), stabilised_.failed_target());
+        return;
+      }
+      driver_.command(stabilised_.position(), stabilised_.velocity());
+      if (!control_step(settings, last_interval, true)) return;
+    }
+    return;
+  }
   // The posture the IK found for the plan's end, at rest.
   const auto joints = model_->joints();
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -407,6 +437,123 @@ void Drive::hold(const DriveSettings& settings, int last_interval) {
   for (int i = 0; i < steps; ++i) {
     if (!control_step(settings, last_interval, true)) return;
   }
+}
+
+bool Drive::closed_loop(const DriveSettings& settings) const {
+  return settings.stabiliser != nullptr && !settings.stabiliser->open_loop();
+}
+
+void Drive::update_contacts() {
+  // PROTOTYPE: a sole counts as loaded above 5 % of the weight and unloaded below 2 %.
+  const double weight = model_->total_mass() * model_->gravity();
+  const RobotMeasurement& m = driver_.measurement();
+  for (StepFoot f : {StepFoot::Left, StepFoot::Right}) {
+    bool& c = contact_[foot_index(f)];
+    const double fz = m.foot(f).normal_force;
+    c = c ? fz > 0.02 * weight : fz > 0.05 * weight;
+  }
+}
+
+void Drive::start_stabiliser(const DriveSettings& settings) {
+  const Stabiliser& stabiliser = *settings.stabiliser;
+  if (workspace_stabiliser_ != &stabiliser) {
+    stabiliser_workspace_ = stabiliser.make_workspace();
+    workspace_stabiliser_ = &stabiliser;
+  }
+  stabilised_.start();
+  balance_command_ = {};
+  stabiliser_started_ = false;
+}
+
+bool Drive::stabilise(const DriveSettings& settings, const IntervalPlan& plan, double local_end, StepFoot pivot,
+                      bool at_rest) {
+  const double dt = driver_.control_period();
+  const PlanSample sample = plan.sample(std::clamp(local_end, 0.0, plan.T));
+  BalanceReference& r = balance_reference_;
+  r.t = time_ + dt;
+  r.com = sample.com;
+  r.com_velocity = at_rest ? Eigen::Vector3d::Zero() : sample.com_velocity;
+  r.com_acceleration = at_rest ? Eigen::Vector3d::Zero() : sample.com_acceleration;
+  r.zmp = at_rest ? sample.com.head<2>() : sample.zmp;
+  r.feet = sample.feet;
+  r.single_support = sample.single_support && !at_rest;
+  r.support = sample.single_support ? sample.support : pivot;
+  r.swing_vertical_velocity = at_rest ? 0.0 : plan.swing.velocity(local_end).z();
+
+  const RobotMeasurement& m = driver_.measurement();
+  BalanceMeasurement& b = balance_measurement_;
+  b.t = time_;
+  b.com = estimate_.com;
+  b.omega = std::sqrt(model_->gravity() / std::max(estimate_.com.position.z() - driver_.ground_height(), 1e-3));
+  for (StepFoot f : {StepFoot::Left, StepFoot::Right}) {
+    SensedFoot& sensed = b.feet[foot_index(f)];
+    const FootMeasurement& foot = m.foot(f);
+    sensed.sole_centre = estimate_.soles.of(f);
+    sensed.sensor_position = foot.wrench.position;
+    sensed.force = foot.wrench.force;
+    sensed.torque = foot.wrench.torque;
+    sensed.contact = contact_[foot_index(f)];
+  }
+  {
+    const double fz = b.feet[0].force.z() + b.feet[1].force.z();
+    b.zmp_defined = fz > 0.02 * model_->total_mass() * model_->gravity();
+    if (b.zmp_defined) {
+      Eigen::Vector2d num = Eigen::Vector2d::Zero();
+      for (const SensedFoot& f : b.feet) {
+        const double d = f.sensor_position.z() - driver_.ground_height();
+        if (f.force.z() <= 0.0) continue;
+        num.x() += f.sensor_position.x() * f.force.z() - f.torque.y() - d * f.force.x();
+        num.y() += f.sensor_position.y() * f.force.z() + f.torque.x() - d * f.force.y();
+      }
+      b.zmp = num / fz;
+    }
+  }
+  b.trunk_orientation = m.base_orientation;
+  b.gyro.setZero();
+
+  if (!stabiliser_started_) {
+    settings.stabiliser->reset(r, b, *stabiliser_workspace_);
+    stabiliser_started_ = true;
+  }
+  settings.stabiliser->step(r, b, *stabiliser_workspace_, balance_command_);
+  WholeBodyTarget target = plan_target(plan, local_end, r.t, pivot);
+  target.com = balance_command_.com;
+  target.feet = balance_command_.feet;
+  target.left_orientation = balance_command_.foot_orientation[0];
+  target.right_orientation = balance_command_.foot_orientation[1];
+  const auto ik_start = Clock::now();
+  const bool ok = stabilised_.advance(target);
+  result_.timing.ik += seconds_since(ik_start);
+  return ok;
+}
+
+bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, std::size_t k,
+                                     const DriveSettings& settings, StepFoot pivot, int steps, int look_ahead_tick,
+                                     IntervalRecord& record_k) {
+  const double dt = driver_.control_period();
+  last_plan_ = &plan;
+  last_pivot_ = pivot;
+  for (int i = 0; i < steps; ++i) {
+    if (i > 0) tick_.resume();  // the boundary tick is running already
+    const double local_end = i + 1 >= steps ? plan.T : (i + 1) * dt;
+    if (!stabilise(settings, plan, local_end, pivot, false)) {
+      result_.end = DriveEnd::IkFailed;
+      result_.failure = ik_.describe_failure(stabilised_.failure(), stabilised_.failed_target());
+      return false;
+    }
+    driver_.command(stabilised_.position(), stabilised_.velocity());
+    last_target_ = plan_target(plan, local_end, time_ + dt, pivot);
+    if (i == look_ahead_tick) source.look_ahead(k);
+    result_.tick_seconds.push_back(tick_.finish());
+    const bool standing = control_step(settings, static_cast<int>(k), false);
+    const DriveSample& s = result_.samples.back();
+    if (s.zmp_defined) record_k.zmp_error_max = std::max(record_k.zmp_error_max, (s.zmp - s.planned.zmp).norm());
+    record_k.com_error_max = std::max(record_k.com_error_max, (s.com.position - s.planned.com).norm());
+    record_k.measured_end = s.com;
+    if (!standing) return false;
+  }
+  record_k.finished = true;
+  return true;
 }
 
 void Drive::run(Source& source, const DriveSettings& settings) {
@@ -421,6 +568,7 @@ void Drive::run(Source& source, const DriveSettings& settings) {
   StepFoot pivot = source.first_pivot();
   last_target_ = source.first_target(pivot);
   if (settle(settings, last_target_)) {
+    if (closed_loop(settings)) start_stabiliser(settings);
     bool going = true;
     for (std::size_t k = 0; k < source.size() && going; ++k) going = run_interval(source, k, settings, pivot);
     if (going) hold(settings, static_cast<int>(source.size()) - 1);

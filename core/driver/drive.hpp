@@ -44,8 +44,10 @@
 #include "core/driver/kinematic_com_estimator.hpp"
 #include "core/driver/plan_ahead.hpp"
 #include "core/driver/robot_driver.hpp"
+#include "core/driver/stabilised_references.hpp"
 #include "core/driver/tick_clock.hpp"
 #include "core/planning/planner.hpp"
+#include "core/stabiliser/stabiliser.hpp"
 
 namespace pedilab {
 
@@ -72,6 +74,15 @@ class Drive {
   bool settle(const DriveSettings& settings, const WholeBodyTarget& first);
   bool run_interval(Source& source, std::size_t k, const DriveSettings& settings, StepFoot& pivot);
   void hold(const DriveSettings& settings, int last_interval);
+  // Closed loop (a feedback stabiliser): the tick's stabilised references for the plan at local
+  // time `local_end` of `plan` (the end of the coming tick); false on an IK failure.
+  bool stabilise(const DriveSettings& settings, const IntervalPlan& plan, double local_end, StepFoot pivot,
+                 bool at_rest);
+  void start_stabiliser(const DriveSettings& settings);
+  void update_contacts();
+  bool closed_loop(const DriveSettings& settings) const;
+  bool run_closed_loop_interval(Source& source, const IntervalPlan& plan, std::size_t k, const DriveSettings& settings,
+                                StepFoot pivot, int steps, int look_ahead_tick, IntervalRecord& record_k);
   // One driver step with the pushes of its start, recorded against last_target_.
   bool control_step(const DriveSettings& settings, int interval, bool holding);
   void record(const WholeBodyTarget& planned, int interval, bool holding, const Eigen::Vector2d& push);
@@ -98,6 +109,18 @@ class Drive {
   double time_ = 0.0;     // from the motion's start
   int steps_done_ = 0;    // control steps since the motion's start
   WholeBodyTarget last_target_;  // the plan at the end of the current step
+  // Closed loop: the stabiliser's workspace (made again only for another stabiliser), its
+  // references and this tick's signals.
+  std::unique_ptr<StabiliserWorkspace> stabiliser_workspace_;
+  const Stabiliser* workspace_stabiliser_ = nullptr;
+  StabilisedReferences stabilised_;
+  BalanceReference balance_reference_;
+  BalanceMeasurement balance_measurement_;
+  BalanceCommand balance_command_;
+  std::array<bool, 2> contact_{};  // PROTOTYPE contact state from the soles' normal forces
+  const IntervalPlan* last_plan_ = nullptr;  // closed loop: the interval being run, held about at the end
+  StepFoot last_pivot_ = StepFoot::Left;
+  bool stabiliser_started_ = false;
 };
 
 }  // namespace pedilab

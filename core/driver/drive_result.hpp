@@ -2,6 +2,7 @@
 // What a drive records: per control step the planned target and the measurements, per interval
 // the planned and measured boundary states, and how the run ended.
 
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -16,6 +17,17 @@
 #include "core/wholebody/whole_body_target.hpp"
 
 namespace pedilab {
+
+// A closed-loop drive's stabiliser signals at one control step (zero for an open-loop drive).
+struct StabiliserSample {
+  Eigen::Vector2d desired_zmp = Eigen::Vector2d::Zero();  // after the clamp [m]
+  Eigen::Vector2d dcm_error = Eigen::Vector2d::Zero();    // estimated - reference [m]
+  Eigen::Vector2d com_offset = Eigen::Vector2d::Zero();   // COM target - planned [m]
+  std::array<Eigen::Vector2d, 2> foot_tilt{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // roll, pitch [rad]
+  double foot_height_difference = 0.0;                    // [m]
+  bool zmp_saturated = false;
+  std::array<bool, 2> contact{};                          // the sensors' contact state [left, right]
+};
 
 // One control step, recorded at its end (time t from the motion's start).
 struct DriveSample {
@@ -34,6 +46,7 @@ struct DriveSample {
   Eigen::Vector3d right_sole = Eigen::Vector3d::Zero();
   Eigen::Vector2d push = Eigen::Vector2d::Zero();       // external force applied [N]
   bool self_contact = false;
+  StabiliserSample stabiliser;
 };
 
 struct IntervalRecord {
@@ -88,6 +101,7 @@ struct DriveResult {
   // (the simulator). Compare with control_period (tick_statistics()).
   std::vector<double> tick_seconds;
   int plan_ahead_late = 0;     // boundaries whose plan-ahead result was not ready
+  bool closed_loop = false;    // a feedback stabiliser ran between the plan and the IK
 
   bool fell() const { return end == DriveEnd::Fell; }
   // The whole motion driven and the robot standing: neither a fall nor a stop (IK failure,

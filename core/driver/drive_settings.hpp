@@ -56,6 +56,8 @@ struct PlanAheadSettings {
   double lead = 0.05;  // [s] before the boundary; at least one control period
 };
 
+class Stabiliser;
+
 struct DriveSettings {
   // The robot stands in the IK posture of the first sample, holding it, this long before the
   // motion starts (t = 0): the contacts load and the servos take the weight.
@@ -68,6 +70,10 @@ struct DriveSettings {
   ComEstimatorSettings estimator;
   ComNoise com_noise;
   std::optional<PlanAheadSettings> plan_ahead;  // online mode only; none: plan at the boundary
+  // The balance stabiliser between the plan and the whole-body IK, every control tick of the
+  // motion and the hold (core/stabiliser/stabiliser.hpp). Used, not owned; nullptr or an open-loop
+  // one (`none`): the joint servos track the plan's references alone, the paper's experiment.
+  const Stabiliser* stabiliser = nullptr;
 };
 
 // Throws std::invalid_argument naming the setting (e.g. "pushes[1].duration: must be > 0").

@@ -81,6 +81,7 @@ void MujocoRobot::clear_period_sums() {
   force_sum_.setZero();
   moment_sum_.setZero();
   left_fz_sum_ = right_fz_sum_ = 0.0;
+  for (int f = 0; f < 2; ++f) foot_force_sum_[f].setZero(), foot_moment_sum_[f].setZero();
   torque_sum_.setZero();
   off_sole_body_ = -1;
   self_contact_ = false;
@@ -161,8 +162,12 @@ void MujocoRobot::accumulate_contacts() {
     moment_sum_ += point.cross(force);
     if (robot_role == kLeftSoleGeom) {
       left_fz_sum_ += force.z();
+      foot_force_sum_[0] += force;
+      foot_moment_sum_[0] += point.cross(force);
     } else if (robot_role == kRightSoleGeom) {
       right_fz_sum_ += force.z();
+      foot_force_sum_[1] += force;
+      foot_moment_sum_[1] += point.cross(force);
     } else if (off_sole_body_ < 0) {
       off_sole_body_ = m_->geom_bodyid[robot_is_second ? c.geom2 : c.geom1];
     }
@@ -226,6 +231,10 @@ void MujocoRobot::measure() {
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d_->xmat + 9 * body);
     FootMeasurement& f = foot == StepFoot::Left ? out.left : out.right;
     f.sole_centre = origin + rotation * model_->sole_centre_in_foot(foot);
+    const int k = foot == StepFoot::Left ? 0 : 1;
+    f.wrench.position = f.sole_centre;
+    f.wrench.force = foot_force_sum_[k] / settings_.driver.substeps;
+    f.wrench.torque = foot_moment_sum_[k] / settings_.driver.substeps - f.sole_centre.cross(f.wrench.force);
   }
   const double share = 1.0 / settings_.driver.substeps;
   out.left.normal_force = share * left_fz_sum_;

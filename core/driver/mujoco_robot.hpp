@@ -19,6 +19,7 @@
 // averaged over the control period, and the ZMP is their centre of pressure on the floor plane;
 // the torques are the applied (saturated) actuator torques, averaged over the control period.
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -107,6 +108,7 @@ class MujocoRobot final : public RobotDriver {
   Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment_sum_ = Eigen::Vector3d::Zero();  // about the world origin
   double left_fz_sum_ = 0.0, right_fz_sum_ = 0.0;
+  std::array<Eigen::Vector3d, 2> foot_force_sum_{}, foot_moment_sum_{};  // about the world origin
   Eigen::VectorXd torque_sum_;
   int off_sole_body_ = -1;
   bool self_contact_ = false;

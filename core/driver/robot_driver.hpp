@@ -20,9 +20,17 @@ class SimulationDiverged : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The wrench a foot receives from the floor, world axes, the torque about `position`.
+struct SensedWrench {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();     // [N], +z when the floor pushes the foot up
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();    // [N m] about position
+};
+
 struct FootMeasurement {
   Eigen::Vector3d sole_centre = Eigen::Vector3d::Zero();  // world [m]
   double normal_force = 0.0;                              // vertical force of the floor on this sole [N]
+  SensedWrench wrench;                                    // PROTOTYPE: the contacts' truth at the sole centre
 };
 
 // One measurement, taken at the end of a control period. Forces and torques are the means over

@@ -21,11 +21,22 @@ void sole_corners(const Eigen::Vector2d& c, const SoleGeometry& sole, Eigen::Vec
   out[3] = c + Eigen::Vector2d(-hx, hy);
 }
 
-double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+Eigen::Vector2d segment_closest(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
+  return a + t * ab;
+}
+
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (segment_closest(p, a, b) - p).norm();
+}
+
+void box_corners(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper, Eigen::Vector2d* out) {
+  out[0] = lower;
+  out[1] = {upper.x(), lower.y()};
+  out[2] = upper;
+  out[3] = {lower.x(), upper.y()};
 }
 
 }  // namespace
@@ -42,12 +53,31 @@ SupportRegion SupportRegion::sole(const Eigen::Vector2d& centre, const SoleGeome
   return r;
 }
 
+SupportRegion SupportRegion::box(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper) {
+  SupportRegion r;
+  box_corners(lower, upper, r.vertices_.data());
+  r.count_ = 4;
+  return r;
+}
+
 SupportRegion SupportRegion::hull_of_soles(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                            const SoleGeometry& sole) {
-  // Andrew's monotone chain over the 8 corners.
   std::array<Eigen::Vector2d, 8> pts;
   sole_corners(a, sole, pts.data());
   sole_corners(b, sole, pts.data() + 4);
+  return hull_of_corners(pts);
+}
+
+SupportRegion SupportRegion::hull_of_boxes(const Eigen::Vector2d& lower_a, const Eigen::Vector2d& upper_a,
+                                           const Eigen::Vector2d& lower_b, const Eigen::Vector2d& upper_b) {
+  std::array<Eigen::Vector2d, 8> pts;
+  box_corners(lower_a, upper_a, pts.data());
+  box_corners(lower_b, upper_b, pts.data() + 4);
+  return hull_of_corners(pts);
+}
+
+SupportRegion SupportRegion::hull_of_corners(std::array<Eigen::Vector2d, 8>& pts) {
+  // Andrew's monotone chain over the 8 corners.
   std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
     return u.x() < v.x() || (u.x() == v.x() && u.y() < v.y());
   });
@@ -78,6 +108,19 @@ double SupportRegion::signed_distance(const Eigen::Vector2d& p) const {
     edge_distance = std::min(edge_distance, segment_distance(p, a, b));
   }
   return inside ? edge_distance : -edge_distance;
+}
+
+Eigen::Vector2d SupportRegion::closest_point(const Eigen::Vector2d& p) const {
+  if (contains(p)) return p;
+  Eigen::Vector2d best = vertices_[0];
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count_; ++i) {
+    const Eigen::Vector2d q = segment_closest(p, vertices_[static_cast<std::size_t>(i)],
+                                              vertices_[static_cast<std::size_t>((i + 1) % count_)]);
+    const double d = (q - p).squaredNorm();
+    if (d < best_distance) best_distance = d, best = q;
+  }
+  return best;
 }
 
 }  // namespace pedilab

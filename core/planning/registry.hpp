@@ -18,6 +18,8 @@
 #include "core/planning/options.hpp"
 #include "core/planning/planner.hpp"
 #include "core/planning/planner_traits.hpp"
+#include "core/stabiliser/stabiliser.hpp"
+#include "core/stabiliser/stabiliser_traits.hpp"
 
 namespace pedilab {
 
@@ -25,7 +27,7 @@ class UnknownName : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-template <class Product, class Settings>
+template <class Product, class Settings, class Traits = PlannerTraits>
 class Registry {
  public:
   // Receives the entry's options resolved: every key present, each value checked.
@@ -33,7 +35,7 @@ class Registry {
   struct Entry {
     std::string name;
     std::string description;  // one line, shown by `pedilab list`
-    PlannerTraits traits;
+    Traits traits;
     OptionDescriptors options;
     Factory factory;
 
@@ -107,11 +109,13 @@ class Registry {
 
 using IntervalSolverRegistry = Registry<IntervalSolver, SolverSettings>;
 using PlannerRegistry = Registry<Planner, PlannerSettings>;
+using StabiliserRegistry = Registry<Stabiliser, StabiliserSettings, StabiliserTraits>;
 
-// The two registries every front end is built on.
+// The registries every front end is built on.
 struct Registries {
   IntervalSolverRegistry solvers{"interval solver"};
   PlannerRegistry planners{"planner"};
+  StabiliserRegistry stabilisers{"stabiliser"};
 };
 
 // A factory for a class constructed as Concrete(settings, options) with its schema's typed options.

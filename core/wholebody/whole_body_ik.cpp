@@ -15,9 +15,14 @@ namespace {
 // Target times closer than this are the same instant [s] (far below any control period).
 constexpr double kSameInstant = 1e-9;
 
-// Rotation vector taking `current` to the identity (the level / upright target), world frame.
-Eigen::Vector3d orientation_error(const Eigen::Matrix3d& current) {
-  const Eigen::AngleAxisd aa(Eigen::Matrix3d(current.transpose()));
+// The identity orientation target (a level sole, an upright trunk) is every planner's: the
+// residuals skip its products, so those solves are the same to the bit as with no target.
+bool is_identity(const Eigen::Quaterniond& q) { return q.w() == 1.0 && q.vec().isZero(0.0); }
+
+// Rotation vector taking `current` to `target`, world frame.
+Eigen::Vector3d orientation_error(const Eigen::Matrix3d& current, const Eigen::Quaterniond& target) {
+  const Eigen::AngleAxisd aa(is_identity(target) ? Eigen::Matrix3d(current.transpose())
+                                                 : Eigen::Matrix3d(target.toRotationMatrix() * current.transpose()));
   return aa.angle() * aa.axis();
 }
 
@@ -114,13 +119,17 @@ void WholeBodyIk::evaluate_residuals(const WholeBodyTarget& target, IkWorkspace&
   ws.error_.segment<3>(row_of(IkTask::Com)) = target.com - d.com();
   for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
     const int body = model_->foot_body(foot);
-    // A level foot frame is the world's orientation, so its origin sits at the sole centre minus
-    // the (foot-frame) sole offset.
-    const Eigen::Vector3d origin_target = target.feet.of(foot) - model_->sole_centre_in_foot(foot);
+    // The foot frame's origin sits at the sole centre minus the (foot-frame) sole offset, rotated
+    // into the world by the sole's target orientation (identity for a level sole).
+    const Eigen::Quaterniond& orientation = target.orientation_of(foot);
+    const Eigen::Vector3d offset = model_->sole_centre_in_foot(foot);
+    const Eigen::Vector3d origin_target =
+        target.feet.of(foot) - (is_identity(orientation) ? offset : Eigen::Vector3d(orientation * offset));
     ws.error_.segment<3>(row_of(position_task(foot))) = origin_target - d.body_position(body);
-    ws.error_.segment<3>(row_of(orientation_task(foot))) = orientation_error(d.body_rotation(body));
+    ws.error_.segment<3>(row_of(orientation_task(foot))) = orientation_error(d.body_rotation(body), orientation);
   }
-  ws.error_.segment<3>(row_of(IkTask::TrunkOrientation)) = orientation_error(d.body_rotation(model_->trunk_body()));
+  ws.error_.segment<3>(row_of(IkTask::TrunkOrientation)) =
+      orientation_error(d.body_rotation(model_->trunk_body()), target.trunk_orientation);
 
   double worst_ratio = -1.0;
   result.largest_residual = 0.0;
@@ -170,6 +179,9 @@ IkResult WholeBodyIk::solve(const WholeBodyTarget& target, IkWorkspace& ws) cons
   check_finite(target.com, "com", target.t);
   check_finite(target.feet.left, "feet.left", target.t);
   check_finite(target.feet.right, "feet.right", target.t);
+  check_finite(target.left_orientation.coeffs(), "left_orientation", target.t);
+  check_finite(target.right_orientation.coeffs(), "right_orientation", target.t);
+  check_finite(target.trunk_orientation.coeffs(), "trunk_orientation", target.t);
   if (ws.jacobian_.cols() != static_cast<Eigen::Index>(active_dofs_.size()) || ws.q_.size() != model_->nq()) {
     throw std::logic_error("IK workspace made for another robot model");
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/geometry/support_region.hpp"
 #include "core/planning/interval_plan.hpp"
@@ -19,7 +20,12 @@ enum class SupportPhase { Double, Single };
 struct WholeBodyTarget {
   double t = 0.0;                                   // [s], from the start of the motion
   Eigen::Vector3d com = Eigen::Vector3d::Zero();    // world [m]
-  Feet feet;                                        // sole centres, z = 0 on the ground; soles level, no yaw
+  Feet feet;                                        // sole centres, z = 0 on the ground
+  // Orientation targets, world frame: identity is a level sole facing +x and an upright trunk (the
+  // planners' soles never tilt); a stabiliser tilts a stance sole (foot damping control).
+  Eigen::Quaterniond left_orientation = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond right_orientation = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond trunk_orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();    // planned ZMP [m]
   SupportPhase phase = SupportPhase::Double;
   // Single support: the foot on the ground. Double support: the foot that supports the stance
@@ -31,6 +37,11 @@ struct WholeBodyTarget {
   // The smooth stretch it belongs to (sample_plan_targets): the joint trajectory is
   // differentiated within a stretch only, so a jump at a seam or a lift-off is never smeared.
   int stretch = 0;
+
+  const Eigen::Quaterniond& orientation_of(StepFoot foot) const {
+    return foot == StepFoot::Left ? left_orientation : right_orientation;
+  }
+  Eigen::Quaterniond& orientation_of(StepFoot foot) { return foot == StepFoot::Left ? left_orientation : right_orientation; }
 };
 
 // The support region of a target: the hull of both soles in double support, the support sole in

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/drive/stabiliser_choice.hpp"
 #include "experiments/plan/planner_choice.hpp"
 #include "experiments/render/render_request.hpp"
 
@@ -23,6 +24,7 @@ namespace pedilab {
 struct DriveOptions {
   std::filesystem::path scenario;
   PlannerChoice planner;
+  StabiliserChoice stabiliser;
   std::filesystem::path out;
   std::string mode = "playback";
   std::string estimator = "simulator";  // what online replanning is given: simulator | kinematic

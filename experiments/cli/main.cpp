@@ -77,6 +77,10 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   drive->add_option("--planner-options", drive_options.planner.options_file, "the planner's options (YAML map)");
   drive->add_option("--option", drive_options.planner.assignments, "KEY=VALUE: one planner option; repeatable")
       ->allow_extra_args(false);
+  drive->add_option("--stabiliser", drive_options.stabiliser.name, "balance stabiliser (see pedilab list; none: open loop)")
+      ->capture_default_str();
+  drive->add_option("--stabiliser-option", drive_options.stabiliser.assignments,
+                    "KEY=VALUE: one stabiliser option; repeatable");
   drive->add_option("--out", drive_options.out, "output folder (replaced atomically)")->required();
   drive->add_option("--mode", drive_options.mode, "playback (planned beforehand) or online (replanned from the measured COM)")
       ->capture_default_str();

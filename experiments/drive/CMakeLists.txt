@@ -5,6 +5,7 @@ target_sources(pedilab_experiments PRIVATE
   drive_output.cpp
   drive_run.cpp
   push_option.cpp
+  stabiliser_choice.cpp
   ../cli/drive_command.cpp
   ../run/stages/drive_stage.cpp
 )

@@ -33,7 +33,12 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
   std::vector<std::string> header{"t", "interval", "holding", "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz",
                                   "planned_com_x", "planned_com_y", "planned_com_z", "base_x", "base_y", "base_z",
                                   "base_qw", "base_qx", "base_qy", "base_qz", "zmp_x", "zmp_y", "planned_zmp_x",
-                                  "planned_zmp_y", "fz_left", "fz_right", "push_x", "push_y"};
+                                  "planned_zmp_y", "fz_left", "fz_right", "push_x", "push_y",
+                                  // the stabiliser's signals (zero for an open-loop drive)
+                                  "desired_zmp_x", "desired_zmp_y", "dcm_error_x", "dcm_error_y", "com_offset_x",
+                                  "com_offset_y", "tilt_left_roll", "tilt_left_pitch", "tilt_right_roll",
+                                  "tilt_right_pitch", "foot_height_difference", "zmp_saturated", "contact_left",
+                                  "contact_right"};
   for (const RobotJoint& j : model.joints()) header.push_back("tau_" + j.name);
   CsvWriter csv(path, header);
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
@@ -50,6 +55,10 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
       csv << "nan" << "nan";
     }
     csv << s.planned.zmp.x() << s.planned.zmp.y() << s.left_force << s.right_force << s.push.x() << s.push.y();
+    const StabiliserSample& st = s.stabiliser;
+    csv << st.desired_zmp.x() << st.desired_zmp.y() << st.dcm_error.x() << st.dcm_error.y() << st.com_offset.x()
+        << st.com_offset.y() << st.foot_tilt[0].x() << st.foot_tilt[0].y() << st.foot_tilt[1].x() << st.foot_tilt[1].y()
+        << st.foot_height_difference << (st.zmp_saturated ? 1 : 0) << (st.contact[0] ? 1 : 0) << (st.contact[1] ? 1 : 0);
     const auto tau = result.torques.col(static_cast<Eigen::Index>(k));
     for (Eigen::Index j = 0; j < tau.size(); ++j) csv << tau(j);
     csv.end_row();

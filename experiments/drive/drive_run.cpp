@@ -7,6 +7,7 @@
 
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/output/options_json.hpp"
+#include "experiments/registry/default_registries.hpp"
 #include "experiments/run/version.hpp"
 
 namespace pedilab {
@@ -22,7 +23,7 @@ const DriveResult& drive_in(DriveMode mode, SimulatedDrive& sim, ScenarioPlan& p
 }  // namespace
 
 DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, DriveMode mode,
-                              const DriveSettings& settings) {
+                              const DriveSettings& given, const StabiliserChoice& stabiliser) {
   const PlanRun& run = planned.run;
   if (const auto unsolved = run.unsolved(); !unsolved.empty()) {
     // Both modes are driven (for the comparison), and a plan whose solver did not converge is
@@ -34,6 +35,9 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
   const RobotModel& model = *planned.robot;
   DrivenScenario out;
   out.sim = std::make_unique<SimulatedDrive>(planned.robot);
+  out.stabiliser = configure_stabiliser(stabiliser, out.sim->robot, default_registries());
+  DriveSettings settings = given;
+  settings.stabiliser = out.stabiliser.stabiliser.get();
   nlohmann::json comparison;
   const DriveMode other = mode == DriveMode::Playback ? DriveMode::Online : DriveMode::Playback;
   for (DriveMode m : {other, mode}) {
@@ -49,6 +53,8 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
   json["planner"] = name;
   json["planner_options"] = options_json(configured.entry->options, configured.options);
   json["mode"] = to_string(mode);
+  json["stabiliser"] = stabiliser.name;
+  json["stabiliser_options"] = options_json(out.stabiliser.entry->options, out.stabiliser.options);
   json["pedilab_version"] = pedilab_version();
   json["pedilab_commit"] = pedilab_commit();
   json["schema_version"] = kMetricsSchemaVersion;

@@ -11,12 +11,14 @@
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
 #include "experiments/drive/drive_mode.hpp"
+#include "experiments/drive/stabiliser_choice.hpp"
 #include "experiments/plan/scenario_plan.hpp"
 
 namespace pedilab {
 
 struct DrivenScenario {
   std::unique_ptr<SimulatedDrive> sim;
+  ConfiguredStabiliser stabiliser;
   const DriveResult* result = nullptr;  // the chosen mode's, owned by sim
   DriveMetrics metrics;
   nlohmann::json document;  // metrics.json
@@ -25,6 +27,6 @@ struct DrivenScenario {
 // Throws std::runtime_error when the plan has an unsolved interval (nothing is driven: a plan
 // whose solver did not converge is never played back as if it were valid), SimulationDiverged.
 DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& planner_name, DriveMode mode,
-                              const DriveSettings& settings);
+                              const DriveSettings& settings, const StabiliserChoice& stabiliser = {});
 
 }  // namespace pedilab

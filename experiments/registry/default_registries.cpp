@@ -7,6 +7,7 @@
 #include "baselines/register.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/plugin.hpp"
+#include "core/stabiliser/register_stabilisers.hpp"
 #include "planners/register.hpp"
 #include "planners/stepwise/stepwise_planner.hpp"
 
@@ -27,6 +28,7 @@ Registries build() {
   register_ipopt_planners(r);
   register_nlopt_planners(r);
   register_ceres_planners(r);
+  register_stabilisers(r);
   return r;
 }
 
