@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -15,8 +16,27 @@
 #include "core/geometry/support_region.hpp"
 #include "core/planning/state.hpp"
 #include "core/config/robot_settings.hpp"
+#include "core/robot/urdf_model.hpp"
 
 namespace pedilab {
+
+// The torque a joint's actuator can apply [N m] and which setting says so: its own limit from the
+// model where it has one, robot.yaml's rated_torque where not (RobotModel::load).
+struct TorqueLimit {
+  double lower = 0.0;  // [N m], <= 0
+  double upper = 0.0;  // [N m], >= 0
+  // What limits it: "forcerange" (gear x forcerange: a position servo, or any actuator with a bias),
+  // "ctrlrange" (gear x gain x ctrlrange: a <motor>), "ctrlrange, forcerange" (a motor with both, each
+  // binding on one side), "<limit effort>" (a URDF joint's, which is its motor's ctrlrange) or
+  // "rated_torque" (robot.yaml's, for a joint with no single limited actuator).
+  std::string source;
+
+  // The bound on tau's side, as a magnitude.
+  double bound(double tau) const { return tau >= 0.0 ? upper : -lower; }
+  // |tau| against the bound on its side: 1 at the limit (infinite for a torque the actuator cannot
+  // apply at all).
+  double ratio(double tau) const;
+};
 
 // One actuated one-degree-of-freedom joint (hinge or slide), in the MJCF's order.
 struct RobotJoint {
@@ -27,23 +47,34 @@ struct RobotJoint {
   bool limited = false;
   Range range;              // [rad] (or [m] for a slide), meaningful when limited
   double nominal = 0.0;     // the nominal posture
-  double rated_torque = 0.0;
+  TorqueLimit torque_limit;
   bool held = false;        // kept at the nominal posture by the walking IK
 };
 
 class RobotModel {
  public:
-  // Reads robot.yaml, then the MJCF or URDF it names (path relative to the yaml). Throws
-  // ConfigError naming the file, the key and the value on any mismatch.
-  static std::shared_ptr<const RobotModel> load(const std::filesystem::path& robot_yaml);
+  // Reads robot.yaml, then the MJCF or URDF it names (path relative to the yaml); a URDF's
+  // package:// meshes are looked up in `package_path`, then PEDILAB_PACKAGE_PATH (package_path.hpp).
+  // Throws ConfigError naming the file, the key and the value on any mismatch, and for a joint with
+  // no torque limit of its own when robot.yaml gives no rated_torque.
+  static std::shared_ptr<const RobotModel> load(const std::filesystem::path& robot_yaml,
+                                                std::vector<std::filesystem::path> package_path = {});
 
-  explicit RobotModel(RobotSettings settings);
+  explicit RobotModel(RobotSettings settings, std::vector<std::filesystem::path> package_path = {});
   ~RobotModel();
   RobotModel(const RobotModel&) = delete;
   RobotModel& operator=(const RobotModel&) = delete;
 
   const mjModel* mj() const { return model_; }
   const RobotSettings& settings() const { return settings_; }
+  // Every file the model was read from, absolute: the MJCF and what it includes and reads
+  // (model_files.hpp), or the URDF and the mesh files its geometry resolved to (visual ones too).
+  std::span<const std::filesystem::path> model_files() const { return model_files_; }
+  // One line per URDF link whose collision meshes were dropped, and why (urdf_model.hpp).
+  std::span<const std::string> notes() const { return notes_; }
+  // How the URDF was converted (its package path, the meshes MuJoCo refused), for the renderer's
+  // copy; nullptr for an MJCF.
+  const UrdfConversionOptions* urdf_conversion() const { return urdf_ ? &*urdf_ : nullptr; }
 
   int nq() const { return model_->nq; }
   int nv() const { return model_->nv; }
@@ -70,6 +101,9 @@ class RobotModel {
   void check_and_index();
 
   RobotSettings settings_;
+  std::optional<UrdfConversionOptions> urdf_;
+  std::vector<std::filesystem::path> model_files_;
+  std::vector<std::string> notes_;
   mjModel* model_ = nullptr;
   int base_qpos_ = -1;
   int base_dof_ = -1;

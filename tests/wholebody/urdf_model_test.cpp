@@ -12,7 +12,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -90,6 +93,17 @@ TEST(UrdfModel, ShippedUrdfGivesTheMjcfsModel) {
     model.add(a->actuator_ctrlrange[2 * u + 1], b->actuator_ctrlrange[2 * u + 1]);
     model.add(a->actuator_gear[6 * u], b->actuator_gear[6 * u]);
   }
+  // The same contact exclusions: each link and its nearest ancestor with geometry.
+  const auto exclusions = [](const mjModel* m) {
+    std::set<std::pair<std::string, std::string>> pairs;
+    for (int e = 0; e < m->nexclude; ++e) {  // signature: (body1 + 1) << 16 + body2 + 1
+      pairs.insert(std::minmax(std::string(mj_id2name(m, mjOBJ_BODY, (m->exclude_signature[e] >> 16) - 1)),
+                               std::string(mj_id2name(m, mjOBJ_BODY, (m->exclude_signature[e] & 0xFFFF) - 1))));
+    }
+    return pairs;
+  };
+  EXPECT_EQ(a->nexclude, 8);
+  EXPECT_EQ(exclusions(a), exclusions(b));
   model.add(mjcf->total_mass(), urdf->total_mass());
   model.add(mjcf->gravity(), urdf->gravity());
   EXPECT_LE(model.largest, kTolerance);
@@ -248,7 +262,8 @@ TEST_F(UrdfConversion, AddsTheFreeJointFloorSolesAndMotorsAndRotatesTheInertial)
   EXPECT_EQ(m->geom_bodyid[0], 0);
   EXPECT_EQ(m->geom_type[0], mjGEOM_PLANE);
 
-  // Joints: the revolute one limited, the continuous one not; motors at the effort or the rating.
+  // Joints: the revolute one limited, the continuous one not; a motor limited at the effort, the
+  // other without a ctrlrange (RobotModel gives that joint robot.yaml's rated_torque as its limit).
   const int left = mj_name2id(m, mjOBJ_JOINT, "left_hip"), right = mj_name2id(m, mjOBJ_JOINT, "right_hip");
   ASSERT_GE(left, 0);
   ASSERT_GE(right, 0);
@@ -261,7 +276,7 @@ TEST_F(UrdfConversion, AddsTheFreeJointFloorSolesAndMotorsAndRotatesTheInertial)
   EXPECT_EQ(m->actuator_trnid[0], left);
   EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[1], 3.5);
   EXPECT_EQ(m->actuator_trnid[2], right);
-  EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[3], 2.0);
+  EXPECT_FALSE(m->actuator_ctrllimited[1]);
 
   // Each foot: one box, robot.yaml's sole rectangle as its bottom face (the mesh is replaced).
   for (const char* foot : {"left_foot", "right_foot"}) {
@@ -302,10 +317,14 @@ TEST_F(UrdfConversion, RefusalsNameTheFileAndTheElement) {
   e = error_of(two_legs().substr(0, 300));
   EXPECT_NE(e.find(file + ":"), std::string::npos) << e;
 
+  // A collision mesh is no refusal: one that does not resolve is dropped, with a note.
   std::string mesh_on_trunk = two_legs();
   mesh_on_trunk.replace(mesh_on_trunk.find("<box size=\"0.2 0.3 0.4\"/>"), 25, "<mesh filename=\"t.stl\"/>");
-  e = error_of(mesh_on_trunk);
-  EXPECT_NE(e.find(file + ": link 'base': <collision> meshes are not supported"), std::string::npos) << e;
+  EXPECT_EQ(error_of(mesh_on_trunk), "(accepted)");
+  write(mesh_on_trunk);
+  EXPECT_EQ(convert_urdf(settings_).notes,
+            std::vector<std::string>{file + ": link 'base': collision mesh 't.stl' dropped: file not found: " +
+                                     (dir_ / "t.stl").string()});
 }
 
 }  // namespace
