@@ -101,13 +101,13 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
   const double min_force = 0.02 * s.weight();  // a CoP is measured above this load
 
   // 0. The sensors low-passed; the measurement with them in place of the raw readings.
-  const double a = st.filtering && g.wrench_filter > 0.0 ? 1.0 - std::exp(-g.wrench_filter * dt) : 1.0;
+  const double gain = st.filtering && g.wrench_filter > 0.0 ? 1.0 - std::exp(-g.wrench_filter * dt) : 1.0;
   BalanceMeasurement m = measured;
   Eigen::Vector2d zmp_sum = Eigen::Vector2d::Zero();
   double fz_sum = 0.0;
   for (std::size_t f = 0; f < 2; ++f) {
-    st.force[f] += a * (measured.feet[f].force - st.force[f]);
-    st.torque[f] += a * (measured.feet[f].torque - st.torque[f]);
+    st.force[f] += gain * (measured.feet[f].force - st.force[f]);
+    st.torque[f] += gain * (measured.feet[f].torque - st.torque[f]);
     m.feet[f].force = st.force[f];
     m.feet[f].torque = st.torque[f];
     Eigen::Vector2d cop;
@@ -132,19 +132,25 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
     out.single_support = false;
   }
 
-  // 2. Distribution: each loaded sole's nearest point to p_d and its load share.
+  // 2. Distribution in double support, in closed form with the least ankle torque: the load share
+  // alpha places p_d's projection on the segment between the two ankles, both soles' CoPs move
+  // by the rest of p_d's offset from that segment (so alpha p_L + (1 - alpha) p_R = p_d), each
+  // then clamped into what its ankle holds.
   std::array<Eigen::Vector2d, 2> cop_desired{out.desired_zmp, out.desired_zmp};
   std::array<double, 2> share{left ? 1.0 : 0.0, right ? 1.0 : 0.0};
   if (left && right) {
+    std::array<Eigen::Vector2d, 2> ankle;
+    for (std::size_t f = 0; f < 2; ++f) ankle[f] = m.feet[f].sole_centre.head<2>() + s.ankle_from_sole[f].head<2>();
+    const Eigen::Vector2d span = ankle[0] - ankle[1];
+    const double length2 = span.squaredNorm();
+    const double alpha =
+        length2 > 1e-12 ? std::clamp((out.desired_zmp - ankle[1]).dot(span) / length2, 0.0, 1.0) : 0.5;
+    const Eigen::Vector2d offset = out.desired_zmp - (alpha * ankle[0] + (1.0 - alpha) * ankle[1]);
     for (std::size_t f = 0; f < 2; ++f) {
       Eigen::Vector2d lo, hi;
       holdable_box(s, g, f, m.feet[f].sole_centre, lo, hi);
-      cop_desired[f] = SupportRegion::box(lo, hi).closest_point(out.desired_zmp);
+      cop_desired[f] = SupportRegion::box(lo, hi).closest_point(ankle[f] + offset);
     }
-    const Eigen::Vector2d span = cop_desired[0] - cop_desired[1];
-    const double length2 = span.squaredNorm();
-    const double alpha =
-        length2 > 1e-12 ? std::clamp((out.desired_zmp - cop_desired[1]).dot(span) / length2, 0.0, 1.0) : 0.5;
     share = {alpha, 1.0 - alpha};
   }
 
@@ -171,8 +177,8 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
   if (g.force_difference_gain > 0.0 && left && right) {
     const double fz = m.feet[0].force.z() + m.feet[1].force.z();
     const double desired = (share[0] - share[1]) * fz;
-    const double measured = m.feet[0].force.z() - m.feet[1].force.z();
-    st.height_difference += dt * (-g.force_difference_gain * (desired - measured));
+    const double difference = m.feet[0].force.z() - m.feet[1].force.z();
+    st.height_difference += dt * (-g.force_difference_gain * (desired - difference));
   }
   st.height_difference = std::clamp(decay(st.height_difference, dt, g.height_return_time), -g.max_height_difference,
                                     g.max_height_difference);

@@ -6,9 +6,10 @@
 //   1. support from contact: the soles the foot sensors say are loaded (not the plan's clock), each
 //      cut to the box its ankle can hold (|CoP - ankle| fz <= share x the ankle's torque limit),
 //      shrunk by a margin; the desired ZMP is clamped into their hull (saturation reported);
-//   2. ZMP distribution (Kajita 2010, closed form, not Caron's QP): in double support the desired
-//      ZMP is split into each loaded sole's nearest point and a load share alpha along the segment
-//      between them, so that alpha p_L + (1 - alpha) p_R = p_d whenever p_d lies on it;
+//   2. ZMP distribution (after Kajita 2010 and Caron 2019's least ankle torque, in closed form
+//      instead of Caron's QP): in double support a load share alpha places p_d's projection on
+//      the segment between the two ankles and both soles' CoPs shift by p_d's offset from it, so
+//      that alpha p_L + (1 - alpha) p_R = p_d (each CoP then clamped into what its ankle holds);
 //   3. foot damping control (Kajita 2010): each loaded sole tilts with
 //      theta' = w_f (tau_d - tau_measured) / k_ankle - theta / T_v, i.e. its CoP moves towards the
 //      desired one at the bandwidth w_f on the ankle servo's stiffness k_ankle (the tilt is a rotation
