@@ -233,8 +233,8 @@ void MujocoRobot::measure() {
     f.sole_centre = origin + rotation * model_->sole_centre_in_foot(foot);
     const int k = foot == StepFoot::Left ? 0 : 1;
     f.wrench.position = f.sole_centre;
-    f.wrench.force = foot_force_sum_[k] / settings_.driver.substeps;
-    f.wrench.torque = foot_moment_sum_[k] / settings_.driver.substeps - f.sole_centre.cross(f.wrench.force);
+    f.wrench.force = foot_force_sum_[k] / settings_.substeps;
+    f.wrench.torque = foot_moment_sum_[k] / settings_.substeps - f.sole_centre.cross(f.wrench.force);
   }
   const double share = 1.0 / settings_.substeps;
   out.left.normal_force = share * left_fz_sum_;

@@ -70,8 +70,7 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   const std::string& name = o.planner.name;
   const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1, nothing written
   const DrivenScenario driven = drive_scenario(planned, name, *mode, settings, o.stabiliser);  // SimulationDiverged: exit 1
-  for (const std::string& note : driven.sim->robot.settings().notes) err << "pedilab drive: note: " << note << '
-';
+  for (const std::string& note : driven.sim->robot.settings().notes) err << "pedilab drive: note: " << note << '\n';
   const DriveResult& r = *driven.result;
   const DriveMetrics& metrics = driven.metrics;
   const std::string title = fmt::format("{} / {} ({})", scenario.name, name, to_string(*mode));
