@@ -15,6 +15,7 @@ void StabilisedReferences::read_joints(Eigen::VectorXd& joints) const {
 }
 
 void StabilisedReferences::start() {
+  near_misses_ = 0;
   read_joints(current_);
   position_ = current_;
   velocity_.setZero();
@@ -23,9 +24,17 @@ void StabilisedReferences::start() {
 bool StabilisedReferences::advance(const WholeBodyTarget& target) {
   const IkResult r = ik_.solve(target, workspace_);
   if (!r.converged) {
-    failure_ = r;
-    failed_target_ = target;
-    return false;
+    constexpr double kCommandedShare = 10.0;  // of the IK's tolerance (see the header)
+    bool close = true;
+    for (int k = 0; k < kIkTaskCount; ++k) {
+      close = close && r.residuals[static_cast<std::size_t>(k)] <= kCommandedShare * ik_.tolerance(static_cast<IkTask>(k));
+    }
+    if (!close) {
+      failure_ = r;
+      failed_target_ = target;
+      return false;
+    }
+    ++near_misses_;
   }
   read_joints(next_);
   position_ = current_;

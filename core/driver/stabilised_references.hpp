@@ -3,6 +3,12 @@
 // the end of the tick goes through the whole-body IK (warm-started from the last tick's solution:
 // one retargeted solve per tick, as the open-loop JointReferences), and the servos get the last
 // posture with the velocity that reaches the new one in one control period. No allocation per tick.
+//
+// A corrected target the IK reaches only to within ten times its tolerances (1 mm, 1 mrad with the
+// defaults) is still commanded, and counted (near_misses()): a stabiliser's correction is feedback,
+// tracked by servos whose own error is larger, and near a joint limit (MuJoCo's humanoid has 5 deg
+// of outward hip roll) the IK stalls a hair short of a tilted sole. Beyond that it is an IK failure,
+// as for the plan's own targets.
 
 #include <Eigen/Core>
 
@@ -25,6 +31,7 @@ class StabilisedReferences {
   const Eigen::VectorXd& configuration() const { return workspace_.configuration(); }
   const IkResult& failure() const { return failure_; }
   const WholeBodyTarget& failed_target() const { return failed_target_; }
+  int near_misses() const { return near_misses_; }  // since start()
 
  private:
   void read_joints(Eigen::VectorXd& joints) const;
@@ -35,6 +42,7 @@ class StabilisedReferences {
   Eigen::VectorXd current_, next_, position_, velocity_;
   IkResult failure_;
   WholeBodyTarget failed_target_;
+  int near_misses_ = 0;
 };
 
 }  // namespace pedilab
