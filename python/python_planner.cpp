@@ -344,7 +344,7 @@ void register_planner(const std::string& name, const std::string& description, c
     py::gil_scoped_acquire gil;
     return std::make_unique<PythonPlanner>(settings, name, share(make_instance(*shared, descriptors, values, name)));
   };
-  add_planners(fmt::format("python planner '{}'", name), [&](Registries& r) {
+  add_registrations(fmt::format("python planner '{}'", name), [&](Registries& r) {
     r.planners.add({name, description, traits, descriptors, make});
   });
 }

@@ -1,15 +1,18 @@
 #pragma once
-// Planners from a shared library ("plugins"), loaded by `pedilab plan|drive|run --plugin PATH` or
-// an experiment file's `plugins:` list. A plugin is built against an installed pedilab
-// (find_package(pedilab), target pedilab::planning) and defines its registration once:
+// Planners and stabilisers from a shared library ("plugins"), loaded by `pedilab
+// list|plan|drive|run --plugin PATH` or an experiment file's `plugins:` list. A plugin is built
+// against an installed pedilab (find_package(pedilab), target pedilab::planning) and defines its
+// registration once:
 //
 //   #include <pedilab/core/planning/plugin.hpp>
 //   PEDILAB_PLUGIN(registries) {
 //     registries.planners.add({"my-planner", "one line", traits, options, factory});
+//     registries.stabilisers.add({"my-stabiliser", "one line", stabiliser_traits, options, factory});
 //   }
 //
 // Its planners then run through every stage, the conformance checks and the report like the
-// built-in ones. The loader compares the pedilab version the plugin was built against with its
+// built-in ones, its stabilisers wherever a robot is driven (core/stabiliser/stabiliser.hpp).
+// Interval solvers cannot be added. The loader compares the pedilab version the plugin was built against with its
 // own and refuses a plugin of another version (the Registries' layout may differ).
 #include "core/planning/pedilab_version.hpp"
 #include "core/planning/registry.hpp"

@@ -24,6 +24,12 @@ nlohmann::json traits_json(const PlannerTraits& t) {
   return j;
 }
 
+nlohmann::json traits_json(const StabiliserTraits& t) { return {{"reference", t.reference}, {"feedback", t.feedback}}; }
+
+// The word `pedilab list` prints beside an entry's name: a planner's family, a stabiliser's loop.
+std::string kind_of(const PlannerTraits& t) { return std::string(to_string(t.family)); }
+std::string kind_of(const StabiliserTraits& t) { return t.feedback ? "feedback" : "open loop"; }
+
 nlohmann::json options_json(const OptionDescriptors& options) {
   nlohmann::json out = nlohmann::json::array();
   for (const OptionDescriptor& d : options.all()) {
@@ -51,7 +57,7 @@ template <class R>
 void print(std::ostream& out, const char* title, const R& registry, bool with_options) {
   out << title << ":\n";
   for (const auto& e : registry.entries()) {
-    out << fmt::format("  {:<12} {:<15} {}\n", e.name, to_string(e.traits.family), e.description);
+    out << fmt::format("  {:<12} {:<15} {}\n", e.name, kind_of(e.traits), e.description);
     if (!with_options) continue;
     for (const OptionDescriptor& d : e.options.all()) {
       out << fmt::format("      {:<22} {:<10} {:<22} {}\n", d.key, format_option_value(d, d.default_value),
@@ -63,7 +69,9 @@ void print(std::ostream& out, const char* title, const R& registry, bool with_op
 }  // namespace
 
 nlohmann::json registries_json(const Registries& r) {
-  return {{"interval_solvers", registry_json(r.solvers)}, {"planners", registry_json(r.planners)}};
+  return {{"interval_solvers", registry_json(r.solvers)},
+          {"planners", registry_json(r.planners)},
+          {"stabilisers", registry_json(r.stabilisers)}};
 }
 
 int run_list(const ListOptions& o, std::ostream& out) {
@@ -76,6 +84,10 @@ int run_list(const ListOptions& o, std::ostream& out) {
   print(out, o.options ? "planners (pedilab plan --planner NAME --option KEY=VALUE), options: key, default, range, meaning"
                        : "planners (pedilab plan --planner NAME; --options shows their options)",
         r.planners, o.options);
+  print(out, o.options ? "stabilisers (pedilab drive --stabiliser NAME --stabiliser-option KEY=VALUE), options: key, "
+                         "default, range, meaning"
+                       : "stabilisers (pedilab drive --stabiliser NAME; --options shows their options)",
+        r.stabilisers, o.options);
   return kExitOk;
 }
 

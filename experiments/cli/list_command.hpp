@@ -8,15 +8,17 @@
 namespace pedilab {
 
 struct ListOptions {
-  bool options = false;  // each planner's options: key, default, range, meaning
+  bool options = false;  // each planner's and stabiliser's options: key, default, range, meaning
   bool json = false;     // everything as one JSON object (names, descriptions, traits, options)
 };
 
-// `pedilab list`: every registered interval solver and planner with its family and description.
+// `pedilab list`: every registered interval solver, planner (with its family) and stabiliser (feedback
+// or open loop) with its description.
 int run_list(const ListOptions& options, std::ostream& out);
 
-// What `pedilab list --json` prints: {"interval_solvers": [...], "planners": [...]}, each entry
-// with name, description, traits and options (the Python module's planner_info too).
+// What `pedilab list --json` prints: {"interval_solvers": [...], "planners": [...], "stabilisers":
+// [...]}, each entry with name, description, traits and options (the Python module's planner_info
+// and stabiliser_info too). A stabiliser's traits: reference, feedback.
 nlohmann::json registries_json(const Registries& registries);
 
 }  // namespace pedilab

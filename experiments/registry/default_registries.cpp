@@ -48,22 +48,27 @@ const Registries& default_registries() { return registries(); }
 
 const std::vector<std::filesystem::path>& loaded_plugins() { return plugin_files(); }
 
-std::vector<std::string> add_planners(const std::string& origin, const std::function<void(Registries&)>& add) {
+std::vector<std::string> add_registrations(const std::string& origin, const std::function<void(Registries&)>& add) {
   // Registered into a copy first: a registration that fails half-way leaves the registries as they were.
   Registries& live = registries();
   Registries candidate = live;
-  const std::size_t before = candidate.planners.entries().size();
+  const std::size_t planners = candidate.planners.entries().size();
+  const std::size_t stabilisers = candidate.stabilisers.entries().size();
   try {
     add(candidate);
   } catch (const std::exception& e) {
     throw std::invalid_argument(fmt::format("{}: its registration failed: {}", origin, e.what()));
   }
   if (candidate.solvers.entries().size() != live.solvers.entries().size()) {
-    throw std::invalid_argument(fmt::format("{}: registers interval solvers; only planners can be added", origin));
+    throw std::invalid_argument(
+        fmt::format("{}: registers interval solvers; only planners and stabilisers can be added", origin));
   }
   std::vector<std::string> added;
-  for (std::size_t i = before; i < candidate.planners.entries().size(); ++i) {
+  for (std::size_t i = planners; i < candidate.planners.entries().size(); ++i) {
     added.push_back(candidate.planners.entries()[i].name);
+  }
+  for (std::size_t i = stabilisers; i < candidate.stabilisers.entries().size(); ++i) {
+    added.push_back(candidate.stabilisers.entries()[i].name);
   }
   live = std::move(candidate);
   return added;
@@ -97,7 +102,7 @@ std::vector<std::string> load_plugin(const std::filesystem::path& path) {
   }
   std::vector<std::string> added;
   try {
-    added = add_planners(file + ": plugin", add);
+    added = add_registrations(file + ": plugin", add);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());
   }

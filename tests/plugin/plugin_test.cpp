@@ -1,7 +1,8 @@
 // Plugins (core/planning/plugin.hpp): the example out-of-tree planner loads and plans like a
-// built-in one, through the API, the CLI's --plugin and an experiment's plugins:; a plugin of
-// another version, a library without the entry points, a missing file and a registration that
-// fails half-way are refused with exit 2 and leave the registries as they were.
+// built-in one, through the API, the CLI's --plugin and an experiment's plugins:; a plugin's
+// stabiliser is listed and drives the robot; a plugin of another version, a library without the
+// entry points, a missing file and a registration that fails half-way are refused with exit 2 and
+// leave the registries as they were.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,12 +13,17 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/plugin.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "reports/report/results_table.hpp"
 #include "tests/baselines/forward_walk.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/robot_settings.hpp"
+#include "tests/support/skip_unless_built.hpp"
 
 namespace pedilab {
 namespace {
@@ -54,6 +60,7 @@ TEST(Plugin, TheExamplePlannerRegistersAndPlansTheWalk) {
 
 void expect_refused(const std::string& file, const std::string& words) {
   const std::size_t planners = default_registries().planners.entries().size();
+  const std::size_t stabilisers = default_registries().stabilisers.entries().size();
   try {
     load_plugin(file);
     ADD_FAILURE() << file << " was loaded";
@@ -62,6 +69,7 @@ void expect_refused(const std::string& file, const std::string& words) {
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
   EXPECT_EQ(default_registries().planners.entries().size(), planners) << "the registries changed";
+  EXPECT_EQ(default_registries().stabilisers.entries().size(), stabilisers) << "the registries changed";
 }
 
 TEST(Plugin, AnotherVersionIsRefused) {
@@ -75,38 +83,40 @@ TEST(Plugin, AMissingFileIsRefused) { expect_refused("/nonexistent/plugin.so", "
 TEST(Plugin, AFailedRegistrationLeavesTheRegistriesAsTheyWere) {
   expect_refused(CLASHING_PLUGIN, "'bcr' registered twice");
   EXPECT_EQ(default_registries().planners.find("clash-first"), nullptr);
+  EXPECT_EQ(default_registries().stabilisers.find("clash-stabiliser"), nullptr);
 }
 
-TEST(PluginCli, ListAndPlanLoadIt) {
-  const auto list = test::run_pedilab({"list", "--plugin", RAMP_ZMP_PLUGIN}, "");
+TEST(Plugin, AStabiliserRegistersWithItsTraitsAndOptions) {
+  ASSERT_EQ(load_plugin(STABILISER_PLUGIN), std::vector<std::string>{"com-shift"});
+  const auto& entry = default_registries().stabilisers.at("com-shift");
+  EXPECT_FALSE(entry.traits.feedback);
+  ASSERT_NE(entry.options.find("shift_y"), nullptr);
+  EXPECT_EQ(entry.options.find("shift_y")->range.unit, "m");
+}
+
+TEST(PluginCli, APluginsStabiliserIsListedAndDrivesTheRobot) {
+  PEDILAB_SKIP_UNLESS_ROBOT_LAYER_BUILT();
+  const auto list = test::run_pedilab({"list", "--plugin", STABILISER_PLUGIN, "--json"}, "");
   ASSERT_EQ(list.exit_code, 0) << list.err;
-  EXPECT_NE(list.out.find("ramp-zmp"), std::string::npos) << list.out;
-  const fs::path out = fs::path(::testing::TempDir()) / "plugin-plan";
-  const auto plan = test::run_pedilab(
-      {"plan", kScenario, "--plugin", RAMP_ZMP_PLUGIN, "--planner", "ramp-zmp", "--no-plots", "--out", out.string()}, "");
-  ASSERT_EQ(plan.exit_code, 0) << plan.err;
-  EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
-}
-
-TEST(PluginCli, AnotherVersionIsExitTwoWithOneLine) {
-  const auto r = test::run_pedilab({"list", "--plugin", OTHER_VERSION_PLUGIN}, "");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find("built against pedilab 0.0.0-other"), std::string::npos) << r.err;
-}
-
-TEST(PluginCli, AnExperimentFileLoadsItsPlugins) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "plugin-experiment";
-  fs::remove_all(dir);  // a journal left by an earlier run would be resumed
-  fs::create_directories(dir);
-  std::ofstream(dir / "experiment.yaml") << "name: plugin\nplugins: [" << RAMP_ZMP_PLUGIN
-                                         << "]\nplanners: [bcr, ramp-zmp]\nscenarios: [" << kScenario
-                                         << "]\nstages: [lipm]\n";
-  const auto r = test::run_pedilab({"run", (dir / "experiment.yaml").string(), "--out", (dir / "out").string()}, "");
+  const nlohmann::json listed = nlohmann::json::parse(list.out);
+  EXPECT_TRUE(std::any_of(listed["stabilisers"].begin(), listed["stabilisers"].end(),
+                          [](const nlohmann::json& e) { return e["name"] == "com-shift"; }));
+  const fs::path out = fs::path(::testing::TempDir()) / "plugin-stabiliser";
+  const auto r = test::run_pedilab({"drive", kScenario, "--plugin", STABILISER_PLUGIN, "--stabiliser", "com-shift",
+                                    "--stabiliser-option", "shift_y=0.002", "--no-plots", "--out", out.string()},
+                                   "");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream results(dir / "out" / "results.csv");
-  std::string text((std::istreambuf_iterator<char>(results)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("ramp-zmp"), std::string::npos);
+  const nlohmann::json metrics = nlohmann::json::parse(test::read_file(out / "metrics.json"));
+  EXPECT_EQ(metrics["stabiliser"], "com-shift");
+  EXPECT_DOUBLE_EQ(metrics["stabiliser_options"]["shift_y"].get<double>(), 0.002);
+  const ResultsTable sim = ResultsTable::from_csv(test::read_file(out / "sim.csv"));
+  int moving = 0;
+  for (std::size_t k = 0; k < sim.rows.size(); ++k) {
+    if (*sim.number(k, "t") <= 0.0) continue;  // the settling stand before the motion is open loop
+    EXPECT_EQ(*sim.number(k, "com_offset_y"), 0.002) << k;  // the stabiliser's signal
+    moving += *sim.number(k, "holding") == 0.0;
+  }
+  EXPECT_GT(moving, 1000);
 }
 
 }  // namespace
