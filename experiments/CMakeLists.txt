@@ -18,6 +18,7 @@ add_library(pedilab_experiments
   plan/planner_choice.cpp
   cli/run_command.cpp
   registry/default_registries.cpp
+  registry/stabiliser_options.cpp
   run/cross_check_agreement.cpp
   run/default_stages.cpp
   run/environment.cpp

@@ -24,7 +24,8 @@ class SettingsParser {
     const YAML::Node& root = yaml_.root();
     if (root.IsMap() && root["extends"]) return extended(root);
     yaml_.expect_map(root, "",
-                     {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints", "driver"});
+                     {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints", "driver",
+                      "stabiliser"});
 
     settings_.model = existing_file(yaml_.required(root, "", "model"), "model");
     settings_.trunk = name(root, "", "trunk");
@@ -63,6 +64,7 @@ class SettingsParser {
       }
     }
     settings_.driver = driver(yaml_.required(root, "", "driver"));
+    if (const auto stabiliser = yaml_.optional(root, "", "stabiliser")) settings_.stabiliser = stabiliser_settings(*stabiliser);
     return std::move(settings_);
   }
 
@@ -195,6 +197,36 @@ class SettingsParser {
                  fmt::format("must be at least two timesteps ({} s), got {}", 2.0 * d.timestep, d.contact_time_constant));
     }
     return d;
+  }
+
+  RobotStabiliserSettings stabiliser_settings(const YAML::Node& node) {
+    yaml_.expect_map(node, "stabiliser", {"kind", "options"});
+    RobotStabiliserSettings s;
+    s.kind = name(node, "stabiliser", "kind");
+    if (const auto options = yaml_.optional(node, "stabiliser", "options")) {
+      stabiliser_options(*options, "stabiliser.options", "", s);
+    }
+    return s;
+  }
+
+  // The options map, nested maps flattened (`foot_damping: {gain: 1}` is `foot_damping.gain`).
+  void stabiliser_options(const YAML::Node& map, const std::string& path, const std::string& prefix,
+                          RobotStabiliserSettings& s) {
+    if (!map.IsMap()) yaml_.fail(map, path, "must be a map of option: value");
+    for (const auto& item : map) {
+      const std::string key = (prefix.empty() ? "" : prefix + ".") + yaml_.string(item.first, path);
+      const std::string where = child_path("stabiliser.options", key);
+      if (item.second.IsMap()) {
+        stabiliser_options(item.second, where, key, s);
+        continue;
+      }
+      if (!item.second.IsScalar()) yaml_.fail(item.second, where, "must be a single value");
+      for (const auto& [earlier, value] : s.options) {
+        if (earlier == key) yaml_.fail(item.first, where, "given twice");
+      }
+      s.options.emplace_back(key, item.second.Scalar());
+      note(where, item.second);
+    }
   }
 
   YamlReader yaml_;

@@ -60,6 +60,15 @@ struct RobotDriverSettings {
   bool overrides(std::string_view joint) const;
 };
 
+// robot.yaml `stabiliser: {kind: NAME, options: {key: value, ...}}` (optional): the robot's default
+// balance stabiliser and its gains, as written. The name and each option are checked against the
+// stabiliser registry where a drive is configured (experiments/registry/stabiliser_options.hpp),
+// whose messages name the keys' lines (locations "stabiliser.kind", "stabiliser.options.KEY").
+struct RobotStabiliserSettings {
+  std::string kind;
+  std::vector<std::pair<std::string, std::string>> options;  // key (nested maps joined by '.') -> value as written
+};
+
 // Where a key's value was read: its file and line.
 struct SettingLocation {
   std::filesystem::path file;
@@ -77,6 +86,7 @@ struct RobotSettings {
   std::vector<std::pair<std::string, double>> nominal_posture;  // joint name -> angle [rad]
   std::vector<std::string> held_joints;                        // kept at the nominal posture by IK
   RobotDriverSettings driver;
+  std::optional<RobotStabiliserSettings> stabiliser;  // none: the robot names no stabiliser (none drives it)
   std::map<std::string, SettingLocation> locations;  // key as written (e.g. "feet.left.body") -> where
 
   const FootSettings& foot(StepFoot f) const { return f == StepFoot::Left ? left : right; }

@@ -14,6 +14,7 @@
 #include "experiments/drive/push_option.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/plan/scenario_plan.hpp"
+#include "experiments/registry/default_registries.hpp"
 #include "experiments/render/open_renderer.hpp"
 #include "reports/drive/drive_plots.hpp"
 #include "reports/render/drive_video.hpp"
@@ -67,11 +68,13 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   const Scenario& scenario = planned.scenario;
   const std::shared_ptr<const RobotModel>& model = planned.robot;
   const std::string& name = o.planner.name;
+  // Checked before the robot is simulated (the robot's default when none is named).
+  const std::string stabiliser = resolve_stabiliser(o.stabiliser, model->settings(), default_registries()).entry->name;
   const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1, nothing written
   const DrivenScenario driven = drive_scenario(planned, name, *mode, settings, o.stabiliser);  // SimulationDiverged: exit 1
   const DriveResult& r = *driven.result;
   const DriveMetrics& metrics = driven.metrics;
-  const std::string title = fmt::format("{} / {} ({})", scenario.name, name, to_string(*mode));
+  const std::string title = fmt::format("{} / {} ({}, stabiliser {})", scenario.name, name, to_string(*mode), stabiliser);
   {  // I/O and plotting failures escape: exit status 1
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
@@ -85,8 +88,8 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     folder.commit();
   }
   const double simulated = static_cast<double>(r.samples.size()) * r.control_period;
-  out << fmt::format("drove {} with {} ({}) into {}: {}", scenario.name, name, to_string(*mode), o.out.string(),
-                     to_string(r.end));
+  out << fmt::format("drove {} with {} ({}, stabiliser {}) into {}: {}", scenario.name, name, to_string(*mode),
+                     stabiliser, o.out.string(), to_string(r.end));
   if (r.fall) out << fmt::format(" at t = {:.3f} s ({})", r.fall->time, r.fall->detail);
   out << '\n';
   out << fmt::format("  measured vs planned ZMP: max {:.1f} mm, RMS {:.1f} mm; COM: max {:.1f} mm, RMS {:.1f} mm; "

@@ -1,8 +1,10 @@
 #pragma once
 // `pedilab drive SCENARIO.yaml --planner NAME --out DIR [--mode playback|online]
-// [--estimator simulator|kinematic] [--push T,FX,FY,DUR]...`: the scenario planned and driven on
-// the simulated robot (MuJoCo, joint servos tracking the whole-body IK's references; online
-// replanning from the estimator's COM state). Writes into DIR, atomically: sim.csv,
+// [--estimator simulator|kinematic] [--push T,FX,FY,DUR]... [--stabiliser NAME
+// [--stabiliser-option KEY=VALUE]...]`: the scenario planned and driven on the simulated robot
+// (MuJoCo, joint servos tracking the whole-body IK's references, corrected every tick by the
+// balance stabiliser: the robot's default, robot.yaml `stabiliser:`, unless --stabiliser names
+// one; `none`, open loop, when neither does; online replanning from the estimator's COM state). Writes into DIR, atomically: sim.csv,
 // intervals.csv, metrics.json (with the playback / online comparison: both modes are driven, with
 // the same pushes) and plots/drive_zmp.png, plots/drive_com.png of the chosen mode.
 //
@@ -15,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/drive/stabiliser_choice.hpp"
+#include "experiments/registry/stabiliser_options.hpp"
 #include "experiments/plan/planner_choice.hpp"
 #include "experiments/render/render_request.hpp"
 

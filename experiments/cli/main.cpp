@@ -43,9 +43,9 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   std::string solver = "bcr";
   solve->add_option("--planner", solver, "interval solver (see pedilab list)")->capture_default_str();
 
-  auto* list = app.add_subcommand("list", "list the registered interval solvers and planners");
+  auto* list = app.add_subcommand("list", "list the registered interval solvers, planners and stabilisers");
   pedilab::ListOptions list_options;
-  list->add_flag("--options", list_options.options, "also each planner's options (key, default, range, meaning)");
+  list->add_flag("--options", list_options.options, "also each planner's and stabiliser's options (key, default, range, meaning)");
   list->add_flag("--json", list_options.json, "everything as JSON: names, descriptions, traits, options");
 
   auto* plan = app.add_subcommand("plan", "plan a scenario; write trajectory, intervals, metrics, plots");
@@ -77,10 +77,12 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   drive->add_option("--planner-options", drive_options.planner.options_file, "the planner's options (YAML map)");
   drive->add_option("--option", drive_options.planner.assignments, "KEY=VALUE: one planner option; repeatable")
       ->allow_extra_args(false);
-  drive->add_option("--stabiliser", drive_options.stabiliser.name, "balance stabiliser (see pedilab list; none: open loop)")
-      ->capture_default_str();
+  drive->add_option("--stabiliser", drive_options.stabiliser.name,
+                    "balance stabiliser (see pedilab list; default: the robot's, robot.yaml stabiliser.kind, else none; "
+                    "none: open loop)");
   drive->add_option("--stabiliser-option", drive_options.stabiliser.assignments,
-                    "KEY=VALUE: one stabiliser option; repeatable");
+                    "KEY=VALUE: one stabiliser option (over robot.yaml's for the same stabiliser); repeatable")
+      ->allow_extra_args(false);
   drive->add_option("--out", drive_options.out, "output folder (replaced atomically)")->required();
   drive->add_option("--mode", drive_options.mode, "playback (planned beforehand) or online (replanned from the measured COM)")
       ->capture_default_str();

@@ -53,7 +53,7 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
   json["planner"] = name;
   json["planner_options"] = options_json(configured.entry->options, configured.options);
   json["mode"] = to_string(mode);
-  json["stabiliser"] = stabiliser.name;
+  json["stabiliser"] = out.stabiliser.entry->name;
   json["stabiliser_options"] = options_json(out.stabiliser.entry->options, out.stabiliser.options);
   json["pedilab_version"] = pedilab_version();
   json["pedilab_commit"] = pedilab_commit();

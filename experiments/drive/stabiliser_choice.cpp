@@ -2,41 +2,24 @@
 
 #include <fmt/format.h>
 
-#include "core/config/option_reader.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/driver/stabiliser_settings_for.hpp"
 
 namespace pedilab {
 
-ConfiguredStabiliser configure_stabiliser(const StabiliserChoice& choice, const MujocoRobot& robot,
-                                          const Registries& registries) {
-  ConfiguredStabiliser out;
-  out.entry = registries.stabilisers.find(choice.name);
-  if (!out.entry) {
-    throw ConfigError(fmt::format("--stabiliser: unknown stabiliser '{}' (known: {})", choice.name,
-                                  fmt::join(registries.stabilisers.names(), ", ")));
-  }
-  OptionValues overrides;
-  for (const std::string& assignment : choice.assignments) {
-    try {
-      apply_option_assignment(assignment, out.entry->options, overrides);
-    } catch (const OptionError& e) {
-      throw ConfigError(fmt::format("--stabiliser-option: {}", e.what()));
-    }
-  }
-  for (const auto& [key, value] : choice.values.entries()) overrides.set(key, value);
-  try {
-    out.options = out.entry->options.resolve(overrides);
-  } catch (const OptionError& e) {
-    throw ConfigError(fmt::format("stabiliser options: {}", e.what()));
-  }
+std::unique_ptr<const Stabiliser> make_stabiliser(const ResolvedStabiliser& resolved, const MujocoRobot& robot) {
   const StabiliserSettings settings = stabiliser_settings_for(robot);  // ConfigError for a robot without ankles
   try {
-    out.stabiliser = out.entry->factory(settings, out.options);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(fmt::format("--stabiliser {}: {}", choice.name, e.what()));
+    return resolved.entry->factory(settings, resolved.options);
+  } catch (const std::invalid_argument& e) {  // a combination of options the stabiliser refuses
+    throw ConfigError(fmt::format("--stabiliser {}: {}", resolved.entry->name, e.what()));
   }
-  return out;
+}
+
+ConfiguredStabiliser configure_stabiliser(const StabiliserChoice& choice, const MujocoRobot& robot,
+                                          const Registries& registries) {
+  const ResolvedStabiliser resolved = resolve_stabiliser(choice, robot.model().settings(), registries);
+  return {resolved.entry, resolved.options, make_stabiliser(resolved, robot)};
 }
 
 }  // namespace pedilab

@@ -4,6 +4,9 @@
 #include <mujoco/mujoco.h>
 
 #include "core/robot/planner_settings.hpp"
+#include "experiments/drive/stabiliser_choice.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "experiments/registry/stabiliser_options.hpp"
 #include "experiments/run/stages/drive_stage.hpp"
 #include "experiments/run/stages/tick_stage.hpp"
 #include "experiments/run/stages/whole_body_stage.hpp"
@@ -20,8 +23,15 @@ LoadedRobot load_robot(const std::filesystem::path& robot_yaml) {
   LoadedRobot robot;
   robot.model = RobotModel::load(robot_yaml);
   robot.settings = robot.model->settings();
+  check_robot_stabiliser(robot.settings, default_registries());
   robot.planner = planner_settings_for(*robot.model);
   return robot;
+}
+
+std::unique_ptr<const Stabiliser> build_stabiliser(const ResolvedStabiliser& resolved,
+                                                   const std::shared_ptr<const RobotModel>& model) {
+  const MujocoRobot robot(model);
+  return make_stabiliser(resolved, robot);
 }
 
 void add_robot_stages(StageRegistry& r) {

@@ -12,6 +12,7 @@
 
 #include "core/config/robot_settings.hpp"
 #include "core/planning/settings.hpp"
+#include "experiments/registry/stabiliser_options.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
 #include "experiments/run/stage.hpp"
 
@@ -36,8 +37,15 @@ struct LoadedRobot {
   std::shared_ptr<const RobotModel> model;  // nullptr without the robot layer
   PlannerSettings planner;
 };
-// Throws ConfigError naming the file and key.
+// Throws ConfigError naming the file and key (also for a `stabiliser:` that names an unknown
+// stabiliser or option: experiments/registry/stabiliser_options.hpp).
 LoadedRobot load_robot(const std::filesystem::path& robot_yaml);
+
+// A resolved stabiliser made for the robot: its StabiliserSettings read off the simulated model
+// (core/driver/stabiliser_settings_for.hpp). Throws ConfigError naming the robot file and key.
+// Without the layer nothing drives the robot, and nothing calls it.
+std::unique_ptr<const Stabiliser> build_stabiliser(const ResolvedStabiliser& resolved,
+                                                   const std::shared_ptr<const RobotModel>& model);
 
 // The whole-body, drive, drive-online and tick stages; without the layer, their names as unavailable.
 void add_robot_stages(StageRegistry& stages);

@@ -10,6 +10,8 @@
 #include "core/config/yaml_reader.hpp"
 #include "experiments/cli/drive_command.hpp"
 #include "experiments/cli/plan_whole_body.hpp"
+#include "experiments/registry/default_registries.hpp"
+#include "experiments/registry/stabiliser_options.hpp"
 #include "experiments/robot/robot_layer.hpp"
 #include "experiments/run/robustness/robustness_run.hpp"
 
@@ -36,6 +38,7 @@ const char* mujoco_version() { return nullptr; }
 LoadedRobot load_robot(const std::filesystem::path& robot_yaml) {
   LoadedRobot robot;
   robot.settings = load_robot_settings(robot_yaml);
+  check_robot_stabiliser(robot.settings, default_registries());
   robot.planner = planner_settings_for(robot.settings);
   return robot;
 }
@@ -56,6 +59,9 @@ WholeBodyPlanStep prepare_whole_body_plan(const ScenarioPlan&, const PlanOptions
 RobustnessTables run_robustness(const ExperimentSpec&, const EvaluationContext&, std::shared_ptr<const RobotModel>,
                                 const std::filesystem::path&, int, const MpiSession&, const std::string&) {
   unreachable("robustness");
+}
+std::unique_ptr<const Stabiliser> build_stabiliser(const ResolvedStabiliser&, const std::shared_ptr<const RobotModel>&) {
+  unreachable("a stabiliser");
 }
 FigureSection make_strips(const std::vector<StripCase>&, const FigureContext&) { unreachable("report.strips"); }
 void check_strips_renderable() { unreachable("report.strips"); }

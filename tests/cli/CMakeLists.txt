@@ -4,6 +4,7 @@ pedilab_test(cli_tests
   exit_status_cli_test.cpp
   robot_layer_cli_test.cpp
   solve_cli_test.cpp
+  stabiliser_cli_test.cpp
   version_cli_test.cpp
 )
 if(PEDILAB_WITH_MUJOCO)  # the URDF robot through plan --whole-body and drive
