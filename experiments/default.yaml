@@ -1,6 +1,6 @@
 # The default comparison (README command (1)): every registered planner on the shipped scenarios, every stage, the paper's figures and a small weight study.
 name: default
-description: every planner, at its defaults and tuned, on the shipped scenarios (played back and replanned online), with the paper's figures and a Latin-hypercube study of the lateral weights
+description: every planner, at its defaults and tuned, on the shipped scenarios (played back and replanned online, open loop and stabilised), with the paper's figures and a Latin-hypercube study of the lateral weights
 planners:
   # Every registered planner at its registered defaults ...
   - bcr
@@ -39,6 +39,9 @@ scenarios:
   - scenarios/side-step.yaml
   - scenarios/walk-long.yaml
 stages: [lipm, whole-body, drive, drive-online]
+# Every drive twice: open loop (joint servos tracking the plan: the paper's experiment) and with the
+# DCM-tracking balance stabiliser between the plan and the whole-body IK.
+stabilisers: [none, dcm-tracking]
 dt: 0.005
 figures:
   fig6: {planner: bcr, scenario: walk-forward}

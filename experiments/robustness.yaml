@@ -1,16 +1,20 @@
 # Which planner keeps the robot up, and by how much: every planner that is not a cross-check drives
 # the simulated UT-mu2 through two shipped motions, played back and replanned online, under the
 # same randomised pushes and model errors (paired trials: trial i is the same disturbance for every
-# planner). 96 trials per planner x scenario x mode bound every fall rate's Wilson 95 % interval to
-# at most +-10 %; the push capacity (largest survived impulse, by bisection) per direction follows.
-# Full run: see the README for its measured time (under 15 minutes on 2 cores).
+# planner and stabiliser). 96 trials per planner x stabiliser x scenario x mode bound every fall
+# rate's Wilson 95 % interval to at most +-10 %; the push capacity (largest survived impulse, by
+# bisection) per direction follows. Full run: see the README for its measured time on 2 cores
+# (twice the trials of the open-loop-only run, which took 11.3 min).
 name: robustness
-description: fall rates under random pushes and model errors, and push capacity, for every planner
+description: fall rates under random pushes and model errors, and push capacity, for every planner, open loop and stabilised
 planners: all
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/side-step.yaml
 stages: [lipm]
+# Every trial open loop and with the DCM-tracking stabiliser (the same disturbances: paired), so
+# paired.csv has McNemar's test of none against dcm-tracking per planner.
+stabilisers: [none, dcm-tracking]
 robustness:
   trials: 96
   seed: 7

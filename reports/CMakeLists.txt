@@ -9,6 +9,7 @@ add_library(pedilab_reports
   report/headline_table.cpp
   report/report_writer.cpp
   report/results_table.cpp
+  report/row_groups.cpp
   report/significant.cpp
   report/summary_figure.cpp
   report/table_column.cpp

@@ -145,6 +145,7 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   } catch (const std::invalid_argument& e) {  // a combination of options a planner refuses
     throw ConfigError(fmt::format("{}: planners: {}", o.experiment.string(), e.what()));
   }
+  if (spec.drives() || spec.robustness) context.add_stabilisers(robot.settings, settings.robot);  // ConfigError: exit 2
   const std::vector<std::string> header = context.header();
   if (spec.study) {
     const auto missing = missing_study_columns(*spec.study, header);
@@ -180,6 +181,10 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   if (!robot.settings.base.empty()) inputs.push_back(file_input("robot base", robot.settings.base));
   inputs.push_back(file_input("model", robot.settings.model));
   for (const auto& plugin : loaded_plugins()) inputs.push_back(file_input("plugin", plugin));
+  // The stabilisers as made: their resolved options and the settings read off the robot.
+  if (!context.stabilisers.empty()) {
+    inputs.push_back({"stabilisers", "stabiliser settings", fingerprint_of(context.describe_stabilisers())});
+  }
   inputs.push_back(program_input());
   if (root) {
     try {

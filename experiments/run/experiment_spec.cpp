@@ -36,6 +36,17 @@ const PlannerVariant* ExperimentSpec::variant_named(const std::string& wanted) c
   return nullptr;
 }
 
+const StabiliserVariant* ExperimentSpec::stabiliser_named(const std::string& wanted) const {
+  for (const StabiliserVariant& v : stabilisers) {
+    if (v.name == wanted) return &v;
+  }
+  return nullptr;
+}
+
+bool is_driving_stage(const std::string& stage) { return stage == "drive" || stage == "drive-online" || stage == "tick"; }
+
+bool ExperimentSpec::drives() const { return std::any_of(stages.begin(), stages.end(), is_driving_stage); }
+
 const Scenario& ExperimentSpec::scenario_named(const std::string& wanted) const {
   for (const Scenario& s : scenarios) {
     if (s.name == wanted) return s;
@@ -142,6 +153,53 @@ std::vector<PlannerVariant> read_planners(const YamlReader& r, const YAML::Node&
     PlannerVariant v = read_variant(r, node[i], index_path("planners", i), registries);
     for (const PlannerVariant& earlier : out) {
       if (earlier.name == v.name) r.fail(node[i], index_path("planners", i), fmt::format("'{}' is named twice", v.name));
+    }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::string known_stabilisers(const Registries& registries) {
+  return fmt::format("{}", fmt::join(registries.stabilisers.names(), ", "));
+}
+
+// A `stabilisers` item: a registered stabiliser's name, or {name, stabiliser, options}.
+StabiliserVariant read_stabiliser_variant(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                                          const Registries& registries) {
+  StabiliserVariant v;
+  if (node.IsScalar()) {
+    v.name = v.stabiliser = r.string(node, path);
+    if (!registries.stabilisers.find(v.stabiliser)) {
+      r.fail(node, path, fmt::format("unknown stabiliser '{}' (known: {})", v.stabiliser, known_stabilisers(registries)));
+    }
+    return v;
+  }
+  r.expect_map(node, path, {"name", "stabiliser", "options"});
+  v.name = r.string(r.required(node, path, "name"), child_path(path, "name"));
+  const YAML::Node stabiliser = r.required(node, path, "stabiliser");
+  v.stabiliser = r.string(stabiliser, child_path(path, "stabiliser"));
+  const auto* entry = registries.stabilisers.find(v.stabiliser);
+  if (!entry) {
+    r.fail(stabiliser, child_path(path, "stabiliser"),
+           fmt::format("unknown stabiliser '{}' (known: {})", v.stabiliser, known_stabilisers(registries)));
+  }
+  if (v.name.empty() || v.name.find_first_of(" ,|.") != std::string::npos) {
+    r.fail(node, child_path(path, "name"), "must be a non-empty name without spaces, commas, '|' or '.'");
+  }
+  if (auto options = r.optional(node, path, "options")) {
+    v.options = read_option_values(r, *options, child_path(path, "options"), entry->options);
+  }
+  return v;
+}
+
+std::vector<StabiliserVariant> read_stabilisers(const YamlReader& r, const YAML::Node& node,
+                                                const Registries& registries) {
+  if (!node.IsSequence() || node.size() == 0) r.fail(node, "stabilisers", "must be a non-empty list of stabilisers and variants");
+  std::vector<StabiliserVariant> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    StabiliserVariant v = read_stabiliser_variant(r, node[i], index_path("stabilisers", i), registries);
+    for (const StabiliserVariant& earlier : out) {
+      if (earlier.name == v.name) r.fail(node[i], index_path("stabilisers", i), fmt::format("'{}' is named twice", v.name));
     }
     out.push_back(std::move(v));
   }
@@ -284,8 +342,8 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     ss << in.rdbuf();
     spec.text = ss.str();
   }
-  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "dt", "robot", "threads", "plugins",
-                          "variations", "figures", "study", "robustness", "report"});
+  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "stabilisers", "dt", "robot", "threads",
+                          "plugins", "variations", "figures", "study", "robustness", "report"});
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
 
@@ -340,6 +398,10 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   if (std::find(spec.stages.begin(), spec.stages.end(), "lipm") == spec.stages.end()) {
     spec.stages.insert(spec.stages.begin(), "lipm");  // every other stage checks the plan
   }
+
+  const auto stabilisers = r.optional(root, "", "stabilisers");
+  spec.stabilisers = stabilisers ? read_stabilisers(r, *stabilisers, registries)
+                                 : std::vector<StabiliserVariant>{{"none", "none", {}}};
 
   if (auto dt = r.optional(root, "", "dt")) spec.dt = r.positive(*dt, "dt");
   if (auto robot = r.optional(root, "", "robot")) {
@@ -408,6 +470,13 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     // The trials drive the robot as the drive stages do.
     RobustnessSpec trials = read_robustness(r, *robustness, spec, registries);
     if (!skipped_with_stage(r, "robustness", "drive", unbuilt_stages, spec)) spec.robustness = std::move(trials);
+  }
+  if (stabilisers && !spec.drives() && !spec.robustness) {
+    // Nothing here drives the robot: the stabilisers have nothing to stabilise.
+    if (!skipped_with_stage(r, "stabilisers", "drive", unbuilt_stages, spec)) {
+      r.fail(*stabilisers, "stabilisers",
+             "no stage drives the robot (drive, drive-online, tick) and there are no robustness trials");
+    }
   }
   return spec;
 }

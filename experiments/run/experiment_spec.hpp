@@ -10,6 +10,10 @@
 //     - {name: nlp-ipopt-m8, planner: nlp-ipopt, options: {support_margin: 0.008}}   # a variant
 //   scenarios: [scenarios/walk-forward.yaml]
 //   stages: [lipm, whole-body, drive]         # lipm always runs first
+//   stabilisers:                              # optional (default: [none]); every drive stage's
+//     - none                                  # points run with each, a factor beside the planners
+//     - dcm-tracking                          # a registered stabiliser (robot.yaml's options for it)
+//     - {name: dcm-soft, stabiliser: dcm-tracking, options: {dcm_gain: 1.5}}   # a variant
 //   dt: 0.005                                 # optional, sampling period of the checks [s]
 //   robot: ../models/ut-mu2/robot.yaml        # optional, the robot settings (default: UT-mu2)
 //   threads: 0                                # optional, 0 = all cores
@@ -60,6 +64,15 @@ struct PlannerVariant {
   OptionValues options;  // overrides of its defaults, each checked at load
 };
 
+// A stabiliser as the experiment's drives run it: a registered stabiliser with option overrides
+// (over the robot's robot.yaml options when it names the same stabiliser), under the name its rows
+// carry in results.csv's `stabiliser` column.
+struct StabiliserVariant {
+  std::string name;
+  std::string stabiliser;  // the registered stabiliser
+  OptionValues options;    // overrides, each checked at load
+};
+
 // One axis of the variation grid: a key and its values. Interval-setting axes (T, beta, ...)
 // apply to every planner's points as overrides of the scenario's defaults; an option axis
 // (`VARIANT.OPTION`) applies to one variant's points only, as option overrides.
@@ -108,6 +121,10 @@ struct ExperimentSpec {
   std::vector<Scenario> scenarios;
   std::vector<std::filesystem::path> scenario_files;
   std::vector<std::string> stages;
+  // The stabilisers every point of a driving stage (drive, drive-online, tick) runs with, each its
+  // own point, and the robustness trials (or those of them robustness.stabilisers names); `none`
+  // alone by default.
+  std::vector<StabiliserVariant> stabilisers;
   double dt = 0.005;
   std::filesystem::path robot;  // empty: the default robot
   int threads = 0;
@@ -129,7 +146,15 @@ struct ExperimentSpec {
   // A variant of `planners`, or else a registered planner with its defaults (figures and studies
   // may name either); nullptr if neither.
   const PlannerVariant* variant_named(const std::string& name) const;
+  // A variant of `stabilisers`; nullptr if none is named so.
+  const StabiliserVariant* stabiliser_named(const std::string& name) const;
+  // Whether a stage drives the robot (drive, drive-online, tick): only then do the points carry a
+  // stabiliser (and are multiplied by the stabilisers).
+  bool drives() const;
 };
+
+// The stages that drive the simulated robot.
+bool is_driving_stage(const std::string& stage);
 
 // Names this build knows but lacks, each with why (as StageRegistry::unavailable() lists them).
 using UnbuiltNames = std::vector<std::pair<std::string, std::string>>;

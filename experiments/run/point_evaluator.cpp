@@ -2,13 +2,50 @@
 
 #include <fmt/format.h>
 
+#include "experiments/registry/stabiliser_options.hpp"
+#include "experiments/robot/robot_layer.hpp"
+
 namespace pedilab {
 
 const std::vector<std::string>& point_columns() {
   static const std::vector<std::string> columns{
-      "point", "planner", "family", "planner_options", "scenario", "variation", "T", "beta", "lift", "com_height",
-      "alpha_x", "alpha_y", "qx1", "qx2", "qx3", "qx4", "qy1", "qy2", "qy3", "qy4"};
+      "point", "planner", "family", "planner_options", "stabiliser", "stabiliser_options", "scenario", "variation",
+      "T", "beta", "lift", "com_height", "alpha_x", "alpha_y", "qx1", "qx2", "qx3", "qx4", "qy1", "qy2", "qy3", "qy4"};
   return columns;
+}
+
+void EvaluationContext::add_stabilisers(const RobotSettings& robot, const std::shared_ptr<const RobotModel>& model) {
+  for (const StabiliserVariant& v : spec->stabilisers) {
+    const ResolvedStabiliser resolved = resolve_stabiliser({v.stabiliser, {}, v.options}, robot, *registries);
+    stabilisers[v.name] = {build_stabiliser(resolved, model), resolved.options,
+                           resolved.entry->options.describe_changes(resolved.options)};
+  }
+}
+
+const Stabiliser* EvaluationContext::stabiliser(const std::string& name) const {
+  if (name.empty()) return nullptr;
+  return stabilisers.at(name).stabiliser.get();  // every variant was made before the run
+}
+
+std::string EvaluationContext::describe_stabilisers() const {
+  std::string out;
+  for (const StabiliserVariant& v : spec->stabilisers) {
+    const auto found = stabilisers.find(v.name);
+    if (found == stabilisers.end()) continue;
+    const StabiliserSettings& s = found->second.stabiliser->settings();
+    out += fmt::format("{} = {}:", v.name, v.stabiliser);
+    for (const auto& [key, value] : found->second.options.entries()) out += fmt::format(" {}={}", key, value);
+    out += fmt::format(" | mass {} gravity {} ground {} period {} com_height {} sole {} x {}", s.mass, s.gravity,
+                       s.ground_height, s.control_period, s.com_height, s.sole.length, s.sole.width);
+    for (std::size_t f = 0; f < 2; ++f) {
+      const Eigen::Vector3d& a = s.ankle_from_sole[f];
+      out += fmt::format(" | ankle {} at ({}, {}, {}) limits {} {} stiffness {} {}", f, a.x(), a.y(), a.z(),
+                         s.ankle_limits[f].roll, s.ankle_limits[f].pitch, s.ankle_stiffness[f].roll,
+                         s.ankle_stiffness[f].pitch);
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 void EvaluationContext::add_planner(const ExperimentPoint& point) {
@@ -61,14 +98,18 @@ std::vector<std::string> PointEvaluator::evaluate(const ExperimentPoint& point) 
   auto& workspace = planner_workspaces_[point.planner_instance()];
   if (!workspace) workspace = state.planner->make_workspace();
   state.planner_workspace = workspace.get();
+  state.stabiliser = context_.stabiliser(point.stabiliser);
   state.scenario = spec.scenarios[static_cast<std::size_t>(point.scenario)].with_defaults(point.variation);
   state.dt = spec.dt;
 
   const IntervalSettings& d = state.scenario.defaults;
   const auto& entry = context_.registries->planners.at(point.registered);
   std::string options = entry.options.describe_changes(entry.options.resolve(point.options));
+  const auto stabiliser = context_.stabilisers.find(point.stabiliser);
+  const std::string stabiliser_options = stabiliser == context_.stabilisers.end() ? "" : stabiliser->second.changes;
   std::vector<Cell> cells{static_cast<double>(point.index), point.planner, std::string(to_string(entry.traits.family)),
-                          options, state.scenario.name, point.label, d.T, d.beta, d.lift, d.com_height, d.alpha.x(), d.alpha.y()};
+                          options, point.stabiliser, stabiliser_options, state.scenario.name, point.label, d.T,
+                          d.beta, d.lift, d.com_height, d.alpha.x(), d.alpha.y()};
   for (const RelaxationWeights& q : d.weights) {
     for (double v : {q.q1, q.q2, q.q3, q.q4}) cells.emplace_back(v);
   }

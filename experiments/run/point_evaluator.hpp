@@ -9,12 +9,15 @@
 #include <vector>
 
 #include "core/planning/planner.hpp"
+#include "core/config/robot_settings.hpp"
 #include "core/planning/registry.hpp"
 #include "experiments/run/experiment_spec.hpp"
 #include "experiments/run/points.hpp"
 #include "experiments/run/stage.hpp"
 
 namespace pedilab {
+
+class RobotModel;
 
 // What every thread shares.
 struct EvaluationContext {
@@ -25,9 +28,25 @@ struct EvaluationContext {
   // point known then; a point with other options (a study's optimiser) gets its own.
   std::map<std::string, std::unique_ptr<const Planner>> planners;
   std::vector<std::unique_ptr<const Stage>> stages;  // in the spec's order, lipm first
+  // The stabiliser variants configured for the experiment's robot, by name (shared by every thread:
+  // a configured stabiliser is immutable); empty when nothing drives the robot.
+  struct MadeStabiliser {
+    std::unique_ptr<const Stabiliser> stabiliser;
+    OptionValues options;  // every option, resolved (robot.yaml's for it, then the variant's)
+    std::string changes;   // from the registered defaults (results.csv's stabiliser_options)
+  };
+  std::map<std::string, MadeStabiliser> stabilisers;
 
   // Makes the planner of `point` if there is none for its instance yet.
   void add_planner(const ExperimentPoint& point);
+  // Resolves every stabiliser variant of the spec against the robot (robot.yaml's options for it,
+  // then the variant's) and makes it for the simulated robot; throws ConfigError naming the key.
+  void add_stabilisers(const RobotSettings& robot, const std::shared_ptr<const RobotModel>& model);
+  // A variant's stabiliser; nullptr for "" (not driven).
+  const Stabiliser* stabiliser(const std::string& name) const;
+  // Every stabiliser variant with its options and the settings it was made with, one text (the
+  // journal's fingerprint of the stabiliser settings).
+  std::string describe_stabilisers() const;
   // The planner of a variant (or registered planner) with its own options, for the figures.
   const Planner& variant_planner(const std::string& name) const;
 

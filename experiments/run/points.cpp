@@ -30,7 +30,20 @@ std::string ExperimentPoint::planner_instance() const {
   return out;
 }
 
+std::string point_key(const ExperimentPoint& p, const std::string& scenario) {
+  if (p.stabiliser.empty()) return fmt::format("{}|{}|{}", p.planner, scenario, p.label);
+  return fmt::format("{}|{}|{}|{}", p.planner, p.stabiliser, scenario, p.label);
+}
+
+std::string first_stabiliser(const ExperimentSpec& spec) { return spec.drives() ? spec.stabilisers.front().name : ""; }
+
 std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
+  std::vector<std::string> stabilisers;
+  if (spec.drives()) {
+    for (const StabiliserVariant& v : spec.stabilisers) stabilisers.push_back(v.name);
+  } else {
+    stabilisers.emplace_back();  // not driven
+  }
   std::vector<ExperimentPoint> points;
   for (const PlannerVariant& variant : spec.planners) {
     // The axes that vary this variant's points, in file order.
@@ -40,31 +53,34 @@ std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
     }
     const std::size_t combinations = std::accumulate(axes.begin(), axes.end(), std::size_t{1},
                                                      [](std::size_t n, const VariationAxis* a) { return n * a->size(); });
-    for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
-      for (std::size_t c = 0; c < combinations; ++c) {
-        ExperimentPoint p;
-        p.index = static_cast<int>(points.size());
-        p.planner = variant.name;
-        p.registered = variant.planner;
-        p.options = variant.options;
-        p.scenario = static_cast<int>(s);
-        // Mixed-radix digits of c, the last axis fastest.
-        std::size_t rest = c;
-        std::string label;
-        for (std::size_t a = axes.size(); a-- > 0;) {
-          const VariationAxis& axis = *axes[a];
-          const std::size_t digit = rest % axis.size();
-          rest /= axis.size();
-          if (axis.variant.empty()) {
-            p.variation = merged(p.variation, axis.values[digit]);
-          } else {
-            for (const auto& [key, value] : axis.options[digit].entries()) p.options.set(key, value);
+    for (const std::string& stabiliser : stabilisers) {
+      for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
+        for (std::size_t c = 0; c < combinations; ++c) {
+          ExperimentPoint p;
+          p.index = static_cast<int>(points.size());
+          p.planner = variant.name;
+          p.registered = variant.planner;
+          p.options = variant.options;
+          p.stabiliser = stabiliser;
+          p.scenario = static_cast<int>(s);
+          // Mixed-radix digits of c, the last axis fastest.
+          std::size_t rest = c;
+          std::string label;
+          for (std::size_t a = axes.size(); a-- > 0;) {
+            const VariationAxis& axis = *axes[a];
+            const std::size_t digit = rest % axis.size();
+            rest /= axis.size();
+            if (axis.variant.empty()) {
+              p.variation = merged(p.variation, axis.values[digit]);
+            } else {
+              for (const auto& [key, value] : axis.options[digit].entries()) p.options.set(key, value);
+            }
+            label = axis.labels[digit] + (label.empty() ? "" : " " + label);
           }
-          label = axis.labels[digit] + (label.empty() ? "" : " " + label);
+          p.label = label.empty() ? "base" : label;
+          p.key = point_key(p, spec.scenarios[s].name);
+          points.push_back(p);
         }
-        p.label = label.empty() ? "base" : label;
-        p.key = fmt::format("{}|{}|{}", variant.name, spec.scenarios[s].name, p.label);
-        points.push_back(p);
       }
     }
   }

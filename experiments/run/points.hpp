@@ -1,7 +1,9 @@
 #pragma once
-// The points of an experiment: planners x scenarios x the cartesian product of the variations,
-// in file order (the last variation varies fastest), then a study's points known before the run
-// (experiments/run/study/study_points.hpp).
+// The points of an experiment: planners x stabilisers x scenarios x the cartesian product of the
+// variations, in file order (the last variation varies fastest), then a study's points known
+// before the run (experiments/run/study/study_points.hpp), driven with the first stabiliser. The
+// stabilisers multiply the points only when a stage drives the robot (ExperimentSpec::drives);
+// otherwise a point has none.
 // A point's key names it stably for the resume journal.
 
 #include <string>
@@ -16,15 +18,23 @@ struct ExperimentPoint {
   std::string planner;           // the variant's name (results.csv's `planner`)
   std::string registered;        // the registered planner it configures
   OptionValues options;          // its option overrides: the variant's, then the variation's
+  std::string stabiliser;        // the stabiliser variant's name (results.csv's `stabiliser`); empty: not driven
   int scenario = 0;              // into ExperimentSpec::scenarios
   IntervalOverrides variation;   // applied to the scenario's defaults
   std::string label;             // "T=0.6 beta=0.5", "study:s12 weights.y=[...]", or "base"
-  std::string key;               // planner|scenario|label
+  std::string key;               // planner|scenario|label, or planner|stabiliser|scenario|label
 
   // Names the configured planner (variant and options), so points that share it share it.
   std::string planner_instance() const;
 };
 
 std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec);
+
+// The journal key of a point (its planner, stabiliser and label set).
+std::string point_key(const ExperimentPoint& point, const std::string& scenario);
+
+// The stabiliser a study's points and the report's drive strips are driven with: the experiment's
+// first when a stage drives the robot, else none ("").
+std::string first_stabiliser(const ExperimentSpec& spec);
 
 }  // namespace pedilab

@@ -31,6 +31,9 @@ struct PointState {
   std::string planner_name;
   const Planner* planner = nullptr;
   PlannerWorkspace* planner_workspace = nullptr;
+  // The balance stabiliser the driving stages run the point with (the context's, shared); nullptr
+  // when no stage drives.
+  const Stabiliser* stabiliser = nullptr;
   Scenario scenario;  // with the point's variation applied
   double dt = 0.005;
   // Filled by the lipm stage:

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "reports/gnuplot.hpp"
+#include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
 
 namespace pedilab {
@@ -28,9 +29,10 @@ constexpr std::size_t kColumns = std::size(kWorst);
 
 std::vector<VariantTicks> variant_ticks(const ResultsTable& results) {
   std::vector<VariantTicks> out;
+  const RowGrouping grouping(results);  // per planner x stabiliser when several drove the rows
   for (std::size_t r = 0; r < results.rows.size(); ++r) {
     if (!results.number(r, "tick.p50_us")) continue;  // the drive diverged
-    const std::string& name = results.text(r, "planner");
+    const std::string name = grouping.label(results, r);
     auto it = std::find_if(out.begin(), out.end(), [&](const VariantTicks& v) { return v.planner == name; });
     if (it == out.end()) {
       out.push_back({name, std::vector<double>(kColumns, 0.0)});
@@ -66,7 +68,8 @@ std::optional<FigureSection> tick_latency_section(const ResultsTable& results, c
   gp += "EOD\n";
   gp += "set logscale y\nset format y '%g'\nset ylabel 'tick time [us] (controller only, the simulator excluded)'\n"
         "set xtics rotate by -40\nset xrange [-0.5:*]\nset key top left\n"
-        "set title 'online control loop: the time of each 1 ms tick, per planner (worst over its points)'\n"
+        "set title 'online control loop: the time of each 1 ms tick, per planner (x stabiliser), worst over its "
+        "points'\n"
         "set arrow from graph 0, first 1000 to graph 1, first 1000 nohead dt 2 lw 2 lc rgb '#d62728'\n"
         "set label '1 ms deadline' at graph 0.99, first 1300 right textcolor rgb '#d62728'\n";
   gp += "plot $ticks using 1:3:xtic(2) with linespoints pt 7 lw 2 title 'p50', \\\n"
@@ -85,14 +88,15 @@ std::optional<FigureSection> tick_latency_section(const ResultsTable& results, c
   s.body.paragraph(
       "Each point's motion driven online on the simulated robot, every 1 ms control tick timed on a monotonic clock "
       "without the simulator's step: the estimate, at an interval boundary the plan of the next interval, the "
-      "warm-started IK step and the joint references. Planning at the boundary, a planner slower than the period "
-      "misses the deadline at every boundary; planning ahead, the next interval is planned in a second thread from "
-      "the predicted state (the plan's end) and the boundary tick only picks it up; a plan not ready there is waited "
-      "for (late, a miss). Planning ahead costs tracking: the state the plan starts from is the prediction, not the "
-      "measurement. Timings depend on this machine and its load (see the environment below).");
-  s.body.table({"planner", "p50 [us]", "p99 [us]", "p99.9 [us]", "max [us]", "misses", "boundary max [us]",
-                "ahead p99.9 [us]", "ahead max [us]", "ahead misses", "ahead late", "prediction error [mm]",
-                "COM error RMS boundary / ahead [mm]", "ZMP error RMS boundary / ahead [mm]"},
+      "stabiliser's correction (closed loop), the warm-started IK step and the joint references. Planning at the "
+      "boundary, a planner slower than the period misses the deadline at every boundary; planning ahead, the next "
+      "interval is planned in a second thread from the predicted state (the plan's end) and the boundary tick only "
+      "picks it up; a plan not ready there is waited for (late, a miss). Planning ahead costs tracking: the state the "
+      "plan starts from is the prediction, not the measurement. Timings depend on this machine and its load (see the "
+      "environment below).");
+  s.body.table({RowGrouping(results).heading(), "p50 [us]", "p99 [us]", "p99.9 [us]", "max [us]", "misses",
+                "boundary max [us]", "ahead p99.9 [us]", "ahead max [us]", "ahead misses", "ahead late",
+                "prediction error [mm]", "COM error RMS boundary / ahead [mm]", "ZMP error RMS boundary / ahead [mm]"},
                rows);
   s.body.image("figures/tick/tick_quantiles.png", "tick time quantiles per planner, log scale, the 1 ms deadline dashed");
   return s;

@@ -21,7 +21,9 @@ std::vector<std::pair<std::string, std::string>> dependency_versions();
 std::string version_text();
 
 // Schema versions of the files a run writes (bumped when their layout changes).
-inline constexpr int kMetricsSchemaVersion = 1;  // metrics.json of plan and drive
-inline constexpr int kResultsSchemaVersion = 1;  // results.csv (+ columns.json)
+// 2: drive's metrics.json names its stabiliser (stabiliser, stabiliser_options) and sim.csv has
+// the stabiliser's signals; results.csv has the columns stabiliser, stabiliser_options.
+inline constexpr int kMetricsSchemaVersion = 2;  // metrics.json of plan and drive
+inline constexpr int kResultsSchemaVersion = 2;  // results.csv (+ columns.json)
 
 }  // namespace pedilab

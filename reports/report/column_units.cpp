@@ -35,6 +35,8 @@ std::string column_meaning(const std::string& c) {
       {"planner", "planner variant (the experiment's name for it)"},
       {"family", "family of the registered planner"},
       {"planner_options", "the variant's option overrides"},
+      {"stabiliser", "balance stabiliser variant the driving stages ran (the experiment's name; empty: not driven)"},
+      {"stabiliser_options", "the stabiliser's options as changed from its registered defaults"},
       {"scenario", "scenario name"},
       {"variation", "label of the variation applied to the scenario"},
       {"T", "interval (step) duration T [s]"},

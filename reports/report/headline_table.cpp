@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/planning/planner_traits.hpp"
+#include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
 
 namespace pedilab {
@@ -28,10 +29,11 @@ double badness(double v, Better better) {
 
 std::vector<std::pair<std::string, std::vector<std::size_t>>> headline_variants(const ResultsTable& results) {
   const std::string cross_check = to_string(PlannerFamily::CrossCheck);
+  const RowGrouping grouping(results);
   std::vector<std::pair<std::string, std::vector<std::size_t>>> out;
   for (std::size_t r = 0; r < results.rows.size(); ++r) {
     if (results.text(r, "family") == cross_check) continue;
-    const std::string& planner = results.text(r, "planner");
+    const std::string planner = grouping.label(results, r);
     auto it = out.begin();
     while (it != out.end() && it->first != planner) ++it;
     if (it == out.end()) {
@@ -49,7 +51,7 @@ HeadlineTable make_headline_table(const ResultsTable& results, const std::vector
     if (results.column(c.column) && present.size() + 1 < kHeadlineColumnsMax) present.push_back(c);
   }
   HeadlineTable t;
-  t.header.push_back("planner");
+  t.header.push_back(RowGrouping(results).heading());
   for (const TableColumn& c : present) t.header.push_back(column_heading(c));
   const auto variants = headline_variants(results);
   std::vector<std::vector<std::optional<double>>> values(variants.size());

@@ -1,6 +1,7 @@
 #pragma once
-// The report's headline table: one row per planner variant (its points aggregated over the
-// scenarios and variations), a few columns, the best value of each column in bold. The
+// The report's headline table: one row per planner variant, or per planner variant x stabiliser
+// when more than one stabiliser drove the rows (reports/report/row_groups.hpp), its points
+// aggregated over the scenarios and variations; a few columns, the best value of each in bold. The
 // cross-check solvers (family "cross-check") are left out: they solve bcr's problem and have their
 // own agreement table.
 
@@ -26,7 +27,7 @@ struct HeadlineTable {
 // bold, unless every row shows the same value.
 HeadlineTable make_headline_table(const ResultsTable& results, const std::vector<TableColumn>& columns);
 
-// The rows of `results` that are not cross-checks, grouped by planner variant.
+// The rows of `results` that are not cross-checks, grouped by planner variant (x stabiliser).
 std::vector<std::pair<std::string, std::vector<std::size_t>>> headline_variants(const ResultsTable& results);
 
 }  // namespace pedilab

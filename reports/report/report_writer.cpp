@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "reports/report/headline_table.hpp"
+#include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
 
 namespace pedilab {
@@ -25,17 +26,19 @@ void add_comparison_tables(Document& doc, const ResultsTable& results, const std
   for (const auto& c : columns) {
     if (results.column(c.column)) present.push_back(c);
   }
-  std::vector<std::string> header{"planner", "points"};
+  const RowGrouping grouping(results);
+  std::vector<std::string> header{grouping.heading(), "points"};
   for (const auto& c : present) {
     header.push_back(column_heading(c));
   }
-  // Group by planner (in order of first appearance), then by planner x scenario.
+  // Group by planner (x stabiliser, when several drove the rows; in order of first appearance),
+  // then by that x scenario.
   std::vector<std::string> planners;
   std::map<std::string, std::vector<std::size_t>> by_planner;
   std::vector<std::pair<std::string, std::string>> pairs;
   std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> by_pair;
   for (std::size_t r = 0; r < results.rows.size(); ++r) {
-    const std::string& p = results.text(r, "planner");
+    const std::string p = grouping.label(results, r);
     const std::string& s = results.text(r, "scenario");
     if (!by_planner.count(p)) planners.push_back(p);
     by_planner[p].push_back(r);
@@ -48,16 +51,18 @@ void add_comparison_tables(Document& doc, const ResultsTable& results, const std
     for (const auto& c : present) row.push_back(summarise(results, by_planner[p], c));
     rows.push_back(row);
   }
-  doc.heading(3, "By planner, over all its points");
+  doc.heading(3, grouping.by_stabiliser ? "By planner and stabiliser, over all their points"
+                                        : "By planner, over all its points");
   doc.table(header, rows);
   rows.clear();
-  header[0] = "planner / scenario";
+  header[0] = grouping.heading() + " / scenario";
   for (const auto& [p, s] : pairs) {
     std::vector<std::string> row{p + " / " + s, std::to_string(by_pair[{p, s}].size())};
     for (const auto& c : present) row.push_back(summarise(results, by_pair[{p, s}], c));
     rows.push_back(row);
   }
-  doc.heading(3, "By planner and scenario, over the variations");
+  doc.heading(3, grouping.by_stabiliser ? "By planner, stabiliser and scenario, over the variations"
+                                        : "By planner and scenario, over the variations");
   doc.table(header, rows);
 }
 
@@ -85,6 +90,19 @@ std::vector<std::string> planner_variant_items(const ResultsTable& results) {
   return items;
 }
 
+std::vector<std::string> stabiliser_variant_items(const ResultsTable& results) {
+  std::vector<std::string> items;
+  for (const std::string& name : stabilisers_of(results)) {
+    for (std::size_t r = 0; r < results.rows.size(); ++r) {
+      if (results.text(r, "stabiliser") != name) continue;
+      const std::string& o = results.text(r, "stabiliser_options");
+      items.push_back(fmt::format("{}: {}", name, o.empty() ? "the registered defaults" : o));
+      break;
+    }
+  }
+  return items;
+}
+
 RenderedReport render_report(const std::filesystem::path& folder, const ReportInput& in) {
   Document doc;
   doc.heading(1, in.title);
@@ -95,9 +113,18 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
   Document::append(doc, in.summary);
   doc.heading(2, "Headline comparison");
   const HeadlineTable headline = make_headline_table(in.results, in.headline);
-  doc.paragraph("One row per planner variant, over all its points (scenarios and variations); the cross-check solvers "
-                "are in their own table below. Three significant digits, 0 below 1e-9; the best value of each column "
-                "in bold (none where all agree).");
+  const std::vector<std::string> stabilisers = stabilisers_of(in.results);
+  const std::string rows =
+      stabilisers.size() > 1
+          ? fmt::format("One row per planner variant and stabiliser ({}), over all its points (scenarios and "
+                        "variations; the plan's and the whole-body check's columns do not depend on the stabiliser)",
+                        fmt::join(stabilisers, ", "))
+      : stabilisers.size() == 1
+          ? fmt::format("One row per planner variant, over all its points (scenarios and variations), driven with the "
+                        "stabiliser {}", stabilisers.front())
+          : std::string("One row per planner variant, over all its points (scenarios and variations)");
+  doc.paragraph(rows + "; the cross-check solvers are in their own table below. Three significant digits, 0 below "
+                       "1e-9; the best value of each column in bold (none where all agree).");
   doc.table(headline.header, headline.rows);
   if (!in.agreement.empty()) {
     doc.heading(2, "Cross-check solvers: agreement with bcr");
@@ -105,6 +132,13 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
   }
   doc.heading(2, "Planner variants");
   doc.list(planner_variant_items(in.results));
+  if (const auto items = stabiliser_variant_items(in.results); !items.empty()) {
+    doc.heading(2, "Stabilisers");
+    doc.paragraph("The balance stabiliser between the plan and the whole-body IK in every driven stage, each with its "
+                  "options as changed from the registered defaults (by robot.yaml's stabiliser.options or the "
+                  "experiment's variant).");
+    doc.list(items);
+  }
   for (const ReportSection& section : in.figures) {
     doc.heading(2, section.title);
     Document::append(doc, section.body);

@@ -47,7 +47,11 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
 // One item per planner variant: its name, family and options (results.csv's planner_options).
 std::vector<std::string> planner_variant_items(const ResultsTable& results);
 
-// Per-planner and per planner x scenario summaries of `columns` (those present in `results`).
+// One item per stabiliser variant that drove the rows: its name and options (stabiliser_options).
+std::vector<std::string> stabiliser_variant_items(const ResultsTable& results);
+
+// Per-planner and per planner x scenario summaries of `columns` (those present in `results`); per
+// planner x stabiliser (x scenario) when several stabilisers drove the rows.
 void add_comparison_tables(Document& doc, const ResultsTable& results,
                            const std::vector<TableColumn>& columns);
 

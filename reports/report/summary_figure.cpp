@@ -9,6 +9,7 @@
 
 #include "core/planning/planner_traits.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
 
 namespace pedilab {
@@ -60,7 +61,10 @@ std::vector<SummaryPoint> summary_points(const ResultsTable& results) {
       it->violation += *v;
       ++it->violations;
     }
-    it->point.fell = it->point.fell || fell(results, r);
+    const std::string& stabiliser = results.text(r, "stabiliser");
+    auto& with = it->point.fell_with;
+    if (fell(results, r) && std::find(with.begin(), with.end(), stabiliser) == with.end()) with.push_back(stabiliser);
+    it->point.fell = !with.empty();
   }
   std::vector<SummaryPoint> out;
   for (Sums& s : sums) {
@@ -95,12 +99,19 @@ Document summary_figure(const std::filesystem::path& report_folder, const Result
   // On a log axis a zero has no place: zeros are drawn on a floor line a decade below the least.
   const double floor = log_y ? std::pow(10.0, std::floor(std::log10(positive_min)) - 1.0) : 0.0;
   const bool any_fell = std::any_of(points.begin(), points.end(), [](const SummaryPoint& p) { return p.fell; });
+  // With several stabilisers, a ring per stabiliser the variant fell with (one column each).
+  const std::vector<std::string> stabilisers = stabilisers_of(results);
+  const bool rings_by_stabiliser = stabilisers.size() > 1;
 
   std::string gp = gnuplot_preamble("summary.png", 1200, 750);
   gp += "$points << EOD\n";
   for (const SummaryPoint& p : points) {
-    gp += fmt::format("{},{},{},{}\n", p.plan_time_us, log_y && p.violation < kShownAsZero ? floor : p.violation,
+    gp += fmt::format("{},{},{},{}", p.plan_time_us, log_y && p.violation < kShownAsZero ? floor : p.violation,
                       p.fell ? 1 : 0, p.violation < kShownAsZero ? 1 : 0);
+    for (const std::string& st : stabilisers) {
+      gp += std::find(p.fell_with.begin(), p.fell_with.end(), st) != p.fell_with.end() ? ",1" : ",0";
+    }
+    gp += "\n";
   }
   gp += "EOD\n";
   gp += "set logscale x\nset format x '%g'\n";
@@ -133,7 +144,15 @@ Document summary_figure(const std::filesystem::path& report_folder, const Result
                                 i, is_cross_check ? open[i % 6] : filled[i % 6], colours[i % 10],
                                 gnuplot_quoted(points[i].planner + (is_cross_check ? " (cross-check)" : ""))));
   }
-  if (any_fell) {
+  if (any_fell && rings_by_stabiliser) {
+    static const char* rings[] = {"red", "#1f3fbf", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"};
+    for (std::size_t k = 0; k < stabilisers.size(); ++k) {
+      plots.push_back(fmt::format("$points using 1:(column({}) > 0 ? column(2) : 1/0) with points pt 6 ps {} lw 3 "
+                                  "lc rgb '{}' title {}",
+                                  5 + k, 4.5 + 1.5 * static_cast<double>(k), rings[k % 6],
+                                  gnuplot_quoted("fell or stopped with " + stabilisers[k])));
+    }
+  } else if (any_fell) {
     plots.push_back("$points using 1:(column(3) > 0 ? column(2) : 1/0) with points pt 6 ps 4.5 lw 3 lc rgb 'red' "
                     "title 'fell or stopped in a driven simulation'");
   }
@@ -142,13 +161,19 @@ Document summary_figure(const std::filesystem::path& report_folder, const Result
 
   std::vector<std::string> fallers;
   for (const SummaryPoint& p : points) {
-    if (p.fell) fallers.push_back(p.planner);
+    if (!p.fell) continue;
+    fallers.push_back(rings_by_stabiliser ? fmt::format("{} with {}", p.planner, fmt::join(p.fell_with, " and "))
+                                          : p.planner);
   }
   const bool has_drive = results.column("drive.fell") || results.column("drive_online.fell");
   const std::string falls =
       !has_drive ? "No drive stage ran, so falls are not known."
       : fallers.empty() ? "No variant fell or stopped early in a driven simulation (drive.unfinished, drive_online.unfinished)."
-                        : fmt::format("Ringed in red: fell or stopped early (IK failure, unsolved plan) in a driven simulation at some point ({}).", fmt::join(fallers, ", "));
+      : rings_by_stabiliser
+          ? fmt::format("Ringed, one ring per stabiliser: fell or stopped early (IK failure, unsolved plan) in a driven "
+                        "simulation at some point with that stabiliser ({}). The plan time and the violation do not "
+                        "depend on the stabiliser, so each variant has one marker.", fmt::join(fallers, "; "))
+          : fmt::format("Ringed in red: fell or stopped early (IK failure, unsolved plan) in a driven simulation at some point ({}).", fmt::join(fallers, ", "));
   doc.image("figures/summary/summary.png",
             fmt::format("Plan time per interval against {} [mm s], each the mean over the variant's points (scenarios "
                         "and variations); lower left is better. Open markers: the cross-check solvers. {}{}",

@@ -1,7 +1,8 @@
 // The experiment loader against stages the build lacks, given here (so every configuration runs
 // it): each such stage is skipped, and so is what is built on it (the whole-body check's figures,
-// report strips of either source, the robustness trials on the driver), each with one line naming
-// what and why; the rest loads as it would, and a bad value in a skipped part is still refused.
+// report strips of either source, the robustness trials and the stabilisers on the driver), each
+// with one line naming what and why; the rest loads as it would, and a bad value in a skipped part
+// is still refused.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -62,6 +63,16 @@ TEST_F(UnbuiltStages, SkipWhatIsBuiltOnThemWithOneLineEach) {
                               f + "report.strips[1]: skipped with the stage 'whole-body': no IK in this build",
                               f + "robustness: skipped with the stage 'drive': no simulator in this build",
                           }));
+}
+
+TEST_F(UnbuiltStages, TheStabilisersGoWithTheDriveStage) {
+  std::ofstream(file_) << "name: u\nplanners: [bcr]\nscenarios: ["
+                       << (test::scenario_folder() / "walk-forward.yaml").string()
+                       << "]\nstages: [lipm, drive]\nstabilisers: [none, dcm-tracking]\n";
+  const ExperimentSpec spec = load_experiment(file_, default_registries(), {"lipm"}, kUnbuilt);
+  EXPECT_FALSE(spec.drives());
+  EXPECT_EQ(spec.skipped.back(),
+            file_.string() + ": stabilisers: skipped with the stage 'drive': no simulator in this build");
 }
 
 TEST_F(UnbuiltStages, ABadValueInASkippedPartIsStillRefused) {

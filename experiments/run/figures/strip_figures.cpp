@@ -1,6 +1,6 @@
 // The report's snapshot strips (cf. the paper's Fig. 8): each chosen case planned, its whole-body
-// check's postures or its simulated drive (playback) rendered every `every` seconds into
-// <out>/figures/strips/<planner>_<scenario>_<source>.png.
+// check's postures or its simulated drive (playback, with the experiment's first stabiliser)
+// rendered every `every` seconds into <out>/figures/strips/<planner>_<scenario>_<source>.png.
 #include <fmt/format.h>
 
 #include "core/driver/simulated_drive.hpp"
@@ -8,6 +8,8 @@
 #include "core/wholebody/whole_body_pipeline.hpp"
 #include "experiments/render/render_request.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
+#include "experiments/run/points.hpp"
+#include "experiments/run/point_evaluator.hpp"
 #include "reports/render/offscreen_context.hpp"
 #include "reports/render/robot_renderer.hpp"
 #include "reports/render/snapshot_strip.hpp"
@@ -19,7 +21,9 @@ namespace {
 PostureSeries case_postures(const StripCase& c, const FigureContext& context, const PlanRun& run) {
   if (c.source == "drive") {
     SimulatedDrive sim(context.robot);
-    return postures_of(*context.robot, sim.drive.playback(run.plans, DriveSettings{}));
+    DriveSettings settings;
+    settings.stabiliser = context.evaluation->stabiliser(first_stabiliser(*context.spec));
+    return postures_of(*context.robot, sim.drive.playback(run.plans, settings));
   }
   std::vector<WholeBodyTarget> targets;
   sample_plan_targets(run.plans, kWholeBodySamplePeriod, targets);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "experiments/output/output_folder.hpp"
 #include "experiments/run/robustness/fall_statistics.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/report/significant.hpp"
 
 namespace pedilab {
 
@@ -26,6 +28,42 @@ std::string case_of(const ResultsTable& t, std::size_t r) {
   return t.text(r, "scenario") + " (" + t.text(r, "mode") + ")";
 }
 
+// A planner with a stabiliser: what the trials compare.
+struct Combination {
+  std::string planner;
+  std::string stabiliser;
+  std::string label;  // in the plots' keys
+};
+
+std::string combination_key(const std::string& planner, const std::string& stabiliser) {
+  return planner + "|" + stabiliser;
+}
+
+// Per planner x stabiliser x case, the least and the mean push capacity over the directions.
+std::vector<std::vector<std::string>> capacity_rows(const ResultsTable& cap, const std::vector<Combination>& combinations,
+                                                    const std::vector<std::string>& case_order) {
+  std::vector<std::vector<std::string>> rows;
+  for (const Combination& k : combinations) {
+    for (const std::string& c : case_order) {
+      double least = std::numeric_limits<double>::infinity(), sum = 0.0;
+      int n = 0;
+      for (std::size_t r = 0; r < cap.rows.size(); ++r) {
+        if (cap.text(r, "planner") != k.planner || cap.text(r, "stabiliser") != k.stabiliser || case_of(cap, r) != c) {
+          continue;
+        }
+        const auto impulse = cap.number(r, "impulse_max");
+        if (!impulse) continue;
+        least = std::min(least, *impulse);
+        sum += *impulse;
+        ++n;
+      }
+      rows.push_back({k.planner, k.stabiliser, c, n ? format_significant(least, 3) : "n/a",
+                      n ? format_significant(sum / n, 3) : "n/a", std::to_string(n)});
+    }
+  }
+  return rows;
+}
+
 }  // namespace
 
 bool trial_failed(const ResultsTable& trials, std::size_t row) { return trials.text(row, "end") != "completed"; }
@@ -34,13 +72,22 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                                 const std::filesystem::path& folder) {
   const ResultsTable& t = tables.trials;
   write_file_atomically(folder / "robustness.csv", t.to_csv());
-  // planner -> case -> outcomes, in the spec's order.
+  // Every planner x stabiliser, in the spec's order; labelled by the planner alone when there is
+  // one stabiliser.
+  std::vector<Combination> combinations;
+  for (const std::string& planner : spec.planners) {
+    for (const std::string& stabiliser : spec.stabilisers) {
+      combinations.push_back({planner, stabiliser,
+                              spec.stabilisers.size() > 1 ? planner + " / " + stabiliser : planner});
+    }
+  }
+  // combination -> case -> outcomes.
   std::map<std::string, std::map<std::string, Outcomes>> by;
   std::vector<std::string> case_order;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string c = case_of(t, r);
     if (std::find(case_order.begin(), case_order.end(), c) == case_order.end()) case_order.push_back(c);
-    Outcomes& o = by[t.text(r, "planner")][c];
+    Outcomes& o = by[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"))][c];
     const auto trial = static_cast<std::size_t>(*t.number(r, "trial"));
     if (o.failed.size() <= trial) o.failed.resize(trial + 1), o.impulse.resize(trial + 1);
     o.failed[trial] = trial_failed(t, r);
@@ -49,41 +96,56 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
     o.fell += t.text(r, "fell") == "1";
     o.other += o.failed[trial] && t.text(r, "fell") != "1";
   }
+  const auto outcomes = [&](const Combination& k, const std::string& c) -> const Outcomes& {
+    return by[combination_key(k.planner, k.stabiliser)][c];
+  };
+  const auto scenario_of = [](const std::string& c) { return c.substr(0, c.find(" (")); };
+  const auto mode_of = [](const std::string& c) { return c.substr(c.find('(') + 1, c.size() - c.find('(') - 2); };
 
-  std::string summary = "planner,scenario,mode,trials,falls,fall_rate,ci_low,ci_high,fell,other_failures\n";
+  std::string summary = "planner,stabiliser,scenario,mode,trials,falls,fall_rate,ci_low,ci_high,fell,other_failures\n";
   std::vector<std::vector<std::string>> table;
-  for (const std::string& planner : spec.planners) {
+  for (const Combination& k : combinations) {
     for (const std::string& c : case_order) {
-      const Outcomes& o = by[planner][c];
+      const Outcomes& o = outcomes(k, c);
       const int n = static_cast<int>(o.failed.size());
       const auto [lo, hi] = wilson_interval(o.falls, n);
-      const std::string scenario = c.substr(0, c.find(" ("));
-      const std::string mode = c.substr(c.find('(') + 1, c.size() - c.find('(') - 2);
-      summary += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", planner, scenario, mode, n, o.falls,
-                             static_cast<double>(o.falls) / n, lo, hi, o.fell, o.other);
-      table.push_back({planner, c, std::to_string(n), std::to_string(o.falls),
+      summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", k.planner, k.stabiliser, scenario_of(c), mode_of(c), n,
+                             o.falls, static_cast<double>(o.falls) / n, lo, hi, o.fell, o.other);
+      table.push_back({k.planner, k.stabiliser, c, std::to_string(n), std::to_string(o.falls),
                        fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100.0 * o.falls / n, 100.0 * lo, 100.0 * hi),
                        std::to_string(o.other)});
     }
   }
   write_file_atomically(folder / "robustness_summary.csv", summary);
 
-  std::string paired = "scenario,mode,planner_a,planner_b,trials,a_only_fell,b_only_fell,mcnemar_p\n";
+  // Pairs on the same trials that differ in one factor: two planners with the same stabiliser, or
+  // one planner with two stabilisers.
+  std::string paired =
+      "scenario,mode,planner_a,stabiliser_a,planner_b,stabiliser_b,trials,a_only_fell,b_only_fell,mcnemar_p\n";
+  std::vector<std::vector<std::string>> stabiliser_pairs;  // the report's table of stabilisers against each other
   for (const std::string& c : case_order) {
-    for (std::size_t i = 0; i < spec.planners.size(); ++i) {
-      for (std::size_t j = i + 1; j < spec.planners.size(); ++j) {
-        const Outcomes& a = by[spec.planners[i]][c];
-        const Outcomes& b = by[spec.planners[j]][c];
+    for (std::size_t i = 0; i < combinations.size(); ++i) {
+      for (std::size_t j = i + 1; j < combinations.size(); ++j) {
+        const Combination& ka = combinations[i];
+        const Combination& kb = combinations[j];
+        const bool same_planner = ka.planner == kb.planner;
+        if (!same_planner && ka.stabiliser != kb.stabiliser) continue;
+        const Outcomes& a = outcomes(ka, c);
+        const Outcomes& b = outcomes(kb, c);
         const std::size_t n = std::min(a.failed.size(), b.failed.size());
         int a_only = 0, b_only = 0;
         for (std::size_t k = 0; k < n; ++k) {
           a_only += a.failed[k] && !b.failed[k];
           b_only += b.failed[k] && !a.failed[k];
         }
-        const std::string scenario = c.substr(0, c.find(" ("));
-        const std::string mode = c.substr(c.find('(') + 1, c.size() - c.find('(') - 2);
-        paired += fmt::format("{},{},{},{},{},{},{},{}\n", scenario, mode, spec.planners[i], spec.planners[j], n,
-                              a_only, b_only, mcnemar_exact_p(a_only, b_only));
+        const double p = mcnemar_exact_p(a_only, b_only);
+        paired += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", scenario_of(c), mode_of(c), ka.planner, ka.stabiliser,
+                              kb.planner, kb.stabiliser, n, a_only, b_only, p);
+        if (same_planner) {
+          stabiliser_pairs.push_back({ka.planner, c, ka.stabiliser + " / " + kb.stabiliser, std::to_string(n),
+                                      fmt::format("{} / {}", a.falls, b.falls), std::to_string(a_only),
+                                      std::to_string(b_only), format_significant(p, 3)});
+        }
       }
     }
   }
@@ -99,9 +161,8 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                     case_order.size());
   for (const std::string& c : case_order) {
     std::string plot = fmt::format("set title '{}'\nplot ", c);
-    for (std::size_t p = 0; p < spec.planners.size(); ++p) {
-      const std::string& planner = spec.planners[p];
-      const Outcomes& o = by[planner][c];
+    for (std::size_t p = 0; p < combinations.size(); ++p) {
+      const Outcomes& o = outcomes(combinations[p], c);
       std::string data = "impulse,rate,low,high\n";
       for (int b = 0; b < kImpulseBins; ++b) {
         const double from = lo_i + (hi_i - lo_i) * b / kImpulseBins, to = lo_i + (hi_i - lo_i) * (b + 1) / kImpulseBins;
@@ -116,7 +177,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
       const std::string file = fmt::format("fall_{}_{}.csv", p, &c - &case_order.front());
       std::ofstream(figures / file) << data;
       plot += fmt::format("{}'{}' using 'impulse':'rate':'low':'high' with yerrorlines lw 1.5 title '{}'",
-                          p ? ", " : "", file, planner);
+                          p ? ", " : "", file, combinations[p].label);
     }
     gp += plot + "\n";
   }
@@ -126,13 +187,13 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   FigureSection s;
   s.title = "Robustness: fall rates over randomised pushes and model errors";
   s.body.paragraph(fmt::format(
-      "{} trials per planner, scenario and mode (seed {}); the same disturbances in trial i for every planner (paired "
-      "trials). One push per trial on the trunk: impulse U[{}, {}] N s over {} s, direction U[{}, {}] deg, at "
+      "{} trials per planner, stabiliser, scenario and mode (seed {}); the same disturbances in trial i for every "
+      "planner and stabiliser (paired trials). One push per trial on the trunk: impulse U[{}, {}] N s over {} s, direction U[{}, {}] deg, at "
       "U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], trunk COM offset up to {} mm, "
       "friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM noise {} mm (online). COM "
       "measured by the {} estimator. A trial counts as a fall when the robot does not end it standing (a fall, or a "
-      "plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test of every pair of "
-      "planners on the same trials.",
+      "plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test on the same trials of "
+      "every pair of planners with the same stabiliser and of every pair of stabilisers under the same planner.",
       spec.trials, spec.seed, spec.push.impulse.first, spec.push.impulse.second, spec.push.duration,
       spec.push.direction_deg.first, spec.push.direction_deg.second, spec.push.time_share.first,
       spec.push.time_share.second, spec.perturb.mass_scale, 1e3 * spec.perturb.trunk_com_offset,
@@ -140,7 +201,16 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                             : std::string("the robot's"),
       spec.perturb.servo_gain_scale, 1e3 * spec.perturb.latency.first, 1e3 * spec.perturb.latency.second,
       1e3 * spec.perturb.com_noise, spec.estimator));
-  s.body.table({"planner", "scenario (mode)", "trials", "falls", "fall rate [95 % interval]", "plan/IK failures"}, table);
+  s.body.table({"planner", "stabiliser", "scenario (mode)", "trials", "falls", "fall rate [95 % interval]",
+                "plan/IK failures"},
+               table);
+  if (!stabiliser_pairs.empty()) {
+    s.body.paragraph("Stabilisers against each other under the same planner, on the same trials: the falls of each, "
+                     "the trials only the first (or only the second) fell in, and the exact two-sided McNemar p-value.");
+    s.body.table({"planner", "scenario (mode)", "stabilisers a / b", "trials", "falls a / b", "only a fell",
+                  "only b fell", "McNemar p"},
+                 stabiliser_pairs);
+  }
   s.body.image("figures/robustness/fall_rate.png", "fall rate against the push impulse");
 
   if (tables.capacity) {
@@ -152,11 +222,14 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                          "unset ytics\nset grid polar 45\nset border 0\n", (case_order.size() + 1) / 2);
     for (const std::string& c : case_order) {
       std::string plot = fmt::format("set title '{}'\nplot ", c);
-      for (std::size_t p = 0; p < spec.planners.size(); ++p) {
+      for (std::size_t p = 0; p < combinations.size(); ++p) {
+        const Combination& k = combinations[p];
         std::string data = "direction,impulse\n";
         std::string first;
         for (std::size_t r = 0; r < cap.rows.size(); ++r) {
-          if (cap.text(r, "planner") != spec.planners[p] || case_of(cap, r) != c) continue;
+          if (cap.text(r, "planner") != k.planner || cap.text(r, "stabiliser") != k.stabiliser || case_of(cap, r) != c) {
+            continue;
+          }
           const auto impulse = cap.number(r, "impulse_max");
           if (!impulse) continue;
           const std::string line = fmt::format("{},{}\n", *cap.number(r, "direction_deg"), *impulse);
@@ -167,7 +240,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
         const std::string file = fmt::format("capacity_{}_{}.csv", p, &c - &case_order.front());
         std::ofstream(figures / file) << data;
         plot += fmt::format("{}'{}' using 'direction':'impulse' with linespoints lw 1.5 title '{}'", p ? ", " : "", file,
-                            spec.planners[p]);
+                            k.label);
       }
       polar += plot + "\n";
     }
@@ -177,6 +250,9 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                                  "robot survives, by bisection to {} N s, in {} directions (capacity.csv).",
                                  spec.push.duration, spec.capacity->time_share, spec.capacity->tolerance,
                                  spec.capacity->directions));
+    s.body.table({"planner", "stabiliser", "scenario (mode)", "capacity min [N s]", "capacity mean [N s]",
+                  "directions measured"},
+                 capacity_rows(cap, combinations, case_order));
     s.body.image("figures/robustness/capacity.png", "push capacity per direction");
   }
   return s;

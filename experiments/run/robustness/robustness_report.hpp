@@ -1,9 +1,11 @@
 #pragma once
-// What the robustness trials show: robustness_summary.csv (per planner x scenario x mode the
-// trials, falls, fall rate and its Wilson 95 % interval), paired.csv (every pair of planners on
-// the same trials: discordant counts and the exact McNemar p-value), capacity.csv, and the report
-// section: the summary table, the fall rate against the push impulse (binned, with intervals)
-// and a polar plot of the push capacity per direction.
+// What the robustness trials show: robustness_summary.csv (per planner x stabiliser x scenario x
+// mode the trials, falls, fall rate and its Wilson 95 % interval), paired.csv (on the same trials,
+// every pair of planners with the same stabiliser and every pair of stabilisers under the same
+// planner: discordant counts and the exact McNemar p-value), capacity.csv, and the report section:
+// the summary table, the stabilisers' pairs, the fall rate against the push impulse (binned, with
+// intervals), the push capacity per planner x stabiliser (least and mean over the directions) and
+// its polar plot per direction.
 
 #include <filesystem>
 

@@ -21,14 +21,18 @@ struct TrialJob {
 std::vector<TrialCase> cases(const RobustnessSpec& r) {
   std::vector<TrialCase> out;
   for (const std::string& planner : r.planners) {
-    for (const std::string& scenario : r.scenarios) {
-      for (const std::string& mode : r.modes) out.push_back({planner, scenario, *parse_drive_mode(mode)});
+    for (const std::string& stabiliser : r.stabilisers) {
+      for (const std::string& scenario : r.scenarios) {
+        for (const std::string& mode : r.modes) out.push_back({planner, stabiliser, scenario, *parse_drive_mode(mode)});
+      }
     }
   }
   return out;
 }
 
-std::string case_key(const TrialCase& c) { return fmt::format("{}|{}|{}", c.planner, c.scenario, to_string(c.mode)); }
+std::string case_key(const TrialCase& c) {
+  return fmt::format("{}|{}|{}|{}", c.planner, c.stabiliser, c.scenario, to_string(c.mode));
+}
 
 // Runs `jobs` through their journal (only those not done yet) and returns every row in job order.
 ResultsTable run_table(const std::vector<std::string>& keys,

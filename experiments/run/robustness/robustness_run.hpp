@@ -1,7 +1,7 @@
 #pragma once
-// Runs an experiment's robustness section: every planner x scenario x mode x trial (and, with
-// `capacity:`, every direction's push-capacity bisection) as journaled jobs on all cores and MPI
-// ranks, resumable like the points. Rank 0 gets the tables in job order.
+// Runs an experiment's robustness section: every planner x stabiliser x scenario x mode x trial
+// (and, with `capacity:`, every direction's push-capacity bisection) as journaled jobs on all
+// cores and MPI ranks, resumable like the points. Rank 0 gets the tables in job order.
 
 #include <filesystem>
 #include <memory>

@@ -37,7 +37,8 @@ double read_within(const YamlReader& r, const YAML::Node& node, const std::strin
 RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, const ExperimentSpec& spec,
                                const Registries& registries) {
   const std::string p = "robustness";
-  r.expect_map(node, p, {"trials", "seed", "modes", "planners", "scenarios", "estimator", "push", "perturb", "capacity"});
+  r.expect_map(node, p,
+               {"trials", "seed", "modes", "planners", "stabilisers", "scenarios", "estimator", "push", "perturb", "capacity"});
   RobustnessSpec s;
   const YAML::Node trials = r.required(node, p, "trials");
   s.trials = r.integer(trials, "robustness.trials");
@@ -67,6 +68,22 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
     for (const PlannerVariant& v : spec.planners) {
       if (registries.planners.at(v.planner).traits.family != PlannerFamily::CrossCheck) s.planners.push_back(v.name);
     }
+  }
+  if (auto stabilisers = r.optional(node, p, "stabilisers")) {
+    s.stabilisers = r.strings(*stabilisers, "robustness.stabilisers");
+    for (std::size_t i = 0; i < s.stabilisers.size(); ++i) {
+      if (!spec.stabiliser_named(s.stabilisers[i])) {
+        std::vector<std::string> names;
+        for (const StabiliserVariant& v : spec.stabilisers) names.push_back(v.name);
+        r.fail((*stabilisers)[i], index_path("robustness.stabilisers", i),
+               fmt::format("'{}' is not one of the experiment's stabilisers ({})", s.stabilisers[i], fmt::join(names, ", ")));
+      }
+      if (std::count(s.stabilisers.begin(), s.stabilisers.end(), s.stabilisers[i]) > 1) {
+        r.fail((*stabilisers)[i], index_path("robustness.stabilisers", i), "given twice");
+      }
+    }
+  } else {
+    for (const StabiliserVariant& v : spec.stabilisers) s.stabilisers.push_back(v.name);
   }
   if (auto scenarios = r.optional(node, p, "scenarios")) {
     s.scenarios = r.strings(*scenarios, "robustness.scenarios");

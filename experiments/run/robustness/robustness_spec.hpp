@@ -1,12 +1,14 @@
 #pragma once
 // The `robustness:` section of an experiment file: randomised trials of driving the robot, the
-// same disturbances for every planner (paired), per planner x scenario x mode.
+// same disturbances for every planner and stabiliser (paired), per planner x stabiliser x scenario
+// x mode.
 //
 //   robustness:
-//     trials: 200                  # per planner x scenario x mode
+//     trials: 200                  # per planner x stabiliser x scenario x mode
 //     seed: 7
 //     modes: [playback, online]
 //     planners: [bcr, mpc]         # optional: the experiment's planners that are not cross-checks
+//     stabilisers: [none, dcm-tracking]   # optional: the experiment's stabilisers
 //     scenarios: [walk-forward]    # optional: the experiment's scenarios
 //     estimator: simulator         # optional: simulator (truth) or kinematic (encoders + IMU)
 //     push:                        # one push per trial, on the trunk
@@ -71,6 +73,7 @@ struct RobustnessSpec {
   unsigned seed = 0;
   std::vector<std::string> modes;      // "playback", "online"
   std::vector<std::string> planners;   // variant names
+  std::vector<std::string> stabilisers;  // the experiment's stabiliser variants' names
   std::vector<std::string> scenarios;  // scenario names
   std::string estimator = "simulator";
   PushDistribution push;

@@ -20,7 +20,7 @@ std::string cell(double v) { return format_cell(Cell(v)); }
 
 const std::vector<std::string>& trial_columns() {
   static const std::vector<std::string> columns{
-      "planner", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration", "mass_scale_min",
+      "planner", "stabiliser", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration", "mass_scale_min",
       "mass_scale_max", "total_mass_scale", "trunk_com_offset_x", "trunk_com_offset_y", "friction", "servo_gain_scale",
       "latency", "com_noise", "estimator", "end", "fell", "fall_time", "fall_cause", "com_error_max", "com_error_rms",
       "zmp_error_rms", "zmp_margin_min", "foot_slip_max", "torque_ratio_max", "trial_us"};
@@ -28,8 +28,8 @@ const std::vector<std::string>& trial_columns() {
 }
 
 const std::vector<std::string>& capacity_columns() {
-  static const std::vector<std::string> columns{"planner", "scenario", "mode", "direction_deg", "impulse_max",
-                                                "survived_max", "drives", "capacity_us"};
+  static const std::vector<std::string> columns{"planner", "stabiliser", "scenario", "mode", "direction_deg",
+                                                "impulse_max", "survived_max", "drives", "capacity_us"};
   return columns;
 }
 
@@ -62,6 +62,7 @@ const PlanRun& TrialRunner::playback_plan(const TrialCase& c) {
 const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push>& pushes, const TrialDraw* draw) {
   DriveSettings settings;
   settings.pushes = pushes;
+  settings.stabiliser = context_.stabiliser(c.stabiliser);
   apply_trial_conditions(draw, context_.spec->robustness->estimator, sim_, settings);
   if (c.mode == DriveMode::Playback) return sim_.drive.playback(playback_plan(c).plans, settings);
   const Scenario& scenario = context_.spec->scenario_named(c.scenario);
@@ -72,7 +73,7 @@ const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push
 std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialDraw& draw) {
   const auto start = std::chrono::steady_clock::now();
   const double push_time = draw.push_time_share * duration(c.scenario);
-  std::vector<std::string> cells{c.planner, c.scenario, to_string(c.mode), std::to_string(draw.trial),
+  std::vector<std::string> cells{c.planner, c.stabiliser, c.scenario, to_string(c.mode), std::to_string(draw.trial),
                                  cell(draw.impulse), cell(draw.direction_deg), cell(push_time), cell(draw.push_duration)};
   double lo = 1e300, hi = 0.0, mass = 0.0, scaled = 0.0;
   for (std::size_t link = 0; link < draw.mass_scales.size(); ++link) {  // MJCF body link + 1
@@ -136,7 +137,7 @@ std::vector<std::string> TrialRunner::run_capacity(const TrialCase& c, double di
       return false;
     }
   };
-  std::vector<std::string> cells{c.planner, c.scenario, to_string(c.mode), cell(direction_deg)};
+  std::vector<std::string> cells{c.planner, c.stabiliser, c.scenario, to_string(c.mode), cell(direction_deg)};
   bool plannable = true;
   try {
     plannable = c.mode == DriveMode::Online || playback_plan(c).unsolved().empty();

@@ -16,9 +16,10 @@
 
 namespace pedilab {
 
-// What one trial runs: a planner variant on a scenario in a mode.
+// What one trial runs: a planner variant with a stabiliser variant on a scenario in a mode.
 struct TrialCase {
-  std::string planner;   // variant name
+  std::string planner;     // variant name
+  std::string stabiliser;  // the experiment's stabiliser variant
   std::string scenario;  // scenario name
   DriveMode mode = DriveMode::Playback;
 };

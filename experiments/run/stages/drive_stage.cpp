@@ -33,13 +33,15 @@ std::unique_ptr<StageWorkspace> DriveStage::make_workspace() const { return std:
 
 void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const {
   SimulatedDrive& sim = static_cast<DriveWorkspace&>(workspace).sim;
+  DriveSettings settings;
+  settings.stabiliser = point.stabiliser;
   const DriveResult* result = nullptr;
   try {
     if (mode_ == DriveMode::Playback) {
-      result = &sim.drive.playback(point.run.plans, DriveSettings{});
+      result = &sim.drive.playback(point.run.plans, settings);
     } else {  // each interval replanned from the measured state by the point's own planner
       result = &sim.drive.online(*point.planner, *point.planner_workspace, point.scenario.initial, point.scenario.steps,
-                                 DriveSettings{});
+                                 settings);
     }
   } catch (const SimulationDiverged& e) {
     cells[0] = std::string("error: ") + e.what();

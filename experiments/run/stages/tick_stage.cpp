@@ -1,5 +1,5 @@
 // The tick stage: the point's motion driven online twice (planning at the boundary, planning
-// ahead) with the drive's own per-tick timing.
+// ahead), with the point's stabiliser, with the drive's own per-tick timing.
 #include "experiments/run/stages/tick_stage.hpp"
 
 #include "core/driver/drive_metrics.hpp"
@@ -36,6 +36,7 @@ void TickStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell
   auto put = [&](Cell c) { cells[i++] = std::move(c); };
   for (const bool ahead : {false, true}) {
     DriveSettings settings;
+    settings.stabiliser = point.stabiliser;
     if (ahead) settings.plan_ahead = PlanAheadSettings{};
     const DriveResult* result = nullptr;
     try {

@@ -1,6 +1,7 @@
 #pragma once
 // The `tick` stage: the control loop's latency, tick by tick, against the 1 ms control period.
-// The point's motion driven online on this thread's simulated robot by the point's planner, once
+// The point's motion driven online on this thread's simulated robot by the point's planner, with
+// the point's stabiliser (its cost is inside every tick: the stabiliser runs in the controller), once
 // planning each interval at its boundary from the measured state and once planning it ahead
 // (PlanAheadSettings' default lead) from the predicted state; every control tick timed without
 // the simulator's step (DriveResult::tick_seconds). Columns (prefix tick.): status (the

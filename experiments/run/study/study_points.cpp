@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "experiments/run/points.hpp"
+
 namespace pedilab {
 
 namespace {
@@ -32,10 +34,11 @@ std::vector<ExperimentPoint> candidate_points(const ExperimentSpec& spec, const 
     p.planner = variant.name;
     p.registered = variant.planner;
     p.options = variant.options;
+    p.stabiliser = first_stabiliser(spec);
     p.scenario = scenario_index(spec, scenario);
     p.label = label;
     apply_candidate(study, candidate, p);
-    p.key = fmt::format("{}|{}|{}", p.planner, scenario, p.label);
+    p.key = point_key(p, scenario);
     out.push_back(std::move(p));
   }
   return out;

@@ -1,0 +1,22 @@
+#include "reports/report/row_groups.hpp"
+
+#include <algorithm>
+
+namespace pedilab {
+
+std::vector<std::string> stabilisers_of(const ResultsTable& results) {
+  std::vector<std::string> out;
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    const std::string& s = results.text(r, "stabiliser");
+    if (!s.empty() && std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  }
+  return out;
+}
+
+std::string RowGrouping::label(const ResultsTable& results, std::size_t row) const {
+  const std::string& planner = results.text(row, "planner");
+  const std::string& stabiliser = results.text(row, "stabiliser");
+  return by_stabiliser && !stabiliser.empty() ? planner + " / " + stabiliser : planner;
+}
+
+}  // namespace pedilab
