@@ -1,14 +1,15 @@
-// Tick/<planner>/walk-long: the online control loop as the robot's computer runs it, for every
-// registered planner: each 1 ms tick the estimate, at an interval boundary the plan of the next
-// interval from the measured state, the warm-started IK step and the joint references, timed per
-// tick (steady_clock) with the simulator's step left out (DriveResult::tick_seconds). The
-// shipped 10.2 s walk is repeated until at least PEDILAB_BENCH_TICKS ticks (default 10^5; .ci/run
-// sets 1: one walk). Counters: the tick time's p50, p99, p99.9 and max [us], the ticks over the
-// 1 ms deadline (misses), the longest boundary tick, the number of ticks, and the drive's COM and
-// ZMP tracking errors (RMS, mm) of the last walk.
-// Tick/<planner>/walk-long/plan-ahead: the same with each next interval planned 50 ms ahead in a
-// second thread from the predicted state (the plan's end); also the boundaries whose plan was not
-// ready (late) and the largest prediction error at a boundary (mm, mm/s).
+// Tick/<planner>/<stabiliser>/walk-long: the online control loop as the robot's computer runs it,
+// for every registered planner with every registered stabiliser (made for the robot as a drive
+// makes it, its default options): each 1 ms tick the estimate, at an interval boundary the plan
+// of the next interval from the measured state, the stabiliser's correction, the warm-started IK
+// step and the joint references, timed per tick (steady_clock) with the simulator's step left out
+// (DriveResult::tick_seconds). The shipped 10.2 s walk is repeated until at least
+// PEDILAB_BENCH_TICKS ticks (default 10^5; .ci/run sets 1: one walk). Counters: the tick time's
+// p50, p99, p99.9 and max [us], the ticks over the 1 ms deadline (misses), the longest boundary
+// tick, the number of ticks, and the drive's COM and ZMP tracking errors (RMS, mm) of the last walk.
+// Tick/<planner>/<stabiliser>/walk-long/plan-ahead: the same with each next interval planned 50 ms
+// ahead in a second thread from the predicted state (the plan's end); also the boundaries whose
+// plan was not ready (late) and the largest prediction error at a boundary (mm, mm/s).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/tick_statistics.hpp"
+#include "experiments/drive/stabiliser_choice.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/shipped_robot.hpp"
 #include "tests/support/scenarios.hpp"
@@ -29,13 +31,17 @@ std::size_t ticks_wanted() {
   return text ? static_cast<std::size_t>(std::max(1L, std::atol(text))) : 100000;
 }
 
-void tick_walk(benchmark::State& state, const std::string& planner_name, bool ahead) {
+void tick_walk(benchmark::State& state, const std::string& planner_name, const std::string& stabiliser_name,
+               bool ahead) {
   const auto model = test::shipped_robot();
   const Scenario s = test::shipped_scenario("walk-long");
   const auto planner = default_registries().planners.create(planner_name, test::robot_planner_settings());
   const auto workspace = planner->make_workspace();
   SimulatedDrive sim(model);
+  const ConfiguredStabiliser stabiliser =
+      configure_stabiliser(StabiliserChoice{.name = stabiliser_name}, sim.robot, default_registries());
   DriveSettings settings;
+  settings.stabiliser = stabiliser.stabiliser.get();
   if (ahead) settings.plan_ahead = PlanAheadSettings{0.05};
   const std::size_t wanted = ticks_wanted();
   std::vector<double> ticks;
@@ -81,11 +87,13 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, bool ah
 
 const bool registered = [] {
   for (const auto& name : default_registries().planners.names()) {
-    for (const bool ahead : {false, true}) {
-      const std::string label = "Tick/" + name + "/walk-long" + (ahead ? "/plan-ahead" : "");
-      benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, ahead)
-          ->Iterations(1)
-          ->Unit(benchmark::kMillisecond);
+    for (const auto& stabiliser : default_registries().stabilisers.names()) {
+      for (const bool ahead : {false, true}) {
+        const std::string label = "Tick/" + name + "/" + stabiliser + "/walk-long" + (ahead ? "/plan-ahead" : "");
+        benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, stabiliser, ahead)
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond);
+      }
     }
   }
   return true;
