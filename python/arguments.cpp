@@ -1,5 +1,5 @@
 // The arguments plan, drive and check_planner share: a scenario as a path or a dict, a planner
-// with its options dict.
+// (and drive's stabiliser) with its options dict.
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
@@ -24,18 +24,37 @@ std::pair<Scenario, std::string> load_scenario_argument(const py::handle& scenar
   return {load_scenario(path), path.string()};
 }
 
+OptionValues option_values_argument(const py::handle& options, const std::string& key) {
+  OptionValues values;
+  if (options.is_none()) return values;
+  if (!py::isinstance<py::dict>(options)) throw ConfigError(fmt::format("{}: must be a dict of option: number", key));
+  for (const auto& [name, value] : options.cast<py::dict>()) {
+    const std::string k = py::str(name).cast<std::string>();
+    if (!(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) || py::hasattr(value, "__float__"))) {
+      throw ConfigError(fmt::format("{}: {}: must be a number, got {}", key, k, py::repr(value).cast<std::string>()));
+    }
+    values.set(k, value.cast<double>());
+  }
+  return values;
+}
+
 PlannerChoice planner_choice(const std::string& name, const py::handle& options) {
   PlannerChoice choice;
   choice.name = name;
-  if (options.is_none()) return choice;
-  if (!py::isinstance<py::dict>(options)) throw ConfigError("options: must be a dict of option: number");
-  for (const auto& [key, value] : options.cast<py::dict>()) {
-    const std::string k = py::str(key).cast<std::string>();
-    if (!(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) || py::hasattr(value, "__float__"))) {
-      throw ConfigError(fmt::format("options: {}: must be a number, got {}", k, py::repr(value).cast<std::string>()));
+  choice.values = option_values_argument(options, "options");
+  return choice;
+}
+
+StabiliserChoice stabiliser_choice(const py::handle& name, const py::handle& options) {
+  StabiliserChoice choice;
+  if (!name.is_none()) {
+    if (!py::isinstance<py::str>(name)) {
+      throw ConfigError(fmt::format("stabiliser: must be a name or None, got {}", py::repr(name).cast<std::string>()));
     }
-    choice.values.set(k, value.cast<double>());
+    choice.name = name.cast<std::string>();
+    if (choice.name.empty()) throw ConfigError("stabiliser: must be a name or None (the robot's), got ''");
   }
+  choice.values = option_values_argument(options, "stabiliser_options");
   return choice;
 }
 

@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 
 #include "experiments/plan/planner_choice.hpp"
+#include "experiments/registry/stabiliser_options.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab::python {
@@ -29,6 +30,12 @@ std::pair<Scenario, std::string> load_scenario_argument(const py::handle& scenar
 
 // The planner `name` with the option values of `options` (a dict of option: number, or None).
 PlannerChoice planner_choice(const std::string& name, const py::handle& options);
+
+// A dict of option: number (or None: no values) as option values; ConfigError naming `key`.
+OptionValues option_values_argument(const py::handle& options, const std::string& key);
+
+// The stabiliser `name` (None: the robot's default) with the option values of `options`.
+StabiliserChoice stabiliser_choice(const py::handle& name, const py::handle& options);
 
 // A path argument that may be None (empty path) or os.PathLike.
 std::filesystem::path path_argument(const py::handle& value);

@@ -1,6 +1,6 @@
 // pedilab.drive: `pedilab drive` without files. The scenario planned and driven on the simulated
-// robot (both modes, the chosen one's samples returned: sim.csv's columns as arrays), intervals.csv
-// as dicts, metrics.json as a dict.
+// robot with a stabiliser (the robot's default unless named; both modes, the chosen one's samples
+// returned: sim.csv's columns as arrays), intervals.csv as dicts, metrics.json as a dict.
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
@@ -44,8 +44,11 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
   const DriveResult& r = *driven.result;
   const std::size_t n = r.samples.size();
   RowArray t(n, 1), com(n, 3), velocity(n, 3), planned_com(n, 3), base(n, 3), orientation(n, 4), zmp(n, 2),
-      planned_zmp(n, 2), fz_left(n, 1), fz_right(n, 1), push(n, 2);
-  std::vector<int> interval, holding;
+      planned_zmp(n, 2), fz_left(n, 1), fz_right(n, 1), push(n, 2), desired_zmp(n, 2), dcm_error(n, 2),
+      com_offset(n, 2), tilt_left(n, 2), tilt_right(n, 2), height_difference(n, 1);
+  std::vector<int> interval, holding, saturated, contact;
+  saturated.reserve(n);
+  contact.reserve(2 * n);
   interval.reserve(n);
   holding.reserve(n);
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -67,6 +70,16 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
     fz_left.add(s.left_force);
     fz_right.add(s.right_force);
     push.add_vector(s.push);
+    const StabiliserSample& st = s.stabiliser;  // zero for an open-loop drive
+    desired_zmp.add_vector(st.desired_zmp);
+    dcm_error.add_vector(st.dcm_error);
+    com_offset.add_vector(st.com_offset);
+    tilt_left.add_vector(st.foot_tilt[0]);
+    tilt_right.add_vector(st.foot_tilt[1]);
+    height_difference.add(st.foot_height_difference);
+    saturated.push_back(st.zmp_saturated ? 1 : 0);
+    contact.push_back(st.contact[0] ? 1 : 0);
+    contact.push_back(st.contact[1] ? 1 : 0);
   }
   out["t"] = t.release();
   out["interval"] = adopt(std::move(interval), {static_cast<py::ssize_t>(n)});
@@ -81,13 +94,22 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
   out["fz_left"] = fz_left.release();
   out["fz_right"] = fz_right.release();
   out["push"] = push.release();
+  // The stabiliser's signals, sim.csv's desired_zmp_x ... contact_right.
+  out["desired_zmp"] = desired_zmp.release();
+  out["dcm_error"] = dcm_error.release();
+  out["com_offset"] = com_offset.release();
+  out["tilt_left"] = tilt_left.release();
+  out["tilt_right"] = tilt_right.release();
+  out["foot_height_difference"] = height_difference.release();
+  out["zmp_saturated"] = adopt(std::move(saturated), {static_cast<py::ssize_t>(n)});
+  out["contact"] = adopt(std::move(contact), {static_cast<py::ssize_t>(n), 2});
   // The applied torques, a view into the drive's own matrix (kept alive by `owner`).
   out["torques"] = view_columns(r.torques.data(), r.torques.rows(), static_cast<Eigen::Index>(n), owner);
 }
 
 py::dict drive(const py::object& scenario, const std::string& planner, const std::string& mode,
                const py::object& pushes, const py::object& robot, const py::object& options,
-               const std::string& estimator) {
+               const std::string& estimator, const py::object& stabiliser, const py::object& stabiliser_options) {
   const std::optional<DriveMode> drive_mode = parse_drive_mode(mode);
   if (!drive_mode) throw ConfigError(fmt::format("mode: must be 'playback' or 'online', got '{}'", mode));
   DriveSettings settings;
@@ -97,13 +119,14 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
   settings.pushes = pushes_argument(pushes);
   auto [loaded, source] = load_scenario_argument(scenario);
   const PlannerChoice choice = planner_choice(planner, options);
+  const StabiliserChoice stabilising = stabiliser_choice(stabiliser, stabiliser_options);
   const std::filesystem::path robot_file = path_argument(robot);
   std::optional<ScenarioPlan> planned;
   std::optional<DrivenScenario> driven;
   {
     py::gil_scoped_release release;  // a Python planner takes it back while it plans
     planned = plan_scenario(std::move(loaded), source, robot_file, choice);
-    driven = drive_scenario(*planned, planner, *drive_mode, settings);
+    driven = drive_scenario(*planned, planner, *drive_mode, settings, stabilising);
   }
   py::dict out;
   py::list joints;
@@ -122,7 +145,8 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
 void bind_drive(py::module_& m) {
   m.def("drive", &drive, py::arg("scenario"), py::arg("planner") = "bcr", py::arg("mode") = "playback",
         py::arg("pushes") = py::tuple(), py::arg("robot") = py::none(), py::arg("options") = py::none(),
-        py::arg("estimator") = "simulator", "`pedilab drive` as arrays (see pedilab.drive)");
+        py::arg("estimator") = "simulator", py::arg("stabiliser") = py::none(),
+        py::arg("stabiliser_options") = py::none(), "`pedilab drive` as arrays (see pedilab.drive)");
 }
 
 }  // namespace pedilab::python

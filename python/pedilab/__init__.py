@@ -5,11 +5,12 @@ runner); these functions are its front ends, like the `pedilab` command's:
 
   solve(problem, solver="bcr")                   one interval: `pedilab solve`'s keys in and out
   plan(scenario, planner="bcr", ...)             `pedilab plan` as numpy arrays
-  drive(scenario, planner="bcr", ...)            `pedilab drive` as numpy arrays
+  drive(scenario, planner="bcr", stabiliser=None, ...)   `pedilab drive` as numpy arrays
   run(experiment, out, threads=0)                `pedilab run`; returns results.csv as a table
   register_planner(name, description, factory)   a planner written in Python (pedilab.Planner)
   check_planner(name, scenarios=None)            the conformance checks on a registered planner
-  planners(), interval_solvers(), planner_info(name), scenario(name), default_robot()
+  planners(), interval_solvers(), stabilisers(), planner_info(name), stabiliser_info(name),
+  scenario(name), default_robot()
 
 Bad input raises ValueError naming the key; a failed run raises RuntimeError. Every long call
 releases the GIL while C++ works.
@@ -19,7 +20,7 @@ import os as _os
 
 from . import _paths
 from . import _pedilab
-from ._pedilab import Interval, interval_solvers, planners, solve
+from ._pedilab import Interval, interval_solvers, planners, solve, stabilisers
 from ._results import ConformanceReport, DriveResult, PlanResult, table as _table
 from .planner import Planner, ZmpCubics, ZmpKnots
 
@@ -59,6 +60,15 @@ def planner_info(name):
     raise ValueError(f"planner: unknown planner '{name}' (known: {', '.join(n for n, _ in planners())})")
 
 
+def stabiliser_info(name):
+    """A registered stabiliser's description, traits (reference, feedback) and options (as
+    `pedilab list --json`)."""
+    for entry in _pedilab.registry()["stabilisers"]:
+        if entry["name"] == name:
+            return entry
+    raise ValueError(f"stabiliser: unknown stabiliser '{name}' (known: {', '.join(n for n, _ in stabilisers())})")
+
+
 def plan(scenario, planner="bcr", dt=0.005, whole_body=False, robot=None, options=None):
     """Plans a scenario (a path, or a dict with the scenario file's structure) as `pedilab plan`
     does and returns a PlanResult: the trajectory sampled every dt as arrays, the intervals, the
@@ -67,17 +77,22 @@ def plan(scenario, planner="bcr", dt=0.005, whole_body=False, robot=None, option
     return PlanResult(_pedilab.plan(scenario, planner, dt, whole_body, robot, options))
 
 
-def drive(scenario, planner="bcr", mode="playback", pushes=(), robot=None, options=None, estimator="simulator"):
+def drive(scenario, planner="bcr", mode="playback", pushes=(), robot=None, options=None, estimator="simulator",
+          stabiliser=None, stabiliser_options=None):
     """Drives a scenario on the simulated robot as `pedilab drive` does (mode "playback" or
     "online"; pushes: (t, fx, fy, duration) each) and returns a DriveResult. A fall is a result
-    (result.fell), not an error."""
-    return DriveResult(_pedilab.drive(scenario, planner, mode, pushes, robot, options, estimator))
+    (result.fell), not an error. stabiliser: the balance stabiliser (see stabilisers()); None: the
+    robot's default (robot.yaml stabiliser.kind, else "none": open loop). stabiliser_options:
+    {key: value}, over robot.yaml's options when it names the same stabiliser."""
+    return DriveResult(_pedilab.drive(scenario, planner, mode, pushes, robot, options, estimator, stabiliser,
+                                      stabiliser_options))
 
 
 def run(experiment, out, threads=0, restart=False):
     """Runs an experiment file as `pedilab run` does (writing its report into out) and returns
-    results.csv: a pandas DataFrame when pandas is installed, else a dict of numpy arrays
-    (numbers float64, text object). threads 0: the file's, or all cores. Python planners run in
+    results.csv (one row per point: planner, stabiliser, scenario, variation, every stage's
+    columns): a pandas DataFrame when pandas is installed, else a dict of numpy arrays (numbers
+    float64, text object). threads 0: the file's, or all cores. Python planners run in
     the runner's threads too, one at a time (they take the GIL in turn)."""
     import sys
 

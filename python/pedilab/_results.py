@@ -29,8 +29,10 @@ class PlanResult(_Result):
 class DriveResult(_Result):
     """pedilab.drive's result: sim.csv's columns (t, interval, holding, com, com_velocity,
     planned_com, base_position, base_orientation (w, x, y, z), zmp (NaN while the floor carries
-    nothing), planned_zmp, fz_left, fz_right, push, torques), joint_names, intervals (the drive's
-    intervals.csv rows) and metrics (metrics.json: fell, end, comparison, ...)."""
+    nothing), planned_zmp, fz_left, fz_right, push, torques; the stabiliser's signals, zero for an
+    open-loop drive: desired_zmp, dcm_error, com_offset, tilt_left and tilt_right (roll, pitch),
+    foot_height_difference, zmp_saturated, contact (left, right)), joint_names, intervals (the
+    drive's intervals.csv rows) and metrics (metrics.json: fell, end, stabiliser, comparison, ...)."""
 
     @property
     def fell(self):

@@ -1,4 +1,5 @@
-"""pedilab.drive against `pedilab drive`: the same simulated samples and metrics; bad input named."""
+"""pedilab.drive against `pedilab drive`: the same simulated samples and metrics, open loop and
+with a stabiliser (its signals too); the stabiliser the robot's unless named; bad input named."""
 
 import numpy as np
 import pytest
@@ -16,8 +17,16 @@ def online(cli, tmp_path_factory):
     return out, pedilab.drive(pedilab.scenario("walk-forward"), mode="online", pushes=[push])
 
 
-def test_the_samples_equal_the_clis(online):
-    out, result = online
+@pytest.fixture(scope="module")
+def closed_loop(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("drive") / "stabilised"
+    cli(["drive", pedilab.scenario("walk-forward"), "--stabiliser", "dcm-tracking", "--stabiliser-option",
+         "dcm_gain=3", "--no-plots", "--out", str(out)])
+    return out, pedilab.drive(pedilab.scenario("walk-forward"), stabiliser="dcm-tracking",
+                              stabiliser_options={"dcm_gain": 3})
+
+
+def assert_samples_equal(out, result):
     sim = read_csv(out / "sim.csv")
     n = len(sim["t"])
     assert result.com.shape == (n, 3) and result.torques.shape == (n, len(result.joint_names))
@@ -37,10 +46,21 @@ def test_the_samples_equal_the_clis(online):
     assert np.array_equal(result.fz_left, sim["fz_left"]) and np.array_equal(result.fz_right, sim["fz_right"])
     for j, name in enumerate(result.joint_names):
         assert np.array_equal(result.torques[:, j], sim["tau_" + name]), name
+    # The stabiliser's signals.
+    for i, axis in enumerate("xy"):
+        assert np.array_equal(result.desired_zmp[:, i], sim["desired_zmp_" + axis])
+        assert np.array_equal(result.dcm_error[:, i], sim["dcm_error_" + axis])
+        assert np.array_equal(result.com_offset[:, i], sim["com_offset_" + axis])
+    for i, angle in enumerate(("roll", "pitch")):
+        assert np.array_equal(result.tilt_left[:, i], sim["tilt_left_" + angle])
+        assert np.array_equal(result.tilt_right[:, i], sim["tilt_right_" + angle])
+    assert np.array_equal(result.foot_height_difference, sim["foot_height_difference"])
+    assert np.array_equal(result.zmp_saturated, sim["zmp_saturated"])
+    assert np.array_equal(result.contact[:, 0], sim["contact_left"])
+    assert np.array_equal(result.contact[:, 1], sim["contact_right"])
 
 
-def test_the_metrics_equal_the_clis(online):
-    out, result = online
+def assert_metrics_equal(out, result):
     metrics = read_json(out / "metrics.json")
     timing = {"timing", "wall_us", "tick", "plan_time_us"}
 
@@ -50,6 +70,34 @@ def test_the_metrics_equal_the_clis(online):
 
     assert strip(result.metrics) == strip(metrics)
     assert len(result.intervals) == len(read_csv(out / "intervals.csv")["k"])
+
+
+@pytest.mark.parametrize("drive", ["online", "closed_loop"])
+def test_the_samples_and_metrics_equal_the_clis(drive, request):
+    out, result = request.getfixturevalue(drive)
+    assert_samples_equal(out, result)
+    assert_metrics_equal(out, result)
+
+
+def test_the_stabiliser_is_the_robots_unless_named(online, closed_loop):
+    # The shipped robot names none: open loop, every signal zero.
+    _, open_loop = online
+    assert open_loop.metrics["stabiliser"] == "none" and open_loop.metrics["stabiliser_options"] == {}
+    assert not open_loop.desired_zmp.any() and not open_loop.contact.any()
+    _, stabilised = closed_loop
+    assert stabilised.metrics["stabiliser"] == "dcm-tracking"
+    assert stabilised.metrics["stabiliser_options"]["dcm_gain"] == 3
+    assert stabilised.contact.any(axis=0).all(), "each sole is loaded at some time"
+
+
+def test_the_stabilisers_are_listed_with_their_traits():
+    names = dict(pedilab.stabilisers())
+    assert {"none", "dcm-tracking", "com-zmp"} <= set(names)
+    assert pedilab.stabiliser_info("dcm-tracking")["traits"]["feedback"] is True
+    assert pedilab.stabiliser_info("none")["traits"]["feedback"] is False
+    assert any(o["key"] == "dcm_gain" for o in pedilab.stabiliser_info("dcm-tracking")["options"])
+    with pytest.raises(ValueError, match="nope"):
+        pedilab.stabiliser_info("nope")
 
 
 def test_the_drive_is_physical(online):
@@ -80,6 +128,12 @@ def test_torques_are_a_view_of_the_drive():
     ({"pushes": [(1.0, 10.0, 0.0, -0.1)]}, r"pushes\[0\]"),
     ({"pushes": ["strong"]}, r"pushes\[0\]"),
     ({"planner": "nope"}, "nope"),
+    ({"stabiliser": "nope"}, "--stabiliser: unknown stabiliser 'nope'"),
+    ({"stabiliser": "dcm-tracking", "stabiliser_options": {"nope": 1}}, "nope"),
+    ({"stabiliser": "dcm-tracking", "stabiliser_options": {"dcm_gain": 0.5}}, "dcm_gain"),
+    ({"stabiliser": "dcm-tracking", "stabiliser_options": {"dcm_gain": "high"}}, "stabiliser_options: dcm_gain"),
+    ({"stabiliser_options": [1]}, "stabiliser_options"),
+    ({"stabiliser": 3}, "stabiliser"),
 ])
 def test_bad_input_raises_value_error_naming_the_key(kwargs, key):
     with pytest.raises(ValueError, match=key):

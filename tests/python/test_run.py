@@ -1,5 +1,6 @@
-"""pedilab.run: the runner's results.csv as a table, equal to `pedilab run`'s; Python planners in
-the runner's worker threads (the GIL taken in turn, no deadlock)."""
+"""pedilab.run: the runner's results.csv as a table, equal to `pedilab run`'s (with the stabiliser
+column of a driven experiment); Python planners in the runner's worker threads (the GIL taken in
+turn, no deadlock)."""
 
 import subprocess
 import sys
@@ -88,6 +89,30 @@ def test_no_deadlock_between_the_runners_threads_and_python_threads(tmp_path):
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert result.stdout.split() == ["12", "1"]
+
+
+def test_the_stabilisers_are_a_factor_of_the_driven_points(cli, tmp_path):
+    exp = tmp_path / "stabilisers.yaml"
+    exp.write_text(textwrap.dedent(f"""\
+        name: python-stabilisers
+        planners: [bcr]
+        scenarios: [{pedilab.scenario("walk-forward")}]
+        stages: [lipm, drive]
+        stabilisers: [none, {{name: dcm-3, stabiliser: dcm-tracking, options: {{dcm_gain: 3}}}}]
+        """))
+    table = pedilab.run(exp, tmp_path / "module", threads=2)
+    assert list(table["stabiliser"]) == ["none", "dcm-3"]
+    assert list(table["stabiliser_options"]) == ["", "dcm_gain=3"]
+    cli(["run", str(exp), "--out", str(tmp_path / "cli"), "--threads", "2"])
+    csv = read_csv(tmp_path / "cli" / "results.csv")
+    for column in csv:
+        if column.endswith("_us"):
+            continue
+        ours = np.asarray(table[column])
+        if ours.dtype == object:
+            assert list(ours) == list(csv[column]), column
+        else:
+            assert np.array_equal(ours, csv[column], equal_nan=True), column
 
 
 def test_bad_experiments_raise_value_error(tmp_path):
