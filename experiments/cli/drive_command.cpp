@@ -74,7 +74,8 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   const DrivenScenario driven = drive_scenario(planned, name, *mode, settings, o.stabiliser);  // SimulationDiverged: exit 1
   const DriveResult& r = *driven.result;
   const DriveMetrics& metrics = driven.metrics;
-  const std::string title = fmt::format("{} / {} ({}, stabiliser {})", scenario.name, name, to_string(*mode), stabiliser);
+  const std::string title =
+      fmt::format("{} / {} ({}, stabiliser {})", scenario.name, name, to_string(*mode), stabiliser);
   {  // I/O and plotting failures escape: exit status 1
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
@@ -88,8 +89,8 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     folder.commit();
   }
   const double simulated = static_cast<double>(r.samples.size()) * r.control_period;
-  out << fmt::format("drove {} with {} ({}, stabiliser {}) into {}: {}", scenario.name, name, to_string(*mode),
-                     stabiliser, o.out.string(), to_string(r.end));
+  out << fmt::format("drove {} with {} ({}) into {}: {}", scenario.name, name, to_string(*mode), o.out.string(),
+                     to_string(r.end));
   if (r.fall) out << fmt::format(" at t = {:.3f} s ({})", r.fall->time, r.fall->detail);
   out << '\n';
   out << fmt::format("  measured vs planned ZMP: max {:.1f} mm, RMS {:.1f} mm; COM: max {:.1f} mm, RMS {:.1f} mm; "
@@ -97,6 +98,8 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
                      1e3 * metrics.zmp_error_max, 1e3 * metrics.zmp_error_rms, 1e3 * metrics.com_error_max,
                      1e3 * metrics.com_error_rms, 1e3 * metrics.foot_slip_max, 100.0 * metrics.torque_ratio_max,
                      metrics.torque_ratio_max_joint);
+  out << fmt::format("  stabiliser {} ({})\n", stabiliser,
+                     driven.stabiliser.entry->traits.feedback ? "feedback" : "open loop");
   out << fmt::format("  {:.2f} s simulated in {:.3f} s of wall time ({:.1f}x real time)\n", simulated, r.timing.total,
                      r.timing.total > 0.0 ? simulated / r.timing.total : 0.0);
   if (!r.failure.empty()) err << "pedilab drive: warning: the run ended early: " << r.failure << '\n';

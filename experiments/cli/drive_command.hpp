@@ -4,9 +4,10 @@
 // [--stabiliser-option KEY=VALUE]...]`: the scenario planned and driven on the simulated robot
 // (MuJoCo, joint servos tracking the whole-body IK's references, corrected every tick by the
 // balance stabiliser: the robot's default, robot.yaml `stabiliser:`, unless --stabiliser names
-// one; `none`, open loop, when neither does; online replanning from the estimator's COM state). Writes into DIR, atomically: sim.csv,
-// intervals.csv, metrics.json (with the playback / online comparison: both modes are driven, with
-// the same pushes) and plots/drive_zmp.png, plots/drive_com.png of the chosen mode.
+// one; `none`, open loop, when neither does; online replanning from the estimator's COM state).
+// Writes into DIR, atomically: sim.csv, intervals.csv, metrics.json (with the playback / online
+// comparison: both modes are driven, with the same pushes and stabiliser) and plots/drive_zmp.png,
+// plots/drive_com.png of the chosen mode.
 //
 // A fall, a posture the IK cannot reach and a plan the planner refuses end the run as a result
 // (metrics.json: "fell", "end"; exit 0). Bad input exits 2, a diverging simulation or an I/O
