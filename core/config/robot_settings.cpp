@@ -64,7 +64,9 @@ class SettingsParser {
       }
     }
     settings_.driver = driver(yaml_.required(root, "", "driver"));
-    if (const auto stabiliser = yaml_.optional(root, "", "stabiliser")) settings_.stabiliser = stabiliser_settings(*stabiliser);
+    if (const auto stabiliser = yaml_.optional(root, "", "stabiliser")) {
+      settings_.stabiliser = stabiliser_settings(*stabiliser);
+    }
     return std::move(settings_);
   }
 

@@ -45,7 +45,8 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
 
   auto* list = app.add_subcommand("list", "list the registered interval solvers, planners and stabilisers");
   pedilab::ListOptions list_options;
-  list->add_flag("--options", list_options.options, "also each planner's and stabiliser's options (key, default, range, meaning)");
+  list->add_flag("--options", list_options.options,
+                 "also each planner's and stabiliser's options (key, default, range, meaning)");
   list->add_flag("--json", list_options.json, "everything as JSON: names, descriptions, traits, options");
 
   auto* plan = app.add_subcommand("plan", "plan a scenario; write trajectory, intervals, metrics, plots");

@@ -9,7 +9,9 @@ namespace pedilab {
 
 namespace {
 
-std::string known(const Registries& registries) { return fmt::format("{}", fmt::join(registries.stabilisers.names(), ", ")); }
+std::string known(const Registries& registries) {
+  return fmt::format("{}", fmt::join(registries.stabilisers.names(), ", "));
+}
 
 // The reason of an OptionError without its leading "key: ".
 std::string reason_of(const OptionError& e) {

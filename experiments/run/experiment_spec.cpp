@@ -194,12 +194,16 @@ StabiliserVariant read_stabiliser_variant(const YamlReader& r, const YAML::Node&
 
 std::vector<StabiliserVariant> read_stabilisers(const YamlReader& r, const YAML::Node& node,
                                                 const Registries& registries) {
-  if (!node.IsSequence() || node.size() == 0) r.fail(node, "stabilisers", "must be a non-empty list of stabilisers and variants");
+  if (!node.IsSequence() || node.size() == 0) {
+    r.fail(node, "stabilisers", "must be a non-empty list of stabilisers and variants");
+  }
   std::vector<StabiliserVariant> out;
   for (std::size_t i = 0; i < node.size(); ++i) {
     StabiliserVariant v = read_stabiliser_variant(r, node[i], index_path("stabilisers", i), registries);
     for (const StabiliserVariant& earlier : out) {
-      if (earlier.name == v.name) r.fail(node[i], index_path("stabilisers", i), fmt::format("'{}' is named twice", v.name));
+      if (earlier.name == v.name) {
+        r.fail(node[i], index_path("stabilisers", i), fmt::format("'{}' is named twice", v.name));
+      }
     }
     out.push_back(std::move(v));
   }

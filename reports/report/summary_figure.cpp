@@ -173,7 +173,8 @@ Document summary_figure(const std::filesystem::path& report_folder, const Result
           ? fmt::format("Ringed, one ring per stabiliser: fell or stopped early (IK failure, unsolved plan) in a driven "
                         "simulation at some point with that stabiliser ({}). The plan time and the violation do not "
                         "depend on the stabiliser, so each variant has one marker.", fmt::join(fallers, "; "))
-          : fmt::format("Ringed in red: fell or stopped early (IK failure, unsolved plan) in a driven simulation at some point ({}).", fmt::join(fallers, ", "));
+          : fmt::format("Ringed in red: fell or stopped early (IK failure, unsolved plan) in a driven simulation at "
+                        "some point ({}).", fmt::join(fallers, ", "));
   doc.image("figures/summary/summary.png",
             fmt::format("Plan time per interval against {} [mm s], each the mean over the variant's points (scenarios "
                         "and variations); lower left is better. Open markers: the cross-check solvers. {}{}",

@@ -188,11 +188,11 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   s.title = "Robustness: fall rates over randomised pushes and model errors";
   s.body.paragraph(fmt::format(
       "{} trials per planner, stabiliser, scenario and mode (seed {}); the same disturbances in trial i for every "
-      "planner and stabiliser (paired trials). One push per trial on the trunk: impulse U[{}, {}] N s over {} s, direction U[{}, {}] deg, at "
-      "U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], trunk COM offset up to {} mm, "
-      "friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM noise {} mm (online). COM "
-      "measured by the {} estimator. A trial counts as a fall when the robot does not end it standing (a fall, or a "
-      "plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test on the same trials of "
+      "planner and stabiliser (paired trials). One push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
+      "direction U[{}, {}] deg, at U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], "
+      "trunk COM offset up to {} mm, friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM "
+      "noise {} mm (online). COM measured by the {} estimator. A trial counts as a fall when the robot does not end "
+      "it standing (a fall, or a plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test on the same trials of "
       "every pair of planners with the same stabiliser and of every pair of stabilisers under the same planner.",
       spec.trials, spec.seed, spec.push.impulse.first, spec.push.impulse.second, spec.push.duration,
       spec.push.direction_deg.first, spec.push.direction_deg.second, spec.push.time_share.first,

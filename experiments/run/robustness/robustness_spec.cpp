@@ -38,7 +38,8 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
                                const Registries& registries) {
   const std::string p = "robustness";
   r.expect_map(node, p,
-               {"trials", "seed", "modes", "planners", "stabilisers", "scenarios", "estimator", "push", "perturb", "capacity"});
+               {"trials", "seed", "modes", "planners", "stabilisers", "scenarios", "estimator", "push", "perturb",
+                "capacity"});
   RobustnessSpec s;
   const YAML::Node trials = r.required(node, p, "trials");
   s.trials = r.integer(trials, "robustness.trials");
@@ -76,7 +77,8 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
         std::vector<std::string> names;
         for (const StabiliserVariant& v : spec.stabilisers) names.push_back(v.name);
         r.fail((*stabilisers)[i], index_path("robustness.stabilisers", i),
-               fmt::format("'{}' is not one of the experiment's stabilisers ({})", s.stabilisers[i], fmt::join(names, ", ")));
+               fmt::format("'{}' is not one of the experiment's stabilisers ({})", s.stabilisers[i],
+                           fmt::join(names, ", ")));
       }
       if (std::count(s.stabilisers.begin(), s.stabilisers.end(), s.stabilisers[i]) > 1) {
         r.fail((*stabilisers)[i], index_path("robustness.stabilisers", i), "given twice");

@@ -20,10 +20,10 @@ std::string cell(double v) { return format_cell(Cell(v)); }
 
 const std::vector<std::string>& trial_columns() {
   static const std::vector<std::string> columns{
-      "planner", "stabiliser", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration", "mass_scale_min",
-      "mass_scale_max", "total_mass_scale", "trunk_com_offset_x", "trunk_com_offset_y", "friction", "servo_gain_scale",
-      "latency", "com_noise", "estimator", "end", "fell", "fall_time", "fall_cause", "com_error_max", "com_error_rms",
-      "zmp_error_rms", "zmp_margin_min", "foot_slip_max", "torque_ratio_max", "trial_us"};
+      "planner", "stabiliser", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration",
+      "mass_scale_min", "mass_scale_max", "total_mass_scale", "trunk_com_offset_x", "trunk_com_offset_y", "friction",
+      "servo_gain_scale", "latency", "com_noise", "estimator", "end", "fell", "fall_time", "fall_cause", "com_error_max",
+      "com_error_rms", "zmp_error_rms", "zmp_margin_min", "foot_slip_max", "torque_ratio_max", "trial_us"};
   return columns;
 }
 

@@ -3,10 +3,11 @@
 // simulated robot (MuJoCo, joint servos tracking the whole-body IK), and `drive-online`, each
 // interval replanned at its boundary from the measured state by the point's planner; with the
 // experiment's robot (StageSettings; the default robot.yaml if none is given), the point's
-// stabiliser (PointState::stabiliser) and otherwise the default drive settings. Columns (prefix drive. and drive_online.): status (the run's end, or
-// "error: ..." if the simulation diverged), fell (1 / 0), fall_time, fall_cause, end_time, the
-// measured-vs-planned ZMP and COM errors, the measured ZMP's margin to the planned support region
-// and its violation (time, integral in mm s), foot slip, peak |tau| / rating, and wall times (_us).
+// stabiliser (PointState::stabiliser) and otherwise the default drive settings. Columns (prefix
+// drive. and drive_online.): status (the run's end, or "error: ..." if the simulation diverged),
+// fell (1 / 0), fall_time, fall_cause, end_time, the measured-vs-planned ZMP and COM errors, the
+// measured ZMP's margin to the planned support region and its violation (time, integral in mm s),
+// foot slip, peak |tau| / rating, and wall times (_us).
 // Deterministic apart from the _us columns; the robot model is shared, each thread's workspace
 // holds its own simulation.
 
