@@ -1,6 +1,7 @@
 // pedilab.drive: `pedilab drive` without files. The scenario planned and driven on the simulated
-// robot (both modes, the chosen one's samples returned: sim.csv's columns as arrays), intervals.csv
-// and footsteps.csv as dicts, metrics.json as a dict.
+// robot with a stabiliser (the robot's default unless named; both modes, the chosen one's samples
+// returned: sim.csv's columns as arrays), intervals.csv and footsteps.csv as dicts, metrics.json
+// as a dict.
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
@@ -45,11 +46,13 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
   const std::size_t n = r.samples.size();
   RowArray t(n, 1), com(n, 3), velocity(n, 3), planned_com(n, 3), base(n, 3), orientation(n, 4), zmp(n, 2),
       planned_zmp(n, 2), fz_left(n, 1), fz_right(n, 1), push(n, 2), zmp_sensed(n, 2), fz_sensed_left(n, 1),
-      fz_sensed_right(n, 1);
-  std::vector<int> interval, holding, contact;
+      fz_sensed_right(n, 1), desired_zmp(n, 2), dcm_error(n, 2), com_offset(n, 2), tilt_left(n, 2), tilt_right(n, 2),
+      height_difference(n, 1);
+  std::vector<int> interval, holding, saturated, contact;
+  saturated.reserve(n);
+  contact.reserve(2 * n);
   interval.reserve(n);
   holding.reserve(n);
-  contact.reserve(2 * n);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const DriveSample& s : r.samples) {
     t.add(s.planned.t);
@@ -78,6 +81,14 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
     fz_sensed_right.add(s.right_sensed_force);
     contact.push_back(s.contact[0] ? 1 : 0);
     contact.push_back(s.contact[1] ? 1 : 0);
+    const StabiliserSample& st = s.stabiliser;  // zero for an open-loop drive
+    desired_zmp.add_vector(st.desired_zmp);
+    dcm_error.add_vector(st.dcm_error);
+    com_offset.add_vector(st.com_offset);
+    tilt_left.add_vector(st.foot_tilt[0]);
+    tilt_right.add_vector(st.foot_tilt[1]);
+    height_difference.add(st.foot_height_difference);
+    saturated.push_back(st.zmp_saturated ? 1 : 0);
   }
   out["t"] = t.release();
   out["interval"] = adopt(std::move(interval), {static_cast<py::ssize_t>(n)});
@@ -95,6 +106,14 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
   out["zmp_sensed"] = zmp_sensed.release();
   out["fz_sensed_left"] = fz_sensed_left.release();
   out["fz_sensed_right"] = fz_sensed_right.release();
+  // The stabiliser's signals, sim.csv's desired_zmp_x ... contact_right.
+  out["desired_zmp"] = desired_zmp.release();
+  out["dcm_error"] = dcm_error.release();
+  out["com_offset"] = com_offset.release();
+  out["tilt_left"] = tilt_left.release();
+  out["tilt_right"] = tilt_right.release();
+  out["foot_height_difference"] = height_difference.release();
+  out["zmp_saturated"] = adopt(std::move(saturated), {static_cast<py::ssize_t>(n)});
   out["contact"] = adopt(std::move(contact), {static_cast<py::ssize_t>(n), 2});
   // The applied torques, a view into the drive's own matrix (kept alive by `owner`).
   out["torques"] = view_columns(r.torques.data(), r.torques.rows(), static_cast<Eigen::Index>(n), owner);
@@ -102,7 +121,7 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
 
 py::dict drive(const py::object& scenario, const std::string& planner, const std::string& mode,
                const py::object& pushes, const py::object& robot, const py::object& options,
-               const std::string& estimator) {
+               const std::string& estimator, const py::object& stabiliser, const py::object& stabiliser_options) {
   const std::optional<DriveMode> drive_mode = parse_drive_mode(mode);
   if (!drive_mode) throw ConfigError(fmt::format("mode: must be 'playback' or 'online', got '{}'", mode));
   DriveSettings settings;
@@ -112,13 +131,14 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
   settings.pushes = pushes_argument(pushes);
   auto [loaded, source] = load_scenario_argument(scenario);
   const PlannerChoice choice = planner_choice(planner, options);
+  const StabiliserChoice stabilising = stabiliser_choice(stabiliser, stabiliser_options);
   const std::filesystem::path robot_file = path_argument(robot);
   std::optional<ScenarioPlan> planned;
   std::optional<DrivenScenario> driven;
   {
     py::gil_scoped_release release;  // a Python planner takes it back while it plans
     planned = plan_scenario(std::move(loaded), source, robot_file, choice);
-    driven = drive_scenario(*planned, planner, *drive_mode, settings);
+    driven = drive_scenario(*planned, planner, *drive_mode, settings, stabilising);
   }
   py::dict out;
   py::list joints;
@@ -139,7 +159,8 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
 void bind_drive(py::module_& m) {
   m.def("drive", &drive, py::arg("scenario"), py::arg("planner") = "bcr", py::arg("mode") = "playback",
         py::arg("pushes") = py::tuple(), py::arg("robot") = py::none(), py::arg("options") = py::none(),
-        py::arg("estimator") = "simulator", "`pedilab drive` as arrays (see pedilab.drive)");
+        py::arg("estimator") = "simulator", py::arg("stabiliser") = py::none(),
+        py::arg("stabiliser_options") = py::none(), "`pedilab drive` as arrays (see pedilab.drive)");
 }
 
 }  // namespace pedilab::python

@@ -9,6 +9,8 @@ target_sources(pedilab_robot PRIVATE
   driver_defaults.cpp
   fall_detector.cpp
   joint_references.cpp
+  stabilised_references.cpp
+  stabiliser_settings_for.cpp
   joint_servo.cpp
   kinematic_com_estimator.cpp
   landing_metrics.cpp

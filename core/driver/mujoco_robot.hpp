@@ -23,6 +23,7 @@
 // sensor latency, noise and bias; the ZMP from the sensed wrenches beside the true one.
 // Floor (a perturbation): the plane tilted, a box step on it (the model's disabled floor-step geom).
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -118,6 +119,7 @@ class MujocoRobot final : public RobotDriver {
   Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment_sum_ = Eigen::Vector3d::Zero();  // about the world origin
   double left_fz_sum_ = 0.0, right_fz_sum_ = 0.0;
+  std::array<Eigen::Vector3d, 2> foot_force_sum_{}, foot_moment_sum_{};  // about the world origin
   Eigen::VectorXd torque_sum_;
   int off_sole_body_ = -1;
   bool self_contact_ = false;

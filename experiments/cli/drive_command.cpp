@@ -14,6 +14,7 @@
 #include "experiments/drive/push_option.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/plan/scenario_plan.hpp"
+#include "experiments/registry/default_registries.hpp"
 #include "experiments/render/open_renderer.hpp"
 #include "reports/drive/drive_plots.hpp"
 #include "reports/render/drive_video.hpp"
@@ -68,12 +69,15 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   const Scenario& scenario = planned.scenario;
   const std::shared_ptr<const RobotModel>& model = planned.robot;
   const std::string& name = o.planner.name;
+  // Checked before the robot is simulated (the robot's default when none is named).
+  const std::string stabiliser = resolve_stabiliser(o.stabiliser, model->settings(), default_registries()).entry->name;
   const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1, nothing written
-  const DrivenScenario driven = drive_scenario(planned, name, *mode, settings);  // SimulationDiverged: exit 1
+  const DrivenScenario driven = drive_scenario(planned, name, *mode, settings, o.stabiliser);  // SimulationDiverged: exit 1
   for (const std::string& note : driven.sim->robot.settings().notes) err << "pedilab drive: note: " << note << '\n';
   const DriveResult& r = *driven.result;
   const DriveMetrics& metrics = driven.metrics;
-  const std::string title = fmt::format("{} / {} ({})", scenario.name, name, to_string(*mode));
+  const std::string title =
+      fmt::format("{} / {} ({}, stabiliser {})", scenario.name, name, to_string(*mode), stabiliser);
   {  // I/O and plotting failures escape: exit status 1
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
@@ -97,6 +101,8 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
                      1e3 * metrics.zmp_error_max, 1e3 * metrics.zmp_error_rms, 1e3 * metrics.com_error_max,
                      1e3 * metrics.com_error_rms, 1e3 * metrics.foot_slip_max, 100.0 * metrics.torque_ratio_max,
                      metrics.torque_ratio_max_joint, metrics.torque_ratio_max_limit);
+  out << fmt::format("  stabiliser {} ({})\n", stabiliser,
+                     driven.stabiliser.entry->traits.feedback ? "feedback" : "open loop");
   out << fmt::format("  {:.2f} s simulated in {:.3f} s of wall time ({:.1f}x real time)\n", simulated, r.timing.total,
                      r.timing.total > 0.0 ? simulated / r.timing.total : 0.0);
   if (!r.failure.empty()) err << "pedilab drive: warning: the run ended early: " << r.failure << '\n';

@@ -35,7 +35,11 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
                                   "planned_com_x", "planned_com_y", "planned_com_z", "base_x", "base_y", "base_z",
                                   "base_qw", "base_qx", "base_qy", "base_qz", "zmp_x", "zmp_y", "planned_zmp_x",
                                   "planned_zmp_y", "fz_left", "fz_right", "push_x", "push_y", "zmp_sensed_x",
-                                  "zmp_sensed_y", "fz_sensed_left", "fz_sensed_right", "contact_left", "contact_right"};
+                                  "zmp_sensed_y", "fz_sensed_left", "fz_sensed_right", "contact_left", "contact_right",
+                                  // the stabiliser's signals (zero for an open-loop drive)
+                                  "desired_zmp_x", "desired_zmp_y", "dcm_error_x", "dcm_error_y", "com_offset_x",
+                                  "com_offset_y", "tilt_left_roll", "tilt_left_pitch", "tilt_right_roll",
+                                  "tilt_right_pitch", "foot_height_difference", "zmp_saturated"};
   for (const RobotJoint& j : model.joints()) header.push_back("tau_" + j.name);
   CsvWriter csv(path, header);
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
@@ -58,6 +62,10 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
       csv << "nan" << "nan";
     }
     csv << s.left_sensed_force << s.right_sensed_force << (s.contact[0] ? 1 : 0) << (s.contact[1] ? 1 : 0);
+    const StabiliserSample& st = s.stabiliser;
+    csv << st.desired_zmp.x() << st.desired_zmp.y() << st.dcm_error.x() << st.dcm_error.y() << st.com_offset.x()
+        << st.com_offset.y() << st.foot_tilt[0].x() << st.foot_tilt[0].y() << st.foot_tilt[1].x() << st.foot_tilt[1].y()
+        << st.foot_height_difference << (st.zmp_saturated ? 1 : 0);
     const auto tau = result.torques.col(static_cast<Eigen::Index>(k));
     for (Eigen::Index j = 0; j < tau.size(); ++j) csv << tau(j);
     csv.end_row();

@@ -21,7 +21,10 @@ std::vector<std::pair<std::string, std::string>> dependency_versions();
 std::string version_text();
 
 // Schema versions of the files a run writes (bumped when their layout changes).
-inline constexpr int kMetricsSchemaVersion = 2;  // metrics.json of plan and drive (2: torque limits per joint)
-inline constexpr int kResultsSchemaVersion = 1;  // results.csv (+ columns.json)
+// Metrics 2: torque limits per joint; drive's metrics.json names its stabiliser (stabiliser,
+// stabiliser_options) and sim.csv has the stabiliser's signals. Results 2: the columns stabiliser,
+// stabiliser_options.
+inline constexpr int kMetricsSchemaVersion = 2;  // metrics.json of plan and drive
+inline constexpr int kResultsSchemaVersion = 2;  // results.csv (+ columns.json)
 
 }  // namespace pedilab

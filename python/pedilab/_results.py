@@ -31,8 +31,10 @@ class DriveResult(_Result):
     planned_com, base_position, base_orientation (w, x, y, z), zmp (NaN while the floor carries
     nothing), planned_zmp, fz_left, fz_right, push, zmp_sensed (from the ankle sensors; NaN while
     they carry nothing), fz_sensed_left, fz_sensed_right, contact (left, right: 1 in contact),
-    torques), joint_names, intervals and footsteps (the drive's intervals.csv and footsteps.csv
-    rows) and metrics (metrics.json: fell, end, landings, sensing, comparison, ...)."""
+    torques; the stabiliser's signals, zero for an open-loop drive: desired_zmp, dcm_error,
+    com_offset, tilt_left and tilt_right (roll, pitch), foot_height_difference, zmp_saturated),
+    joint_names, intervals and footsteps (the drive's intervals.csv and footsteps.csv rows) and
+    metrics (metrics.json: fell, end, landings, sensing, stabiliser, comparison, ...)."""
 
     @property
     def fell(self):
