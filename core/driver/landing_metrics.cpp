@@ -41,7 +41,12 @@ LandingMetrics measure_landings(const DriveResult& r, double weight) {
     if (lift < samples.size()) {
       const std::size_t f = index_of(t.foot);
       t.lift_off_time = samples[lift].contact_since[f];
-      const std::size_t land = first_with(samples, lift, t.foot, true);
+      const double midpoint = 0.5 * (t.lift_off_time + t.planned_time);
+      std::size_t land = first_with(samples, lift, t.foot, true);
+      while (land < samples.size() && samples[land].contact_since[f] < midpoint) {
+        ++m.lift_off_retouches;
+        land = first_with(samples, first_with(samples, land, t.foot, false), t.foot, true);
+      }
       if (land < samples.size()) {
         t.measured_time = samples[land].contact_since[f];
         t.peak_force = t.peak_sensed_force = t.peak_total_force = -INFINITY;

@@ -5,10 +5,14 @@
 //
 // Touchdown of interval k (a step by foot f, planned to land at the interval's end, the seam):
 // f's first lift-off the detector confirms within the interval is its measured lift-off; its first
-// touchdown after that (in this interval or later) its measured touchdown; each at its threshold
-// crossing (DriveSample::contact_since: the end of the control step whose mean force crossed, so
-// within the 1 ms before). Timing error = measured - planned (negative: early). A foot that never leaves contact in its interval, or
-// never lands before the run ends, has no touchdown (counted as missed).
+// touchdown after that (in this interval or later) dated at or after the swing's midpoint (half-way
+// from the measured lift-off to the seam) its measured touchdown; each at its threshold crossing
+// (DriveSample::contact_since: the end of the control step whose mean force crossed, so within the
+// 1 ms before). A touchdown before the midpoint is the sole falling back onto the floor just after
+// it left (the plan has only begun to raise it), not a landing: counted as a lift-off retouch
+// (measured on walk-long with dcm-tracking: 12 ms after the lift-off, 10 of 14 steps). Timing
+// error = measured - planned (negative: early). A foot that never leaves contact in its interval,
+// or never lands before the run ends, has no touchdown (counted as missed).
 // Impact: the largest vertical force within kImpactWindow after the touchdown: on f, the true
 // contact force (what the metrics use) and the sensed one; and the floor's total (both feet, true),
 // the whole robot's deceleration; as multiples of the robot's weight in the summary.
@@ -50,6 +54,7 @@ struct LandingMetrics {
   double peak_sensed_force_max = 0.0;  // sensed
   double peak_total_force_max = 0.0;   // both feet, true
   double peak_total_force_mean = 0.0;
+  int lift_off_retouches = 0;         // touchdowns before the swing's midpoint (not landings)
   int bounces = 0;
   double bounce_time = 0.0;           // total [s]
   double bounce_max = 0.0;            // the longest [s]

@@ -155,6 +155,7 @@ nlohmann::json landings_json(const DriveResult& r, const LandingMetrics& l, doub
           {"impact_total_force_max_bw", l.peak_total_force_max},
           {"impact_total_force_mean_bw", l.peak_total_force_mean},
           {"impact_window_s", kImpactWindow},
+          {"lift_off_retouches", l.lift_off_retouches},
           {"bounces", l.bounces},
           {"bounce_time_s", l.bounce_time},
           {"bounce_max_s", l.bounce_max},

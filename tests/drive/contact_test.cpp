@@ -173,5 +173,34 @@ TEST(Landings, ARecordedStepIsMeasuredFromItsContactStates) {
   EXPECT_EQ(m.bounces, 0);
 }
 
+// A sole that falls back onto the floor just after it left (before the swing's midpoint) has not
+// landed: the landing is the touchdown after it, and the retouch is counted.
+TEST(Landings, ARetouchJustAfterTheLiftOffIsNotTheLanding) {
+  DriveResult r;
+  r.control_period = 0.001;
+  r.intervals.resize(1);
+  r.intervals[0].index = 0;
+  r.intervals[0].T = 0.02;
+  r.intervals[0].foot = StepFoot::Right;
+  for (int k = 1; k <= 25; ++k) {
+    DriveSample& s = r.samples.emplace_back();
+    s.planned.t = 0.001 * k;
+    // down, lifts off at 2.5 ms, retouches at 4.5 ms (before the midpoint 11.25 ms), off again at
+    // 6.5 ms, lands at 18.5 ms
+    const bool down = k < 3 || (k >= 5 && k < 7) || k >= 19;
+    const double since = k < 3 ? -1.0 : k < 5 ? 0.0025 : k < 7 ? 0.0045 : k < 19 ? 0.0065 : 0.0185;
+    s.contact = {true, down};
+    s.contact_since = {-1.0, since};
+    s.left_force = 30.0;
+    s.right_force = down ? 30.0 : 0.0;
+  }
+  const LandingMetrics m = measure_landings(r, 60.0);
+  ASSERT_EQ(m.touchdowns.size(), 1u);
+  EXPECT_DOUBLE_EQ(m.touchdowns[0].lift_off_time, 0.0025);
+  EXPECT_DOUBLE_EQ(m.touchdowns[0].measured_time, 0.0185);
+  EXPECT_EQ(m.lift_off_retouches, 1);
+  EXPECT_EQ(m.landed, 1);
+}
+
 }  // namespace
 }  // namespace pedilab

@@ -87,10 +87,12 @@ def test_the_samples_and_metrics_equal_the_clis(drive, request):
 
 
 def test_the_stabiliser_is_the_robots_unless_named(online, closed_loop):
-    # The shipped robot names none: open loop, every signal zero.
+    # The shipped robot names none: open loop, every stabiliser signal zero (the contact state is the
+    # sensors', recorded either way).
     _, open_loop = online
     assert open_loop.metrics["stabiliser"] == "none" and open_loop.metrics["stabiliser_options"] == {}
-    assert not open_loop.desired_zmp.any() and not open_loop.contact.any()
+    assert not open_loop.desired_zmp.any() and not open_loop.dcm_error.any() and not open_loop.zmp_saturated.any()
+    assert open_loop.contact.any(axis=0).all(), "each sole is loaded at some time"
     _, stabilised = closed_loop
     assert stabilised.metrics["stabiliser"] == "dcm-tracking"
     assert stabilised.metrics["stabiliser_options"]["dcm_gain"] == 3

@@ -1,0 +1,10 @@
+# The same for the life-size humanoid (models/mujoco-humanoid, 20 N m ankles) on its own shipped
+# scenario: README "Stabilisers".
+name: stabilisers-humanoid
+description: every non-cross-check planner driven on the life-size humanoid, open loop and with each stabiliser
+robot: ../models/mujoco-humanoid/robot.yaml
+planners: [bcr, bcr-adaptive, qp-box, nlp-ipopt, nlp-nlopt, nls-ceres, nlp-qp, preview, mpc, dcm]
+scenarios:
+  - scenarios/mujoco-humanoid/walk-forward.yaml
+stages: [drive, drive-online]
+stabilisers: [none, dcm-tracking, com-zmp]
