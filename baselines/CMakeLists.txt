@@ -12,9 +12,14 @@ add_library(pedilab_baselines
   dcm/dcm_planner.cpp
   dcm/dcm_reference.cpp
   mpc/cart_table_prediction.cpp
+  mpc/footstep_schedule.cpp
+  mpc/herdt_options.cpp
+  mpc/herdt_planner.cpp
+  mpc/herdt_qp.cpp
   mpc/horizon_qp.cpp
   mpc/mpc_options.cpp
   mpc/mpc_planner.cpp
+  mpc/receding_horizon.cpp
   mpc/support_schedule.cpp
   preview/footstep_reference.cpp
   preview/preview_gains.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "baselines/common/solve_outcome.hpp"
+#include "baselines/mpc/receding_horizon.hpp"
 
 namespace pedilab {
 
@@ -31,14 +32,6 @@ namespace {
 
 constexpr const char* kSolverName = "Goldfarb-Idnani dual active set";
 
-// Whether the foot lifts at t = 0 by the contract's rule (finish_interval): the ZMP is in the
-// support sole's range on both axes already.
-bool starts_in_support_sole(const IntervalPlan& plan, const Eigen::RowVector2d& zmp, const SoleGeometry& sole) {
-  if (plan.command.foot == StepFoot::Stay) return false;
-  const Eigen::Vector3d& support = plan.start.feet.of(other_foot(plan.command.foot));
-  return sole_range(support.x(), sole, 0).contains(zmp.x()) && sole_range(support.y(), sole, 1).contains(zmp.y());
-}
-
 }  // namespace
 
 int MpcPlanner::periods_in(double T, double period) {
@@ -54,11 +47,8 @@ void MpcPlanner::plan_axes(const PlanRequest& request, MpcWorkspace& ws, Interva
   const int periods = periods_in(out.T, options_.period);
   const double period = out.T / periods;
   ws.qp.set_model(period, w);  // a failure shows in every solve's status
-  Eigen::Matrix<double, 3, 2> X;
-  X.row(0) = request.state.com.position.head<2>().transpose();
-  X.row(1) = request.state.com.velocity.head<2>().transpose();
-  X.row(2) = request.state.com_acceleration.value_or(Eigen::Vector2d::Zero()).transpose();
-  const bool lifts_at_start = starts_in_support_sole(out, X.row(0) - X.row(2) / w2, settings().sole);
+  Eigen::Matrix<double, 3, 2> X = initial_cart_table_state(request);
+  const bool lifts_at_start = starts_in_support_sole(out, (X.row(0) - X.row(2) / w2).transpose(), settings().sole);
   sample_support_schedule(request.state.feet, request.commands, settings().sole, period, periods - 1 + N,
                           options_.double_support_share, lifts_at_start, ws.schedule);
   for (AxisPlan& axis : out.axes) axis.trajectory.reset(w, out.T);
@@ -91,18 +81,7 @@ void MpcPlanner::plan_axes(const PlanRequest& request, MpcWorkspace& ws, Interva
     }
 
     const Eigen::Vector2d jerk = finite ? ws.qp.first_jerk() : Eigen::Vector2d::Zero();
-    const Eigen::Matrix<double, 3, 2> next = ws.qp.prediction().A * X + ws.qp.prediction().B * jerk.transpose();
-    for (int a = 0; a < 2; ++a) {
-      // Cart-table COM within the period: x + v tau + a tau^2/2 + u tau^3/6; its ZMP x - x''/w^2.
-      const double x = X(0, a), v = X(1, a), acc = X(2, a), u = jerk(a);
-      const std::array<double, 4> zmp{x - acc / w2, v - u / w2, 0.5 * acc, u / 6.0};
-      const LipmPiece piece = AxisTrajectory::piece_from_state(w, j * period, x, v, zmp);
-      out.axes[static_cast<std::size_t>(a)].trajectory.add_piece(piece);
-      const AxisSample end = evaluate_piece(piece, w, period);
-      const double gap = std::max(std::abs(end.position - next(0, a)), std::abs(end.velocity - next(1, a)) / w);
-      if (!(gap <= mismatch)) mismatch = gap;  // a NaN sticks
-    }
-    X = next;
+    X = apply_period_jerk(ws.qp.prediction(), w, j, period, X, jerk, out, mismatch);
   }
   for (AxisPlan& axis : out.axes) axis.planned = trajectory_boundary(axis.trajectory);
   // The pieces are the discrete cart-table motion evaluated exactly; a mismatch means breakdown.

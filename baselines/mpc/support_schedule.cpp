@@ -46,26 +46,45 @@ double HalfPlanes::depth(const Eigen::Vector2d& p) const {
   return least;
 }
 
+QueueWalk::QueueWalk(std::span<const StepCommand> commands, double double_support_share,
+                     bool first_in_single_support)
+    : commands_(commands), share_(double_support_share), first_in_single_support_(first_in_single_support) {}
+
+QueuePosition QueueWalk::at(double t) {
+  while (!past_end_ && t > begin_ + commands_[index_].T + kBoundary) {
+    begin_ += commands_[index_].T;
+    if (++index_ == commands_.size()) past_end_ = true;
+  }
+  QueuePosition p{.command = index_, .begin = begin_, .past_end = past_end_};
+  if (past_end_) return p;
+  const StepCommand& c = commands_[index_];
+  const bool same_support_again =
+      index_ == 0 ? first_in_single_support_ : c.foot != StepFoot::Stay && commands_[index_ - 1].foot == c.foot;
+  const double double_support = same_support_again ? 0.0 : share_ * c.T;
+  const double into = t - begin_;
+  p.single_support = c.foot != StepFoot::Stay && into >= double_support - kBoundary;
+  if (c.foot != StepFoot::Stay && !p.single_support) p.progress = std::min(1.0, into / double_support);
+  return p;
+}
+
 void sample_support_schedule(const Feet& start_feet, std::span<const StepCommand> commands, const SoleGeometry& sole,
                              double period, int count, double double_support_share, bool first_in_single_support,
                              std::vector<SupportSample>& out) {
   out.resize(static_cast<std::size_t>(count));
+  QueueWalk walk(commands, double_support_share, first_in_single_support);
   Feet feet = start_feet;  // before commands[index]
   std::size_t index = 0;
-  double begin = 0.0;      // start time of commands[index]
-  bool past_end = false;
   Eigen::Vector2d last_reference = desired_zmp_ends(commands[0], feet).end;
   for (int i = 0; i < count; ++i) {
     SupportSample& s = out[static_cast<std::size_t>(i)];
     s.time = (i + 1) * period;
-    while (!past_end && s.time > begin + commands[index].T + kBoundary) {
+    const QueuePosition q = walk.at(s.time);
+    for (; index < q.command; ++index) {
       last_reference = desired_zmp_ends(commands[index], feet).end;
-      begin += commands[index].T;
       feet = feet_after(commands[index], feet);
-      if (++index == commands.size()) past_end = true;
     }
     const Eigen::Vector2d left = feet.left.head<2>(), right = feet.right.head<2>();
-    if (past_end) {
+    if (q.past_end) {
       s.polygon = HalfPlanes::of(SupportRegion::hull_of_soles(left, right, sole));
       s.zmp_reference = last_reference;
       s.velocity_reference.setZero();
@@ -73,21 +92,20 @@ void sample_support_schedule(const Feet& start_feet, std::span<const StepCommand
     }
     const StepCommand& c = commands[index];
     const DesiredZmpEnds ends = desired_zmp_ends(c, feet);
-    const bool same_support_again = index == 0 ? first_in_single_support
-                                               : c.foot != StepFoot::Stay && commands[index - 1].foot == c.foot;
-    const double double_support = same_support_again ? 0.0 : double_support_share * c.T;
-    const double into = s.time - begin;
-    if (c.foot != StepFoot::Stay && into >= double_support - kBoundary) {
+    if (q.single_support) {
       s.polygon = HalfPlanes::of(SupportRegion::sole(feet.of(other_foot(c.foot)).head<2>(), sole));
       s.zmp_reference = ends.end;
     } else {
       s.polygon = HalfPlanes::of(SupportRegion::hull_of_soles(left, right, sole));
-      const double u = c.foot == StepFoot::Stay ? 1.0 : std::min(1.0, into / double_support);
-      s.zmp_reference = ends.start + u * (ends.end - ends.start);
+      s.zmp_reference = ends.start + q.progress * (ends.end - ends.start);
     }
-    s.velocity_reference.setZero();
-    if (c.foot != StepFoot::Stay) s.velocity_reference = (midpoint(feet_after(c, feet)) - midpoint(feet)) / c.T;
+    s.velocity_reference = queue_velocity(c, feet);
   }
+}
+
+Eigen::Vector2d queue_velocity(const StepCommand& c, const Feet& feet) {
+  if (c.foot == StepFoot::Stay) return Eigen::Vector2d::Zero();
+  return (midpoint(feet_after(c, feet)) - midpoint(feet)) / c.T;
 }
 
 }  // namespace pedilab

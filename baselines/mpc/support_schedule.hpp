@@ -44,12 +44,46 @@ struct HalfPlanes {
   double depth(const Eigen::Vector2d& p) const;
 };
 
+// Where instants fall in the footstep queue, walked forward in time by the rule above (commands[0]
+// from t = 0, an instant on a boundary in the phase it ends, double support for `share` of an L/R
+// command unless no weight has to move): the one walk of the queue both mpc planners sample their
+// horizons by.
+struct QueuePosition {
+  std::size_t command = 0;  // index into the commands; their count beyond the queue
+  double begin = 0.0;       // start time of that command (of the end of the queue beyond it)
+  bool past_end = false;
+  bool single_support = false;  // an L/R command after its double support (if it has one)
+  // Double support of an L/R command: the share of it elapsed, the ZMP reference's progress from
+  // the kicking to the support sole; 1 otherwise.
+  double progress = 1.0;
+};
+
+class QueueWalk {
+ public:
+  // `commands` not empty, double_support_share in [0, 1]; first_in_single_support as above.
+  QueueWalk(std::span<const StepCommand> commands, double double_support_share, bool first_in_single_support);
+  // The position of instant t (since the start of commands[0]); t must not decrease between calls.
+  QueuePosition at(double t);
+
+ private:
+  std::span<const StepCommand> commands_;
+  double share_;
+  bool first_in_single_support_;
+  std::size_t index_ = 0;
+  double begin_ = 0.0;
+  bool past_end_ = false;
+};
+
 struct SupportSample {
   double time = 0.0;  // since the start of commands[0] [s]
   HalfPlanes polygon;
   Eigen::Vector2d zmp_reference = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity_reference = Eigen::Vector2d::Zero();
 };
+
+// The velocity reference the queue implies within command c, from the feet before it: the mean
+// velocity of the feet's midpoint over c; 0 for an S command.
+Eigen::Vector2d queue_velocity(const StepCommand& c, const Feet& feet_before);
 
 // Fills out[i] for the sample at t = (i + 1) period, i < count (commands not empty, period > 0,
 // double_support_share in [0, 1]). `out` keeps its capacity: a call with no larger count allocates

@@ -91,7 +91,7 @@ void finish_interval(const PlannerSettings& settings, IntervalPlan& out) {
   out.diagnostics.zmp_entered_support = entered;
   out.swing = {};
   if (stepping) {
-    out.swing = {true, c.foot, out.start.feet.of(c.foot), c.target, lift_off, out.T, c.lift};
+    out.swing = {true, c.foot, out.start.feet.of(c.foot), out.feet_end.of(c.foot), lift_off, out.T, c.lift};
   }
 }
 

@@ -10,11 +10,15 @@
 // COM/ZMP trajectories.
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
+#include <Eigen/Core>
+
+#include "core/geometry/support_region.hpp"
 #include "core/planning/foreign_workspace.hpp"
 #include "core/planning/interval_plan.hpp"
 #include "core/planning/settings.hpp"
@@ -38,9 +42,19 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A commanded horizontal COM velocity over time, for planners that track one (mpc-herdt): the
+// input a walk given by velocity commands feeds in. Time t from the start of the planned interval.
+class VelocityReference {
+ public:
+  virtual ~VelocityReference() = default;
+  virtual Eigen::Vector2d at(double t) const = 0;  // [m/s], world x and y
+};
+
 struct PlanRequest {
   PlannerState state;                     // reached or measured COM state and the feet, t = 0
   std::span<const StepCommand> commands;  // front(): the interval to plan; the rest: look-ahead
+  // None: a planner that tracks a velocity takes the one the step commands imply (its header says how).
+  const VelocityReference* velocity = nullptr;
 };
 
 class Planner;
@@ -78,12 +92,23 @@ class Planner {
   // constraint (the conformance suite then checks that it does).
   virtual bool constrains_zmp_to_support() const { return false; }
 
+  // Planners that choose the landing of an L/R step themselves (PlannerTraits::chooses_footsteps)
+  // set out.feet_end.of(foot) in plan_horizontal, within this region: where `kicking` may land
+  // with the other foot at `support` (world frame). The others land on the command's target (the
+  // default, std::nullopt).
+  virtual std::optional<SupportRegion> landing_region(StepFoot kicking, const Eigen::Vector2d& support) const {
+    (void)kicking;
+    (void)support;
+    return std::nullopt;
+  }
+
  protected:
   virtual std::unique_ptr<PlannerWorkspace> new_workspace() const = 0;
 
   // Fill out.axes[a].trajectory and out.axes[a].planned (and out.diagnostics) for both axes. On
   // entry out.axes[a].problem holds the interval problem of eq. (23)-(26), out.start and
-  // out.command are set.
+  // out.command are set, and out.feet_end holds the command's landing, which a planner that
+  // chooses footsteps replaces by its own (the swing then goes there).
   virtual void plan_horizontal(const PlanRequest& request, PlannerWorkspace& workspace,
                                IntervalPlan& out) const = 0;
 

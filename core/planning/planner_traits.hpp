@@ -15,7 +15,7 @@ enum class PlannerFamily {
   ConstrainedQp,  // the paper's problem with hard support-region inequalities
   SplineNlp,      // spline-ZMP optimisation (Ipopt, NLopt, Ceres, dense QP)
   Preview,        // Kajita's ZMP preview control
-  Mpc,            // linear MPC of the LIPM (Wieber 2006, Herdt et al. 2010)
+  Mpc,            // linear MPC of the LIPM (Wieber 2006; Herdt et al. 2010, footsteps in the QP)
   Dcm,            // divergent component of motion (Englsberger et al. 2015)
   Adaptive,       // the paper's solver with weights chosen per interval
   External,       // registered by a plugin or from Python
@@ -39,6 +39,9 @@ struct PlannerTraits {
   std::optional<ZmpConstraintTrait> zmp_constraint;
   // Cross-checks: the largest difference from bcr's boundary values (m and m/s) it must keep.
   std::optional<double> agreement_with_bcr;
+  // The planner chooses where an L/R step lands (Planner::landing_region) instead of landing on
+  // the command's target; the conformance suite checks the landing against that region.
+  bool chooses_footsteps = false;
   // No heap allocation in plan() once the workspace has planned each interval shape once.
   bool allocation_free_when_warm = false;
   // What its iteration count counts; empty if it does not iterate.

@@ -147,6 +147,55 @@ CheckFailures check_bad_commands_refused(const Planner& planner, const Scenario&
   return failures;
 }
 
+CheckFailures check_landings(const PlannerTraits& traits, const Planner& planner, const PlanRun& run) {
+  // Everything downstream (whole-body targets, the drive, the metrics) reads the plan's feet: they
+  // must be the command's, or where a planner that chooses them may put them.
+  CheckFailures failures;
+  for (std::size_t k = 0; k < run.plans.size(); ++k) {
+    const IntervalPlan& plan = run.plans[k];
+    const StepCommand& c = plan.command;
+    if (c.foot == StepFoot::Stay) {
+      if (plan.feet_end.left != plan.start.feet.left || plan.feet_end.right != plan.start.feet.right) {
+        failures.push_back(fmt::format("interval {}: a stay interval moves a foot", k));
+      }
+      continue;
+    }
+    const Eigen::Vector3d& landing = plan.feet_end.of(c.foot);
+    const Eigen::Vector2d support = plan.start.feet.of(other_foot(c.foot)).head<2>();
+    if (plan.feet_end.of(other_foot(c.foot)) != plan.start.feet.of(other_foot(c.foot))) {
+      failures.push_back(fmt::format("interval {}: the support foot moves", k));
+    }
+    if (plan.swing.target != landing) {
+      failures.push_back(fmt::format("interval {}: the swing ends at ({:.6g}, {:.6g}), the plan's feet at ({:.6g}, "
+                                     "{:.6g})",
+                                     k, plan.swing.target.x(), plan.swing.target.y(), landing.x(), landing.y()));
+    }
+    const std::optional<SupportRegion> region = planner.landing_region(c.foot, support);
+    if (!traits.chooses_footsteps) {
+      if (landing != c.target) {
+        failures.push_back(fmt::format("interval {}: lands at ({:.17g}, {:.17g}), commanded ({:.17g}, {:.17g})", k,
+                                       landing.x(), landing.y(), c.target.x(), c.target.y()));
+      }
+      if (region) failures.push_back("a landing region, but the traits do not declare chooses_footsteps");
+      continue;
+    }
+    if (!region) {
+      failures.push_back(
+          fmt::format("interval {}: the traits declare chooses_footsteps, the planner gives no landing region", k));
+      continue;
+    }
+    const double depth = region->signed_distance(landing.head<2>());
+    if (!(depth >= -1e-9)) {
+      failures.push_back(fmt::format("interval {}: lands at ({:.6g}, {:.6g}), {:.3g} m outside its landing region", k,
+                                     landing.x(), landing.y(), -depth));
+    }
+    if (landing.z() != c.target.z()) {
+      failures.push_back(fmt::format("interval {}: lands at height {}, commanded {}", k, landing.z(), c.target.z()));
+    }
+  }
+  return failures;
+}
+
 CheckFailures check_zmp_in_support(const ZmpConstraintTrait& trait, const PlanRun& run, const SoleGeometry& sole) {
   // Every 0.1 ms, far finer than any formulation's constraint samples (33 per interval for the
   // spline planners, 2 ms apart at the shortest), so a crossing between them shows.
@@ -209,7 +258,7 @@ ConformanceReport check_planner_conformance(const PlannerRegistry::Entry& entry,
                                             std::span<const std::filesystem::path> scenarios) {
   ConformanceReport report;
   report.planner = entry.name;
-  report.checks = {"finite", "initial_state", "lipm", "deterministic", "bad_commands"};
+  report.checks = {"finite", "initial_state", "lipm", "deterministic", "bad_commands", "landing"};
   if (entry.traits.zmp_constraint) report.checks.push_back("zmp_support");
   report.checks.push_back("settings");
   const auto add = [&](const std::string& check, const std::string& scenario, const CheckFailures& failures) {
@@ -228,6 +277,7 @@ ConformanceReport check_planner_conformance(const PlannerRegistry::Entry& entry,
       add("lipm", scenario.name, check_lipm_solution(run));
       add("deterministic", scenario.name, check_deterministic(*planner, *workspace, scenario, run));
       add("bad_commands", scenario.name, check_bad_commands_refused(*planner, scenario));
+      add("landing", scenario.name, check_landings(entry.traits, *planner, run));
       if (entry.traits.zmp_constraint) {
         add("zmp_support", scenario.name, check_zmp_in_support(*entry.traits.zmp_constraint, run, settings.sole));
       }

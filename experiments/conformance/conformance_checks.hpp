@@ -8,6 +8,9 @@
 //                  its planned end state and start ZMP the trajectory's own;
 //   deterministic: the same request gives the same plan, whatever the workspace planned before;
 //   bad_commands:  bad commands and states refused naming the key (T, beta, weights.y, com, steps);
+//   landing:       every L/R interval's kicking foot lands where its plan's end feet say and the
+//                  other stays: on the command's target, or for planners that choose footsteps
+//                  (PlannerTraits::chooses_footsteps) inside their landing region;
 //   zmp_support:   for planners declaring a hard ZMP constraint, the LIPM ZMP inside the support
 //                  region every 0.1 ms, and the interval's end `margin` inside;
 //   settings:      settings without the robot's sole (or with a bad one) refused at construction.
@@ -32,6 +35,7 @@ CheckFailures check_lipm_solution(const PlanRun& run);
 CheckFailures check_deterministic(const Planner& planner, PlannerWorkspace& used_workspace, const Scenario& scenario,
                                   const PlanRun& run);
 CheckFailures check_bad_commands_refused(const Planner& planner, const Scenario& scenario);
+CheckFailures check_landings(const PlannerTraits& traits, const Planner& planner, const PlanRun& run);
 CheckFailures check_zmp_in_support(const ZmpConstraintTrait& trait, const PlanRun& run, const SoleGeometry& sole);
 // `good` are valid settings (the robot's): they must be accepted, the broken variants refused.
 CheckFailures check_settings_refused(const PlannerRegistry::Entry& entry, const PlannerSettings& good);

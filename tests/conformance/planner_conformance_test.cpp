@@ -1,8 +1,9 @@
 // One conformance suite for every registered planner (instantiated over the registry, so a new
 // planner is tested the moment it registers) on every shipped scenario: no NaN, the initial state
 // of every interval met exactly, every interval an exact solution of eq. (3) with its own ZMP,
-// deterministic output, bad commands refused, and for planners that declare the trait, the LIPM
-// ZMP inside the support region between samples too. The checks themselves are
+// deterministic output, bad commands refused, every step landing on its command (or, for planners
+// that choose footsteps, inside their landing region), and for planners that declare the trait, the
+// LIPM ZMP inside the support region between samples too. The checks themselves are
 // experiments/conformance/conformance_checks (also pedilab.check_planner in Python); each test
 // here runs one of them and shows its failures.
 #include <gmock/gmock.h>
@@ -100,6 +101,10 @@ TEST_P(Conformance, IsDeterministic) {
 
 TEST_P(Conformance, RefusesBadCommandsClearly) {
   EXPECT_THAT(check_bad_commands_refused(*planner_, scenario_), IsEmpty());
+}
+
+TEST_P(Conformance, LandsOnTheCommandOrInsideItsLandingRegion) {
+  EXPECT_THAT(check_landings(test::planner_traits(GetParam().planner), *planner_, run_), IsEmpty());
 }
 
 TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {

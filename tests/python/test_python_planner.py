@@ -14,7 +14,8 @@ from conftest import BoundaryRamp, register_once
 def test_a_python_planner_passes_the_conformance_checks(sampled_bcr):
     report = pedilab.check_planner(sampled_bcr)
     report.assert_passed()
-    assert report.checks == ["finite", "initial_state", "lipm", "deterministic", "bad_commands", "settings"]
+    assert report.checks == ["finite", "initial_state", "lipm", "deterministic", "bad_commands", "landing",
+                             "settings"]
     assert len(report.scenarios) == len(pedilab.shipped_scenarios())
 
 

@@ -1,0 +1,48 @@
+#pragma once
+// The options of the mpc-herdt planner: defaults here (each with its reason), keys, ranges and
+// documentation in the schema (herdt_options.cpp), which the registry and `pedilab list` show.
+
+#include "core/planning/options.hpp"
+
+namespace pedilab {
+
+// Herdt et al. 2010's cost of one horizon QP, summed over its samples k = 1..N:
+//   velocity/2 |C'_k - C'_ref,k|^2 + zmp/2 |Z_k - Z_feet,k|^2 + jerk/2 |u_k|^2
+// (their alpha, beta, gamma), Z_feet the footsteps' centres the ZMP is kept near (herdt_qp.hpp).
+struct HerdtWeights {
+  double velocity = 1.0;  // alpha: the velocity reference is what the walk is asked for
+  double zmp = 1.0;       // beta
+  double jerk = 1e-6;     // gamma
+};
+
+// The kinematic polygon: where a foot may land relative to the support foot's sole centre, in
+// world axes (the feet keep their orientation), lateral distances outward from the support foot
+// (to the left for a left foot). UT-mu2's: its whole-body IK, in double support with the COM at
+// the walks' 0.29 m and 30 % of the way from the support foot, reaches 0.176 m ahead, 0.121 m
+// behind and 0.243 m of lateral distance from the 0.094 m stance; the rectangle is the largest
+// with these ends whose corners the IK reaches with 10 % to spare (tests/mpc/herdt_reach_test.cpp).
+struct StepReach {
+  double forward = 0.12;   // [m] ahead of the support foot
+  double backward = 0.08;  // [m] behind it
+  double outward = 0.18;   // [m] the largest lateral distance of the sole centres
+  // [m] no crossing: the soles' inner edges stay this far apart, so the lateral distance is at
+  // least the sole's width plus this (UT-mu2: 0.079 m). The IK alone lets the feet overlap.
+  double clearance = 0.01;
+};
+
+struct HerdtOptions {
+  // Herdt et al. 2010's horizon: 16 periods of 0.1 s, 1.6 s, two to three steps of the shipped walks.
+  int horizon_steps = 16;
+  double period = 0.1;  // [s] the jerk is constant over each; a T that is no multiple: as mpc's
+  HerdtWeights weights;
+  StepReach reach;
+  // L/R steps: share of T in double support before the support sole alone (mpc's, for its reason).
+  double double_support_share = 0.4;
+  // [m] kept from every sole and support polygon edge at the samples (mpc's)
+  double margin = 0.005;
+  int max_iterations = 200;  // active-set changes per horizon QP
+};
+
+OptionsSchema<HerdtOptions> herdt_options_schema();
+
+}  // namespace pedilab

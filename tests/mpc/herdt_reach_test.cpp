@@ -1,0 +1,74 @@
+// mpc-herdt's kinematic polygon (StepReach) against UT-mu2's legs: the whole-body IK reaches every
+// corner of the landing rectangle and 10 % beyond it in double support, the COM at the walks'
+// height (0.29 m) and at 30 % or 50 % of the way from the support foot to the landing; and the IK
+// does bound the reach (a landing twice as far ahead is not reached), so the check can fail. The
+// reach the IK measured (README, "The planners"): 0.176 m ahead, 0.121 m behind, 0.243 m of
+// lateral distance with the COM at 30 %; the inner edge is the no-crossing bound of the soles
+// (their width plus the clearance), which the IK alone does not know (it lets the feet overlap).
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "baselines/mpc/herdt_planner.hpp"
+#include "core/robot/planner_settings.hpp"
+#include "core/wholebody/whole_body_ik.hpp"
+#include "tests/support/shipped_robot.hpp"
+
+namespace pedilab {
+namespace {
+
+// Moves the left foot in 2 mm steps from the nominal stance (0.094 m beside the right foot) to
+// `landing` (relative to the right foot), the IK warm-started along the way: whether every
+// posture on the way converged.
+bool reaches(const WholeBodyIk& ik, IkWorkspace& ws, const Eigen::Vector2d& landing, double com_share) {
+  ik.reset(ws);
+  const Eigen::Vector2d right(0.0, -0.047), nominal = right + Eigen::Vector2d(0.0, 0.094);
+  const Eigen::Vector2d target = right + landing;
+  const int steps = std::max(1, static_cast<int>(std::ceil((target - nominal).norm() / 0.002)));
+  for (int i = 0; i <= steps; ++i) {
+    const Eigen::Vector2d left = nominal + (target - nominal) * i / steps;
+    WholeBodyTarget t;
+    t.t = 0.001 * i;
+    t.feet.left << left, 0.0;
+    t.feet.right << right, 0.0;
+    const Eigen::Vector2d com = right + com_share * (left - right);
+    t.com << com, 0.29;
+    t.zmp = com;
+    t.phase = SupportPhase::Double;
+    t.support = StepFoot::Right;
+    if (!ik.solve(t, ws).converged) return false;
+  }
+  return true;
+}
+
+TEST(HerdtReach, TheLegsReachEveryCornerOfTheLandingRectangleWithRoomToSpare) {
+  const auto model = test::shipped_robot();
+  const WholeBodyIk ik(model);
+  IkWorkspace ws(model);
+  const StepReach r = HerdtOptions{}.reach;
+  const double inner = model->sole_geometry().width + r.clearance;
+  const Eigen::Vector2d nominal(0.0, 0.094);
+  for (const double x : {r.forward, -r.backward}) {
+    for (const double y : {inner, r.outward}) {
+      const Eigen::Vector2d corner(x, y);
+      const Eigen::Vector2d beyond = nominal + 1.1 * (corner - nominal);
+      for (const double share : {0.3, 0.5}) {
+        EXPECT_TRUE(reaches(ik, ws, beyond, share))
+            << fmt::format("corner ({}, {}) + 10 %, the COM at {} of the way", x, y, share);
+      }
+    }
+  }
+  EXPECT_FALSE(reaches(ik, ws, Eigen::Vector2d(2.0 * r.forward, 0.094), 0.3)) << "the IK bounds nothing";
+}
+
+TEST(HerdtReach, TheRobotsSoleLeavesRoomBetweenTheInnerAndTheOuterEdge) {
+  const PlannerSettings settings = planner_settings_for(*test::shipped_robot());
+  const StepReach r = HerdtOptions{}.reach;
+  EXPECT_NO_THROW(HerdtPlanner(settings, HerdtOptions{}));
+  // The shipped walks stand 0.094 m wide: inside the lateral range.
+  EXPECT_LT(settings.sole.width + r.clearance, 0.094);
+  EXPECT_GT(r.outward, 0.094);
+}
+
+}  // namespace
+}  // namespace pedilab
