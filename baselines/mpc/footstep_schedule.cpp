@@ -9,16 +9,18 @@ std::size_t side(StepFoot foot) { return foot == StepFoot::Left ? 0 : 1; }
 
 bool known(const FootRef& f) { return f.landing < 0; }
 
-// A half-plane that keeps the ZMP on the side of the support sole's range it starts on: laterally
-// if it starts outside the lateral range (the soles never overlap there: no crossing), else
-// along x if it starts outside that range. One axis suffices: the contract's entry needs both.
-void guard_entry(const Eigen::Vector3d& support, const SoleGeometry& sole, const Eigen::Vector2d& start_zmp,
-                 HalfPlanes& guard) {
+// A half-plane that keeps the ZMP on the side of the support sole's range it starts on, where the
+// kicking sole is too (between the feet): laterally if it starts outside the lateral range (the
+// soles never overlap there: no crossing), else along x. One axis suffices: the contract's entry
+// needs both. A ZMP beyond the support sole's far side (outside the hull) is not held.
+void guard_entry(const Eigen::Vector3d& support, const Eigen::Vector3d& kicking, const SoleGeometry& sole,
+                 const Eigen::Vector2d& start_zmp, HalfPlanes& guard) {
   guard.count = 0;
   for (const int a : {1, 0}) {
     const Range range = sole_range(support(a), sole, a);
-    if (range.contains(start_zmp(a))) continue;
-    const bool below = start_zmp(a) < range.lower;
+    const bool below = start_zmp(a) < range.lower && kicking(a) < range.lower;
+    const bool above = start_zmp(a) > range.upper && kicking(a) > range.upper;
+    if (!below && !above) continue;
     Eigen::Vector2d normal = Eigen::Vector2d::Zero();
     normal(a) = below ? 1.0 : -1.0;
     guard.normal[0] = normal;
@@ -78,7 +80,8 @@ void sample_footstep_schedule(const Feet& start_feet, std::span<const StepComman
       s.polygon = s.fixed_region ? HalfPlanes::of(SupportRegion::hull_of_soles(left.fixed, right.fixed, sole))
                                  : sole_around_origin;
       if (!stays && index == 0) {
-        guard_entry(start_feet.of(other_foot(commands[0].foot)), sole, start_zmp, s.entry_guard);
+        guard_entry(start_feet.of(other_foot(commands[0].foot)), start_feet.of(commands[0].foot), sole, start_zmp,
+                    s.entry_guard);
       }
     }
     if (velocity) {

@@ -15,14 +15,15 @@
 // linear in them: the ZMP is held in a sole-sized rectangle around the combination instead (a
 // sole that slides from one foot to the other in double support, centred between them in S),
 // which lies inside the hull: the QP stays a QP, the ZMP is held more tightly than needed there.
-// The current interval's double support also keeps the ZMP out of the support sole on one axis
-// where it starts outside its range, laterally if it can (`entry_guard`, a half-plane at the range's
-// edge, held with the margin like every edge, so that the ZMP between the samples does not touch
-// the sole; one axis suffices, entry needs both): the contract
-// lifts the foot at the ZMP's first entry into that sole and holds it there from then on
-// (finish_interval), so entering during the double support and leaving again (which a ZMP drawn to
-// the inner edge by the velocity cost does where the soles are 1 cm apart) would break the plan's
-// own support region. It enters when the double support ends, as the schedule has it.
+// Entry guard: the contract lifts the foot at the ZMP's first entry into the support sole and
+// holds the ZMP there from then on (finish_interval); a ZMP that entered during the double support
+// and left again (as one drawn to the inner edge by the velocity cost does, where the soles are
+// 1 cm apart) would break the plan's own support region. So the current interval's double support
+// keeps the ZMP out of the support sole's range on one axis (laterally if it can: the soles never
+// overlap there) where it starts outside it on the kicking sole's side, by a half-plane at the
+// range's edge held with the margin like every edge (between the samples the ZMP may bulge by
+// less). One axis suffices: entry needs both. It enters when the double support ends, as the
+// schedule has it. A ZMP beyond the support sole's far side (outside the hull) is not held.
 // Velocity reference: `velocity` if given, else the mean velocity of the commanded feet's midpoint
 // over the command containing the sample (queue_velocity), 0 for S commands and beyond the queue.
 

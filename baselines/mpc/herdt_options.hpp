@@ -11,8 +11,13 @@ namespace pedilab {
 // (their alpha, beta, gamma), Z_feet the footsteps' centres the ZMP is kept near (herdt_qp.hpp).
 struct HerdtWeights {
   double velocity = 1.0;  // alpha: the velocity reference is what the walk is asked for
-  double zmp = 1.0;       // beta
-  double jerk = 1e-6;     // gamma
+  // beta. Driven on the robot (the five scenarios, playback and online, gamma 1e-6): 1 fell on the
+  // step variation played back, 3 completed all ten drives, 5 fell there too, 10 tracked the walks
+  // best (COM error 4.4 mm at most against 16.8) but stopped online on the step variation (IK).
+  // The authors' implementation (jrl-walkgen) weighs the ZMP 1e-6 against the velocity's 1: the
+  // ZMP then rides the polygons' edges.
+  double zmp = 3.0;
+  double jerk = 1e-6;     // gamma: Wieber 2006's ratio to the ZMP's (mpc's)
 };
 
 // The kinematic polygon: where a foot may land relative to the support foot's sole centre, in

@@ -151,6 +151,7 @@ CheckFailures check_landings(const PlannerTraits& traits, const Planner& planner
   // Everything downstream (whole-body targets, the drive, the metrics) reads the plan's feet: they
   // must be the command's, or where a planner that chooses them may put them.
   CheckFailures failures;
+  bool region_without_trait = false;  // reported once, not per interval
   for (std::size_t k = 0; k < run.plans.size(); ++k) {
     const IntervalPlan& plan = run.plans[k];
     const StepCommand& c = plan.command;
@@ -176,7 +177,12 @@ CheckFailures check_landings(const PlannerTraits& traits, const Planner& planner
         failures.push_back(fmt::format("interval {}: lands at ({:.17g}, {:.17g}), commanded ({:.17g}, {:.17g})", k,
                                        landing.x(), landing.y(), c.target.x(), c.target.y()));
       }
-      if (region) failures.push_back("a landing region, but the traits do not declare chooses_footsteps");
+      if (region && !region_without_trait) {
+        failures.push_back(fmt::format("interval {}: the planner gives a landing region, but the traits do not declare "
+                                       "chooses_footsteps",
+                                       k));
+        region_without_trait = true;
+      }
       continue;
     }
     if (!region) {

@@ -1,6 +1,7 @@
 // Every registered planner plans the forward walk and its stop through the same contract: solved,
-// finite, exact LIPM motion from each reached state, the stop reached, the ZMP in the support
-// region (up to what a sampled constraint declares it may lose between samples).
+// finite, exact LIPM motion from each reached state, the stop reached (for a planner that chooses
+// its footsteps: at rest over its final stance), the ZMP in the support region (up to what a
+// sampled constraint declares it may lose between samples).
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -63,8 +64,15 @@ TEST_P(ForwardWalk, PlansTheWalkAndTheStop) {
     EXPECT_GE(worst, -c.zmp_margin) << c.planner << " interval " << k;
   }
   const PlannerState end = plans.back().end_state();
-  EXPECT_NEAR(end.com.position.x(), 0.20, 0.005) << c.planner;
-  EXPECT_NEAR(end.com.position.y(), 0.0, 0.005) << c.planner;
+  if (test::planner_traits(c.planner).chooses_footsteps) {
+    // Its own footsteps, and no COM target (a velocity reference): at rest over its final stance.
+    const SupportRegion stance =
+        SupportRegion::hull_of_soles(end.feet.left.head<2>(), end.feet.right.head<2>(), settings.sole);
+    EXPECT_GT(stance.signed_distance(end.com.position.head<2>()), 0.02) << c.planner;
+  } else {
+    EXPECT_NEAR(end.com.position.x(), 0.20, 0.005) << c.planner;
+    EXPECT_NEAR(end.com.position.y(), 0.0, 0.005) << c.planner;
+  }
   EXPECT_LT(end.com.velocity.head<2>().norm(), 0.01) << c.planner;
 }
 

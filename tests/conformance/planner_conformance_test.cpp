@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -114,7 +115,8 @@ TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {
 }
 
 // The checks fail when they should: a trajectory that misses its initial state, one whose COM is
-// not the LIPM's response to its ZMP, an unsolved interval, a ZMP that leaves the support.
+// not the LIPM's response to its ZMP, an unsolved interval, a ZMP that leaves the support, a
+// landing off its command or outside the planner's landing region.
 TEST(ConformanceChecks, FailOnBrokenPlans) {
   const Scenario scenario = test::shipped_scenario("walk-forward");
   const auto planner = default_registries().planners.create("bcr", test::robot_planner_settings());
@@ -137,6 +139,25 @@ TEST(ConformanceChecks, FailOnBrokenPlans) {
   const PlanRun kicked = run_plan("bcr", *planner, *workspace, kick);
   EXPECT_THAT(check_zmp_in_support(ZmpConstraintTrait{}, kicked, test::robot_planner_settings().sole),
               ::testing::Not(IsEmpty()));
+  // A landing 1 mm off the command, for a planner that does not choose footsteps: twice (the swing
+  // goes to the command's target, the end feet do not); one chosen outside mpc-herdt's polygon.
+  ASSERT_THAT(check_landings(test::planner_traits("bcr"), *planner, run), IsEmpty());
+  PlanRun moved = run;
+  moved.plans[0].feet_end.left.x() += 1e-3;
+  EXPECT_THAT(check_landings(test::planner_traits("bcr"), *planner, moved), ::testing::SizeIs(2u));
+  const auto herdt = default_registries().planners.create("mpc-herdt", test::robot_planner_settings());
+  auto herdt_workspace = herdt->make_workspace();
+  PlanRun chosen = run_plan("mpc-herdt", *herdt, *herdt_workspace, scenario);
+  ASSERT_THAT(check_landings(test::planner_traits("mpc-herdt"), *herdt, chosen), IsEmpty());
+  chosen.plans[0].feet_end.left.y() = chosen.plans[0].start.feet.right.y() + 0.01;  // crossing
+  chosen.plans[0].swing.target = chosen.plans[0].feet_end.left;
+  EXPECT_THAT(check_landings(test::planner_traits("mpc-herdt"), *herdt, chosen), ::testing::SizeIs(1u));
+  // Its chosen landings checked as if it did not choose: each one off its command, and the region
+  // its traits do not declare, once.
+  const CheckFailures undeclared = check_landings(test::planner_traits("bcr"), *herdt, chosen);
+  EXPECT_THAT(undeclared, ::testing::Contains(::testing::HasSubstr("commanded")));
+  EXPECT_EQ(std::ranges::count_if(undeclared, [](const std::string& f) { return f.find("do not declare") != f.npos; }),
+            1);
 }
 
 // The planners that declare a hard support-region constraint (PlannerTraits::zmp_constraint).
