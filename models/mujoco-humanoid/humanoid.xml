@@ -56,7 +56,10 @@
   </visual>
 
   <worldbody>
-    <geom name="floor" size="0 0 .05" type="plane" material="grid" condim="3"/>
+    <!-- pedilab: the floor's friction and contact softness those of the soles (below), so that MuJoCo's
+         combination of the two (the larger friction, the solmix-weighted mean solref) is the soles'. -->
+    <geom name="floor" size="0 0 .05" type="plane" material="grid" condim="3" friction="0.9 0.005 0.0001"
+          solref="0.002 1"/>
     <light name="spotlight" mode="targetbodycom" target="torso"
            diffuse=".8 .8 .8" specular="0.3 0.3 0.3" pos="0 -20 4" cutoff="10"/>
     <body name="torso" pos="0 0 1.5" childclass="body">
@@ -89,10 +92,13 @@
                 <joint name="right_ankle_y" pos="0 0 .08" axis="0 1 0" range="-50 50" stiffness="6"/>
                 <joint name="right_ankle_x" pos="0 0 .04" axis="1 0 .5" range="-50 50" stiffness="3"/>
                 <!-- pedilab: the two capsules replaced by a flat box sole over their footprint (bottom at
-                     z = -0.027 as before); the inertial is the capsules' as MuJoCo 2.2.2 computed it. -->
+                     z = -0.027 as before); the inertial is the capsules' as MuJoCo 2.2.2 computed it. The
+                     sole's contact: rubber on a hard floor (friction 0.9, torsional 0.005 m with condim 4), stiff
+                     (solref time constant 0.002 s, critically damped: 0.015 lets a loaded sole sink and roll). -->
                 <inertial pos="0.035 -0.01 0" quat="0 0.707106781 0 0.707106781" mass="1.13114123"
                           diaginertia="0.00644646154 0.00594372438 0.000903017234"/>
-                <geom name="right_sole" type="box" pos="0.035 -0.01 -0.0135" size="0.132 0.057 0.0135"/>
+                <geom name="right_sole" type="box" pos="0.035 -0.01 -0.0135" size="0.132 0.057 0.0135" condim="4"
+                      friction="0.9 0.005 0.0001" solref="0.002 1"/>
               </body>
             </body>
           </body>
@@ -108,10 +114,13 @@
                 <joint name="left_ankle_y" pos="0 0 .08" axis="0 1 0" range="-50 50" stiffness="6"/>
                 <joint name="left_ankle_x" pos="0 0 .04" axis="1 0 .5" range="-50 50" stiffness="3"/>
                 <!-- pedilab: the two capsules replaced by a flat box sole over their footprint (bottom at
-                     z = -0.027 as before); the inertial is the capsules' as MuJoCo 2.2.2 computed it. -->
+                     z = -0.027 as before); the inertial is the capsules' as MuJoCo 2.2.2 computed it. The
+                     sole's contact: rubber on a hard floor (friction 0.9, torsional 0.005 m with condim 4), stiff
+                     (solref time constant 0.002 s, critically damped: 0.015 lets a loaded sole sink and roll). -->
                 <inertial pos="0.035 0.01 0" quat="0 0.707106781 0 0.707106781" mass="1.13114123"
                           diaginertia="0.00644646154 0.00594372438 0.000903017234"/>
-                <geom name="left_sole" type="box" pos="0.035 0.01 -0.0135" size="0.132 0.057 0.0135"/>
+                <geom name="left_sole" type="box" pos="0.035 0.01 -0.0135" size="0.132 0.057 0.0135" condim="4"
+                      friction="0.9 0.005 0.0001" solref="0.002 1"/>
               </body>
             </body>
           </body>
