@@ -1,13 +1,15 @@
 // One conformance suite for every registered planner (instantiated over the registry, so a new
 // planner is tested the moment it registers) on every shipped scenario: no NaN, the initial state
 // of every interval met exactly, every interval an exact solution of eq. (3) with its own ZMP,
-// deterministic output, bad commands refused, and for planners that declare the trait, the LIPM
-// ZMP inside the support region between samples too. The checks themselves are
+// deterministic output, bad commands refused, every step landing on its command (or, for planners
+// that choose footsteps, inside their landing region), and for planners that declare the trait, the
+// LIPM ZMP inside the support region between samples too. The checks themselves are
 // experiments/conformance/conformance_checks (also pedilab.check_planner in Python); each test
 // here runs one of them and shows its failures.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -102,6 +104,10 @@ TEST_P(Conformance, RefusesBadCommandsClearly) {
   EXPECT_THAT(check_bad_commands_refused(*planner_, scenario_), IsEmpty());
 }
 
+TEST_P(Conformance, LandsOnTheCommandOrInsideItsLandingRegion) {
+  EXPECT_THAT(check_landings(test::planner_traits(GetParam().planner), *planner_, run_), IsEmpty());
+}
+
 TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {
   for (const auto& entry : default_registries().planners.entries()) {
     EXPECT_THAT(check_settings_refused(entry, test::robot_planner_settings()), IsEmpty()) << entry.name;
@@ -109,7 +115,8 @@ TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {
 }
 
 // The checks fail when they should: a trajectory that misses its initial state, one whose COM is
-// not the LIPM's response to its ZMP, an unsolved interval, a ZMP that leaves the support.
+// not the LIPM's response to its ZMP, an unsolved interval, a ZMP that leaves the support, a
+// landing off its command or outside the planner's landing region.
 TEST(ConformanceChecks, FailOnBrokenPlans) {
   const Scenario scenario = test::shipped_scenario("walk-forward");
   const auto planner = default_registries().planners.create("bcr", test::robot_planner_settings());
@@ -132,6 +139,25 @@ TEST(ConformanceChecks, FailOnBrokenPlans) {
   const PlanRun kicked = run_plan("bcr", *planner, *workspace, kick);
   EXPECT_THAT(check_zmp_in_support(ZmpConstraintTrait{}, kicked, test::robot_planner_settings().sole),
               ::testing::Not(IsEmpty()));
+  // A landing 1 mm off the command, for a planner that does not choose footsteps: twice (the swing
+  // goes to the command's target, the end feet do not); one chosen outside mpc-herdt's polygon.
+  ASSERT_THAT(check_landings(test::planner_traits("bcr"), *planner, run), IsEmpty());
+  PlanRun moved = run;
+  moved.plans[0].feet_end.left.x() += 1e-3;
+  EXPECT_THAT(check_landings(test::planner_traits("bcr"), *planner, moved), ::testing::SizeIs(2u));
+  const auto herdt = default_registries().planners.create("mpc-herdt", test::robot_planner_settings());
+  auto herdt_workspace = herdt->make_workspace();
+  PlanRun chosen = run_plan("mpc-herdt", *herdt, *herdt_workspace, scenario);
+  ASSERT_THAT(check_landings(test::planner_traits("mpc-herdt"), *herdt, chosen), IsEmpty());
+  chosen.plans[0].feet_end.left.y() = chosen.plans[0].start.feet.right.y() + 0.01;  // crossing
+  chosen.plans[0].swing.target = chosen.plans[0].feet_end.left;
+  EXPECT_THAT(check_landings(test::planner_traits("mpc-herdt"), *herdt, chosen), ::testing::SizeIs(1u));
+  // Its chosen landings checked as if it did not choose: each one off its command, and the region
+  // its traits do not declare, once.
+  const CheckFailures undeclared = check_landings(test::planner_traits("bcr"), *herdt, chosen);
+  EXPECT_THAT(undeclared, ::testing::Contains(::testing::HasSubstr("commanded")));
+  EXPECT_EQ(std::ranges::count_if(undeclared, [](const std::string& f) { return f.find("do not declare") != f.npos; }),
+            1);
 }
 
 // The planners that declare a hard support-region constraint (PlannerTraits::zmp_constraint).
