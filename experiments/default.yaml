@@ -16,6 +16,7 @@ planners:
   - nlp-qp
   - preview
   - mpc
+  - mpc-herdt
   - dcm
   # ... and beside them each family's tuned instance: the best of the same budget (64 Sobol
   # candidates on walk-forward, step-variation and side-step; experiments/tuning/<family>.yaml

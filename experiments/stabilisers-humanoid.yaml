@@ -3,7 +3,7 @@
 name: stabilisers-humanoid
 description: every non-cross-check planner driven on the life-size humanoid, open loop and with each stabiliser
 robot: ../models/mujoco-humanoid/robot.yaml
-planners: [bcr, bcr-adaptive, qp-box, nlp-ipopt, nlp-nlopt, nls-ceres, nlp-qp, preview, mpc, dcm]
+planners: [bcr, bcr-adaptive, qp-box, nlp-ipopt, nlp-nlopt, nls-ceres, nlp-qp, preview, mpc, mpc-herdt, dcm]
 scenarios:
   - scenarios/mujoco-humanoid/walk-forward.yaml
 stages: [drive, drive-online]
