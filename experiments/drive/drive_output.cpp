@@ -73,15 +73,29 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
   csv.close();
 }
 
+namespace {
+
+// A touchdown's figure, or "nan" where the foot never lifted off or never landed (a drive that
+// ended before it): written as missing, never refused.
+TableCell measured_or_nan(double value) {
+  return std::isfinite(value) ? TableCell(value) : TableCell(std::string("nan"));
+}
+
+}  // namespace
+
 Table footsteps_table(const DriveMetrics& metrics, double weight) {
   Table table;
   table.header = {"interval", "foot", "planned_time", "lift_off_time", "measured_time", "timing_error_ms",
                   "peak_force", "peak_force_bw", "peak_sensed_force", "peak_sensed_force_bw", "peak_total_force",
                   "peak_total_force_bw"};
   for (const Touchdown& t : metrics.landings.touchdowns) {
-    table.rows.push_back({t.interval, to_string(t.foot), t.planned_time, t.lift_off_time, t.measured_time,
-                          1e3 * t.timing_error(), t.peak_force, t.peak_force / weight, t.peak_sensed_force,
-                          t.peak_sensed_force / weight, t.peak_total_force, t.peak_total_force / weight});
+    std::vector<TableCell> row{t.interval, to_string(t.foot), t.planned_time};
+    for (const double v : {t.lift_off_time, t.measured_time, 1e3 * t.timing_error(), t.peak_force, t.peak_force / weight,
+                           t.peak_sensed_force, t.peak_sensed_force / weight, t.peak_total_force,
+                           t.peak_total_force / weight}) {
+      row.push_back(measured_or_nan(v));
+    }
+    table.rows.push_back(std::move(row));
   }
   return table;
 }

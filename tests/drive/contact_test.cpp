@@ -13,6 +13,7 @@
 #include "core/driver/contact_detector.hpp"
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
+#include "experiments/drive/drive_output.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 
 namespace pedilab {
@@ -200,6 +201,24 @@ TEST(Landings, ARetouchJustAfterTheLiftOffIsNotTheLanding) {
   EXPECT_DOUBLE_EQ(m.touchdowns[0].measured_time, 0.0185);
   EXPECT_EQ(m.lift_off_retouches, 1);
   EXPECT_EQ(m.landed, 1);
+}
+
+// A drive that ends before a step lands (an IK stop) still writes its footsteps: the missing
+// figures are "nan", as documented, never a refused non-finite number.
+TEST(Landings, AStepThatNeverLandedIsWrittenWithNan) {
+  DriveMetrics metrics;
+  Touchdown t;
+  t.interval = 3;
+  t.foot = StepFoot::Left;
+  t.planned_time = 2.1;
+  t.lift_off_time = 1.8;
+  metrics.landings.touchdowns.push_back(t);
+  const Table table = footsteps_table(metrics, 60.0);
+  ASSERT_EQ(table.rows.size(), 1u);
+  EXPECT_EQ(std::get<double>(table.rows[0][3]), 1.8);
+  for (std::size_t c = 4; c < table.header.size(); ++c) {
+    EXPECT_EQ(std::get<std::string>(table.rows[0][c]), "nan") << table.header[c];
+  }
 }
 
 }  // namespace
