@@ -117,6 +117,14 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
     }
   }
   st.filtering = true;
+  // A foot supports while its detector says it is in contact and its sensor carries load now: the
+  // detector's lift-off dwell (which keeps a landing's rattle from counting as a lift-off) would
+  // otherwise keep a sole that has left the floor in the support for 10 ms, the desired ZMP and
+  // its share of the force under a foot in the air (measured: online drives on step-variation
+  // stopped by the IK with preview, mpc, mpc-herdt and dcm; with this rule they complete).
+  for (std::size_t f = 0; f < 2; ++f) {
+    m.feet[f].contact = measured.feet[f].contact && measured.feet[f].force.z() > min_force;
+  }
   m.zmp_defined = fz_sum > min_force;
   if (m.zmp_defined) m.zmp = zmp_sum / fz_sum;
 

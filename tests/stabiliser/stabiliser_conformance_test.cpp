@@ -124,6 +124,30 @@ TEST_P(StabiliserContract, AFeedbackStabiliserMovesItsZmpTheStabilisingWay) {
   }
 }
 
+// A sole the contact detector still counts as in contact (its lift-off dwell) but whose sensor
+// carries nothing is not in the support: a feedback stabiliser pushed towards it keeps its desired
+// ZMP in the other, loaded sole, and switches to single support on it.
+TEST_P(StabiliserContract, AnUnloadedSoleIsNotInTheSupportWhateverTheDetectorSays) {
+  if (!entry().traits.feedback) GTEST_SKIP() << GetParam() << " declares no feedback";
+  const auto st = make();
+  const auto ws = st->make_workspace();
+  Standing s;
+  st->reset(s.reference, s.measured, *ws);
+  SensedFoot& lifted = s.measured.feet[0];  // left: in the air, the detector not yet told
+  lifted.force.setZero();
+  lifted.torque.setZero();
+  SensedFoot& stance = s.measured.feet[1];
+  stance.force.z() = 6.7 * 9.80665;
+  stance.torque = (stance.sole_centre - stance.sensor_position).cross(stance.force);
+  s.measured.com.velocity.y() = 0.05 * s.measured.omega;  // the DCM 5 cm towards the lifted foot
+  BalanceCommand out;
+  for (int k = 0; k < 50; ++k) st->step(s.reference, s.measured, *ws, out);
+  EXPECT_TRUE(out.single_support);
+  EXPECT_EQ(out.support, StepFoot::Right);
+  EXPECT_LE(out.desired_zmp.y(), stance.sole_centre.y() + 0.5 * 0.069 + 1e-12) << "inside the right sole";
+  EXPECT_TRUE(out.zmp_saturated);
+}
+
 TEST_P(StabiliserContract, TheSameInputsGiveTheSameOutputs) {
   const auto st = make();
   std::mt19937_64 rng(7);
