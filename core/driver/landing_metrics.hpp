@@ -10,7 +10,7 @@
 // (DriveSample::contact_since: the end of the control step whose mean force crossed, so within the
 // 1 ms before). A touchdown before the midpoint is the sole falling back onto the floor just after
 // it left (the plan has only begun to raise it), not a landing: counted as a lift-off retouch
-// (measured on walk-long with dcm-tracking: 12 ms after the lift-off, 10 of 14 steps). Timing
+// (measured on walk-long with dcm-tracking: 12 ms after the lift-off, 8 of 14 steps). Timing
 // error = measured - planned (negative: early). A foot that never leaves contact in its interval,
 // or never lands before the run ends, has no touchdown (counted as missed).
 // Impact: the largest vertical force within kImpactWindow after the touchdown: on f, the true
