@@ -19,6 +19,13 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 int steps_of(double duration, double dt) { return std::max(1, static_cast<int>(std::lround(duration / dt))); }
 
+// The interval's tracking figures, after each of its control steps (open or closed loop alike).
+void track_interval(const DriveSample& s, IntervalRecord& record) {
+  if (s.zmp_defined) record.zmp_error_max = std::max(record.zmp_error_max, (s.zmp - s.planned.zmp).norm());
+  record.com_error_max = std::max(record.com_error_max, (s.com.position - s.planned.com).norm());
+  record.measured_end = s.com;
+}
+
 struct PlanCall {
   double seconds = 0.0;  // the planner's wall time
   bool ahead = false;    // planned ahead in the second thread
@@ -424,10 +431,7 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
     if (i == look_ahead_tick) source.look_ahead(k);
     result_.tick_seconds.push_back(tick_.finish());  // reserved for the whole run
     const bool standing = control_step(settings, static_cast<int>(k), false);
-    const DriveSample& s = result_.samples.back();
-    if (s.zmp_defined) record_k.zmp_error_max = std::max(record_k.zmp_error_max, (s.zmp - s.planned.zmp).norm());
-    record_k.com_error_max = std::max(record_k.com_error_max, (s.com.position - s.planned.com).norm());
-    record_k.measured_end = s.com;
+    track_interval(result_.samples.back(), record_k);
     if (!standing) return false;
     if (i + 1 < steps) {
       tick_.resume();  // the next tick: the IK step ahead, then (loop top) its joint references
@@ -557,10 +561,7 @@ bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, s
     if (i == look_ahead_tick) source.look_ahead(k);
     result_.tick_seconds.push_back(tick_.finish());
     const bool standing = control_step(settings, static_cast<int>(k), false);
-    const DriveSample& s = result_.samples.back();
-    if (s.zmp_defined) record_k.zmp_error_max = std::max(record_k.zmp_error_max, (s.zmp - s.planned.zmp).norm());
-    record_k.com_error_max = std::max(record_k.com_error_max, (s.com.position - s.planned.com).norm());
-    record_k.measured_end = s.com;
+    track_interval(result_.samples.back(), record_k);
     if (!standing) return false;
   }
   record_k.finished = true;
