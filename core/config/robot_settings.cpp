@@ -24,8 +24,8 @@ class SettingsParser {
     const YAML::Node& root = yaml_.root();
     if (root.IsMap() && root["extends"]) return extended(root);
     yaml_.expect_map(root, "",
-                     {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints", "driver",
-                      "stabiliser"});
+                     {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints", "trunk_yield_deg",
+                      "driver", "stabiliser"});
 
     settings_.model = existing_file(yaml_.required(root, "", "model"), "model");
     settings_.trunk = name(root, "", "trunk");
@@ -63,6 +63,13 @@ class SettingsParser {
         if (!seen.insert(joint).second) yaml_.fail((*held)[i], index_path("held_joints", i), fmt::format("'{}' listed twice", joint));
         note(key, (*held)[i]);
       }
+    }
+    if (const auto yield = yaml_.optional(root, "", "trunk_yield_deg")) {
+      constexpr double kYieldLimitDeg = 30.0;  // beyond, the trunk target would mean nothing
+      const double deg = yaml_.non_negative(*yield, "trunk_yield_deg");
+      if (deg > kYieldLimitDeg) yaml_.fail(*yield, "trunk_yield_deg", fmt::format("{} is above {} deg", deg, kYieldLimitDeg));
+      settings_.trunk_yield = deg * std::numbers::pi / 180.0;
+      note("trunk_yield_deg", *yield);
     }
     if (const auto section = yaml_.optional(root, "", "driver")) settings_.driver = driver(*section);
     if (const auto stabiliser = yaml_.optional(root, "", "stabiliser")) {

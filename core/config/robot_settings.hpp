@@ -89,6 +89,10 @@ struct RobotSettings {
   std::optional<double> rated_torque;
   std::vector<std::pair<std::string, double>> nominal_posture;  // joint name -> angle [rad]
   std::vector<std::string> held_joints;                        // kept at the nominal posture by IK
+  // [rad] (robot.yaml `trunk_yield_deg`): how far the IK may turn the trunk away from its target
+  // where the legs cannot otherwise reach the COM and feet targets (a joint at its limit); 0: the
+  // trunk is held like every other task (core/wholebody/whole_body_ik.hpp).
+  double trunk_yield = 0.0;
   RobotDriverSettings driver;
   std::optional<RobotStabiliserSettings> stabiliser;  // none: the robot names no stabiliser (none drives it)
   std::map<std::string, SettingLocation> locations;  // key as written (e.g. "feet.left.body") -> where

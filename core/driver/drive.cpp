@@ -589,6 +589,8 @@ void Drive::run(Source& source, const DriveSettings& settings) {
   if (plan_ahead_ && plan_ahead_->busy()) plan_ahead_->pick_up();
   result_.end_time = result_.samples.empty() ? time_ : result_.samples.back().planned.t;
   result_.plans = source.plans();
+  result_.ik_trunk_yield_max = ik_workspace_.trunk_yield_max();
+  result_.ik_trunk_yielded_solves = ik_workspace_.trunk_yielded_solves();
   result_.timing.total = seconds_since(run_start);
 }
 

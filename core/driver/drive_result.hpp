@@ -113,6 +113,10 @@ struct DriveResult {
   std::vector<double> tick_seconds;
   int plan_ahead_late = 0;     // boundaries whose plan-ahead result was not ready
   bool closed_loop = false;    // a feedback stabiliser ran between the plan and the IK
+  // The robot's trunk yield (core/wholebody/whole_body_ik.hpp): the largest deviation of the
+  // trunk's orientation target the IK took [rad], and in how many solves.
+  double ik_trunk_yield_max = 0.0;
+  long ik_trunk_yielded_solves = 0;
 
   bool fell() const { return end == DriveEnd::Fell; }
   // The whole motion driven and the robot standing: neither a fall nor a stop (IK failure,

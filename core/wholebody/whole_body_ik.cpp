@@ -60,7 +60,12 @@ IkWorkspace::IkWorkspace(std::shared_ptr<const RobotModel> model)
       rate_(Eigen::VectorXd::Zero(model->nv())) {
   const auto joints = model->joints();
   const auto moving = std::count_if(joints.begin(), joints.end(), [](const RobotJoint& j) { return !j.held; });
-  jacobian_.resize(kIkRows, 6 + static_cast<Eigen::Index>(moving));
+  const auto n = 6 + static_cast<Eigen::Index>(moving);
+  jacobian_.resize(kIkRows, n);
+  q_start_.resize(model->nq());
+  free_jacobian_.resize(kIkRows, n);
+  active_step_.resize(n);
+  column_free_.assign(static_cast<std::size_t>(n), 1);
 }
 
 WholeBodyIk::WholeBodyIk(std::shared_ptr<const RobotModel> model, IkSettings settings)
@@ -73,13 +78,21 @@ WholeBodyIk::WholeBodyIk(std::shared_ptr<const RobotModel> model, IkSettings set
   const auto joints = model_->joints();
   for (std::size_t i = 0; i < joints.size(); ++i) {
     if (joints[i].held) continue;
+    if (joints[i].limited) {
+      limited_joints_.push_back(static_cast<int>(i));
+      limited_columns_.push_back(static_cast<int>(active_dofs_.size()));
+    }
     active_dofs_.push_back(joints[i].dof);
-    if (joints[i].limited) limited_joints_.push_back(static_cast<int>(i));
   }
+  trunk_yield_ = model_->settings().trunk_yield;
 }
 
 double WholeBodyIk::tolerance(IkTask task) const {
   return is_orientation(task) ? settings_.orientation_tolerance : settings_.position_tolerance;
+}
+
+double WholeBodyIk::tolerance(IkTask task, bool trunk_yielded) const {
+  return trunk_yielded && task == IkTask::TrunkOrientation ? trunk_yield_ : tolerance(task);
 }
 
 void WholeBodyIk::reset(IkWorkspace& ws) const {
@@ -87,6 +100,8 @@ void WholeBodyIk::reset(IkWorkspace& ws) const {
   ws.warm_ = false;
   ws.has_previous_ = false;
   ws.has_before_ = false;
+  ws.trunk_yield_max_ = 0.0;
+  ws.trunk_yielded_solves_ = 0;
 }
 
 void WholeBodyIk::predict(double t, IkWorkspace& ws) const {
@@ -138,7 +153,7 @@ void WholeBodyIk::evaluate_residuals(const WholeBodyTarget& target, IkWorkspace&
     const double r = ws.error_.segment<3>(row_of(task)).norm();
     result.residuals[static_cast<std::size_t>(k)] = r;
     result.largest_residual = std::isfinite(r) ? std::max(result.largest_residual, r) : HUGE_VAL;
-    const double ratio = std::isfinite(r) ? r / tolerance(task) : HUGE_VAL;
+    const double ratio = std::isfinite(r) ? r / tolerance(task, result.trunk_yielded) : HUGE_VAL;
     if (ratio > worst_ratio) {
       worst_ratio = ratio;
       result.worst = task;
@@ -202,7 +217,16 @@ IkResult WholeBodyIk::solve(const WholeBodyTarget& target, IkWorkspace& ws) cons
   // Times a rounding error apart are one instant: 700 x 1 ms is 0.7000000000000001 s, not the
   // 0.7 s an interval of 0.7 s ends at, and differencing a seam's jump over 1e-16 s diverges.
   const bool same_instant = warm && std::abs(target.t - ws.t_) <= kSameInstant;
-  const IkResult result = iterate(target, ws);
+  ws.q_start_ = ws.q_;
+  IkResult result = iterate(target, ws);
+  if (!result.converged && trunk_yield_ > 0.0) {
+    ws.q_ = ws.q_start_;
+    result = iterate_trunk_yielding(target, ws);
+    if (result.converged) {
+      ws.trunk_yield_max_ = std::max(ws.trunk_yield_max_, result.residuals[static_cast<std::size_t>(IkTask::TrunkOrientation)]);
+      ++ws.trunk_yielded_solves_;
+    }
+  }
   // The predictor's history: the last three solutions, as long as they converged.
   if (!same_instant) {
     ws.has_before_ = ws.has_previous_ && warm && ws.converged_;
@@ -227,9 +251,12 @@ IkResult WholeBodyIk::iterate(const WholeBodyTarget& target, IkWorkspace& ws) co
   double previous_largest = HUGE_VAL;
   while (true) {
     evaluate_residuals(target, ws, result);
-    const bool polished = result.largest_residual <= settings_.polish_tolerance ||
-                          result.largest_residual > 0.5 * previous_largest;  // at the rounding floor or a limit
+    const bool stalled = result.largest_residual > 0.5 * previous_largest;
+    const bool polished = result.largest_residual <= settings_.polish_tolerance || stalled;  // at the rounding floor or a limit
     if ((result.converged && polished) || result.iterations >= settings_.max_iterations) return result;
+    // A robot whose trunk may yield hands a stalled solve to the yielding one at once.
+    constexpr int kStallIterations = 3;
+    if (trunk_yield_ > 0.0 && stalled && result.iterations >= kStallIterations) return result;
     previous_largest = result.largest_residual;
     build_jacobian(ws);
     // dq = J^T (J J^T + lambda I)^-1 e: the singularity-robust inverse of eq. (34).
@@ -247,6 +274,68 @@ IkResult WholeBodyIk::iterate(const WholeBodyTarget& target, IkWorkspace& ws) co
     clamp_to_limits(ws.q_);
     ++result.iterations;
   }
+}
+
+IkResult WholeBodyIk::iterate_trunk_yielding(const WholeBodyTarget& target, IkWorkspace& ws) const {
+  IkResult result;
+  result.trunk_yielded = true;
+  const mjModel* m = model_->mj();
+  while (true) {
+    evaluate_residuals(target, ws, result);
+    if (result.iterations >= settings_.max_iterations) return result;
+    build_jacobian(ws);
+    trunk_yielding_step(ws);
+    if (!ws.step_.allFinite()) return result;  // keeps the last finite posture; reported as not converged
+    // Converged where the step vanishes: the trunk's residual need not (that is the yield).
+    if (result.converged && ws.step_.lpNorm<Eigen::Infinity>() <= settings_.polish_tolerance) return result;
+    mj_integratePos(m, ws.q_.data(), ws.step_.data(), 1.0);
+    clamp_to_limits(ws.q_);
+    ++result.iterations;
+  }
+}
+
+void WholeBodyIk::trunk_yielding_step(IkWorkspace& ws) const {
+  static_assert(row_of(IkTask::TrunkOrientation) == kIkRows - 3, "the trunk's three rows come last");
+  const auto joints = model_->joints();
+  const auto n = ws.jacobian_.cols();
+  std::fill(ws.column_free_.begin(), ws.column_free_.end(), 1);
+  constexpr double kTrunkWeight = 0.01;
+  // A joint at a limit that the step would push beyond leaves the Jacobian: the other joints
+  // then do its share (clamping it would discard that part of the step). Each pass removes at
+  // least one column or ends the loop; six passes cover a leg's joints.
+  constexpr int kPasses = 6;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    ws.free_jacobian_ = ws.jacobian_;
+    for (Eigen::Index c = 0; c < n; ++c) {
+      if (!ws.column_free_[static_cast<std::size_t>(c)]) ws.free_jacobian_.col(c).setZero();
+    }
+    // The trunk's rows weighted down: the least-squares step leaves what cannot be met to the
+    // trunk (the legs keep about kTrunkWeight^2 of it).
+    ws.free_jacobian_.bottomRows<3>() *= kTrunkWeight;
+    Eigen::Matrix<double, kIkRows, 1> weighted = ws.error_;
+    weighted.tail<3>() *= kTrunkWeight;
+    ws.normal_.noalias() = ws.free_jacobian_ * ws.free_jacobian_.transpose();
+    ws.normal_.diagonal().array() += weighted.squaredNorm() + settings_.damping_bias;
+    ws.llt_.compute(ws.normal_);
+    ws.multiplier_ = ws.llt_.solve(weighted);
+    ws.active_step_.noalias() = ws.free_jacobian_.transpose() * ws.multiplier_;
+
+    bool removed = false;
+    for (std::size_t l = 0; l < limited_joints_.size(); ++l) {
+      const auto c = static_cast<std::size_t>(limited_columns_[l]);
+      if (!ws.column_free_[c]) continue;
+      const RobotJoint& j = joints[static_cast<std::size_t>(limited_joints_[l])];
+      const double q = ws.q_(j.qpos);
+      const double dq = ws.active_step_(static_cast<Eigen::Index>(c));
+      if ((q <= j.range.lower && dq < 0.0) || (q >= j.range.upper && dq > 0.0)) {
+        ws.column_free_[c] = 0;
+        removed = true;
+      }
+    }
+    if (!removed) break;
+  }
+  ws.step_.setZero();
+  for (std::size_t c = 0; c < active_dofs_.size(); ++c) ws.step_(active_dofs_[c]) = ws.active_step_(static_cast<Eigen::Index>(c));
 }
 
 std::string WholeBodyIk::task_name(IkTask task, const WholeBodyTarget& target) const {
@@ -270,7 +359,7 @@ std::string WholeBodyIk::describe_failure(const IkResult& result, const WholeBod
   const char* unit = is_orientation(result.worst) ? "mrad" : "mm";
   return fmt::format("t = {:.4f} s: IK did not reach the {}: residual {:.4g} {} > {:.4g} {} after {} iterations",
                      target.t, task_name(result.worst, target), result.worst_residual() * scale, unit,
-                     tolerance(result.worst) * scale, unit, result.iterations);
+                     tolerance(result.worst, result.trunk_yielded) * scale, unit, result.iterations);
 }
 
 }  // namespace pedilab

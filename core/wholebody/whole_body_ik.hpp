@@ -8,6 +8,15 @@
 // at an unreachable target (robust), vanishing as the residual does (Newton-fast near the goal).
 // Joint limits are enforced by clamping after every step; a target that needs a joint beyond its
 // limit therefore stays unreached and is reported, never silently approximated.
+//
+// The one exception is the robot's stated trunk yield (robot.yaml `trunk_yield_deg`, 0 unless
+// given): where the solve above fails, it is redone with the trunk's orientation weighted down
+// (weighted least squares: what cannot be met goes to the trunk, 1e-4 of it to the legs) and the
+// joints at a limit taken out of the Jacobian, so that the legs meet the COM and feet and the
+// trunk turns as little as they leave it, at most the yield. MuJoCo's humanoid needs it: its hips
+// adduct 5 deg, too little to carry the COM over the stance sole with an upright pelvis. Such a
+// solve says so (IkResult::trunk_yielded, its residual the trunk's deviation), and the pipelines
+// report the largest deviation.
 
 #include <array>
 #include <memory>
@@ -47,6 +56,7 @@ struct IkResult {
   std::array<double, kIkTaskCount> residuals{};  // per task (IkTask order) [m] or [rad]
   IkTask worst = IkTask::Com;                   // the task furthest beyond (or nearest to) its tolerance
   double largest_residual = 0.0;                // max over tasks [m or rad]
+  bool trunk_yielded = false;                   // solved with the trunk yielding (see the top of this file)
   double worst_residual() const { return residuals[static_cast<std::size_t>(worst)]; }
 };
 
@@ -57,6 +67,10 @@ class IkWorkspace {
   const Eigen::VectorXd& configuration() const { return q_; }
   // The robot data at the last solution, kinematics up to date.
   const RobotData& data() const { return data_; }
+  // Since the last reset(): the largest trunk deviation a converged trunk-yielding solve left
+  // [rad] and how many solves yielded.
+  double trunk_yield_max() const { return trunk_yield_max_; }
+  long trunk_yielded_solves() const { return trunk_yielded_solves_; }
 
  private:
   friend class WholeBodyIk;
@@ -65,6 +79,8 @@ class IkWorkspace {
   double t_ = 0.0;
   bool warm_ = false;
   bool converged_ = false;         // whether q_ converged
+  double trunk_yield_max_ = 0.0;
+  long trunk_yielded_solves_ = 0;
   Eigen::VectorXd q_last_;         // the last solution while q_ iterates
   Eigen::VectorXd q_previous_;     // the converged solution before, at t_previous_
   double t_previous_ = 0.0;
@@ -82,6 +98,11 @@ class IkWorkspace {
   Eigen::Matrix<double, kIkRows, 1> multiplier_;
   Eigen::VectorXd step_;  // nv
   Eigen::VectorXd rate_;  // nv: the predictor's divided difference
+  // The trunk-yielding solve's (sized once: active dofs n).
+  Eigen::VectorXd q_start_;                                  // the iteration's start, for the retry
+  Eigen::Matrix<double, kIkRows, Eigen::Dynamic> free_jacobian_;  // the trunk's rows weighted, joints at a limit zeroed
+  Eigen::VectorXd active_step_;                                   // n
+  std::vector<unsigned char> column_free_;                        // n
 };
 
 class WholeBodyIk {
@@ -106,6 +127,8 @@ class WholeBodyIk {
   const std::shared_ptr<const RobotModel>& model_ptr() const { return model_; }
   const IkSettings& settings() const { return settings_; }
   double tolerance(IkTask task) const;
+  // The tolerance a result was judged by: the trunk's is the yield in a trunk-yielding solve.
+  double tolerance(IkTask task, bool trunk_yielded) const;
 
  private:
   void evaluate_residuals(const WholeBodyTarget& target, IkWorkspace& ws, IkResult& result) const;
@@ -113,11 +136,15 @@ class WholeBodyIk {
   void clamp_to_limits(Eigen::VectorXd& q) const;
   void predict(double t, IkWorkspace& ws) const;
   IkResult iterate(const WholeBodyTarget& target, IkWorkspace& ws) const;
+  IkResult iterate_trunk_yielding(const WholeBodyTarget& target, IkWorkspace& ws) const;
+  void trunk_yielding_step(IkWorkspace& ws) const;
 
   std::shared_ptr<const RobotModel> model_;
   IkSettings settings_;
   std::vector<int> active_dofs_;       // the base's six and every joint not held
   std::vector<int> limited_joints_;    // indices into model().joints(), active and limited
+  std::vector<int> limited_columns_;   // their columns in the active Jacobian
+  double trunk_yield_ = 0.0;           // [rad], RobotSettings::trunk_yield
 };
 
 }  // namespace pedilab

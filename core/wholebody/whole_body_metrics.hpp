@@ -70,6 +70,8 @@ struct WholeBodyMetrics {
   // IK
   std::vector<IkFailure> ik_failures;
   int ik_iterations_max = 0;              // over warm-started samples (all but the first)
+  double ik_trunk_yield_max = 0.0;        // the trunk's deviation where it yielded [rad] (IkWorkspace)
+  long ik_trunk_yielded_samples = 0;
 };
 
 // Fills everything but the IK figures from the targets and their dynamics. Targets of one stretch

@@ -38,6 +38,8 @@ void run_whole_body(const std::shared_ptr<const RobotModel>& model, std::span<co
     joints.stretch[k] = target.stretch;
     joints.qpos.col(static_cast<Eigen::Index>(k)) = ik_workspace.configuration();
   }
+  result.metrics.ik_trunk_yield_max = ik_workspace.trunk_yield_max();
+  result.metrics.ik_trunk_yielded_samples = ik_workspace.trunk_yielded_solves();
   differentiate(*model, joints);
 
   DynamicsSeries& dyn = result.dynamics;

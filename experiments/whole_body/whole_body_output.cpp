@@ -2,6 +2,7 @@
 #include "experiments/whole_body/whole_body_output.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -85,7 +86,9 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
       {"joints_over_rating", m.joints_over_rating},
       {"wrench_sharing_residual_max", m.base_residual_max},
       {"ik", {{"ok", result.ik_ok()}, {"failures", m.ik_failures.size()}, {"first_failures", failures},
-              {"iterations_max", m.ik_iterations_max}}},
+              {"iterations_max", m.ik_iterations_max},
+              {"trunk_yield_max_deg", m.ik_trunk_yield_max * 180.0 / std::numbers::pi},
+              {"trunk_yielded_samples", m.ik_trunk_yielded_samples}}},
   };
 }
 

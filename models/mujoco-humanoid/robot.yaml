@@ -29,6 +29,11 @@ nominal_posture_deg:
   left_knee: -40
   left_ankle_y: -20
 
+# The hips adduct 5 deg (hip_x range -25 .. 5): an upright pelvis cannot carry the COM more than
+# about 45 mm towards a stance sole 0.1 m out, less than a ZMP at the sole's centre asks. Where
+# the legs cannot reach, the IK lets the trunk roll, at most this far (README "A second robot").
+trunk_yield_deg: 5
+
 # Joints the walking IK keeps at the nominal posture: the abdomen (the trunk is guided as a whole)
 # and the arms (not used for balance).
 held_joints: [abdomen_z, abdomen_y, abdomen_x,

@@ -11,6 +11,7 @@ pedilab_test(wholebody_tests
   robot_model_test.cpp
   urdf_meshes_test.cpp
   torque_limit_test.cpp
+  trunk_yield_test.cpp
   urdf_model_test.cpp
   whole_body_ik_test.cpp
   whole_body_output_test.cpp
