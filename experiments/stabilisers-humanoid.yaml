@@ -7,4 +7,7 @@ planners: [bcr, bcr-adaptive, qp-box, nlp-ipopt, nlp-nlopt, nls-ceres, nlp-qp, p
 scenarios:
   - scenarios/mujoco-humanoid/walk-forward.yaml
 stages: [drive, drive-online]
-stabilisers: [none, dcm-tracking, com-zmp]
+stabilisers:
+  - none
+  - dcm-tracking   # with robot.yaml's ankle_limit_share 1.0
+  - {name: com-zmp, stabiliser: com-zmp, options: {ankle_limit_share: 1.0}}   # the same

@@ -38,3 +38,9 @@ trunk_yield_deg: 5
 # and the arms (not used for balance).
 held_joints: [abdomen_z, abdomen_y, abdomen_x,
               right_shoulder1, right_shoulder2, right_elbow, left_shoulder1, left_shoulder2, left_elbow]
+
+# The balance stabiliser `pedilab drive` uses when none is named. Its desired CoP may ask the whole
+# of an ankle's torque limit (the default 0.8 of it): the 20 N m ankles hold the CoP within 49 mm
+# of the ankle under the full weight, and 80 % of that leaves the online closing step's stop out
+# of reach (README "Stabilisers").
+stabiliser: {kind: dcm-tracking, options: {ankle_limit_share: 1.0}}
