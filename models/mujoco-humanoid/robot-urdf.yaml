@@ -24,5 +24,8 @@ nominal_posture_deg:
   left_knee: -40
   left_ankle_y: -20
 
+# As robot.yaml: the hips adduct 5 deg; where the legs cannot reach, the trunk may roll this far.
+trunk_yield_deg: 5
+
 held_joints: [abdomen_z, abdomen_y, abdomen_x,
               right_shoulder1, right_shoulder2, right_elbow, left_shoulder1, left_shoulder2, left_elbow]
