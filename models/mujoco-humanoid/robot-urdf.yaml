@@ -8,13 +8,14 @@
 model: humanoid.urdf
 trunk: torso
 
+# The soles as robot.yaml's: the box sole cut to what the 20 N m ankles hold (49.9 mm of the ankle).
 feet:
   left:
     body: left_foot
-    sole: {x: [-0.097, 0.167], y: [-0.047, 0.067], z: -0.027}
+    sole: {x: [-0.0499, 0.0499], y: [-0.047, 0.0499], z: -0.027}
   right:
     body: right_foot
-    sole: {x: [-0.097, 0.167], y: [-0.067, 0.047], z: -0.027}
+    sole: {x: [-0.0499, 0.0499], y: [-0.0499, 0.047], z: -0.027}
 
 nominal_posture_deg:
   right_hip_y: -20

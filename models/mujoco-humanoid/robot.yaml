@@ -10,14 +10,17 @@ model: humanoid.xml          # MJCF, relative to this file
 trunk: torso                 # the free-floating body
 
 feet:
-  # Sole rectangle in the foot frame [m]: the box sole that replaced the two capsules (their
-  # footprint: x -0.07 - 0.027 .. 0.14 + 0.027; y the capsules' outer edges); z: the sole's bottom.
+  # Sole rectangle in the foot frame [m], the support pedilab plans on and measures against: the
+  # box sole that replaced the two capsules (x -0.097 .. 0.167; y the capsules' outer edges,
+  # -0.047 .. 0.067 on the left foot), cut to what the ankles can hold: a CoP d from the ankle (at
+  # the foot frame's origin) under the weight asks d m g of it, and the 20 N m ankle pitch and roll
+  # hold d <= 20 / (40.844 x 9.81) = 49.9 mm (README "A second robot"). z: the sole's bottom.
   left:
     body: left_foot
-    sole: {x: [-0.097, 0.167], y: [-0.047, 0.067], z: -0.027}
+    sole: {x: [-0.0499, 0.0499], y: [-0.047, 0.0499], z: -0.027}
   right:
     body: right_foot
-    sole: {x: [-0.097, 0.167], y: [-0.067, 0.047], z: -0.027}
+    sole: {x: [-0.0499, 0.0499], y: [-0.0499, 0.047], z: -0.027}
 
 # Knees bent by 40 deg, away from the straight-leg singularity, the soles level (hip pitch + ankle
 # pitch = knee: the knee's axis is -y). Joints not listed are at 0 (arms in the model's guard pose).

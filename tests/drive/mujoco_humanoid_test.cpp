@@ -101,18 +101,23 @@ TEST(MujocoHumanoid, PlansAndPassesTheWholeBodyCheck) {
                            100 * m.torque_ratio_max, m.torque_ratio_max_joint);
   ASSERT_TRUE(r.ik_ok()) << r.metrics.ik_failures.front().message;
   EXPECT_FALSE(m.fz_negative());
-  // Reached: 0.037 s of 4.1 s outside (0.9 %), least margin -6.8 mm; ZMP error RMS 21.9 mm.
-  EXPECT_LT(m.zmp_violation_time, 0.05 * m.duration) << "inverse-dynamics ZMP outside the support [s]";
-  EXPECT_GT(m.zmp_margin_min, -0.02) << "[m]";
-  EXPECT_LT(m.zmp_error_rms, 0.03) << "[m]";
+  // The support is the sole cut to what the ankles hold (robot.yaml: 49.9 mm about the ankle), so
+  // the swing starts later (the first at 0.605 s, 0.515 on the whole box sole) and is faster: the
+  // legs' inertia moves the inverse-dynamics ZMP out of the narrow support. Reached: 0.237 s of
+  // 4.1 s outside (5.8 %), least margin -141 mm (at 0.728 s, 0.19 m behind the stance ankle); ZMP
+  // error RMS 32.7 mm.
+  EXPECT_LT(m.zmp_violation_time, 0.07 * m.duration) << "inverse-dynamics ZMP outside the support [s]";
+  EXPECT_GT(m.zmp_margin_min, -0.16) << "[m]";
+  EXPECT_LT(m.zmp_error_rms, 0.035) << "[m]";
   // Against each joint's own limit (its servo's forcerange), the plan asks more of the ankles than
-  // they have: the right ankle pitch 41.3 N m of its 20 (2.06), the right hip roll 1.06, the left
-  // ankle pitch 1.02; the playback drive saturates there and falls (README, "A second robot").
+  // they have: the right ankle pitch 77.6 N m of its 20 (3.88) at that instant, the right knee 1.52,
+  // the right hip roll 1.22, the left ankle pitch 1.17, the right ankle roll 1.08 (README, "A
+  // second robot").
   EXPECT_EQ(m.torque_ratio_max_joint, "right_ankle_y");
   EXPECT_EQ(m.torque_ratio_max_limit, 20.0);
   EXPECT_EQ(m.torque_ratio_max_limit_source, "forcerange");
-  EXPECT_NEAR(m.torque_ratio_max, 2.06, 0.05);
-  EXPECT_EQ(m.joints_over_rating, 3u);
+  EXPECT_NEAR(m.torque_ratio_max, 3.88, 0.05);
+  EXPECT_EQ(m.joints_over_rating, 5u);
 }
 
 TEST(MujocoHumanoid, WalksItsScenarioOnlineWithoutFalling) {
@@ -128,7 +133,7 @@ TEST(MujocoHumanoid, WalksItsScenarioOnlineWithoutFalling) {
                            1e3 * m.foot_slip_max, 100 * m.torque_ratio_max, m.torque_ratio_max_joint);
   ASSERT_EQ(r.end, DriveEnd::Completed) << (r.fall ? r.fall->detail : r.failure);
   EXPECT_FALSE(r.fell());
-  // Reached (velocity feed-forward in the servos' setpoints): COM error max 18.0 mm, foot slip max 11.0 mm.
+  // Reached (velocity feed-forward in the servos' setpoints): COM error max 25.6 mm, foot slip max 11.7 mm.
   EXPECT_LT(m.com_error_max, 0.03) << "[m]";
   EXPECT_LT(m.foot_slip_max, 0.015) << "[m]";
   EXPECT_LE(m.torque_ratio_max, 1.0 + 1e-12) << "the servos saturate at their forcerange";
@@ -159,11 +164,12 @@ TEST(MujocoHumanoid, TheUrdfWithDerivedGainsWalksItsScenarioOnline) {
                            to_string(online.end), online.end_time, 1e3 * m.zmp_error_rms, 1e3 * m.com_error_max,
                            1e3 * m.com_error_rms, 1e3 * m.foot_slip_max, 100 * m.torque_ratio_max, m.torque_ratio_max_joint);
   ASSERT_EQ(online.end, DriveEnd::Completed) << (online.fall ? online.fall->detail : online.failure);
-  // Reached: COM error max 42.9 mm (the MJCF with its springs and tuned damping: 18.0), slip 12.2 mm.
-  EXPECT_LT(m.com_error_max, 0.06) << "[m]";
+  // Reached: COM error max 82.8 mm, RMS 20.2 (the MJCF with its springs and tuned damping: 25.6),
+  // slip 8.4 mm; on the whole box sole, before the support was cut to the ankles' hold, 42.9 mm.
+  EXPECT_LT(m.com_error_max, 0.1) << "[m]";
   EXPECT_LT(m.foot_slip_max, 0.02) << "[m]";
   EXPECT_LE(m.torque_ratio_max, 1.0 + 1e-12) << "the motors saturate at their <limit effort>";
-  // Playback, for the record: it falls, as the MJCF's does (at 2.33 s), the support ankle pitch at
+  // Playback, for the record: it falls (3.21 s), as the MJCF's does (3.12 s), the support ankle pitch at
   // its 20 N m (README, "A second robot").
   const DriveResult& playback = sim.drive.playback(p.run.plans, DriveSettings{});
   const DriveMetrics pm = measure_drive(*model, playback, sim.robot.contact_threshold());

@@ -44,9 +44,10 @@ TEST(LegReach, TheHumanoidsHipIsItsThighNotItsSharedWaist) {
   const auto model =
       RobotModel::load(std::filesystem::path(PEDILAB_SOURCE_DIR) / "models" / "mujoco-humanoid" / "robot.yaml");
   // humanoid.xml: the thigh (hip joints at its origin) holds the shin 0.01 m inward and 0.403 m
-  // down, the shin the foot 0.39 m down; the sole centre is 0.035 m ahead, 0.01 m outward and
-  // 0.027 m below the foot frame (robot.yaml's sole box): 0.82 m down and 0.035 m ahead of the hip.
-  EXPECT_NEAR(leg_reach(*model), std::hypot(0.035, 0.403 + 0.39 + 0.027), 1e-9);
+  // down, the shin the foot 0.39 m down; the sole centre is 0.00145 m outward and 0.027 m below the
+  // foot frame (robot.yaml's sole: y -0.047 .. 0.0499 on the left foot): 0.82 m down and 8.55 mm
+  // inward of the hip.
+  EXPECT_NEAR(leg_reach(*model), std::hypot(0.01 - 0.5 * (0.0499 - 0.047), 0.403 + 0.39 + 0.027), 1e-9);
   EXPECT_NEAR(hip_to_sole(model, StepFoot::Right, "right_hip_x", "right_knee", 0.0), leg_reach(*model), 1e-12);
 }
 
