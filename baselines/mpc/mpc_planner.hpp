@@ -1,14 +1,16 @@
 #pragma once
-// mpc: linear model predictive control of the LIPM in its cart-table form, in the style of Wieber
-// 2006 ("Trajectory free linear model predictive control for stable walking in the presence of
-// strong perturbations") and Herdt et al. 2010 ("Online walking motion generation with automatic
-// footstep placement"), run stepwise like the paper's planner.
+// mpc: linear model predictive control of the LIPM in its cart-table form, Wieber 2006
+// ("Trajectory free linear model predictive control for stable walking in the presence of strong
+// perturbations"): ZMP tracking with the footsteps given, run stepwise like the paper's planner.
+// Herdt et al. 2010's footsteps as decision variables and velocity reference are mpc-herdt's
+// (herdt_planner.hpp), not this planner's.
 //
 // Per interval: the state of both axes X = (x, x', x'') starts from the reached COM position and
 // velocity, exactly, and the acceleration the previous interval ended with (PlannerState::
-// com_acceleration); without one (the first interval; every interval of the robot driver's online
-// mode, which measures position and velocity only) from 0, the ZMP under the COM, as for a robot
-// standing still. Every period the horizon QP (horizon_qp.hpp) is posed
+// com_acceleration); without one (the first interval) from 0, the ZMP under the COM, as for a
+// robot standing still. The robot driver's online mode measures position and velocity and hands
+// on the previous plan's end acceleration, the controller's own state (core/driver/drive.cpp: a
+// measured one would be a second difference of noisy positions). Every period the horizon QP (horizon_qp.hpp) is posed
 // from the current model state over the next N samples of the footstep queue's support polygons
 // (support_schedule.hpp), solved by the dense Goldfarb-Idnani solver (qp/dense_qp.hpp), and its
 // first jerk of each axis is applied for one period: closed loop on the model, receding horizon.

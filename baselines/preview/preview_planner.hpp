@@ -7,8 +7,9 @@
 // - State: per axis the cart-table state X = (x, x', x'') starts from the reached COM position
 //   and velocity and PlannerState::com_acceleration, the acceleration the previous interval ended
 //   with, so the COM acceleration and the ZMP x - x''/w^2 are continuous across every seam. Without
-//   one (the first interval; every interval of the robot driver's online mode, which measures
-//   position and velocity only) x'' = 0: the ZMP under the COM, as for a robot standing still.
+//   one (the first interval) x'' = 0: the ZMP under the COM, as for a robot standing still. The
+//   robot driver's online mode measures position and velocity and hands on the previous plan's
+//   end acceleration (core/driver/drive.cpp).
 // - The law, in the incremental form of Katayama et al. 1985 that gives it its integral action
 //   (preview/preview_gains.hpp): du_k = -Gi e_k - Gx (X_k - X_{k-1}) - sum_j Gp(j) (r_{k+j} -
 //   r_{k+j-1}), u_k = u_{k-1} + du_k. Its memory beyond X is the last jerk u_{-1} (X_{-1} follows
