@@ -53,6 +53,7 @@ add_library(pedilab_experiments
   $<IF:$<BOOL:${PEDILAB_WITH_MUJOCO}>,robot/robot_layer.cpp,robot/robot_layer_unavailable.cpp>
   render/render_request.cpp
   scenario/scenario.cpp
+  scenario/velocity_steps.cpp
 )
 target_link_libraries(pedilab_experiments
   PUBLIC pedilab_config pedilab_planners pedilab_baselines pedilab_ipopt pedilab_nlopt pedilab_ceres

@@ -127,9 +127,56 @@ IntervalSettings read_defaults(const YamlReader& r, const YAML::Node& root) {
   return all.applied_to({});
 }
 
+// The steps the velocity commands imply at the defaults' T (again after a variation of T).
+void make_velocity_specs(Scenario& s) {
+  s.specs.clear();
+  for (const VelocityStep& v : velocity_steps(s.velocity_commands, s.initial.feet, s.defaults.T)) {
+    StepSpec spec;
+    spec.foot = v.foot;
+    spec.target = v.target;
+    if (v.foot == StepFoot::Stay) spec.overrides.alpha = Eigen::Vector2d::Zero();  // come to rest
+    s.specs.push_back(spec);
+  }
+}
+
+VelocityCommand read_velocity_command(const YamlReader& r, const YAML::Node& node, const std::string& path) {
+  r.expect_map(node, path, {"t", "vx", "vy", "yaw_rate"});
+  VelocityCommand c;
+  c.t = r.non_negative(r.required(node, path, "t"), child_path(path, "t"));
+  c.velocity.x() = r.number(r.required(node, path, "vx"), child_path(path, "vx"));
+  c.velocity.y() = r.number(r.required(node, path, "vy"), child_path(path, "vy"));
+  if (const auto yaw = r.optional(node, path, "yaw_rate")) {
+    const double rate = r.number(*yaw, child_path(path, "yaw_rate"));
+    if (rate != 0.0) r.fail(*yaw, child_path(path, "yaw_rate"), fmt::format("{} deg/s: turning is not built (0 only)", rate));
+  }
+  return c;
+}
+
+// `velocity_commands` -> the steps they imply (velocity_steps.hpp).
+void read_velocity_commands(const YamlReader& r, const YAML::Node& list, Scenario& s) {
+  if (!list.IsSequence() || list.size() == 0) r.fail(list, "velocity_commands", "must be a non-empty list of commands");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = index_path("velocity_commands", i);
+    const VelocityCommand c = read_velocity_command(r, list[i], path);
+    if (i == 0 && c.t != 0.0) r.fail(list[i], child_path(path, "t"), fmt::format("the first command is at t = 0, not {}", c.t));
+    if (i > 0 && !(c.t > s.velocity_commands.back().t)) {
+      r.fail(list[i], child_path(path, "t"), fmt::format("{} s is not after the command before ({} s)", c.t, s.velocity_commands.back().t));
+    }
+    s.velocity_commands.push_back(c);
+  }
+  if (!s.velocity_commands.back().stops()) {
+    r.fail(list[list.size() - 1], index_path("velocity_commands", list.size() - 1),
+           "the last command must be a stop (vx = vy = 0): the walk has to end");
+  }
+  if (!(s.initial.feet.left.y() > s.initial.feet.right.y())) {
+    r.fail(list, "velocity_commands", "the initial left foot must stand left (+y) of the right one");
+  }
+  make_velocity_specs(s);
+}
+
 Scenario read_scenario(const YamlReader& r) {
   const YAML::Node& root = r.root();
-  r.expect_map(root, "", {"name", "description", "initial", "weights", "defaults", "steps"});
+  r.expect_map(root, "", {"name", "description", "initial", "weights", "defaults", "steps", "velocity_commands"});
   Scenario s;
   s.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) s.description = r.string(*d, "description");
@@ -145,9 +192,15 @@ Scenario read_scenario(const YamlReader& r) {
   }
 
   s.defaults = read_defaults(r, root);
-  const YAML::Node steps = r.required(root, "", "steps");
-  if (!steps.IsSequence() || steps.size() == 0) r.fail(steps, "steps", "must be a non-empty list of steps");
-  for (std::size_t i = 0; i < steps.size(); ++i) s.specs.push_back(read_step(r, steps[i], index_path("steps", i)));
+  const auto velocity = r.optional(root, "", "velocity_commands");
+  if (velocity && root["steps"]) r.fail(*velocity, "velocity_commands", "give steps or velocity_commands, not both");
+  if (velocity) {
+    read_velocity_commands(r, *velocity, s);
+  } else {
+    const YAML::Node steps = r.required(root, "", "steps");
+    if (!steps.IsSequence() || steps.size() == 0) r.fail(steps, "steps", "must be a non-empty list of steps");
+    for (std::size_t i = 0; i < steps.size(); ++i) s.specs.push_back(read_step(r, steps[i], index_path("steps", i)));
+  }
   resolve_steps(s);
   return s;
 }
@@ -157,6 +210,7 @@ Scenario read_scenario(const YamlReader& r) {
 Scenario Scenario::with_defaults(const IntervalOverrides& variation) const {
   Scenario out = *this;
   out.defaults = variation.applied_to(defaults);
+  if (!out.velocity_commands.empty()) make_velocity_specs(out);
   resolve_steps(out);
   return out;
 }

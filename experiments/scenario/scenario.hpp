@@ -12,6 +12,12 @@
 //     - {foot: S, target: [x, y]}          # S: stay on both feet, horizontal COM target
 //     # any default, and weights: {x: [...], y: [...]} (either axis), may be overridden per step
 //
+// Instead of `steps`, velocity commands (experiments/scenario/velocity_steps.hpp has the rule
+// that turns them into steps of the defaults' T; the stays get alpha [0, 0]):
+//   velocity_commands:
+//     - {t: 0.0, vx: 0.1, vy: 0.0}          # [s], [m/s]; t from 0, increasing
+//     - {t: 2.8, vx: 0.0, vy: 0.0, yaw_rate: 0}   # the last one a stop; yaw_rate [deg/s] must be 0
+//
 // Errors are ConfigError `file:line: key: reason`.
 
 #include <array>
@@ -23,6 +29,7 @@
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/state.hpp"
 #include "core/planning/step_command.hpp"
+#include "experiments/scenario/velocity_steps.hpp"
 
 namespace pedilab {
 
@@ -56,7 +63,8 @@ struct Scenario {
   std::string description;
   PlannerState initial;  // COM at rest
   IntervalSettings defaults;
-  std::vector<StepSpec> specs;     // as written
+  std::vector<VelocityCommand> velocity_commands;  // as written (empty: the steps were given)
+  std::vector<StepSpec> specs;     // as written, or made from the velocity commands
   std::vector<StepCommand> steps;  // resolved: defaults, then each step's overrides
 
   // The same scenario with `variation` applied to its defaults (steps' own values still win),

@@ -5,5 +5,6 @@ pedilab_test(plan_tests
   paper_walk_test.cpp
   scenario_file_test.cpp
   stepwise_rules_test.cpp
+  velocity_steps_test.cpp
 )
 pedilab_bench_sources(plan_bench.cpp)
