@@ -31,6 +31,7 @@ add_subdirectory(lipm)
 add_subdirectory(metrics)
 add_subdirectory(planning)
 add_subdirectory(stabiliser)
+add_subdirectory(stepping)
 add_subdirectory(config)
 
 if(PEDILAB_WITH_MUJOCO)

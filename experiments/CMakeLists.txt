@@ -19,6 +19,7 @@ add_library(pedilab_experiments
   cli/run_command.cpp
   registry/default_registries.cpp
   registry/stabiliser_options.cpp
+  registry/stepping_options.cpp
   run/cross_check_agreement.cpp
   run/default_stages.cpp
   run/environment.cpp

@@ -1,5 +1,5 @@
 // The arguments plan, drive and check_planner share: a scenario as a path or a dict, a planner
-// (and drive's stabiliser) with its options dict.
+// (and drive's stabiliser and stepping layer) with its options dict.
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
@@ -55,6 +55,19 @@ StabiliserChoice stabiliser_choice(const py::handle& name, const py::handle& opt
     if (choice.name.empty()) throw ConfigError("stabiliser: must be a name or None (the robot's), got ''");
   }
   choice.values = option_values_argument(options, "stabiliser_options");
+  return choice;
+}
+
+SteppingChoice stepping_choice(const py::handle& name, const py::handle& options) {
+  SteppingChoice choice;
+  if (!name.is_none()) {
+    if (!py::isinstance<py::str>(name)) {
+      throw ConfigError(fmt::format("stepping: must be a name or None, got {}", py::repr(name).cast<std::string>()));
+    }
+    choice.name = name.cast<std::string>();
+    if (choice.name.empty()) throw ConfigError("stepping: must be a name or None (none), got ''");
+  }
+  choice.values = option_values_argument(options, "stepping_options");
   return choice;
 }
 

@@ -11,6 +11,7 @@
 
 #include "experiments/plan/planner_choice.hpp"
 #include "experiments/registry/stabiliser_options.hpp"
+#include "experiments/registry/stepping_options.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab::python {
@@ -36,6 +37,8 @@ OptionValues option_values_argument(const py::handle& options, const std::string
 
 // The stabiliser `name` (None: the robot's default) with the option values of `options`.
 StabiliserChoice stabiliser_choice(const py::handle& name, const py::handle& options);
+// The stepping layer `name` (None: none) with the option values of `options`.
+SteppingChoice stepping_choice(const py::handle& name, const py::handle& options);
 
 // A path argument that may be None (empty path) or os.PathLike.
 std::filesystem::path path_argument(const py::handle& value);

@@ -121,7 +121,8 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
 
 py::dict drive(const py::object& scenario, const std::string& planner, const std::string& mode,
                const py::object& pushes, const py::object& robot, const py::object& options,
-               const std::string& estimator, const py::object& stabiliser, const py::object& stabiliser_options) {
+               const std::string& estimator, const py::object& stabiliser, const py::object& stabiliser_options,
+               const py::object& stepping, const py::object& stepping_options) {
   const std::optional<DriveMode> drive_mode = parse_drive_mode(mode);
   if (!drive_mode) throw ConfigError(fmt::format("mode: must be 'playback' or 'online', got '{}'", mode));
   DriveSettings settings;
@@ -132,13 +133,14 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
   auto [loaded, source] = load_scenario_argument(scenario);
   const PlannerChoice choice = planner_choice(planner, options);
   const StabiliserChoice stabilising = stabiliser_choice(stabiliser, stabiliser_options);
+  const SteppingChoice stepping_layer = stepping_choice(stepping, stepping_options);
   const std::filesystem::path robot_file = path_argument(robot);
   std::optional<ScenarioPlan> planned;
   std::optional<DrivenScenario> driven;
   {
     py::gil_scoped_release release;  // a Python planner takes it back while it plans
     planned = plan_scenario(std::move(loaded), source, robot_file, choice);
-    driven = drive_scenario(*planned, planner, *drive_mode, settings, stabilising);
+    driven = drive_scenario(*planned, planner, *drive_mode, settings, stabilising, stepping_layer);
   }
   py::dict out;
   py::list joints;
@@ -146,7 +148,8 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
   out["joint_names"] = joints;
   out["intervals"] = table_rows(drive_intervals_table(*driven->result));
   const RobotModel& model = *planned->robot;
-  out["footsteps"] = table_rows(footsteps_table(driven->metrics, model.total_mass() * model.gravity()));
+  out["footsteps"] = table_rows(footsteps_table(*driven->result, driven->metrics, model.total_mass() * model.gravity(),
+                                                driven->stepping.entry->name));
   out["metrics"] = to_python(driven->document);
   // The drive (its simulator and recorded result) moves into the capsule the torque view keeps.
   auto [owner, kept] = capsule_owning(std::move(*driven));
@@ -160,7 +163,8 @@ void bind_drive(py::module_& m) {
   m.def("drive", &drive, py::arg("scenario"), py::arg("planner") = "bcr", py::arg("mode") = "playback",
         py::arg("pushes") = py::tuple(), py::arg("robot") = py::none(), py::arg("options") = py::none(),
         py::arg("estimator") = "simulator", py::arg("stabiliser") = py::none(),
-        py::arg("stabiliser_options") = py::none(), "`pedilab drive` as arrays (see pedilab.drive)");
+        py::arg("stabiliser_options") = py::none(), py::arg("stepping") = py::none(),
+        py::arg("stepping_options") = py::none(), "`pedilab drive` as arrays (see pedilab.drive)");
 }
 
 }  // namespace pedilab::python

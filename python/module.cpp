@@ -53,10 +53,12 @@ PYBIND11_MODULE(_pedilab, m) {
         "the registered planners as (name, description)");
   m.def("stabilisers", [] { return names_of(default_registries().stabilisers); },
         "the registered balance stabilisers as (name, description)");
+  m.def("stepping_layers", [] { return names_of(default_registries().stepping); },
+        "the registered stepping layers as (name, description)");
   m.def("interval_solvers", [] { return names_of(default_registries().solvers); },
         "the registered interval solvers as (name, description)");
   m.def("registry", [] { return to_python(registries_json(default_registries())); },
-        "what `pedilab list --json` prints: every solver, planner and stabiliser with traits and options");
+        "what `pedilab list --json` prints: every solver, planner, stabiliser and stepping layer with traits and options");
   m.def("set_default_robot", [](const std::string& path) { set_default_robot_settings_path(path); },
         "the robot.yaml used when none is given (the package sets it at import)");
   m.def("default_robot", [] { return default_robot_settings_path().string(); });

@@ -30,6 +30,8 @@ struct PlanCall {
   double seconds = 0.0;  // the planner's wall time
   bool ahead = false;    // planned ahead in the second thread
   bool late = false;     // ... and not ready at the boundary: the tick waited for it
+  bool moved = false;    // the stepping layer moved the interval's foot placement
+  SteppingSignals stepping;
 };
 
 }  // namespace
@@ -42,9 +44,14 @@ struct Drive::Source {
   virtual WholeBodyTarget first_target(StepFoot pivot) const = 0;
   // True if plan() plans from the robot's state (then it is given the COM noise).
   virtual bool replans() const = 0;
-  // The plan of interval k, started from the estimated state `observed` (or picked up from the
-  // plan-ahead thread); nullptr (with `error` set) if the planner refuses it.
-  virtual const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, PlanCall& call) = 0;
+  // The plan of interval k, started at time t from the estimated state `observed` (or picked up
+  // from the plan-ahead thread); nullptr (with `error` set) if the planner refuses it.
+  virtual const IntervalPlan* plan(std::size_t k, double t, const ComEstimate& observed, std::string& error,
+                                   PlanCall& call) = 0;
+  // Interval k's command as given (before any stepping layer).
+  virtual const StepCommand& commanded(std::size_t k) const = 0;
+  // A stepping layer other than `none` moves the foot placements.
+  virtual bool steps_adjusted() const { return false; }
   virtual std::span<const IntervalPlan> plans() const = 0;
   // Plan-ahead mode: starts planning interval k + 1 from interval k's predicted end (no-op else).
   virtual void look_ahead(std::size_t) {}
@@ -60,21 +67,35 @@ struct PlaybackSource final : Drive::Source {
   StepFoot first_pivot() const override { return interval_pivot(plans_[0], StepFoot::Left); }
   WholeBodyTarget first_target(StepFoot pivot) const override { return plan_target(plans_[0], 0.0, 0.0, pivot); }
   bool replans() const override { return false; }
-  const IntervalPlan* plan(std::size_t k, const ComEstimate&, std::string&, PlanCall& call) override {
+  const IntervalPlan* plan(std::size_t k, double, const ComEstimate&, std::string&, PlanCall& call) override {
     call = {};
     return &plans_[k];
   }
+  const StepCommand& commanded(std::size_t k) const override { return plans_[k].command; }
   std::span<const IntervalPlan> plans() const override { return plans_; }
   std::span<const IntervalPlan> plans_;
 };
 
 struct OnlineSource final : Drive::Source {
-  // `ahead`: plan each next interval ahead in that thread (nullptr: at the boundary).
+  // `ahead`: plan each next interval ahead in that thread (nullptr: at the boundary). `steps`: the
+  // commands as the planner gets them (the stepping layer's), kept by the Drive across runs.
   OnlineSource(const Planner& planner, PlannerWorkspace& workspace, const PlannerState& initial,
-               std::span<const StepCommand> commands, std::vector<IntervalPlan>& plans, PlanAhead* ahead)
-      : planner_(planner), workspace_(workspace), initial_(initial), commands_(commands), plans_(plans), ahead_(ahead) {
+               std::span<const StepCommand> commands, std::vector<IntervalPlan>& plans, PlanAhead* ahead,
+               const SteppingLayer* stepping, std::vector<StepCommand>& steps)
+      : planner_(planner),
+        workspace_(workspace),
+        initial_(initial),
+        commands_(commands),
+        plans_(plans),
+        ahead_(ahead),
+        // Planned ahead, the state is the prediction, where the capture point's offset is 0.
+        stepping_(ahead || !stepping || stepping->identity() ? nullptr : stepping),
+        steps_(steps) {
     plans_.resize(commands.size());
+    steps_.assign(commands.begin(), commands.end());
   }
+  const StepCommand& commanded(std::size_t k) const override { return commands_[k]; }
+  bool steps_adjusted() const override { return stepping_ != nullptr; }
   std::size_t size() const override { return commands_.size(); }
   double duration(std::size_t k) const override { return commands_[k].T; }
   StepFoot first_pivot() const override {
@@ -95,10 +116,12 @@ struct OnlineSource final : Drive::Source {
     // The predicted state at the boundary is what the boundary would be given if the robot
     // tracked the plan exactly: the plan's end state (COM, landed feet, acceleration).
     if (ahead_ && k + 1 < commands_.size()) {
-      ahead_->submit(planner_, workspace_, plans_[k].end_state(), commands_.subspan(k + 1), plans_[k + 1]);
+      ahead_->submit(planner_, workspace_, plans_[k].end_state(), std::span<const StepCommand>(steps_).subspan(k + 1),
+                     plans_[k + 1]);
     }
   }
-  const IntervalPlan* plan(std::size_t k, const ComEstimate& observed, std::string& error, PlanCall& call) override {
+  const IntervalPlan* plan(std::size_t k, double t, const ComEstimate& observed, std::string& error,
+                           PlanCall& call) override {
     call = {};
     if (ahead_ && k > 0) return pick_up(k, error, call);
     PlannerState state;
@@ -112,7 +135,13 @@ struct OnlineSource final : Drive::Source {
     if (k > 0) state.com_acceleration = plans_[k - 1].end_state().com_acceleration;
     const auto start = Clock::now();
     try {
-      planner_.plan({state, commands_.subspan(k)}, workspace_, plans_[k]);
+      if (stepping_) {
+        // Before the planner: the foot placement from the measured state against the one the plan
+        // expected here (the previous plan's end; the initial state at the first boundary).
+        const ComState nominal = k == 0 ? initial_.com : plans_[k - 1].end_state().com;
+        call.moved = stepping_->adjust({t, commands_[k], observed.com, nominal, state.feet}, steps_[k], call.stepping);
+      }
+      planner_.plan({state, std::span<const StepCommand>(steps_).subspan(k)}, workspace_, plans_[k]);
     } catch (const std::exception& e) {  // InvalidCommand, NumericalError: the run's result
       call.seconds = seconds_since(start);
       error = fmt::format("steps[{}]: the planner refused the measured state: {}", k, e.what());
@@ -149,6 +178,8 @@ struct OnlineSource final : Drive::Source {
   std::span<const StepCommand> commands_;
   std::vector<IntervalPlan>& plans_;
   PlanAhead* ahead_;
+  const SteppingLayer* stepping_;  // nullptr: the commanded footsteps
+  std::vector<StepCommand>& steps_;
 };
 
 }  // namespace
@@ -180,7 +211,7 @@ const DriveResult& Drive::online(const Planner& planner, PlannerWorkspace& works
   if (commands.empty()) throw std::invalid_argument("online: no command to drive");
   if (settings.plan_ahead && !plan_ahead_) plan_ahead_ = std::make_unique<PlanAhead>();
   OnlineSource source(planner, workspace, initial, commands, online_plans_,
-                      settings.plan_ahead ? plan_ahead_.get() : nullptr);
+                      settings.plan_ahead ? plan_ahead_.get() : nullptr, settings.stepping, online_steps_);
   try {
     run(source, settings);
   } catch (...) {  // SimulationDiverged: no plan may stay in flight on the caller's planner
@@ -348,6 +379,7 @@ void Drive::begin_result(const Source& source, const DriveSettings& settings) {
   result_.tick_seconds.reserve(static_cast<std::size_t>(total));
   result_.plan_ahead_late = 0;
   result_.closed_loop = closed_loop(settings);
+  result_.stepping_active = source.steps_adjusted();
   for (Eigen::MatrixXd* per_joint : {&result_.torques, &result_.joint_positions}) {
     if (per_joint->cols() < total || per_joint->rows() != hold_.size()) per_joint->resize(hold_.size(), total);
   }
@@ -379,7 +411,7 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
   }
   record_k.estimated_start = observed.com;
   PlanCall call;
-  const IntervalPlan* plan = source.plan(k, observed, result_.failure, call);
+  const IntervalPlan* plan = source.plan(k, time_, observed, result_.failure, call);
   result_.timing.plan += call.seconds;
   if (!plan) {
     result_.end = DriveEnd::PlanFailed;
@@ -413,6 +445,10 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
   record_k.plan_seconds = call.seconds;
   record_k.planned_ahead = call.ahead;
   record_k.plan_ahead_late = call.late;
+  record_k.commanded_target = source.commanded(k).target;
+  record_k.realised_target = plan->command.target;
+  record_k.stepping_moved = call.moved;
+  record_k.stepping = call.stepping;
   const auto ik_failed = [&] {
     result_.end = DriveEnd::IkFailed;
     result_.failure = ik_.describe_failure(references_.failure(), references_.failed_target());

@@ -8,6 +8,8 @@
 //   online    at each interval boundary the planner plans the next interval from the measured
 //             COM position and velocity and the measured sole centres (their heights from the
 //             plan: the feet stand on the floor), with a fresh time origin: the stepwise property.
+//             Before it plans, the settings' stepping layer may move the interval's foot
+//             placement from the measured state (core/stepping/stepping_layer.hpp).
 //
 // "Measured" is the settings' estimator: the simulator's truth, or KinematicComEstimator (joint
 // encoders and IMU, from the stance sole: the interval's pivot), run every control step; online,
@@ -50,6 +52,7 @@
 #include "core/driver/tick_clock.hpp"
 #include "core/planning/planner.hpp"
 #include "core/stabiliser/stabiliser.hpp"
+#include "core/stepping/stepping_layer.hpp"
 
 namespace pedilab {
 
@@ -101,6 +104,7 @@ class Drive {
   IkWorkspace ik_workspace_;
   JointReferences references_;
   std::vector<IntervalPlan> online_plans_;
+  std::vector<StepCommand> online_steps_;  // online: the commands as planned (the stepping layer's)
   std::unique_ptr<PlanAhead> plan_ahead_;  // started on the first plan-ahead drive
   TickClock tick_;
   std::optional<FallDetector> fall_detector_;

@@ -14,6 +14,7 @@
 #include "core/driver/drive_settings.hpp"
 #include "core/driver/fall_detector.hpp"
 #include "core/planning/interval_plan.hpp"
+#include "core/stepping/stepping_layer.hpp"
 #include "core/wholebody/whole_body_target.hpp"
 
 namespace pedilab {
@@ -77,6 +78,12 @@ struct IntervalRecord {
   // whether the loop had to wait for it at the boundary (a deadline miss).
   bool planned_ahead = false;
   bool plan_ahead_late = false;
+  // The foot placement: as commanded, and as planned (after the stepping layer: the same unless
+  // it moved it); the layer's signals at this boundary (zero where it did not run).
+  Eigen::Vector3d commanded_target = Eigen::Vector3d::Zero();
+  Eigen::Vector3d realised_target = Eigen::Vector3d::Zero();
+  bool stepping_moved = false;
+  SteppingSignals stepping;
 };
 
 enum class DriveEnd { Completed, Fell, IkFailed, PlanFailed };
@@ -113,6 +120,7 @@ struct DriveResult {
   std::vector<double> tick_seconds;
   int plan_ahead_late = 0;     // boundaries whose plan-ahead result was not ready
   bool closed_loop = false;    // a feedback stabiliser ran between the plan and the IK
+  bool stepping_active = false;  // a stepping layer other than `none` ran at the boundaries (online)
 
   bool fell() const { return end == DriveEnd::Fell; }
   // The whole motion driven and the robot standing: neither a fall nor a stop (IK failure,

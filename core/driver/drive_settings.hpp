@@ -61,6 +61,7 @@ struct PlanAheadSettings {
 };
 
 class Stabiliser;
+class SteppingLayer;
 
 struct DriveSettings {
   // The robot stands in the IK posture of the first sample, holding it, this long before the
@@ -80,6 +81,11 @@ struct DriveSettings {
   // motion and the hold (core/stabiliser/stabiliser.hpp). Used, not owned; nullptr or an open-loop
   // one (`none`): the joint servos track the plan's references alone, the paper's experiment.
   const Stabiliser* stabiliser = nullptr;
+  // Online mode: the stepping layer that may move each interval's foot placement from the measured
+  // state before the planner plans it (core/stepping/stepping_layer.hpp). Used, not owned; nullptr
+  // or `none`: the commanded footsteps. Inactive in playback (the plans were made beforehand) and
+  // with plan_ahead (planned from the predicted state, where the capture point's offset is 0).
+  const SteppingLayer* stepping = nullptr;
 };
 
 // Throws std::invalid_argument naming the setting (e.g. "pushes[1].duration: must be > 0").

@@ -20,6 +20,8 @@
 #include "core/planning/planner_traits.hpp"
 #include "core/stabiliser/stabiliser.hpp"
 #include "core/stabiliser/stabiliser_traits.hpp"
+#include "core/stepping/stepping_layer.hpp"
+#include "core/stepping/stepping_traits.hpp"
 
 namespace pedilab {
 
@@ -110,12 +112,14 @@ class Registry {
 using IntervalSolverRegistry = Registry<IntervalSolver, SolverSettings>;
 using PlannerRegistry = Registry<Planner, PlannerSettings>;
 using StabiliserRegistry = Registry<Stabiliser, StabiliserSettings, StabiliserTraits>;
+using SteppingRegistry = Registry<SteppingLayer, SteppingSettings, SteppingTraits>;
 
 // The registries every front end is built on.
 struct Registries {
   IntervalSolverRegistry solvers{"interval solver"};
   PlannerRegistry planners{"planner"};
   StabiliserRegistry stabilisers{"stabiliser"};
+  SteppingRegistry stepping{"stepping layer"};
 };
 
 // A factory for a class constructed as Concrete(settings, options) with its schema's typed options.

@@ -71,8 +71,17 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   const std::string& name = o.planner.name;
   // Checked before the robot is simulated (the robot's default when none is named).
   const std::string stabiliser = resolve_stabiliser(o.stabiliser, model->settings(), default_registries()).entry->name;
+  const ResolvedStepping stepping = resolve_stepping(o.stepping, default_registries());
+  make_stepping(stepping, planned.settings);  // its settings checked before the robot is simulated
+  if (*mode == DriveMode::Playback && stepping.entry->traits.feedback) {
+    err << fmt::format("pedilab drive: --stepping {}: playback drives plans made beforehand, their footsteps cannot be "
+                       "moved; use --mode online\n",
+                       stepping.entry->name);
+    return kExitBadInput;
+  }
   const std::unique_ptr<RobotRenderer> renderer = open_renderer(*model, o.render);  // without GL: exit 1, nothing written
-  const DrivenScenario driven = drive_scenario(planned, name, *mode, settings, o.stabiliser);  // SimulationDiverged: exit 1
+  const DrivenScenario driven =
+      drive_scenario(planned, name, *mode, settings, o.stabiliser, o.stepping);  // SimulationDiverged: exit 1
   for (const std::string& note : driven.sim->robot.settings().notes) err << "pedilab drive: note: " << note << '\n';
   const DriveResult& r = *driven.result;
   const DriveMetrics& metrics = driven.metrics;
@@ -82,7 +91,8 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     StagedOutputFolder folder(o.out);
     write_sim_csv(folder.path() / "sim.csv", *model, r);
     write_drive_intervals_csv(folder.path() / "intervals.csv", r);
-    write_footsteps_csv(folder.path() / "footsteps.csv", metrics, model->total_mass() * model->gravity());
+    write_footsteps_csv(folder.path() / "footsteps.csv", r, metrics, model->total_mass() * model->gravity(),
+                        driven.stepping.entry->name);
     write_file_atomically(folder.path() / "metrics.json", driven.document.dump(2) + "\n");
     if (o.plots) {
       plot_drive_zmp(folder.path() / "plots", r, settings.pushes, model->sole_geometry(), title);
@@ -103,6 +113,13 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
                      metrics.torque_ratio_max_joint, metrics.torque_ratio_max_limit);
   out << fmt::format("  stabiliser {} ({})\n", stabiliser,
                      driven.stabiliser.entry->traits.feedback ? "feedback" : "open loop");
+  if (driven.stepping.entry->traits.feedback) {
+    int moved = 0;
+    for (const IntervalRecord& i : r.intervals) moved += i.stepping_moved ? 1 : 0;
+    out << fmt::format("  stepping {}: {}\n", driven.stepping.entry->name,
+                       driven.stepping_applies ? fmt::format("{} foot placements moved", moved)
+                                               : std::string("not applicable (the planner chooses its footsteps)"));
+  }
   out << fmt::format("  {:.2f} s simulated in {:.3f} s of wall time ({:.1f}x real time)\n", simulated, r.timing.total,
                      r.timing.total > 0.0 ? simulated / r.timing.total : 0.0);
   if (!r.failure.empty()) err << "pedilab drive: warning: the run ended early: " << r.failure << '\n';

@@ -26,10 +26,17 @@ nlohmann::json traits_json(const PlannerTraits& t) {
 }
 
 nlohmann::json traits_json(const StabiliserTraits& t) { return {{"reference", t.reference}, {"feedback", t.feedback}}; }
+nlohmann::json traits_json(const SteppingTraits& t) {
+  return {{"reference", t.reference}, {"feedback", t.feedback}, {"moves_timing", t.moves_timing}};
+}
 
-// The word `pedilab list` prints beside an entry's name: a planner's family, a stabiliser's loop.
+// The word `pedilab list` prints beside an entry's name: a planner's family, a stabiliser's loop,
+// what a stepping layer moves.
 std::string kind_of(const PlannerTraits& t) { return std::string(to_string(t.family)); }
 std::string kind_of(const StabiliserTraits& t) { return t.feedback ? "feedback" : "open loop"; }
+std::string kind_of(const SteppingTraits& t) {
+  return !t.feedback ? "commanded" : t.moves_timing ? "place + time" : "place";
+}
 
 nlohmann::json options_json(const OptionDescriptors& options) {
   nlohmann::json out = nlohmann::json::array();
@@ -72,7 +79,8 @@ void print(std::ostream& out, const char* title, const R& registry, bool with_op
 nlohmann::json registries_json(const Registries& r) {
   return {{"interval_solvers", registry_json(r.solvers)},
           {"planners", registry_json(r.planners)},
-          {"stabilisers", registry_json(r.stabilisers)}};
+          {"stabilisers", registry_json(r.stabilisers)},
+          {"stepping", registry_json(r.stepping)}};
 }
 
 int run_list(const ListOptions& o, std::ostream& out) {
@@ -89,6 +97,10 @@ int run_list(const ListOptions& o, std::ostream& out) {
                          "default, range, meaning"
                        : "stabilisers (pedilab drive --stabiliser NAME; --options shows their options)",
         r.stabilisers, o.options);
+  print(out, o.options ? "stepping layers (pedilab drive --mode online --stepping NAME --stepping-option KEY=VALUE), "
+                         "options: key, default, range, meaning"
+                       : "stepping layers (pedilab drive --mode online --stepping NAME; --options shows their options)",
+        r.stepping, o.options);
   return kExitOk;
 }
 

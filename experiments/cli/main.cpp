@@ -45,10 +45,10 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   std::string solver = "bcr";
   solve->add_option("--planner", solver, "interval solver (see pedilab list)")->capture_default_str();
 
-  auto* list = app.add_subcommand("list", "list the registered interval solvers, planners and stabilisers");
+  auto* list = app.add_subcommand("list", "list the registered interval solvers, planners, stabilisers and stepping layers");
   pedilab::ListOptions list_options;
   list->add_flag("--options", list_options.options,
-                 "also each planner's and stabiliser's options (key, default, range, meaning)");
+                 "also each planner's, stabiliser's and stepping layer's options (key, default, range, meaning)");
   list->add_flag("--json", list_options.json, "everything as JSON: names, descriptions, traits, options");
 
   auto* plan = app.add_subcommand("plan", "plan a scenario; write trajectory, intervals, metrics, plots");
@@ -85,6 +85,10 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
                     "none: open loop)");
   drive->add_option("--stabiliser-option", drive_options.stabiliser.assignments,
                     "KEY=VALUE: one stabiliser option (over robot.yaml's for the same stabiliser); repeatable")
+      ->allow_extra_args(false);
+  drive->add_option("--stepping", drive_options.stepping.name,
+                    "stepping layer, online mode (see pedilab list; default none: the commanded footsteps)");
+  drive->add_option("--stepping-option", drive_options.stepping.assignments, "KEY=VALUE: one stepping layer option; repeatable")
       ->allow_extra_args(false);
   drive->add_option("--out", drive_options.out, "output folder (replaced atomically)")->required();
   drive->add_option("--mode", drive_options.mode, "playback (planned beforehand) or online (replanned from the measured COM)")

@@ -39,7 +39,9 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
                                   // the stabiliser's signals (zero for an open-loop drive)
                                   "desired_zmp_x", "desired_zmp_y", "dcm_error_x", "dcm_error_y", "com_offset_x",
                                   "com_offset_y", "tilt_left_roll", "tilt_left_pitch", "tilt_right_roll",
-                                  "tilt_right_pitch", "foot_height_difference", "zmp_saturated"};
+                                  "tilt_right_pitch", "foot_height_difference", "zmp_saturated",
+                                  // the stepping layer's capture-point offset at the interval's boundary
+                                  "stepping_offset_x", "stepping_offset_y"};
   for (const RobotJoint& j : model.joints()) header.push_back("tau_" + j.name);
   CsvWriter csv(path, header);
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
@@ -66,6 +68,11 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
     csv << st.desired_zmp.x() << st.desired_zmp.y() << st.dcm_error.x() << st.dcm_error.y() << st.com_offset.x()
         << st.com_offset.y() << st.foot_tilt[0].x() << st.foot_tilt[0].y() << st.foot_tilt[1].x() << st.foot_tilt[1].y()
         << st.foot_height_difference << (st.zmp_saturated ? 1 : 0);
+    const auto k_interval = static_cast<std::size_t>(s.interval);
+    const Eigen::Vector2d offset = k_interval < result.intervals.size()
+                                       ? result.intervals[k_interval].stepping.capture_point_offset
+                                       : Eigen::Vector2d::Zero();
+    csv << offset.x() << offset.y();
     const auto tau = result.torques.col(static_cast<Eigen::Index>(k));
     for (Eigen::Index j = 0; j < tau.size(); ++j) csv << tau(j);
     csv.end_row();
@@ -83,11 +90,12 @@ TableCell measured_or_nan(double value) {
 
 }  // namespace
 
-Table footsteps_table(const DriveMetrics& metrics, double weight) {
+Table footsteps_table(const DriveResult& result, const DriveMetrics& metrics, double weight, const std::string& stepping) {
   Table table;
   table.header = {"interval", "foot", "planned_time", "lift_off_time", "measured_time", "timing_error_ms",
                   "peak_force", "peak_force_bw", "peak_sensed_force", "peak_sensed_force_bw", "peak_total_force",
-                  "peak_total_force_bw"};
+                  "peak_total_force_bw", "commanded_x", "commanded_y", "realised_x", "realised_y", "moved_by",
+                  "capture_point_offset_x", "capture_point_offset_y"};
   for (const Touchdown& t : metrics.landings.touchdowns) {
     std::vector<TableCell> row{t.interval, to_string(t.foot), t.planned_time};
     for (const double v : {t.lift_off_time, t.measured_time, 1e3 * t.timing_error(), t.peak_force, t.peak_force / weight,
@@ -95,13 +103,20 @@ Table footsteps_table(const DriveMetrics& metrics, double weight) {
                            t.peak_total_force / weight}) {
       row.push_back(measured_or_nan(v));
     }
+    const auto k = static_cast<std::size_t>(t.interval);
+    const IntervalRecord none;  // a touchdown always has its interval; never read past the records
+    const IntervalRecord& i = k < result.intervals.size() ? result.intervals[k] : none;
+    row.insert(row.end(), {i.commanded_target.x(), i.commanded_target.y(), i.realised_target.x(), i.realised_target.y(),
+                           i.stepping_moved ? stepping : std::string("none"), i.stepping.capture_point_offset.x(),
+                           i.stepping.capture_point_offset.y()});
     table.rows.push_back(std::move(row));
   }
   return table;
 }
 
-void write_footsteps_csv(const std::filesystem::path& path, const DriveMetrics& metrics, double weight) {
-  write_table_csv(path, footsteps_table(metrics, weight));
+void write_footsteps_csv(const std::filesystem::path& path, const DriveResult& result, const DriveMetrics& metrics,
+                         double weight, const std::string& stepping) {
+  write_table_csv(path, footsteps_table(result, metrics, weight, stepping));
 }
 
 Table drive_intervals_table(const DriveResult& result) {

@@ -35,9 +35,13 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
 // intervals.csv: per interval k, t0, T, foot, finished, the planned and measured start and end
 // COM states, their errors, the ZMP and COM error maxima and the plan time.
 Table drive_intervals_table(const DriveResult& result);
-// footsteps.csv; `weight` = m g [N].
-Table footsteps_table(const DriveMetrics& metrics, double weight);
-void write_footsteps_csv(const std::filesystem::path& path, const DriveMetrics& metrics, double weight);
+// footsteps.csv, one row per touchdown: its timing and impact; `weight` = m g [N]. Then the foot
+// placement as commanded and as realised (the target the planner was given after the stepping
+// layer `stepping`), `moved_by` (`stepping` if it moved this one, else "none") and the layer's
+// capture-point offset at the step's boundary.
+Table footsteps_table(const DriveResult& result, const DriveMetrics& metrics, double weight, const std::string& stepping);
+void write_footsteps_csv(const std::filesystem::path& path, const DriveResult& result, const DriveMetrics& metrics,
+                         double weight, const std::string& stepping);
 void write_drive_intervals_csv(const std::filesystem::path& path, const DriveResult& result);
 
 // How the run ended and its figures (SI units, the violation integral in mm s): fell, end, fall

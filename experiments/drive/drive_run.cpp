@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/config/yaml_reader.hpp"
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/output/options_json.hpp"
 #include "experiments/registry/default_registries.hpp"
@@ -23,7 +24,8 @@ const DriveResult& drive_in(DriveMode mode, SimulatedDrive& sim, ScenarioPlan& p
 }  // namespace
 
 DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, DriveMode mode,
-                              const DriveSettings& given, const StabiliserChoice& stabiliser) {
+                              const DriveSettings& given, const StabiliserChoice& stabiliser,
+                              const SteppingChoice& stepping) {
   const PlanRun& run = planned.run;
   if (const auto unsolved = run.unsolved(); !unsolved.empty()) {
     // Both modes are driven (for the comparison), and a plan whose solver did not converge or
@@ -36,14 +38,24 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
   DrivenScenario out;
   out.sim = std::make_unique<SimulatedDrive>(planned.robot);
   out.stabiliser = configure_stabiliser(stabiliser, out.sim->robot, default_registries());
+  out.stepping = resolve_stepping(stepping, default_registries());
+  if (mode == DriveMode::Playback && out.stepping.entry->traits.feedback) {
+    throw ConfigError(fmt::format("stepping {}: playback drives plans made beforehand, their footsteps cannot be moved; "
+                                  "drive online",
+                                  out.stepping.entry->name));
+  }
+  out.stepping_layer = make_stepping(out.stepping, planned.settings);
+  out.stepping_applies = stepping_applies(planned.configured.entry->traits);
   DriveSettings settings = given;
   settings.stabiliser = out.stabiliser.stabiliser.get();
+  settings.stepping = out.stepping_applies ? out.stepping_layer.get() : nullptr;
   nlohmann::json comparison;
   const DriveMode other = mode == DriveMode::Playback ? DriveMode::Online : DriveMode::Playback;
   for (DriveMode m : {other, mode}) {
     out.result = &drive_in(m, *out.sim, planned, settings);
     out.metrics = measure_drive(model, *out.result, out.sim->robot.contact_threshold());
     comparison[to_string(m)] = drive_summary_json(*out.result, out.metrics);
+    comparison[to_string(m)]["stepping_active"] = out.result->stepping_active;
   }
   const DriveResult& r = *out.result;
   const ConfiguredPlanner& configured = planned.configured;
@@ -55,6 +67,10 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
   json["mode"] = to_string(mode);
   json["stabiliser"] = out.stabiliser.entry->name;
   json["stabiliser_options"] = options_json(out.stabiliser.entry->options, out.stabiliser.options);
+  json["stepping"] = out.stepping.entry->name;
+  json["stepping_options"] = options_json(out.stepping.entry->options, out.stepping.options);
+  json["stepping_applies"] = out.stepping_applies;
+  json["stepping_active"] = r.stepping_active;
   json["pedilab_version"] = pedilab_version();
   json["pedilab_commit"] = pedilab_commit();
   json["schema_version"] = kMetricsSchemaVersion;

@@ -8,6 +8,7 @@
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/plugin.hpp"
 #include "core/stabiliser/register_stabilisers.hpp"
+#include "core/stepping/register_stepping.hpp"
 #include "planners/register.hpp"
 #include "planners/stepwise/stepwise_planner.hpp"
 
@@ -29,6 +30,7 @@ Registries build() {
   register_nlopt_planners(r);
   register_ceres_planners(r);
   register_stabilisers(r);
+  register_stepping_layers(r);
   return r;
 }
 
@@ -54,6 +56,7 @@ std::vector<std::string> add_registrations(const std::string& origin, const std:
   Registries candidate = live;
   const std::size_t planners = candidate.planners.entries().size();
   const std::size_t stabilisers = candidate.stabilisers.entries().size();
+  const std::size_t stepping = candidate.stepping.entries().size();
   try {
     add(candidate);
   } catch (const std::exception& e) {
@@ -61,7 +64,7 @@ std::vector<std::string> add_registrations(const std::string& origin, const std:
   }
   if (candidate.solvers.entries().size() != live.solvers.entries().size()) {
     throw std::invalid_argument(
-        fmt::format("{}: registers interval solvers; only planners and stabilisers can be added", origin));
+        fmt::format("{}: registers interval solvers; only planners, stabilisers and stepping layers can be added", origin));
   }
   std::vector<std::string> added;
   for (std::size_t i = planners; i < candidate.planners.entries().size(); ++i) {
@@ -69,6 +72,9 @@ std::vector<std::string> add_registrations(const std::string& origin, const std:
   }
   for (std::size_t i = stabilisers; i < candidate.stabilisers.entries().size(); ++i) {
     added.push_back(candidate.stabilisers.entries()[i].name);
+  }
+  for (std::size_t i = stepping; i < candidate.stepping.entries().size(); ++i) {
+    added.push_back(candidate.stepping.entries()[i].name);
   }
   live = std::move(candidate);
   return added;

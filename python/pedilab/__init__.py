@@ -5,12 +5,12 @@ runner); these functions are its front ends, like the `pedilab` command's:
 
   solve(problem, solver="bcr")                   one interval: `pedilab solve`'s keys in and out
   plan(scenario, planner="bcr", ...)             `pedilab plan` as numpy arrays
-  drive(scenario, planner="bcr", stabiliser=None, ...)   `pedilab drive` as numpy arrays
+  drive(scenario, planner="bcr", stabiliser=None, stepping=None, ...)   `pedilab drive` as numpy arrays
   run(experiment, out, threads=0)                `pedilab run`; returns results.csv as a table
   register_planner(name, description, factory)   a planner written in Python (pedilab.Planner)
   check_planner(name, scenarios=None)            the conformance checks on a registered planner
-  planners(), interval_solvers(), stabilisers(), planner_info(name), stabiliser_info(name),
-  scenario(name), default_robot()
+  planners(), interval_solvers(), stabilisers(), stepping_layers(), planner_info(name),
+  stabiliser_info(name), stepping_info(name), scenario(name), default_robot()
 
 Bad input raises ValueError naming the key; a failed run raises RuntimeError. Every long call
 releases the GIL while C++ works.
@@ -20,7 +20,7 @@ import os as _os
 
 from . import _paths
 from . import _pedilab
-from ._pedilab import Interval, interval_solvers, planners, solve, stabilisers
+from ._pedilab import Interval, interval_solvers, planners, solve, stabilisers, stepping_layers
 from ._results import ConformanceReport, DriveResult, PlanResult, table as _table
 from .planner import Planner, ZmpCubics, ZmpKnots
 
@@ -69,6 +69,15 @@ def stabiliser_info(name):
     raise ValueError(f"stabiliser: unknown stabiliser '{name}' (known: {', '.join(n for n, _ in stabilisers())})")
 
 
+def stepping_info(name):
+    """A registered stepping layer's description, traits (reference, feedback, moves_timing) and
+    options (as `pedilab list --json`)."""
+    for entry in _pedilab.registry()["stepping"]:
+        if entry["name"] == name:
+            return entry
+    raise ValueError(f"stepping: unknown stepping layer '{name}' (known: {', '.join(n for n, _ in stepping_layers())})")
+
+
 def plan(scenario, planner="bcr", dt=0.005, whole_body=False, robot=None, options=None):
     """Plans a scenario (a path, or a dict with the scenario file's structure) as `pedilab plan`
     does and returns a PlanResult: the trajectory sampled every dt as arrays, the intervals, the
@@ -78,14 +87,17 @@ def plan(scenario, planner="bcr", dt=0.005, whole_body=False, robot=None, option
 
 
 def drive(scenario, planner="bcr", mode="playback", pushes=(), robot=None, options=None, estimator="simulator",
-          stabiliser=None, stabiliser_options=None):
+          stabiliser=None, stabiliser_options=None, stepping=None, stepping_options=None):
     """Drives a scenario on the simulated robot as `pedilab drive` does (mode "playback" or
     "online"; pushes: (t, fx, fy, duration) each) and returns a DriveResult. A fall is a result
     (result.fell), not an error. stabiliser: the balance stabiliser (see stabilisers()); None: the
     robot's default (robot.yaml stabiliser.kind, else "none": open loop). stabiliser_options:
-    {key: value}, over robot.yaml's options when it names the same stabiliser."""
+    {key: value}, over robot.yaml's options when it names the same stabiliser. stepping: the
+    stepping layer of an online drive (see stepping_layers()); None: "none", the commanded
+    footsteps; a layer that moves them is refused in playback (ValueError). stepping_options:
+    {key: value}."""
     return DriveResult(_pedilab.drive(scenario, planner, mode, pushes, robot, options, estimator, stabiliser,
-                                      stabiliser_options))
+                                      stabiliser_options, stepping, stepping_options))
 
 
 def run(experiment, out, threads=0, restart=False):

@@ -213,10 +213,12 @@ TEST(Landings, AStepThatNeverLandedIsWrittenWithNan) {
   t.planned_time = 2.1;
   t.lift_off_time = 1.8;
   metrics.landings.touchdowns.push_back(t);
-  const Table table = footsteps_table(metrics, 60.0);
+  const Table table = footsteps_table(DriveResult{}, metrics, 60.0, "none");
   ASSERT_EQ(table.rows.size(), 1u);
   EXPECT_EQ(std::get<double>(table.rows[0][3]), 1.8);
-  for (std::size_t c = 4; c < table.header.size(); ++c) {
+  const std::size_t placement = 12;  // the foot placement's columns follow the touchdown's
+  ASSERT_EQ(table.header[placement], "commanded_x");
+  for (std::size_t c = 4; c < placement; ++c) {
     EXPECT_EQ(std::get<std::string>(table.rows[0][c]), "nan") << table.header[c];
   }
 }

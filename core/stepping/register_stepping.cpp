@@ -1,0 +1,22 @@
+#include "core/stepping/register_stepping.hpp"
+
+#include "core/stepping/capture_point_stepping.hpp"
+#include "core/stepping/none_stepping.hpp"
+
+namespace pedilab {
+
+void register_stepping_layers(Registries& registries) {
+  auto& layers = registries.stepping;
+  layers.add({"none", "the commanded footsteps, never moved",
+              SteppingTraits{.reference = "Sugihara & Nakamura 2009: footsteps as commanded", .feedback = false}, {},
+              plain_factory<NoStepping>()});
+  layers.add({"capture-point",
+              "next foot placement moved by the capture point's offset at the boundary, within the leg's reach, "
+              "without crossing",
+              SteppingTraits{.reference = "Pratt et al. 2006 (capture point), the step rule target = commanded + k "
+                                          "(xi - xi_nominal); the offset at the boundary, not predicted to touchdown"},
+              capture_point_options_schema().descriptors(),
+              typed_factory<CapturePointStepping>(capture_point_options_schema())});
+}
+
+}  // namespace pedilab
