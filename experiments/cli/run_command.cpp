@@ -148,7 +148,10 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   } catch (const std::invalid_argument& e) {  // a combination of options a planner refuses
     throw ConfigError(fmt::format("{}: planners: {}", o.experiment.string(), e.what()));
   }
-  if (spec.drives() || spec.robustness) context.add_stabilisers(robot.settings, settings.robot);  // ConfigError: exit 2
+  if (spec.drives() || spec.robustness) {  // ConfigError: exit 2
+    context.add_stabilisers(robot.settings, settings.robot);
+    context.add_stepping();
+  }
   const std::vector<std::string> header = context.header();
   if (spec.study) {
     const auto missing = missing_study_columns(*spec.study, header);
@@ -189,6 +192,10 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
   // The stabilisers as made: their resolved options and the settings read off the robot.
   if (!context.stabilisers.empty()) {
     inputs.push_back({"stabilisers", "stabiliser settings", fingerprint_of(context.describe_stabilisers())});
+  }
+  // The stepping layers as made: their resolved options and the robot's settings they use.
+  if (!context.stepping.empty()) {
+    inputs.push_back({"stepping", "stepping settings", fingerprint_of(context.describe_stepping())});
   }
   inputs.push_back(program_input());
   if (root) {

@@ -36,6 +36,13 @@ const PlannerVariant* ExperimentSpec::variant_named(const std::string& wanted) c
   return nullptr;
 }
 
+const SteppingVariant* ExperimentSpec::stepping_named(const std::string& wanted) const {
+  for (const SteppingVariant& v : stepping) {
+    if (v.name == wanted) return &v;
+  }
+  return nullptr;
+}
+
 const StabiliserVariant* ExperimentSpec::stabiliser_named(const std::string& wanted) const {
   for (const StabiliserVariant& v : stabilisers) {
     if (v.name == wanted) return &v;
@@ -210,6 +217,54 @@ std::vector<StabiliserVariant> read_stabilisers(const YamlReader& r, const YAML:
   return out;
 }
 
+std::string known_stepping(const Registries& registries) {
+  return fmt::format("{}", fmt::join(registries.stepping.names(), ", "));
+}
+
+// A `stepping` item: a registered stepping layer's name, or {name, stepping, options}.
+SteppingVariant read_stepping_variant(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                                      const Registries& registries) {
+  SteppingVariant v;
+  if (node.IsScalar()) {
+    v.name = v.stepping = r.string(node, path);
+    if (!registries.stepping.find(v.stepping)) {
+      r.fail(node, path, fmt::format("unknown stepping layer '{}' (known: {})", v.stepping, known_stepping(registries)));
+    }
+    return v;
+  }
+  r.expect_map(node, path, {"name", "stepping", "options"});
+  v.name = r.string(r.required(node, path, "name"), child_path(path, "name"));
+  const YAML::Node stepping = r.required(node, path, "stepping");
+  v.stepping = r.string(stepping, child_path(path, "stepping"));
+  const auto* entry = registries.stepping.find(v.stepping);
+  if (!entry) {
+    r.fail(stepping, child_path(path, "stepping"),
+           fmt::format("unknown stepping layer '{}' (known: {})", v.stepping, known_stepping(registries)));
+  }
+  if (v.name.empty() || v.name.find_first_of(" ,|.") != std::string::npos) {
+    r.fail(node, child_path(path, "name"), "must be a non-empty name without spaces, commas, '|' or '.'");
+  }
+  // `none` names the commanded footsteps in every row and journal key: never another layer.
+  if (v.name == "none" && v.stepping != "none") r.fail(node, child_path(path, "name"), "'none' is the registered none");
+  if (auto options = r.optional(node, path, "options")) {
+    v.options = read_option_values(r, *options, child_path(path, "options"), entry->options);
+  }
+  return v;
+}
+
+std::vector<SteppingVariant> read_stepping(const YamlReader& r, const YAML::Node& node, const Registries& registries) {
+  if (!node.IsSequence() || node.size() == 0) r.fail(node, "stepping", "must be a non-empty list of stepping layers and variants");
+  std::vector<SteppingVariant> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    SteppingVariant v = read_stepping_variant(r, node[i], index_path("stepping", i), registries);
+    for (const SteppingVariant& earlier : out) {
+      if (earlier.name == v.name) r.fail(node[i], index_path("stepping", i), fmt::format("'{}' is named twice", v.name));
+    }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 // `VARIANT.OPTION: [values]`: an option of one of the experiment's planner variants.
 VariationAxis read_option_variation(const YamlReader& r, const YAML::Node& node, const std::string& key,
                                     const std::string& path, const ExperimentSpec& spec,
@@ -346,7 +401,8 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     ss << in.rdbuf();
     spec.text = ss.str();
   }
-  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "stabilisers", "dt", "robot", "threads",
+  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "stabilisers", "stepping", "dt", "robot",
+                          "threads",
                           "plugins", "variations", "figures", "study", "robustness", "report"});
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
@@ -406,6 +462,8 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   const auto stabilisers = r.optional(root, "", "stabilisers");
   spec.stabilisers = stabilisers ? read_stabilisers(r, *stabilisers, registries)
                                  : std::vector<StabiliserVariant>{{"none", "none", {}}};
+  const auto stepping = r.optional(root, "", "stepping");
+  spec.stepping = stepping ? read_stepping(r, *stepping, registries) : std::vector<SteppingVariant>{{"none", "none", {}}};
 
   if (auto dt = r.optional(root, "", "dt")) spec.dt = r.positive(*dt, "dt");
   if (auto robot = r.optional(root, "", "robot")) {
@@ -474,6 +532,11 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     // The trials drive the robot as the drive stages do.
     RobustnessSpec trials = read_robustness(r, *robustness, spec, registries);
     if (!skipped_with_stage(r, "robustness", "drive", unbuilt_stages, spec)) spec.robustness = std::move(trials);
+  }
+  if (stepping && !spec.drives() && !spec.robustness) {
+    if (!skipped_with_stage(r, "stepping", "drive", unbuilt_stages, spec)) {
+      r.fail(*stepping, "stepping", "no stage drives the robot (drive, drive-online, tick) and there are no robustness trials");
+    }
   }
   if (stabilisers && !spec.drives() && !spec.robustness) {
     // Nothing here drives the robot: the stabilisers have nothing to stabilise.

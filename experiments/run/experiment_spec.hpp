@@ -14,6 +14,10 @@
 //     - none                                  # points run with each, a factor beside the planners
 //     - dcm-tracking                          # a registered stabiliser (robot.yaml's options for it)
 //     - {name: dcm-soft, stabiliser: dcm-tracking, options: {dcm_gain: 1.5}}   # a variant
+//   stepping:                                 # optional (default: [none]); the stepping layers the
+//     - none                                  # online drives (drive-online, tick, online trials)
+//     - capture-point                         # run with, a factor beside the stabilisers
+//     - {name: cp-2, stepping: capture-point, options: {gain: 2}}   # a variant
 //   dt: 0.005                                 # optional, sampling period of the checks [s]
 //   robot: ../models/ut-mu2/robot.yaml        # optional, the robot settings (default: UT-mu2)
 //   threads: 0                                # optional, 0 = all cores
@@ -73,6 +77,15 @@ struct StabiliserVariant {
   OptionValues options;    // overrides, each checked at load
 };
 
+// A stepping layer as the experiment's online drives run it, under the name its rows carry in
+// results.csv's `stepping` column. Playback drives (the drive stage, playback trials) cannot move
+// footsteps planned beforehand: their rows carry the name, the layer is inactive there.
+struct SteppingVariant {
+  std::string name;
+  std::string stepping;  // the registered stepping layer
+  OptionValues options;  // overrides, each checked at load
+};
+
 // One axis of the variation grid: a key and its values. Interval-setting axes (T, beta, ...)
 // apply to every planner's points as overrides of the scenario's defaults; an option axis
 // (`VARIANT.OPTION`) applies to one variant's points only, as option overrides.
@@ -125,6 +138,9 @@ struct ExperimentSpec {
   // own point, and the robustness trials (or those of them robustness.stabilisers names); `none`
   // alone by default.
   std::vector<StabiliserVariant> stabilisers;
+  // The stepping layers, multiplying the points of the driving stages and the trials like the
+  // stabilisers; `none` alone by default.
+  std::vector<SteppingVariant> stepping;
   double dt = 0.005;
   std::filesystem::path robot;  // empty: the default robot
   int threads = 0;
@@ -148,6 +164,8 @@ struct ExperimentSpec {
   const PlannerVariant* variant_named(const std::string& name) const;
   // A variant of `stabilisers`; nullptr if none is named so.
   const StabiliserVariant* stabiliser_named(const std::string& name) const;
+  // A variant of `stepping`; nullptr if none is named so.
+  const SteppingVariant* stepping_named(const std::string& name) const;
   // Whether a stage drives the robot (drive, drive-online, tick): only then do the points carry a
   // stabiliser (and are multiplied by the stabilisers).
   bool drives() const;

@@ -3,13 +3,15 @@
 #include <fmt/format.h>
 
 #include "experiments/registry/stabiliser_options.hpp"
+#include "experiments/registry/stepping_options.hpp"
 #include "experiments/robot/robot_layer.hpp"
 
 namespace pedilab {
 
 const std::vector<std::string>& point_columns() {
   static const std::vector<std::string> columns{
-      "point", "planner", "family", "planner_options", "stabiliser", "stabiliser_options", "scenario", "variation",
+      "point", "planner", "family", "planner_options", "stabiliser", "stabiliser_options", "stepping",
+      "stepping_options", "scenario", "variation",
       "T", "beta", "lift", "com_height", "alpha_x", "alpha_y", "qx1", "qx2", "qx3", "qx4", "qy1", "qy2", "qy3", "qy4"};
   return columns;
 }
@@ -25,6 +27,33 @@ void EvaluationContext::add_stabilisers(const RobotSettings& robot, const std::s
 const Stabiliser* EvaluationContext::stabiliser(const std::string& name) const {
   if (name.empty()) return nullptr;
   return stabilisers.at(name).stabiliser.get();  // every variant was made before the run
+}
+
+void EvaluationContext::add_stepping() {
+  for (const SteppingVariant& v : spec->stepping) {
+    const ResolvedStepping resolved = resolve_stepping({v.stepping, {}, v.options}, *registries);
+    stepping[v.name] = {make_stepping(resolved, planner_settings), resolved.options,
+                        resolved.entry->options.describe_changes(resolved.options)};
+  }
+}
+
+const SteppingLayer* EvaluationContext::stepping_layer(const std::string& name, const PlannerTraits& planner) const {
+  if (name.empty() || !stepping_applies(planner)) return nullptr;
+  return stepping.at(name).layer.get();  // every variant was made before the run
+}
+
+std::string EvaluationContext::describe_stepping() const {
+  std::string out;
+  for (const SteppingVariant& v : spec->stepping) {
+    const auto found = stepping.find(v.name);
+    if (found == stepping.end()) continue;
+    const SteppingSettings& s = found->second.layer->settings();
+    out += fmt::format("{} = {}:", v.name, v.stepping);
+    for (const auto& [key, value] : found->second.options.entries()) out += fmt::format(" {}={}", key, value);
+    out += fmt::format(" | gravity {} ground {} sole {} x {} leg_reach {}\n", s.gravity, s.ground_height, s.sole.length,
+                       s.sole.width, s.leg_reach);
+  }
+  return out;
 }
 
 std::string EvaluationContext::describe_stabilisers() const {
@@ -107,8 +136,12 @@ std::vector<std::string> PointEvaluator::evaluate(const ExperimentPoint& point) 
   std::string options = entry.options.describe_changes(entry.options.resolve(point.options));
   const auto stabiliser = context_.stabilisers.find(point.stabiliser);
   const std::string stabiliser_options = stabiliser == context_.stabilisers.end() ? "" : stabiliser->second.changes;
+  state.stepping = context_.stepping_layer(point.stepping, entry.traits);
+  const auto stepping = context_.stepping.find(point.stepping);
+  const std::string stepping_options = stepping == context_.stepping.end() ? "" : stepping->second.changes;
   std::vector<Cell> cells{static_cast<double>(point.index), point.planner, std::string(to_string(entry.traits.family)),
-                          options, point.stabiliser, stabiliser_options, state.scenario.name, point.label, d.T,
+                          options, point.stabiliser, stabiliser_options, point.stepping, stepping_options,
+                          state.scenario.name, point.label, d.T,
                           d.beta, d.lift, d.com_height, d.alpha.x(), d.alpha.y()};
   for (const RelaxationWeights& q : d.weights) {
     for (double v : {q.q1, q.q2, q.q3, q.q4}) cells.emplace_back(v);

@@ -36,6 +36,14 @@ struct EvaluationContext {
     std::string changes;   // from the registered defaults (results.csv's stabiliser_options)
   };
   std::map<std::string, MadeStabiliser> stabilisers;
+  // The stepping variants made with planner_settings (its leg reach: the robot's), by name; empty
+  // when nothing drives the robot.
+  struct MadeStepping {
+    std::unique_ptr<const SteppingLayer> layer;
+    OptionValues options;  // every option, resolved
+    std::string changes;   // from the registered defaults (results.csv's stepping_options)
+  };
+  std::map<std::string, MadeStepping> stepping;
 
   // Makes the planner of `point` if there is none for its instance yet.
   void add_planner(const ExperimentPoint& point);
@@ -44,6 +52,13 @@ struct EvaluationContext {
   void add_stabilisers(const RobotSettings& robot, const std::shared_ptr<const RobotModel>& model);
   // A variant's stabiliser; nullptr for "" (not driven).
   const Stabiliser* stabiliser(const std::string& name) const;
+  // Resolves and makes every stepping variant of the spec; throws ConfigError naming the key.
+  void add_stepping();
+  // A variant's stepping layer; nullptr for "" (not driven) and for a planner that chooses its
+  // footsteps (stepping_applies()).
+  const SteppingLayer* stepping_layer(const std::string& name, const PlannerTraits& planner) const;
+  // Every stepping variant with its options and settings, one text (the journal's fingerprint).
+  std::string describe_stepping() const;
   // Every stabiliser variant with its options and the settings it was made with, one text (the
   // journal's fingerprint of the stabiliser settings).
   std::string describe_stabilisers() const;

@@ -32,17 +32,23 @@ std::string ExperimentPoint::planner_instance() const {
 
 std::string point_key(const ExperimentPoint& p, const std::string& scenario) {
   if (p.stabiliser.empty()) return fmt::format("{}|{}|{}", p.planner, scenario, p.label);
-  return fmt::format("{}|{}|{}|{}", p.planner, p.stabiliser, scenario, p.label);
+  if (p.stepping.empty() || p.stepping == "none") return fmt::format("{}|{}|{}|{}", p.planner, p.stabiliser, scenario, p.label);
+  return fmt::format("{}|{}|stepping={}|{}|{}", p.planner, p.stabiliser, p.stepping, scenario, p.label);
 }
 
 std::string first_stabiliser(const ExperimentSpec& spec) { return spec.drives() ? spec.stabilisers.front().name : ""; }
 
+std::string first_stepping(const ExperimentSpec& spec) { return spec.drives() ? spec.stepping.front().name : ""; }
+
 std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
-  std::vector<std::string> stabilisers;
+  // The driving factors: each stabiliser x each stepping layer.
+  std::vector<std::pair<std::string, std::string>> driving;
   if (spec.drives()) {
-    for (const StabiliserVariant& v : spec.stabilisers) stabilisers.push_back(v.name);
+    for (const StabiliserVariant& v : spec.stabilisers) {
+      for (const SteppingVariant& w : spec.stepping) driving.emplace_back(v.name, w.name);
+    }
   } else {
-    stabilisers.emplace_back();  // not driven
+    driving.emplace_back();  // not driven
   }
   std::vector<ExperimentPoint> points;
   for (const PlannerVariant& variant : spec.planners) {
@@ -53,7 +59,7 @@ std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
     }
     const std::size_t combinations = std::accumulate(axes.begin(), axes.end(), std::size_t{1},
                                                      [](std::size_t n, const VariationAxis* a) { return n * a->size(); });
-    for (const std::string& stabiliser : stabilisers) {
+    for (const auto& [stabiliser, stepping] : driving) {
       for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
         for (std::size_t c = 0; c < combinations; ++c) {
           ExperimentPoint p;
@@ -62,6 +68,7 @@ std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
           p.registered = variant.planner;
           p.options = variant.options;
           p.stabiliser = stabiliser;
+          p.stepping = stepping;
           p.scenario = static_cast<int>(s);
           // Mixed-radix digits of c, the last axis fastest.
           std::size_t rest = c;

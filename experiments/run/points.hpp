@@ -1,9 +1,9 @@
 #pragma once
-// The points of an experiment: planners x stabilisers x scenarios x the cartesian product of the
-// variations, in file order (the last variation varies fastest), then a study's points known
-// before the run (experiments/run/study/study_points.hpp), driven with the first stabiliser. The
-// stabilisers multiply the points only when a stage drives the robot (ExperimentSpec::drives);
-// otherwise a point has none.
+// The points of an experiment: planners x stabilisers x stepping layers x scenarios x the cartesian
+// product of the variations, in file order (the last variation varies fastest), then a study's
+// points known before the run (experiments/run/study/study_points.hpp), driven with the first
+// stabiliser and stepping layer. The stabilisers and stepping layers multiply the points only when
+// a stage drives the robot (ExperimentSpec::drives); otherwise a point has none.
 // A point's key names it stably for the resume journal.
 
 #include <string>
@@ -19,10 +19,13 @@ struct ExperimentPoint {
   std::string registered;        // the registered planner it configures
   OptionValues options;          // its option overrides: the variant's, then the variation's
   std::string stabiliser;        // the stabiliser variant's name (results.csv's `stabiliser`); empty: not driven
+  std::string stepping;          // the stepping variant's name (results.csv's `stepping`); empty: not driven
   int scenario = 0;              // into ExperimentSpec::scenarios
   IntervalOverrides variation;   // applied to the scenario's defaults
   std::string label;             // "T=0.6 beta=0.5", "study:s12 weights.y=[...]", or "base"
-  std::string key;               // planner|scenario|label, or planner|stabiliser|scenario|label
+  // planner|scenario|label, or planner|stabiliser|scenario|label, with |stepping=NAME after the
+  // stabiliser for a stepping layer other than none (the keys of runs before stepping, unchanged)
+  std::string key;
 
   // Names the configured planner (variant and options), so points that share it share it.
   std::string planner_instance() const;
@@ -30,11 +33,13 @@ struct ExperimentPoint {
 
 std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec);
 
-// The journal key of a point (its planner, stabiliser and label set).
+// The journal key of a point (its planner, stabiliser, stepping and label set).
 std::string point_key(const ExperimentPoint& point, const std::string& scenario);
 
 // The stabiliser a study's points and the report's drive strips are driven with: the experiment's
 // first when a stage drives the robot, else none ("").
 std::string first_stabiliser(const ExperimentSpec& spec);
+// ... and the stepping layer they are driven with.
+std::string first_stepping(const ExperimentSpec& spec);
 
 }  // namespace pedilab

@@ -34,6 +34,9 @@ struct PointState {
   // The balance stabiliser the driving stages run the point with (the context's, shared); nullptr
   // when no stage drives.
   const Stabiliser* stabiliser = nullptr;
+  // The stepping layer the online driving stages run it with (the context's, shared); nullptr when
+  // no stage drives or the planner chooses its footsteps. Playback stages ignore it.
+  const SteppingLayer* stepping = nullptr;
   Scenario scenario;  // with the point's variation applied
   double dt = 0.005;
   // Filled by the lipm stage:

@@ -37,6 +37,9 @@ std::string column_meaning(const std::string& c) {
       {"planner_options", "the variant's option overrides"},
       {"stabiliser", "balance stabiliser variant the driving stages ran (the experiment's name; empty: not driven)"},
       {"stabiliser_options", "the stabiliser's options as changed from its registered defaults"},
+      {"stepping", "stepping layer variant the online drives ran (the experiment's name; inactive in playback; empty: "
+                   "not driven)"},
+      {"stepping_options", "the stepping layer's options as changed from its registered defaults"},
       {"scenario", "scenario name"},
       {"variation", "label of the variation applied to the scenario"},
       {"T", "interval (step) duration T [s]"},

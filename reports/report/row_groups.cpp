@@ -13,10 +13,24 @@ std::vector<std::string> stabilisers_of(const ResultsTable& results) {
   return out;
 }
 
+std::vector<std::string> stepping_of(const ResultsTable& results) {
+  std::vector<std::string> out;
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    const std::string& s = results.text(r, "stepping");
+    if (!s.empty() && std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  }
+  return out;
+}
+
 std::string RowGrouping::label(const ResultsTable& results, std::size_t row) const {
-  const std::string& planner = results.text(row, "planner");
+  std::string label = results.text(row, "planner");
   const std::string& stabiliser = results.text(row, "stabiliser");
-  return by_stabiliser && !stabiliser.empty() ? planner + " / " + stabiliser : planner;
+  if (by_stabiliser && !stabiliser.empty()) label += " / " + stabiliser;
+  if (by_stepping) {
+    const std::string& stepping = results.text(row, "stepping");
+    if (!stepping.empty()) label += " / " + stepping;
+  }
+  return label;
 }
 
 }  // namespace pedilab

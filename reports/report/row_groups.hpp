@@ -1,7 +1,7 @@
 #pragma once
 // How the report groups results.csv's rows: by planner variant, and by planner variant x
-// stabiliser when the rows were driven with more than one stabiliser, so that no table, marker or
-// headline row mixes stabilisers.
+// stabiliser (x stepping layer) when the rows were driven with more than one stabiliser (stepping
+// layer), so that no table, marker or headline row mixes them.
 
 #include <string>
 #include <vector>
@@ -12,15 +12,22 @@ namespace pedilab {
 
 // The distinct non-empty `stabiliser` cells, in order of first appearance.
 std::vector<std::string> stabilisers_of(const ResultsTable& results);
+// The distinct non-empty `stepping` cells, in order of first appearance.
+std::vector<std::string> stepping_of(const ResultsTable& results);
 
 struct RowGrouping {
   bool by_stabiliser = false;  // more than one stabiliser drove the rows
+  bool by_stepping = false;    // more than one stepping layer drove the rows
 
-  explicit RowGrouping(const ResultsTable& results) : by_stabiliser(stabilisers_of(results).size() > 1) {}
-  // "bcr", or "bcr / dcm-tracking" when grouping by stabiliser.
+  explicit RowGrouping(const ResultsTable& results)
+      : by_stabiliser(stabilisers_of(results).size() > 1), by_stepping(stepping_of(results).size() > 1) {}
+  // "bcr", or "bcr / dcm-tracking" when grouping by stabiliser, "bcr / capture-point" by stepping
+  // layer, "bcr / dcm-tracking / capture-point" by both.
   std::string label(const ResultsTable& results, std::size_t row) const;
-  // "planner" or "planner / stabiliser": the column heading of the labels.
-  std::string heading() const { return by_stabiliser ? "planner / stabiliser" : "planner"; }
+  // "planner", "planner / stabiliser", ...: the column heading of the labels.
+  std::string heading() const {
+    return std::string("planner") + (by_stabiliser ? " / stabiliser" : "") + (by_stepping ? " / stepping" : "");
+  }
 };
 
 }  // namespace pedilab

@@ -5,6 +5,7 @@ pedilab_test(cli_tests
   robot_layer_cli_test.cpp
   solve_cli_test.cpp
   stabiliser_cli_test.cpp
+  stepping_cli_test.cpp
   version_cli_test.cpp
 )
 if(PEDILAB_WITH_MUJOCO)  # the URDF robots through plan --whole-body and drive

@@ -28,15 +28,21 @@ std::string case_of(const ResultsTable& t, std::size_t r) {
   return t.text(r, "scenario") + " (" + t.text(r, "mode") + ")";
 }
 
-// A planner with a stabiliser: what the trials compare.
+// A planner with a stabiliser and a stepping layer: what the trials compare.
 struct Combination {
   std::string planner;
   std::string stabiliser;
+  std::string stepping;
   std::string label;  // in the plots' keys
+  // The stabiliser, with the stepping layer when it is not none (the tables' column).
+  std::string driving() const { return stepping == "none" ? stabiliser : stabiliser + " + " + stepping; }
+  bool is(const ResultsTable& t, std::size_t r) const {
+    return t.text(r, "planner") == planner && t.text(r, "stabiliser") == stabiliser && t.text(r, "stepping") == stepping;
+  }
 };
 
-std::string combination_key(const std::string& planner, const std::string& stabiliser) {
-  return planner + "|" + stabiliser;
+std::string combination_key(const std::string& planner, const std::string& stabiliser, const std::string& stepping) {
+  return planner + "|" + stabiliser + "|" + stepping;
 }
 
 // Per planner x stabiliser x case, the least and the mean push capacity over the directions.
@@ -48,16 +54,14 @@ std::vector<std::vector<std::string>> capacity_rows(const ResultsTable& cap, con
       double least = std::numeric_limits<double>::infinity(), sum = 0.0;
       int n = 0;
       for (std::size_t r = 0; r < cap.rows.size(); ++r) {
-        if (cap.text(r, "planner") != k.planner || cap.text(r, "stabiliser") != k.stabiliser || case_of(cap, r) != c) {
-          continue;
-        }
+        if (!k.is(cap, r) || case_of(cap, r) != c) continue;
         const auto impulse = cap.number(r, "impulse_max");
         if (!impulse) continue;
         least = std::min(least, *impulse);
         sum += *impulse;
         ++n;
       }
-      rows.push_back({k.planner, k.stabiliser, c, n ? format_significant(least, 3) : "n/a",
+      rows.push_back({k.planner, k.driving(), c, n ? format_significant(least, 3) : "n/a",
                       n ? format_significant(sum / n, 3) : "n/a", std::to_string(n)});
     }
   }
@@ -72,13 +76,17 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                                 const std::filesystem::path& folder) {
   const ResultsTable& t = tables.trials;
   write_file_atomically(folder / "robustness.csv", t.to_csv());
-  // Every planner x stabiliser, in the spec's order; labelled by the planner alone when there is
-  // one stabiliser.
+  // Every planner x stabiliser x stepping layer, in the spec's order; labelled by the planner alone
+  // when there is one stabiliser and one stepping layer.
   std::vector<Combination> combinations;
   for (const std::string& planner : spec.planners) {
     for (const std::string& stabiliser : spec.stabilisers) {
-      combinations.push_back({planner, stabiliser,
-                              spec.stabilisers.size() > 1 ? planner + " / " + stabiliser : planner});
+      for (const std::string& stepping : spec.stepping) {
+        Combination k{planner, stabiliser, stepping, planner};
+        if (spec.stabilisers.size() > 1) k.label += " / " + stabiliser;
+        if (spec.stepping.size() > 1) k.label += " / " + stepping;
+        combinations.push_back(k);
+      }
     }
   }
   // combination -> case -> outcomes.
@@ -87,7 +95,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string c = case_of(t, r);
     if (std::find(case_order.begin(), case_order.end(), c) == case_order.end()) case_order.push_back(c);
-    Outcomes& o = by[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"))][c];
+    Outcomes& o = by[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"), t.text(r, "stepping"))][c];
     const auto trial = static_cast<std::size_t>(*t.number(r, "trial"));
     if (o.failed.size() <= trial) o.failed.resize(trial + 1), o.impulse.resize(trial + 1);
     o.failed[trial] = trial_failed(t, r);
@@ -97,31 +105,34 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
     o.other += o.failed[trial] && t.text(r, "fell") != "1";
   }
   const auto outcomes = [&](const Combination& k, const std::string& c) -> const Outcomes& {
-    return by[combination_key(k.planner, k.stabiliser)][c];
+    return by[combination_key(k.planner, k.stabiliser, k.stepping)][c];
   };
   const auto scenario_of = [](const std::string& c) { return c.substr(0, c.find(" (")); };
   const auto mode_of = [](const std::string& c) { return c.substr(c.find('(') + 1, c.size() - c.find('(') - 2); };
 
-  std::string summary = "planner,stabiliser,scenario,mode,trials,falls,fall_rate,ci_low,ci_high,fell,other_failures\n";
+  std::string summary =
+      "planner,stabiliser,stepping,scenario,mode,trials,falls,fall_rate,ci_low,ci_high,fell,other_failures\n";
   std::vector<std::vector<std::string>> table;
   for (const Combination& k : combinations) {
     for (const std::string& c : case_order) {
       const Outcomes& o = outcomes(k, c);
       const int n = static_cast<int>(o.failed.size());
       const auto [lo, hi] = wilson_interval(o.falls, n);
-      summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", k.planner, k.stabiliser, scenario_of(c), mode_of(c), n,
-                             o.falls, static_cast<double>(o.falls) / n, lo, hi, o.fell, o.other);
-      table.push_back({k.planner, k.stabiliser, c, std::to_string(n), std::to_string(o.falls),
+      summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", k.planner, k.stabiliser, k.stepping, scenario_of(c),
+                             mode_of(c), n, o.falls, static_cast<double>(o.falls) / n, lo, hi, o.fell, o.other);
+      table.push_back({k.planner, k.driving(), c, std::to_string(n), std::to_string(o.falls),
                        fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100.0 * o.falls / n, 100.0 * lo, 100.0 * hi),
                        std::to_string(o.other)});
     }
   }
   write_file_atomically(folder / "robustness_summary.csv", summary);
 
-  // Pairs on the same trials that differ in one factor: two planners with the same stabiliser, or
-  // one planner with two stabilisers.
+  // Pairs on the same trials that differ in one factor: two planners with the same stabiliser and
+  // stepping layer, one planner with two stabilisers (the same stepping layer) or with two
+  // stepping layers (the same stabiliser).
   std::string paired =
-      "scenario,mode,planner_a,stabiliser_a,planner_b,stabiliser_b,trials,a_only_fell,b_only_fell,mcnemar_p\n";
+      "scenario,mode,planner_a,stabiliser_a,stepping_a,planner_b,stabiliser_b,stepping_b,trials,a_only_fell,"
+      "b_only_fell,mcnemar_p\n";
   std::vector<std::vector<std::string>> stabiliser_pairs;  // the report's table of stabilisers against each other
   for (const std::string& c : case_order) {
     for (std::size_t i = 0; i < combinations.size(); ++i) {
@@ -129,7 +140,8 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
         const Combination& ka = combinations[i];
         const Combination& kb = combinations[j];
         const bool same_planner = ka.planner == kb.planner;
-        if (!same_planner && ka.stabiliser != kb.stabiliser) continue;
+        const int differences = !same_planner + (ka.stabiliser != kb.stabiliser) + (ka.stepping != kb.stepping);
+        if (differences != 1) continue;
         const Outcomes& a = outcomes(ka, c);
         const Outcomes& b = outcomes(kb, c);
         const std::size_t n = std::min(a.failed.size(), b.failed.size());
@@ -139,10 +151,10 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
           b_only += b.failed[k] && !a.failed[k];
         }
         const double p = mcnemar_exact_p(a_only, b_only);
-        paired += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", scenario_of(c), mode_of(c), ka.planner, ka.stabiliser,
-                              kb.planner, kb.stabiliser, n, a_only, b_only, p);
+        paired += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", scenario_of(c), mode_of(c), ka.planner,
+                              ka.stabiliser, ka.stepping, kb.planner, kb.stabiliser, kb.stepping, n, a_only, b_only, p);
         if (same_planner) {
-          stabiliser_pairs.push_back({ka.planner, c, ka.stabiliser + " / " + kb.stabiliser, std::to_string(n),
+          stabiliser_pairs.push_back({ka.planner, c, ka.driving() + " / " + kb.driving(), std::to_string(n),
                                       fmt::format("{} / {}", a.falls, b.falls), std::to_string(a_only),
                                       std::to_string(b_only), format_significant(p, 3)});
         }
@@ -187,13 +199,14 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   FigureSection s;
   s.title = "Robustness: fall rates over randomised pushes and model errors";
   s.body.paragraph(fmt::format(
-      "{} trials per planner, stabiliser, scenario and mode (seed {}); the same disturbances in trial i for every "
-      "planner and stabiliser (paired trials). One push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
+      "{} trials per planner, stabiliser, stepping layer, scenario and mode (seed {}); the same disturbances in trial "
+      "i for every planner, stabiliser and stepping layer (paired trials; a stepping layer acts online only). One push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
       "direction U[{}, {}] deg, at U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], "
       "trunk COM offset up to {} mm, friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM "
       "noise {} mm (online). COM measured by the {} estimator. A trial counts as a fall when the robot does not end "
       "it standing (a fall, or a plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test on the same trials of "
-      "every pair of planners with the same stabiliser and of every pair of stabilisers under the same planner.",
+      "every pair of planners with the same stabiliser and stepping layer and of every pair of stabilisers (or "
+      "stepping layers) under the same planner.",
       spec.trials, spec.seed, spec.push.impulse.first, spec.push.impulse.second, spec.push.duration,
       spec.push.direction_deg.first, spec.push.direction_deg.second, spec.push.time_share.first,
       spec.push.time_share.second, spec.perturb.mass_scale, 1e3 * spec.perturb.trunk_com_offset,
@@ -201,13 +214,14 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                             : std::string("the robot's"),
       spec.perturb.servo_gain_scale, 1e3 * spec.perturb.latency.first, 1e3 * spec.perturb.latency.second,
       1e3 * spec.perturb.com_noise, spec.estimator));
-  s.body.table({"planner", "stabiliser", "scenario (mode)", "trials", "falls", "fall rate [95 % interval]",
+  s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "trials", "falls", "fall rate [95 % interval]",
                 "plan/IK failures"},
                table);
   if (!stabiliser_pairs.empty()) {
-    s.body.paragraph("Stabilisers against each other under the same planner, on the same trials: the falls of each, "
+    s.body.paragraph("Stabilisers against each other (or stepping layers against each other) under the same planner, "
+                     "on the same trials: the falls of each, "
                      "the trials only the first (or only the second) fell in, and the exact two-sided McNemar p-value.");
-    s.body.table({"planner", "scenario (mode)", "stabilisers a / b", "trials", "falls a / b", "only a fell",
+    s.body.table({"planner", "scenario (mode)", "stabilisers (+ stepping) a / b", "trials", "falls a / b", "only a fell",
                   "only b fell", "McNemar p"},
                  stabiliser_pairs);
   }
@@ -227,9 +241,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
         std::string data = "direction,impulse\n";
         std::string first;
         for (std::size_t r = 0; r < cap.rows.size(); ++r) {
-          if (cap.text(r, "planner") != k.planner || cap.text(r, "stabiliser") != k.stabiliser || case_of(cap, r) != c) {
-            continue;
-          }
+          if (!k.is(cap, r) || case_of(cap, r) != c) continue;
           const auto impulse = cap.number(r, "impulse_max");
           if (!impulse) continue;
           const std::string line = fmt::format("{},{}\n", *cap.number(r, "direction_deg"), *impulse);
@@ -250,7 +262,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                                  "robot survives, by bisection to {} N s, in {} directions (capacity.csv).",
                                  spec.push.duration, spec.capacity->time_share, spec.capacity->tolerance,
                                  spec.capacity->directions));
-    s.body.table({"planner", "stabiliser", "scenario (mode)", "capacity min [N s]", "capacity mean [N s]",
+    s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "capacity min [N s]", "capacity mean [N s]",
                   "directions measured"},
                  capacity_rows(cap, combinations, case_order));
     s.body.image("figures/robustness/capacity.png", "push capacity per direction");

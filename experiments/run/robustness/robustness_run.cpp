@@ -22,16 +22,23 @@ std::vector<TrialCase> cases(const RobustnessSpec& r) {
   std::vector<TrialCase> out;
   for (const std::string& planner : r.planners) {
     for (const std::string& stabiliser : r.stabilisers) {
-      for (const std::string& scenario : r.scenarios) {
-        for (const std::string& mode : r.modes) out.push_back({planner, stabiliser, scenario, *parse_drive_mode(mode)});
+      for (const std::string& stepping : r.stepping) {
+        for (const std::string& scenario : r.scenarios) {
+          for (const std::string& mode : r.modes) {
+            out.push_back({planner, stabiliser, stepping, scenario, *parse_drive_mode(mode)});
+          }
+        }
       }
     }
   }
   return out;
 }
 
+// A stepping layer other than none joins the key after the stabiliser (the keys of runs before
+// stepping existed, unchanged).
 std::string case_key(const TrialCase& c) {
-  return fmt::format("{}|{}|{}|{}", c.planner, c.stabiliser, c.scenario, to_string(c.mode));
+  if (c.stepping == "none") return fmt::format("{}|{}|{}|{}", c.planner, c.stabiliser, c.scenario, to_string(c.mode));
+  return fmt::format("{}|{}|stepping={}|{}|{}", c.planner, c.stabiliser, c.stepping, c.scenario, to_string(c.mode));
 }
 
 // Runs `jobs` through their journal (only those not done yet) and returns every row in job order.

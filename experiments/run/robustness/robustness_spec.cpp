@@ -62,8 +62,8 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
                                const Registries& registries) {
   const std::string p = "robustness";
   r.expect_map(node, p,
-               {"trials", "seed", "modes", "planners", "stabilisers", "scenarios", "estimator", "push", "perturb",
-                "capacity"});
+               {"trials", "seed", "modes", "planners", "stabilisers", "stepping", "scenarios", "estimator", "push",
+                "perturb", "capacity"});
   RobustnessSpec s;
   const YAML::Node trials = r.required(node, p, "trials");
   s.trials = r.integer(trials, "robustness.trials");
@@ -110,6 +110,23 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
     }
   } else {
     for (const StabiliserVariant& v : spec.stabilisers) s.stabilisers.push_back(v.name);
+  }
+  if (auto stepping = r.optional(node, p, "stepping")) {
+    s.stepping = r.strings(*stepping, "robustness.stepping");
+    for (std::size_t i = 0; i < s.stepping.size(); ++i) {
+      if (!spec.stepping_named(s.stepping[i])) {
+        std::vector<std::string> names;
+        for (const SteppingVariant& v : spec.stepping) names.push_back(v.name);
+        r.fail((*stepping)[i], index_path("robustness.stepping", i),
+               fmt::format("'{}' is not one of the experiment's stepping layers ({})", s.stepping[i],
+                           fmt::join(names, ", ")));
+      }
+      if (std::count(s.stepping.begin(), s.stepping.end(), s.stepping[i]) > 1) {
+        r.fail((*stepping)[i], index_path("robustness.stepping", i), "given twice");
+      }
+    }
+  } else {
+    for (const SteppingVariant& v : spec.stepping) s.stepping.push_back(v.name);
   }
   if (auto scenarios = r.optional(node, p, "scenarios")) {
     s.scenarios = r.strings(*scenarios, "robustness.scenarios");

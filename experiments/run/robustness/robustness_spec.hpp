@@ -9,6 +9,7 @@
 //     modes: [playback, online]
 //     planners: [bcr, mpc]         # optional: the experiment's planners that are not cross-checks
 //     stabilisers: [none, dcm-tracking]   # optional: the experiment's stabilisers
+//     stepping: [none, capture-point]      # optional: the experiment's stepping layers (online only)
 //     scenarios: [walk-forward]    # optional: the experiment's scenarios
 //     estimator: simulator         # optional: simulator (truth) or kinematic (encoders + IMU)
 //     push:                        # one push per trial, on the trunk
@@ -91,6 +92,7 @@ struct RobustnessSpec {
   std::vector<std::string> modes;      // "playback", "online"
   std::vector<std::string> planners;   // variant names
   std::vector<std::string> stabilisers;  // the experiment's stabiliser variants' names
+  std::vector<std::string> stepping;     // the experiment's stepping variants' names
   std::vector<std::string> scenarios;  // scenario names
   std::string estimator = "simulator";
   PushDistribution push;

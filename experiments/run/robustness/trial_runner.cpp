@@ -20,7 +20,7 @@ std::string cell(double v) { return format_cell(Cell(v)); }
 
 const std::vector<std::string>& trial_columns() {
   static const std::vector<std::string> columns{
-      "planner", "stabiliser", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration",
+      "planner", "stabiliser", "stepping", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration",
       "mass_scale_min", "mass_scale_max", "total_mass_scale", "trunk_com_offset_x", "trunk_com_offset_y", "friction",
       "servo_gain_scale", "latency", "com_noise", "sensor_latency", "gyro_bias_x", "gyro_bias_y", "gyro_bias_z",
       "accelerometer_bias_x", "accelerometer_bias_y", "accelerometer_bias_z", "floor_tilt_deg", "floor_tilt_axis_deg",
@@ -30,7 +30,7 @@ const std::vector<std::string>& trial_columns() {
 }
 
 const std::vector<std::string>& capacity_columns() {
-  static const std::vector<std::string> columns{"planner", "stabiliser", "scenario", "mode", "direction_deg",
+  static const std::vector<std::string> columns{"planner", "stabiliser", "stepping", "scenario", "mode", "direction_deg",
                                                 "impulse_max", "survived_max", "drives", "capacity_us"};
   return columns;
 }
@@ -65,6 +65,8 @@ const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push
   DriveSettings settings;
   settings.pushes = pushes;
   settings.stabiliser = context_.stabiliser(c.stabiliser);
+  const PlannerVariant& variant = *context_.spec->variant_named(c.planner);
+  settings.stepping = context_.stepping_layer(c.stepping, context_.registries->planners.at(variant.planner).traits);
   const Scenario& scenario = context_.spec->scenario_named(c.scenario);
   apply_trial_conditions(draw, context_.spec->robustness->estimator, scenario, sim_, settings);
   if (c.mode == DriveMode::Playback) return sim_.drive.playback(playback_plan(c).plans, settings);
@@ -75,8 +77,9 @@ const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push
 std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialDraw& draw) {
   const auto start = std::chrono::steady_clock::now();
   const double push_time = draw.push_time_share * duration(c.scenario);
-  std::vector<std::string> cells{c.planner, c.stabiliser, c.scenario, to_string(c.mode), std::to_string(draw.trial),
-                                 cell(draw.impulse), cell(draw.direction_deg), cell(push_time), cell(draw.push_duration)};
+  std::vector<std::string> cells{c.planner,          c.stabiliser, c.stepping,      c.scenario,
+                                 to_string(c.mode),  std::to_string(draw.trial), cell(draw.impulse),
+                                 cell(draw.direction_deg), cell(push_time), cell(draw.push_duration)};
   double lo = 1e300, hi = 0.0, mass = 0.0, scaled = 0.0;
   for (std::size_t link = 0; link < draw.mass_scales.size(); ++link) {  // MJCF body link + 1
     const double scale = draw.mass_scales[link], body_mass = model_->mj()->body_mass[link + 1];
@@ -147,7 +150,7 @@ std::vector<std::string> TrialRunner::run_capacity(const TrialCase& c, double di
       return false;
     }
   };
-  std::vector<std::string> cells{c.planner, c.stabiliser, c.scenario, to_string(c.mode), cell(direction_deg)};
+  std::vector<std::string> cells{c.planner, c.stabiliser, c.stepping, c.scenario, to_string(c.mode), cell(direction_deg)};
   bool plannable = true;
   try {
     plannable = c.mode == DriveMode::Online || playback_plan(c).unsolved().empty();

@@ -16,10 +16,12 @@
 
 namespace pedilab {
 
-// What one trial runs: a planner variant with a stabiliser variant on a scenario in a mode.
+// What one trial runs: a planner variant with a stabiliser variant and a stepping variant on a
+// scenario in a mode.
 struct TrialCase {
   std::string planner;     // variant name
   std::string stabiliser;  // the experiment's stabiliser variant
+  std::string stepping;    // the experiment's stepping variant (inactive in playback)
   std::string scenario;  // scenario name
   DriveMode mode = DriveMode::Playback;
 };

@@ -36,6 +36,7 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   SimulatedDrive& sim = static_cast<DriveWorkspace&>(workspace).sim;
   DriveSettings settings;
   settings.stabiliser = point.stabiliser;
+  settings.stepping = point.stepping;  // online only: the drive never moves a playback plan's footsteps
   const DriveResult* result = nullptr;
   try {
     if (mode_ == DriveMode::Playback) {

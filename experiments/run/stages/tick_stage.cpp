@@ -37,6 +37,7 @@ void TickStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell
   for (const bool ahead : {false, true}) {
     DriveSettings settings;
     settings.stabiliser = point.stabiliser;
+    settings.stepping = point.stepping;
     if (ahead) settings.plan_ahead = PlanAheadSettings{};
     const DriveResult* result = nullptr;
     try {

@@ -35,6 +35,7 @@ std::vector<ExperimentPoint> candidate_points(const ExperimentSpec& spec, const 
     p.registered = variant.planner;
     p.options = variant.options;
     p.stabiliser = first_stabiliser(spec);
+    p.stepping = first_stepping(spec);
     p.scenario = scenario_index(spec, scenario);
     p.label = label;
     apply_candidate(study, candidate, p);
