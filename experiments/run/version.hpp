@@ -23,8 +23,11 @@ std::string version_text();
 // Schema versions of the files a run writes (bumped when their layout changes).
 // Metrics 2: torque limits per joint; drive's metrics.json names its stabiliser (stabiliser,
 // stabiliser_options) and sim.csv has the stabiliser's signals. Results 2: the columns stabiliser,
-// stabiliser_options.
-inline constexpr int kMetricsSchemaVersion = 2;  // metrics.json of plan and drive
-inline constexpr int kResultsSchemaVersion = 2;  // results.csv (+ columns.json)
+// stabiliser_options. Metrics 3: the drive's metrics.json names its stepping layer (stepping,
+// stepping_options, stepping_applies, stepping_active), sim.csv has stepping_offset_x/y and
+// footsteps.csv the commanded and realised placements. Results 3: the columns stepping,
+// stepping_options (robustness.csv, capacity.csv, robustness_summary.csv and paired.csv: stepping).
+inline constexpr int kMetricsSchemaVersion = 3;  // metrics.json of plan and drive
+inline constexpr int kResultsSchemaVersion = 3;  // results.csv (+ columns.json)
 
 }  // namespace pedilab

@@ -1,5 +1,6 @@
 """pedilab.drive against `pedilab drive`: the same simulated samples and metrics, open loop and
-with a stabiliser (its signals too); the stabiliser the robot's unless named; bad input named."""
+with a stabiliser (its signals too); the stabiliser the robot's unless named; a stepping layer
+online; bad input named."""
 
 import numpy as np
 import pytest
@@ -109,6 +110,20 @@ def test_the_stabilisers_are_listed_with_their_traits():
         pedilab.stabiliser_info("nope")
 
 
+def test_the_stepping_layer_moves_the_online_footsteps():
+    result = pedilab.drive(pedilab.scenario("walk-forward"), mode="online", stabiliser="dcm-tracking",
+                           stepping="capture-point", stepping_options={"gain": 0.5})
+    assert result.metrics["stepping"] == "capture-point" and result.metrics["stepping_options"]["gain"] == 0.5
+    assert result.metrics["stepping_active"] is True and not result.fell
+    assert [f["moved_by"] for f in result.footsteps] == ["capture-point"] * 4
+    for f in result.footsteps:
+        assert f["realised_x"] - f["commanded_x"] == pytest.approx(0.5 * f["capture_point_offset_x"], abs=1e-12)
+    assert {"none", "capture-point"} <= set(dict(pedilab.stepping_layers()))
+    assert pedilab.stepping_info("capture-point")["traits"]["feedback"] is True
+    with pytest.raises(ValueError, match="nope"):
+        pedilab.stepping_info("nope")
+
+
 def test_the_drive_is_physical(online):
     _, result = online
     # The push acts when asked; the robot walks on (no fall), carried by the floor: the soles'
@@ -143,6 +158,10 @@ def test_torques_are_a_view_of_the_drive():
     ({"stabiliser": "dcm-tracking", "stabiliser_options": {"dcm_gain": "high"}}, "stabiliser_options: dcm_gain"),
     ({"stabiliser_options": [1]}, "stabiliser_options"),
     ({"stabiliser": 3}, "stabiliser"),
+    ({"mode": "online", "stepping": "nope"}, "--stepping: unknown stepping layer 'nope'"),
+    ({"mode": "online", "stepping": "capture-point", "stepping_options": {"gain": 9}}, "gain"),
+    ({"mode": "online", "stepping": 3}, "stepping"),
+    ({"stepping": "capture-point"}, "playback drives plans made beforehand"),
 ])
 def test_bad_input_raises_value_error_naming_the_key(kwargs, key):
     with pytest.raises(ValueError, match=key):
