@@ -134,13 +134,19 @@ struct OnlineSource final : Drive::Source {
     // previous plan's at its end (the measured one is a second difference of noisy positions).
     if (k > 0) state.com_acceleration = plans_[k - 1].end_state().com_acceleration;
     const auto start = Clock::now();
-    try {
-      if (stepping_) {
-        // Before the planner: the foot placement from the measured state against the one the plan
-        // expected here (the previous plan's end; the initial state at the first boundary).
-        const ComState nominal = k == 0 ? initial_.com : plans_[k - 1].end_state().com;
+    if (stepping_) {
+      // Before the planner: the foot placement from the measured state against the one the plan
+      // expected here (the previous plan's end; the initial state at the first boundary).
+      const ComState nominal = k == 0 ? initial_.com : plans_[k - 1].end_state().com;
+      try {
         call.moved = stepping_->adjust({t, commands_[k], observed.com, nominal, state.feet}, steps_[k], call.stepping);
+      } catch (const SteppingError& e) {  // a non-finite state: the run's result, as a refused plan
+        call.seconds = seconds_since(start);
+        error = fmt::format("steps[{}]: the stepping layer refused the measured state: {}", k, e.what());
+        return nullptr;
       }
+    }
+    try {
       planner_.plan({state, std::span<const StepCommand>(steps_).subspan(k)}, workspace_, plans_[k]);
     } catch (const std::exception& e) {  // InvalidCommand, NumericalError: the run's result
       call.seconds = seconds_since(start);

@@ -1,7 +1,10 @@
 // Online drives with a stepping layer on the simulated UT-mu2: `none` is the drive without a layer
-// to the bit; capture-point, unpushed, moves the steps by no more than the drive's own tracking
-// error and walks the forward walk to its end, recording commanded and realised placements; a
-// warm online drive with capture-point allocates nothing; pushed (README "Stepping"): see below.
+// to the bit; capture-point, unpushed, moves the steps by exactly the capture point's offset (the
+// drive's own tracking error, millimetres) and walks the forward walk to its end, recording
+// commanded and realised placements; a warm online drive with capture-point allocates nothing.
+// There is no pushed test of capture-point surviving where none falls: over 140 pushes on
+// walk-forward and walk-long it changed no outcome but one, for the worse (README "Stepping":
+// the failures are IK stops at the boundary's start posture and falls before the moved step lands).
 #include <gtest/gtest.h>
 
 #include <cmath>
