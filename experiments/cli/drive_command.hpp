@@ -1,8 +1,8 @@
 #pragma once
 // `pedilab drive SCENARIO.yaml --planner NAME --out DIR [--mode playback|online]
 // [--estimator simulator|kinematic] [--push T,FX,FY,DUR]... [--stabiliser NAME
-// [--stabiliser-option KEY=VALUE]...] [--stepping NAME [--stepping-option KEY=VALUE]...]`: the scenario planned and driven on the simulated robot
-// (MuJoCo, joint servos tracking the whole-body IK's references, corrected every tick by the
+// [--stabiliser-option KEY=VALUE]...] [--stepping NAME [--stepping-option KEY=VALUE]...]`: the
+// scenario planned and driven on the simulated robot (MuJoCo, joint servos tracking the whole-body IK's references, corrected every tick by the
 // balance stabiliser: the robot's default, robot.yaml `stabiliser:`, unless --stabiliser names
 // one; `none`, open loop, when neither does; online replanning from the estimator's COM state,
 // each foot placement moved first by the stepping layer, `none` (the commanded ones) by default).

@@ -200,7 +200,8 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   s.title = "Robustness: fall rates over randomised pushes and model errors";
   s.body.paragraph(fmt::format(
       "{} trials per planner, stabiliser, stepping layer, scenario and mode (seed {}); the same disturbances in trial "
-      "i for every planner, stabiliser and stepping layer (paired trials; a stepping layer acts online only). One push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
+      "i for every planner, stabiliser and stepping layer (paired trials; a stepping layer acts online only). One "
+      "push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
       "direction U[{}, {}] deg, at U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], "
       "trunk COM offset up to {} mm, friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM "
       "noise {} mm (online). COM measured by the {} estimator. A trial counts as a fall when the robot does not end "
