@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/stepping/step_limits.hpp"
+
 namespace pedilab {
 
 OptionsSchema<CapturePointOptions> capture_point_options_schema() {
@@ -22,10 +24,6 @@ Eigen::Vector2d capture_point(const ComState& com, double omega) {
   return com.position.head<2>() + com.velocity.head<2>() / omega;
 }
 
-double step_reach(double leg_reach, double com_height) {
-  return com_height >= leg_reach ? 0.0 : 2.0 * std::sqrt(leg_reach * leg_reach - com_height * com_height);
-}
-
 CapturePointStepping::CapturePointStepping(const SteppingSettings& settings, const CapturePointOptions& options)
     : SteppingLayer(settings), options_(options) {}
 
@@ -36,22 +34,14 @@ void CapturePointStepping::move(const SteppingInput& in, StepCommand& out, Stepp
   signals.capture_point_offset = capture_point(in.measured, omega) - capture_point(in.nominal, omega);
   const Eigen::Vector2d wanted = in.commanded.target.head<2>() + options_.gain * signals.capture_point_offset;
 
-  // Relative to the stance foot; `outward` is +1 for a left step (it lands left of the stance foot).
-  const Eigen::Vector2d stance = in.feet.of(other_foot(in.commanded.foot)).head<2>();
-  const double outward = in.commanded.foot == StepFoot::Left ? 1.0 : -1.0;
-  const double reach = options_.reach_share * step_reach(s.leg_reach, height);
-  const double min_width = s.sole.width + options_.min_gap;
-  if (reach <= min_width) {  // the legs cannot step at this height: the commanded step stands
+  const StepLimits limits = step_limits(s, in, height, options_.min_gap, options_.reach_share);
+  if (!limits.can_step()) {  // the legs cannot step at this height: the commanded step stands
     signals.clipped = true;
     return;
   }
-  const Eigen::Vector2d d = wanted - stance;
-  const double lateral = std::clamp(outward * d.y(), min_width, reach);
-  const double forward_reach = std::sqrt(std::max(reach * reach - lateral * lateral, 0.0));
-  const double forward = std::clamp(d.x(), -forward_reach, forward_reach);
-  out.target.x() = stance.x() + forward;
-  out.target.y() = stance.y() + outward * lateral;
-  signals.clipped = forward != d.x() || lateral != outward * d.y();
+  Eigen::Vector2d target = wanted;
+  signals.clipped = clip_step(limits, target);
+  out.target.head<2>() = target;
 }
 
 }  // namespace pedilab

@@ -8,18 +8,20 @@
 // state) and z_c the nominal COM height there (one omega for both capture points). k = 1 places
 // the foot as far from its commanded place as the capture point is from its planned one: the
 // offset at the boundary, not its growth e^{omega t} until touchdown (k > 1 leads it).
-// The placement is then limited, relative to the stance foot's measured sole centre:
+// The placement is then limited (core/stepping/step_limits.hpp), relative to the stance foot's
+// measured sole centre:
 //  - no crossing: the step's lateral distance from the stance foot, outward (left of it for a
 //    left step), at least the sole's width plus `min_gap`: the soles cannot overlap or cross
 //    (UT-mu2: 0.069 m + 0.01 m, its commanded width 0.094 m);
 //  - reach: the step's horizontal distance from the stance foot at most reach_share x
 //    2 sqrt(l^2 - h^2), l the leg's reach (hip to sole centre, legs straight: 0.311 m on UT-mu2),
 //    h the nominal COM height above the ground (at least the hips' height: the COM is above them),
-//    i.e. both legs straight from hips at height h (UT-mu2 at h = 0.29 m: 0.224 m). The lateral
+//    i.e. both legs straight from hips at height h (UT-mu2 at h = 0.29 m: 0.2247 m). The lateral
 //    distance is clipped first (to [min width, that reach]), then the forward one to the circle.
 // Stay commands are not moved (the contract's rule).
 
 #include "core/planning/options.hpp"
+#include "core/stepping/step_limits.hpp"
 #include "core/stepping/stepping_layer.hpp"
 
 namespace pedilab {
@@ -34,10 +36,6 @@ OptionsSchema<CapturePointOptions> capture_point_options_schema();
 
 // The capture point xi = c + c' / omega, horizontal [m].
 Eigen::Vector2d capture_point(const ComState& com, double omega);
-
-// The step's horizontal reach from the stance foot at nominal COM height `com_height` above the
-// ground [m]: 2 sqrt(l^2 - h^2), 0 if h >= l.
-double step_reach(double leg_reach, double com_height);
 
 class CapturePointStepping final : public SteppingLayer {
  public:

@@ -1,0 +1,37 @@
+#pragma once
+// Where a step may land, relative to the stance foot's measured sole centre, from the robot model
+// (shared by the stepping layers that choose a placement):
+//  - no crossing: the lateral distance outward (left of the stance foot for a left step) at least
+//    the sole's width plus a gap: the soles cannot overlap or cross;
+//  - reach: the horizontal distance at most share x 2 sqrt(l^2 - h^2), l the leg's reach (hip to
+//    sole centre, legs straight), h the nominal COM height above the ground (at least the hips'
+//    height): both legs straight from hips at height h.
+// A placement is clipped laterally first (to [min width, reach]), then forward to the circle.
+
+#include <Eigen/Core>
+
+#include "core/stepping/stepping_layer.hpp"
+
+namespace pedilab {
+
+// The step's horizontal reach from the stance foot at nominal COM height `com_height` above the
+// ground [m]: 2 sqrt(l^2 - h^2), 0 if h >= l.
+double step_reach(double leg_reach, double com_height);
+
+struct StepLimits {
+  Eigen::Vector2d stance = Eigen::Vector2d::Zero();  // the stance foot's sole centre [m]
+  double outward = 1.0;    // +1 for a left step (it lands at larger y), -1 for a right one
+  double min_width = 0.0;  // [m] lateral, outward
+  double reach = 0.0;      // [m]
+  // False where the legs cannot step at this height (reach <= min width): the commanded step stands.
+  bool can_step() const { return reach > min_width; }
+};
+
+// The limits of input's L/R step; `height` the nominal COM height above the ground [m].
+StepLimits step_limits(const SteppingSettings& settings, const SteppingInput& input, double height, double min_gap,
+                       double reach_share);
+
+// `target` clipped to the limits (needs can_step()); true if it was moved.
+bool clip_step(const StepLimits& limits, Eigen::Vector2d& target);
+
+}  // namespace pedilab
