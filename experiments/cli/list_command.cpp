@@ -1,5 +1,6 @@
 #include "experiments/cli/list_command.hpp"
 
+#include <algorithm>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -64,8 +65,10 @@ nlohmann::json registry_json(const R& registry) {
 template <class R>
 void print(std::ostream& out, const char* title, const R& registry, bool with_options) {
   out << title << ":\n";
+  std::size_t width = 12;  // the names' column: the longest name's
+  for (const auto& e : registry.entries()) width = std::max(width, e.name.size());
   for (const auto& e : registry.entries()) {
-    out << fmt::format("  {:<12} {:<15} {}\n", e.name, kind_of(e.traits), e.description);
+    out << fmt::format("  {:<{}} {:<15} {}\n", e.name, width, kind_of(e.traits), e.description);
     if (!with_options) continue;
     for (const OptionDescriptor& d : e.options.all()) {
       out << fmt::format("      {:<22} {:<10} {:<22} {}\n", d.key, format_option_value(d, d.default_value),
