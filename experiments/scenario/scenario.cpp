@@ -168,6 +168,14 @@ void read_velocity_commands(const YamlReader& r, const YAML::Node& list, Scenari
     r.fail(list[list.size() - 1], index_path("velocity_commands", list.size() - 1),
            "the last command must be a stop (vx = vy = 0): the walk has to end");
   }
+  // A bound on the queue (a typo's hour-long walk at T = 1 ms would be millions of intervals).
+  constexpr double kMaxIntervals = 1e4;
+  const double intervals = s.velocity_commands.back().t / s.defaults.T;
+  if (intervals > kMaxIntervals) {
+    r.fail(list[list.size() - 1], child_path(index_path("velocity_commands", list.size() - 1), "t"),
+           fmt::format("{} s at T = {} s is {:.0f} intervals, more than {:.0f}", s.velocity_commands.back().t,
+                       s.defaults.T, intervals, kMaxIntervals));
+  }
   if (!(s.initial.feet.left.y() > s.initial.feet.right.y())) {
     r.fail(list, "velocity_commands", "the initial left foot must stand left (+y) of the right one");
   }

@@ -13,6 +13,7 @@ set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_executable(scenario_fuzzer
   scenario_fuzzer.cpp
   ${root}/experiments/scenario/scenario.cpp
+  ${root}/experiments/scenario/velocity_steps.cpp
   ${root}/core/config/yaml_reader.cpp
 )
 target_include_directories(scenario_fuzzer PRIVATE ${root})

@@ -100,6 +100,7 @@ TEST(VelocitySteps, BadCommandsAreRefusedNamingTheKey) {
       {"velocity_commands:\n  - {t: 0, vx: 0.1, vy: 0}\n", "velocity_commands[0]"},
       {"velocity_commands:\n  - {t: 0, vx: 0.1}\n  - {t: 1, vx: 0, vy: 0}\n", "velocity_commands[0].vy"},
       {"velocity_commands: []\n", "velocity_commands"},
+      {"velocity_commands:\n  - {t: 0, vx: 0.1, vy: 0}\n  - {t: 1e6, vx: 0, vy: 0}\n", "velocity_commands[1].t"},
       {"velocity_commands:\n  - {t: 0, vx: 0, vy: 0}\nsteps:\n  - {foot: S, target: [0, 0]}\n", "velocity_commands"},
   };
   for (const auto& c : cases) {
