@@ -25,6 +25,7 @@ add_library(pedilab_experiments
   run/environment.cpp
   run/executor.cpp
   run/experiment_spec.cpp
+  run/replan_every.cpp
   run/figures/figure_registry.cpp
   run/figures/lipm_figures.cpp
   run/journal.cpp

@@ -2,6 +2,8 @@
 // robot with a stabiliser (the robot's default unless named; both modes, the chosen one's samples
 // returned: sim.csv's columns as arrays), intervals.csv and footsteps.csv as dicts, metrics.json
 // as a dict.
+#include <cmath>
+
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
@@ -9,6 +11,7 @@
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/drive/drive_run.hpp"
 #include "experiments/drive/push_option.hpp"
+#include "experiments/run/replan_every.hpp"
 #include "python/bindings.hpp"
 #include "python/json_convert.hpp"
 #include "python/numpy_arrays.hpp"
@@ -122,7 +125,7 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
 py::dict drive(const py::object& scenario, const std::string& planner, const std::string& mode,
                const py::object& pushes, const py::object& robot, const py::object& options,
                const std::string& estimator, const py::object& stabiliser, const py::object& stabiliser_options,
-               const py::object& stepping, const py::object& stepping_options) {
+               const py::object& stepping, const py::object& stepping_options, const py::object& replan_every) {
   const std::optional<DriveMode> drive_mode = parse_drive_mode(mode);
   if (!drive_mode) throw ConfigError(fmt::format("mode: must be 'playback' or 'online', got '{}'", mode));
   DriveSettings settings;
@@ -130,6 +133,24 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
   if (!kind) throw ConfigError(fmt::format("estimator: must be 'simulator' or 'kinematic', got '{}'", estimator));
   settings.estimator.kind = *kind;
   settings.pushes = pushes_argument(pushes);
+  if (!replan_every.is_none()) {
+    if (py::isinstance<py::str>(replan_every)) {
+      try {
+        settings.replan_every = parse_replan_every(replan_every.cast<std::string>());
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(std::string("replan_every: ") + e.what());
+      }
+    } else {
+      const double seconds = py::cast<double>(replan_every);
+      if (!(seconds >= 0.0) || !std::isfinite(seconds)) {
+        throw ConfigError(fmt::format("replan_every: must be None, 'boundary' or seconds >= 0 (0: every control tick), got {}", seconds));
+      }
+      settings.replan_every = seconds;
+    }
+    if (settings.replan_every && *drive_mode == DriveMode::Playback) {
+      throw ConfigError("replan_every: playback drives plans made beforehand; use mode='online'");
+    }
+  }
   auto [loaded, source] = load_scenario_argument(scenario);
   const PlannerChoice choice = planner_choice(planner, options);
   const StabiliserChoice stabilising = stabiliser_choice(stabiliser, stabiliser_options);
@@ -164,7 +185,8 @@ void bind_drive(py::module_& m) {
         py::arg("pushes") = py::tuple(), py::arg("robot") = py::none(), py::arg("options") = py::none(),
         py::arg("estimator") = "simulator", py::arg("stabiliser") = py::none(),
         py::arg("stabiliser_options") = py::none(), py::arg("stepping") = py::none(),
-        py::arg("stepping_options") = py::none(), "`pedilab drive` as arrays (see pedilab.drive)");
+        py::arg("stepping_options") = py::none(), py::arg("replan_every") = py::none(),
+        "`pedilab drive` as arrays (see pedilab.drive)");
 }
 
 }  // namespace pedilab::python

@@ -34,6 +34,13 @@ struct PlanCall {
   SteppingSignals stepping;
 };
 
+// One replan inside an interval.
+struct ReplanCall {
+  double seconds = 0.0;    // the planner's wall time
+  bool refused = false;    // the planner refused the rest (the interval's plan is kept)
+  double zmp_jump = 0.0;   // |reference ZMP after - before| at the replan's time [m]
+};
+
 }  // namespace
 
 struct Drive::Source {
@@ -53,6 +60,9 @@ struct Drive::Source {
   // A stepping layer other than `none` moves the foot placements.
   virtual bool steps_adjusted() const { return false; }
   virtual std::span<const IntervalPlan> plans() const = 0;
+  // Online: replans the rest of interval k from its local time tau and the estimated state into
+  // the interval's plan (AxisTrajectory::splice); on a refusal keeps the plan, `error` set.
+  virtual void replan_rest(std::size_t, double, int, const ComEstimate&, std::string&, ReplanCall& call) { call = {}; }
   // Plan-ahead mode: starts planning interval k + 1 from interval k's predicted end (no-op else).
   virtual void look_ahead(std::size_t) {}
   virtual bool plans_ahead() const { return false; }
@@ -156,6 +166,68 @@ struct OnlineSource final : Drive::Source {
     call.seconds = seconds_since(start);
     return checked(k, error);
   }
+  // The rest of the interval as a new interval of T - tau from the estimated COM: its own feet
+  // (the support where it stands, the swing's start), its COM height (so omega is the
+  // interval's: the pieces splice), the reference's ZMP and acceleration at tau (the ZMP start
+  // weighed with q1 = kReplanZmpStartWeight, PlanRequest::zmp_start). Only the horizontal COM/ZMP
+  // is replaced (intervals.csv's planned end stays the boundary plan's): the swing, the
+  // vertical COM and the lift-off stay the interval's (the foot is where it is). The stepping
+  // layer acts at the boundaries only.
+  void replan_rest(std::size_t k, double tau, int ticks_left, const ComEstimate& observed, std::string& error,
+                   ReplanCall& call) override {
+    call = {};
+    IntervalPlan& current = plans_[k];
+    const PlanSample before = current.sample(tau);
+    PlanRequest request;
+    request.state.com = observed.com;
+    request.state.com.position.z() = current.start.com.position.z();
+    request.state.feet = current.start.feet;
+    // Once the foot has lifted the rest is single support: the kicking foot is given where the
+    // support foot stands, so the "double support" a planner starts its interval with is the
+    // support sole alone (planners with support constraints, mpc and mpc-herdt, hold the ZMP in
+    // it; the relaxed QP's desired ZMP end and COM goal do not depend on the kicking foot).
+    if (current.command.foot != StepFoot::Stay && tau > current.lift_off_time) {
+      request.state.feet.of(current.command.foot) = current.start.feet.of(other_foot(current.command.foot));
+    }
+    request.state.com_acceleration = before.com_acceleration.head<2>();
+    request.zmp_start = before.zmp;
+    request.commands = std::span<const StepCommand>(steps_).subspan(k);
+    StepCommand& command = steps_[k];
+    const StepCommand kept = command;
+    command.T = current.T - tau;
+    if (command.foot != StepFoot::Stay) command.target = current.feet_end.of(command.foot);
+    const auto start = Clock::now();
+    try {
+      planner_.plan(request, workspace_, rest_);
+    } catch (const std::exception& e) {  // InvalidCommand, NumericalError
+      command = kept;
+      call.seconds = seconds_since(start);
+      call.refused = true;
+      error = fmt::format("steps[{}] at t = {:.3f} s: {}", k, tau, e.what());
+      return;
+    }
+    command = kept;
+    call.seconds = seconds_since(start);
+    if (rest_.diagnostics.status != SolveStatus::Solved) {
+      call.refused = true;
+      error = fmt::format("steps[{}] at t = {:.3f} s: the rest is unsolved ({})", k, tau, describe_outcome(rest_.diagnostics));
+      return;
+    }
+    for (std::size_t a = 0; a < 2; ++a) {
+      AxisPlan& axis = current.axes[a];
+      // Room for a replan at every tick left at once (each keeps at most two pieces before its
+      // time that the next one keeps too): the interval's first replan allocates, the others
+      // splice in place.
+      const std::size_t rest_pieces = rest_.axes[a].trajectory.pieces().size();
+      axis.trajectory.reserve(axis.trajectory.pieces().size() + rest_pieces + 2 * static_cast<std::size_t>(ticks_left) + 2);
+      axis.trajectory.splice(tau, rest_.axes[a].trajectory);
+      axis.planned.zmp_end = rest_.axes[a].planned.zmp_end;
+      axis.planned.com_end = rest_.axes[a].planned.com_end;
+      axis.planned.velocity_end = rest_.axes[a].planned.velocity_end;
+    }
+    current.diagnostics.iterations += rest_.diagnostics.iterations;
+    call.zmp_jump = (current.sample(tau).zmp - before.zmp).norm();
+  }
   // The plan-ahead result: waited for if it is not ready (the late boundary tick's time has it).
   const IntervalPlan* pick_up(std::size_t k, std::string& error, PlanCall& call) {
     call.ahead = true;
@@ -186,6 +258,7 @@ struct OnlineSource final : Drive::Source {
   PlanAhead* ahead_;
   const SteppingLayer* stepping_;  // nullptr: the commanded footsteps
   std::vector<StepCommand>& steps_;
+  IntervalPlan rest_;  // a replan's rest of the interval, reused
 };
 
 }  // namespace
@@ -386,6 +459,10 @@ void Drive::begin_result(const Source& source, const DriveSettings& settings) {
   result_.plan_ahead_late = 0;
   result_.closed_loop = closed_loop(settings);
   result_.stepping_active = source.steps_adjusted();
+  result_.replans = 0;
+  result_.replans_refused = 0;
+  result_.replan_refusal.clear();
+  result_.replan_zmp_jump_max = 0.0;
   for (Eigen::MatrixXd* per_joint : {&result_.torques, &result_.joint_positions}) {
     if (per_joint->cols() < total || per_joint->rows() != hold_.size()) per_joint->resize(hold_.size(), total);
   }
@@ -411,10 +488,7 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
   tick_.resume();
   IntervalRecord& record_k = result_.intervals[k];
   const RobotMeasurement& m = driver_.measurement();
-  ComEstimate observed = estimate_;
-  if (source.replans() && settings.com_noise.sd > 0.0) {
-    for (int a = 0; a < 3; ++a) observed.com.position(a) += settings.com_noise.sd * com_noise_.next();
-  }
+  const ComEstimate observed = observed_for_planning(source, settings);
   record_k.estimated_start = observed.com;
   PlanCall call;
   const IntervalPlan* plan = source.plan(k, time_, observed, result_.failure, call);
@@ -441,6 +515,7 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
   const int look_ahead_tick =
       settings.plan_ahead ? std::max(0, steps - std::max(1, static_cast<int>(std::lround(settings.plan_ahead->lead / dt))))
                           : -1;
+  last_replan_tick_ = 0;
   record_k.index = static_cast<int>(k);
   record_k.start_time = time_;
   record_k.T = steps * dt;
@@ -478,13 +553,51 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
     if (i + 1 < steps) {
       tick_.resume();  // the next tick: the IK step ahead, then (loop top) its joint references
       ik_start = Clock::now();
-      const bool ok = references_.advance();
+      bool ok = references_.advance();
       result_.timing.ik += seconds_since(ik_start);
       if (!ok) return ik_failed();
+      if (replan_due(settings, *plan, i + 1)) {
+        replan(source, k, i + 1, steps, settings);
+        ik_start = Clock::now();
+        ok = references_.refresh();  // the next posture from the replanned rest
+        result_.timing.ik += seconds_since(ik_start);
+        if (!ok) return ik_failed();
+      }
     }
   }
   record_k.finished = true;
   return true;
+}
+
+ComEstimate Drive::observed_for_planning(const Source& source, const DriveSettings& settings) {
+  ComEstimate observed = estimate_;
+  if (source.replans() && settings.com_noise.sd > 0.0) {
+    for (int a = 0; a < 3; ++a) observed.com.position(a) += settings.com_noise.sd * com_noise_.next();
+  }
+  return observed;
+}
+
+bool Drive::replan_due(const DriveSettings& settings, const IntervalPlan& plan, int tick) const {
+  if (!settings.replan_every || tick == 0) return false;
+  const double dt = driver_.control_period();
+  if (plan.T - tick * dt < kReplanGuard - 1e-9) return false;
+  return (tick - last_replan_tick_) * dt >= *settings.replan_every - 1e-9;
+}
+
+void Drive::replan(Source& source, std::size_t k, int tick, int steps, const DriveSettings& settings) {
+  if (!source.replans()) return;
+  const ComEstimate observed = observed_for_planning(source, settings);
+  ReplanCall call;
+  const double tau = tick * driver_.control_period();
+  source.replan_rest(k, tau, steps - tick, observed, replan_error_, call);
+  last_replan_tick_ = tick;
+  result_.timing.plan += call.seconds;
+  if (call.refused) {
+    if (result_.replans_refused++ == 0) result_.replan_refusal = replan_error_;
+    return;
+  }
+  ++result_.replans;
+  result_.replan_zmp_jump_max = std::max(result_.replan_zmp_jump_max, call.zmp_jump);
 }
 
 void Drive::hold(const DriveSettings& settings, int last_interval) {
@@ -591,7 +704,10 @@ bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, s
   last_plan_ = &plan;
   last_pivot_ = pivot;
   for (int i = 0; i < steps; ++i) {
-    if (i > 0) tick_.resume();  // the boundary tick is running already
+    if (i > 0) {
+      tick_.resume();  // the boundary tick is running already
+      if (replan_due(settings, plan, i)) replan(source, k, i, steps, settings);
+    }
     const double local_end = i + 1 >= steps ? plan.T : (i + 1) * dt;
     if (!stabilise(settings, plan, local_end, pivot, false)) {
       result_.end = DriveEnd::IkFailed;

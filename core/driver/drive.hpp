@@ -9,7 +9,12 @@
 //             COM position and velocity and the measured sole centres (their heights from the
 //             plan: the feet stand on the floor), with a fresh time origin: the stepwise property.
 //             Before it plans, the settings' stepping layer may move the interval's foot
-//             placement from the measured state (core/stepping/stepping_layer.hpp).
+//             placement from the measured state (core/stepping/stepping_layer.hpp). With
+//             settings.replan_every the planner also replans the rest of the interval from the
+//             estimated state at that rate (0: every tick; never in the last kReplanGuard), the
+//             replan applied at the tick that asked for it (its time in that tick's), so drives
+//             stay deterministic: the rest's horizontal COM/ZMP is spliced into the interval's
+//             plan, its swing, vertical COM and lift-off kept (OnlineSource::replan_rest).
 //
 // "Measured" is the settings' estimator: the simulator's truth, or KinematicComEstimator (joint
 // encoders and IMU, from the stance sole: the interval's pivot), run every control step; online,
@@ -78,6 +83,11 @@ class Drive {
   // Each returns false when the run ends there (a fall, an IK failure, a refused plan).
   bool settle(const DriveSettings& settings, const WholeBodyTarget& first);
   bool run_interval(Source& source, std::size_t k, const DriveSettings& settings, StepFoot& pivot);
+  // The estimate a plan is made from: online, with the settings' COM noise (one draw per plan).
+  ComEstimate observed_for_planning(const Source& source, const DriveSettings& settings);
+  // Whether the interval's tick `tick` replans its rest (DriveSettings::replan_every), and the replan.
+  bool replan_due(const DriveSettings& settings, const IntervalPlan& plan, int tick) const;
+  void replan(Source& source, std::size_t k, int tick, int steps, const DriveSettings& settings);
   void hold(const DriveSettings& settings, int last_interval);
   // Closed loop (a feedback stabiliser): the tick's stabilised references for the plan at local
   // time `local_end` of `plan` (the end of the coming tick); false on an IK failure.
@@ -117,6 +127,8 @@ class Drive {
   Eigen::VectorXd zero_;
   double time_ = 0.0;     // from the motion's start
   int steps_done_ = 0;    // control steps since the motion's start
+  int last_replan_tick_ = 0;   // the current interval's tick of its last plan (0: the boundary)
+  std::string replan_error_;   // a refused replan's reason (kept: its storage is reused)
   WholeBodyTarget last_target_;  // the plan at the end of the current step
   // Closed loop: the stabiliser's workspace (made again only for another stabiliser), its
   // references and this tick's signals.

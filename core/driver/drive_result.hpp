@@ -125,6 +125,13 @@ struct DriveResult {
   double ik_trunk_yield_max = 0.0;
   long ik_trunk_yielded_solves = 0;
   bool stepping_active = false;  // a stepping layer other than `none` ran at the boundaries (online)
+  // Replans inside the intervals (DriveSettings::replan_every): how many were made, how many the
+  // planner refused (the interval's plan then kept, the first reason in replan_refusal), and the
+  // largest jump of the reference ZMP at a replan's tick [m] (0 where the start is held exactly).
+  int replans = 0;
+  int replans_refused = 0;
+  std::string replan_refusal;
+  double replan_zmp_jump_max = 0.0;
 
   bool fell() const { return end == DriveEnd::Fell; }
   // The whole motion driven and the robot standing: neither a fall nor a stop (IK failure,

@@ -39,6 +39,12 @@ void check_drive_settings(const DriveSettings& s) {
   if (s.plan_ahead && (!(s.plan_ahead->lead > 0.0) || !std::isfinite(s.plan_ahead->lead))) {
     throw std::invalid_argument(fmt::format("plan_ahead.lead: must be > 0 [s], got {}", s.plan_ahead->lead));
   }
+  if (s.replan_every) {
+    if (!(*s.replan_every >= 0.0) || !std::isfinite(*s.replan_every)) {
+      throw std::invalid_argument(fmt::format("replan_every: must be >= 0 [s] (0: every control tick), got {}", *s.replan_every));
+    }
+    if (s.plan_ahead) throw std::invalid_argument("replan_every: not with plan_ahead (plans made ahead cannot replan within an interval)");
+  }
 }
 
 const char* to_string(ComEstimatorKind kind) {

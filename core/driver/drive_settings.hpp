@@ -43,8 +43,8 @@ struct ComEstimatorSettings {
   AttitudeFilterSettings attitude;
 };
 
-// Gaussian noise on the COM position given to online replanning at each interval boundary: sd per
-// axis (x, y, z), drawn from `seed` in a fixed order (boundary by boundary, x, y, z), the same on
+// Gaussian noise on the COM position given to online replanning at each plan (boundary or replan):
+// sd per axis (x, y, z), drawn from `seed` in a fixed order (plan by plan, x, y, z), the same on
 // every platform: one trial, one seed, one noise.
 struct ComNoise {
   double sd = 0.0;  // [m]
@@ -86,7 +86,17 @@ struct DriveSettings {
   // or `none`: the commanded footsteps. Inactive in playback (the plans were made beforehand) and
   // with plan_ahead (planned from the predicted state, where the capture point's offset is 0).
   const SteppingLayer* stepping = nullptr;
+  // Online mode: replan the rest of the current interval from the estimated state every this
+  // many seconds (0: every control tick), besides the boundary; empty: at the boundaries only.
+  // Not with plan_ahead (a planner too slow for the boundary is too slow for this), never in an
+  // interval's last kReplanGuard seconds, applied at the tick that asked (see drive.hpp).
+  std::optional<double> replan_every;
 };
+
+// No replan in an interval's last 20 ms: as T - t goes to 0 the boundary map of the rest grows
+// ill-conditioned (its goal values are reached by ever larger ZMP excursions), and a replan there
+// could not act before the next boundary's plan anyway.
+inline constexpr double kReplanGuard = 0.02;  // [s]
 
 // Throws std::invalid_argument naming the setting (e.g. "pushes[1].duration: must be > 0").
 void check_drive_settings(const DriveSettings& settings);

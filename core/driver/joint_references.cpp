@@ -47,6 +47,13 @@ bool JointReferences::advance() {
   return true;
 }
 
+bool JointReferences::refresh() {
+  const double local = step_ + 1 >= steps_ ? plan_->T : (step_ + 1) * dt_;
+  if (!solve(local, next_, next_target_)) return false;
+  update_velocity();
+  return true;
+}
+
 void JointReferences::update_velocity() {
   position_ = current_;
   if (step_ == 0) {

@@ -23,6 +23,9 @@ class JointReferences {
   bool begin(const IntervalPlan& plan, double start_time, StepFoot pivot, int steps);
   // Moves to the next control step. False on an IK failure.
   bool advance();
+  // Re-solves the next step's posture from the plan as it is now (after a replan spliced its
+  // rest), so the velocity reference leads to it. False on an IK failure.
+  bool refresh();
 
   // References for the current step (model().joints() order).
   const Eigen::VectorXd& position() const { return position_; }

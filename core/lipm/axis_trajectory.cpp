@@ -68,6 +68,21 @@ void AxisTrajectory::add_piece(const LipmPiece& piece) {
   pieces_.push_back(piece);
 }
 
+void AxisTrajectory::splice(double t, const AxisTrajectory& rest) {
+  if (rest.omega_ != omega_) throw std::logic_error("AxisTrajectory::splice: the rest has another omega");
+  if (!(t > 0.0 && t < duration_) || rest.pieces_.empty()) {
+    throw std::logic_error("AxisTrajectory::splice: the replan must start inside the interval");
+  }
+  // Pieces starting at or after t are replaced; the one in force at t is cut there.
+  while (!pieces_.empty() && pieces_.back().t0 >= t) pieces_.pop_back();
+  for (const LipmPiece& piece : rest.pieces_) {
+    LipmPiece shifted = piece;
+    shifted.t0 += t;
+    if (shifted.t0 >= duration_) break;
+    pieces_.push_back(shifted);
+  }
+}
+
 void AxisTrajectory::set_exponential(const IntervalProblem& problem, const IntervalSolution& s) {
   reset(problem.omega, problem.T);
   LipmPiece piece;

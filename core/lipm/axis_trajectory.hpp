@@ -44,6 +44,12 @@ class AxisTrajectory {
   // Clears the pieces but keeps their storage (no allocation when refilled with as many pieces).
   void reset(double omega, double duration);
   void add_piece(const LipmPiece& piece);  // pieces in increasing t0, the first at t0 = 0
+  // Room for n pieces, so that filling or splicing up to n never allocates.
+  void reserve(std::size_t n) { pieces_.reserve(n); }
+  // A replan inside the interval: from time t on, `rest` (planned from t, its local time 0 at t,
+  // with this trajectory's omega) replaces what follows; the pieces before t stay (the motion as
+  // it was commanded). std::logic_error if the omegas differ or t is outside (0, duration).
+  void splice(double t, const AxisTrajectory& rest);
 
   // The paper's single exponential-ZMP piece from a solved interval (eq. (10)-(12), (57)).
   void set_exponential(const IntervalProblem& problem, const IntervalSolution& solution);

@@ -35,6 +35,7 @@ void begin_interval(const PlanRequest& request, const PlannerSettings& settings,
   if (!s.com.position.allFinite() || !s.com.velocity.allFinite()) {
     throw InvalidCommand("com", "the COM state is not finite");
   }
+  if (request.zmp_start && !request.zmp_start->allFinite()) throw InvalidCommand("zmp_start", "the held ZMP start is not finite");
   if (!s.feet.left.allFinite() || !s.feet.right.allFinite()) {
     throw InvalidCommand("feet", "the foot positions are not finite");
   }
@@ -58,6 +59,10 @@ void begin_interval(const PlanRequest& request, const PlannerSettings& settings,
     p.initial = {s.com.position(a), s.com.velocity(a)};
     p.desired = desired_boundary(c, s, a);
     p.weights = c.weights[static_cast<std::size_t>(a)];
+    if (request.zmp_start) {
+      p.desired.zmp_start = (*request.zmp_start)(a);
+      hold_zmp_start(request, p.weights);
+    }
   }
 }
 

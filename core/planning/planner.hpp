@@ -55,7 +55,24 @@ struct PlanRequest {
   std::span<const StepCommand> commands;  // front(): the interval to plan; the rest: look-ahead
   // None: a planner that tracks a velocity takes the one the step commands imply (its header says how).
   const VelocityReference* velocity = nullptr;
+  // A replan inside an interval (the drive's --replan-every): the ZMP the rest of the interval
+  // starts from, the reference in force when it was asked. begin_interval makes it the desired
+  // xZ0 with the weight kReplanZmpStartWeight, so the relaxed QP keeps the ZMP near continuous (a
+  // planner that replaces the weights keeps q1 by hold_zmp_start). Empty at a boundary.
+  std::optional<Eigen::Vector2d> zmp_start;
 };
+
+// q1 of a replan's ZMP start (the relaxed cost weighs xZ0's deviation from the reference ZMP by
+// 1/q1). Measured on UT-mu2 walk-forward online with dcm-tracking, replanned every tick: 1e-6
+// (held exactly, jump 0.3 um) leaves the rest only xZT to act with, the goal gives way, the COM
+// drifts from the footsteps and the IK stops at 1.10 s; 0.1 completes with jumps of at most
+// 1.9 mm a tick (1: 3.0 mm, 10: 12 mm, ZMP error RMS 12.3 / 19.0 / 61.8 mm).
+inline constexpr double kReplanZmpStartWeight = 0.1;
+
+// q1 of a replan where the request gives its ZMP start (for planners that choose their weights).
+inline void hold_zmp_start(const PlanRequest& request, RelaxationWeights& weights) {
+  if (request.zmp_start) weights.q1 = kReplanZmpStartWeight;
+}
 
 class Planner;
 

@@ -15,6 +15,7 @@
 #include "experiments/output/output_folder.hpp"
 #include "experiments/plan/scenario_plan.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/run/replan_every.hpp"
 #include "experiments/render/open_renderer.hpp"
 #include "reports/drive/drive_plots.hpp"
 #include "reports/render/drive_video.hpp"
@@ -54,6 +55,16 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     return kExitBadInput;
   }
   settings.estimator.kind = *estimator;
+  try {
+    settings.replan_every = parse_replan_every(o.replan_every);
+  } catch (const std::invalid_argument& e) {
+    err << "pedilab drive: --replan-every: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (settings.replan_every && *mode == DriveMode::Playback) {
+    err << "pedilab drive: --replan-every: playback drives plans made beforehand; use --mode online\n";
+    return kExitBadInput;
+  }
   for (const std::string& text : o.pushes) {
     try {
       settings.pushes.push_back(parse_push(text));
@@ -122,6 +133,11 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
   }
   out << fmt::format("  {:.2f} s simulated in {:.3f} s of wall time ({:.1f}x real time)\n", simulated, r.timing.total,
                      r.timing.total > 0.0 ? simulated / r.timing.total : 0.0);
+  if (settings.replan_every) {
+    out << fmt::format("  replanned within intervals every {} s: {} replans, {} refused, reference ZMP jump max {:.3g} mm\n",
+                       *settings.replan_every, r.replans, r.replans_refused, 1e3 * r.replan_zmp_jump_max);
+  }
+  if (!r.replan_refusal.empty()) err << "pedilab drive: note: first refused replan: " << r.replan_refusal << '\n';
   if (!r.failure.empty()) err << "pedilab drive: warning: the run ended early: " << r.failure << '\n';
   return kExitOk;
 }

@@ -93,6 +93,10 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
   drive->add_option("--out", drive_options.out, "output folder (replaced atomically)")->required();
   drive->add_option("--mode", drive_options.mode, "playback (planned beforehand) or online (replanned from the measured COM)")
       ->capture_default_str();
+  drive->add_option("--replan-every", drive_options.replan_every,
+                    "online: also replan the rest of each interval from the estimated state every DT s (0: every "
+                    "control tick; boundary: at the interval boundaries only)")
+      ->capture_default_str();
   drive->add_option("--estimator", drive_options.estimator,
                     "COM state for online replanning: simulator (truth) or kinematic (encoders + IMU)")
       ->capture_default_str();

@@ -9,6 +9,7 @@
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/output/options_json.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/run/replan_every.hpp"
 #include "experiments/run/version.hpp"
 
 namespace pedilab {
@@ -75,6 +76,7 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
   json["pedilab_commit"] = pedilab_commit();
   json["schema_version"] = kMetricsSchemaVersion;
   json["estimator"] = to_string(r.estimator);
+  json["replan_every"] = replan_every_label(settings.replan_every);
   if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
   nlohmann::json pushes = nlohmann::json::array();
   for (const Push& p : settings.pushes) {

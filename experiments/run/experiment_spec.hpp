@@ -18,6 +18,9 @@
 //     - none                                  # online drives (drive-online, tick, online trials)
 //     - capture-point                         # run with, a factor beside the stabilisers
 //     - {name: cp-2, stepping: capture-point, options: {gain: 2}}   # a variant
+//   replan_every: [boundary, 0, 0.01]         # optional (default: [boundary]); the online drives'
+//                                             # replanning within intervals (s; 0: every tick),
+//                                             # a factor beside the stepping layers
 //   dt: 0.005                                 # optional, sampling period of the checks [s]
 //   robot: ../models/ut-mu2/robot.yaml        # optional, the robot settings (default: UT-mu2)
 //   threads: 0                                # optional, 0 = all cores
@@ -141,6 +144,9 @@ struct ExperimentSpec {
   // The stepping layers, multiplying the points of the driving stages and the trials like the
   // stabilisers; `none` alone by default.
   std::vector<SteppingVariant> stepping;
+  // The online drives' replan rates (DriveSettings::replan_every; empty: at the boundaries only),
+  // multiplying the points of the driving stages like the stepping layers; boundary alone by default.
+  std::vector<std::optional<double>> replan_every{std::nullopt};
   double dt = 0.005;
   std::filesystem::path robot;  // empty: the default robot
   int threads = 0;

@@ -5,13 +5,14 @@
 #include "experiments/registry/stabiliser_options.hpp"
 #include "experiments/registry/stepping_options.hpp"
 #include "experiments/robot/robot_layer.hpp"
+#include "experiments/run/replan_every.hpp"
 
 namespace pedilab {
 
 const std::vector<std::string>& point_columns() {
   static const std::vector<std::string> columns{
       "point", "planner", "family", "planner_options", "stabiliser", "stabiliser_options", "stepping",
-      "stepping_options", "scenario", "variation",
+      "stepping_options", "replan_every", "scenario", "variation",
       "T", "beta", "lift", "com_height", "alpha_x", "alpha_y", "qx1", "qx2", "qx3", "qx4", "qy1", "qy2", "qy3", "qy4"};
   return columns;
 }
@@ -137,10 +138,12 @@ std::vector<std::string> PointEvaluator::evaluate(const ExperimentPoint& point) 
   const auto stabiliser = context_.stabilisers.find(point.stabiliser);
   const std::string stabiliser_options = stabiliser == context_.stabilisers.end() ? "" : stabiliser->second.changes;
   state.stepping = context_.stepping_layer(point.stepping, entry.traits);
+  state.replan_every = point.replan_every;
   const auto stepping = context_.stepping.find(point.stepping);
   const std::string stepping_options = stepping == context_.stepping.end() ? "" : stepping->second.changes;
   std::vector<Cell> cells{static_cast<double>(point.index), point.planner, std::string(to_string(entry.traits.family)),
                           options, point.stabiliser, stabiliser_options, point.stepping, stepping_options,
+                          point.stabiliser.empty() ? std::string() : replan_every_label(point.replan_every),
                           state.scenario.name, point.label, d.T,
                           d.beta, d.lift, d.com_height, d.alpha.x(), d.alpha.y()};
   for (const RelaxationWeights& q : d.weights) {

@@ -1,9 +1,11 @@
 #include "experiments/run/points.hpp"
 
 #include <numeric>
+#include <tuple>
 
 #include <fmt/format.h>
 
+#include "experiments/run/replan_every.hpp"
 #include "experiments/run/study/study_points.hpp"
 
 namespace pedilab {
@@ -32,8 +34,10 @@ std::string ExperimentPoint::planner_instance() const {
 
 std::string point_key(const ExperimentPoint& p, const std::string& scenario) {
   if (p.stabiliser.empty()) return fmt::format("{}|{}|{}", p.planner, scenario, p.label);
-  if (p.stepping.empty() || p.stepping == "none") return fmt::format("{}|{}|{}|{}", p.planner, p.stabiliser, scenario, p.label);
-  return fmt::format("{}|{}|stepping={}|{}|{}", p.planner, p.stabiliser, p.stepping, scenario, p.label);
+  std::string driving = p.stabiliser;
+  if (!p.stepping.empty() && p.stepping != "none") driving += "|stepping=" + p.stepping;
+  if (p.replan_every) driving += "|replan=" + replan_every_label(p.replan_every);
+  return fmt::format("{}|{}|{}|{}", p.planner, driving, scenario, p.label);
 }
 
 std::string first_stabiliser(const ExperimentSpec& spec) { return spec.drives() ? spec.stabilisers.front().name : ""; }
@@ -41,11 +45,13 @@ std::string first_stabiliser(const ExperimentSpec& spec) { return spec.drives() 
 std::string first_stepping(const ExperimentSpec& spec) { return spec.drives() ? spec.stepping.front().name : ""; }
 
 std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
-  // The driving factors: each stabiliser x each stepping layer.
-  std::vector<std::pair<std::string, std::string>> driving;
+  // The driving factors: each stabiliser x each stepping layer x each replan rate.
+  std::vector<std::tuple<std::string, std::string, std::optional<double>>> driving;
   if (spec.drives()) {
     for (const StabiliserVariant& v : spec.stabilisers) {
-      for (const SteppingVariant& w : spec.stepping) driving.emplace_back(v.name, w.name);
+      for (const SteppingVariant& w : spec.stepping) {
+        for (const std::optional<double>& rate : spec.replan_every) driving.emplace_back(v.name, w.name, rate);
+      }
     }
   } else {
     driving.emplace_back();  // not driven
@@ -59,7 +65,7 @@ std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
     }
     const std::size_t combinations = std::accumulate(axes.begin(), axes.end(), std::size_t{1},
                                                      [](std::size_t n, const VariationAxis* a) { return n * a->size(); });
-    for (const auto& [stabiliser, stepping] : driving) {
+    for (const auto& [stabiliser, stepping, replan_every] : driving) {
       for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
         for (std::size_t c = 0; c < combinations; ++c) {
           ExperimentPoint p;
@@ -69,6 +75,7 @@ std::vector<ExperimentPoint> expand_points(const ExperimentSpec& spec) {
           p.options = variant.options;
           p.stabiliser = stabiliser;
           p.stepping = stepping;
+          p.replan_every = replan_every;
           p.scenario = static_cast<int>(s);
           // Mixed-radix digits of c, the last axis fastest.
           std::size_t rest = c;

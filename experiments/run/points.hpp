@@ -6,6 +6,7 @@
 // a stage drives the robot (ExperimentSpec::drives); otherwise a point has none.
 // A point's key names it stably for the resume journal.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,13 @@ struct ExperimentPoint {
   OptionValues options;          // its option overrides: the variant's, then the variation's
   std::string stabiliser;        // the stabiliser variant's name (results.csv's `stabiliser`); empty: not driven
   std::string stepping;          // the stepping variant's name (results.csv's `stepping`); empty: not driven
+  std::optional<double> replan_every;  // the online drives' replan rate (results.csv's `replan_every`)
   int scenario = 0;              // into ExperimentSpec::scenarios
   IntervalOverrides variation;   // applied to the scenario's defaults
   std::string label;             // "T=0.6 beta=0.5", "study:s12 weights.y=[...]", or "base"
   // planner|scenario|label, or planner|stabiliser|scenario|label, with |stepping=NAME after the
-  // stabiliser for a stepping layer other than none (the keys of runs before stepping, unchanged)
+  // stabiliser for a stepping layer other than none and |replan=DT for a replan rate (the keys of
+  // runs before either, unchanged)
   std::string key;
 
   // Names the configured planner (variant and options), so points that share it share it.

@@ -37,6 +37,8 @@ struct PointState {
   // The stepping layer the online driving stages run it with (the context's, shared); nullptr when
   // no stage drives or the planner chooses its footsteps. Playback stages ignore it.
   const SteppingLayer* stepping = nullptr;
+  // The online driving stages' replan rate within intervals (DriveSettings::replan_every).
+  std::optional<double> replan_every;
   Scenario scenario;  // with the point's variation applied
   double dt = 0.005;
   // Filled by the lipm stage:

@@ -27,7 +27,10 @@ std::string version_text();
 // stepping_options, stepping_applies, stepping_active), sim.csv has stepping_offset_x/y and
 // footsteps.csv the commanded and realised placements. Results 3: the columns stepping,
 // stepping_options (robustness.csv, capacity.csv, robustness_summary.csv and paired.csv: stepping).
-inline constexpr int kMetricsSchemaVersion = 3;  // metrics.json of plan and drive
-inline constexpr int kResultsSchemaVersion = 3;  // results.csv (+ columns.json)
+// Metrics 4: the drive's metrics.json has replan_every and replans (made, refused, first_refusal,
+// zmp_jump_max). Results 4: the column replan_every (robustness.csv, capacity.csv,
+// robustness_summary.csv: replan_every; paired.csv: replan_every_a, replan_every_b).
+inline constexpr int kMetricsSchemaVersion = 4;  // metrics.json of plan and drive
+inline constexpr int kResultsSchemaVersion = 4;  // results.csv (+ columns.json)
 
 }  // namespace pedilab

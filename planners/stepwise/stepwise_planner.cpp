@@ -14,12 +14,13 @@ std::unique_ptr<StepwiseWorkspace> StepwiseRelaxedPlanner::create_workspace() co
   return ws;
 }
 
-void StepwiseRelaxedPlanner::plan_axes(const PlanRequest&, StepwiseWorkspace& workspace,
+void StepwiseRelaxedPlanner::plan_axes(const PlanRequest& request, StepwiseWorkspace& workspace,
                                        IntervalPlan& out) const {
   for (int a = 0; a < 2; ++a) {
     AxisPlan& axis = out.axes[static_cast<std::size_t>(a)];
     // A variant's fixed weights and beta replace the command's (the problem records what was used).
     axis.problem.weights = options_.weights_for(a, axis.problem.weights);
+    hold_zmp_start(request, axis.problem.weights);
     axis.problem.beta = options_.beta_for(axis.problem.beta);
     IntervalSolution solution;
     solver_->solve(axis.problem, *workspace.solver, solution);

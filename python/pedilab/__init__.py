@@ -87,7 +87,7 @@ def plan(scenario, planner="bcr", dt=0.005, whole_body=False, robot=None, option
 
 
 def drive(scenario, planner="bcr", mode="playback", pushes=(), robot=None, options=None, estimator="simulator",
-          stabiliser=None, stabiliser_options=None, stepping=None, stepping_options=None):
+          stabiliser=None, stabiliser_options=None, stepping=None, stepping_options=None, replan_every=None):
     """Drives a scenario on the simulated robot as `pedilab drive` does (mode "playback" or
     "online"; pushes: (t, fx, fy, duration) each) and returns a DriveResult. A fall is a result
     (result.fell), not an error. stabiliser: the balance stabiliser (see stabilisers()); None: the
@@ -95,9 +95,11 @@ def drive(scenario, planner="bcr", mode="playback", pushes=(), robot=None, optio
     {key: value}, over robot.yaml's options when it names the same stabiliser. stepping: the
     stepping layer of an online drive (see stepping_layers()); None: "none", the commanded
     footsteps; a layer that moves them is refused in playback (ValueError). stepping_options:
-    {key: value}."""
+    {key: value}. replan_every: online, also replan the rest of each interval every this many
+    seconds (0: every control tick; None or "boundary": at the boundaries only; refused in
+    playback, ValueError)."""
     return DriveResult(_pedilab.drive(scenario, planner, mode, pushes, robot, options, estimator, stabiliser,
-                                      stabiliser_options, stepping, stepping_options))
+                                      stabiliser_options, stepping, stepping_options, replan_every))
 
 
 def run(experiment, out, threads=0, restart=False):

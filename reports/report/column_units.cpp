@@ -40,6 +40,8 @@ std::string column_meaning(const std::string& c) {
       {"stepping", "stepping layer variant the online drives ran (the experiment's name; inactive in playback; empty: "
                    "not driven)"},
       {"stepping_options", "the stepping layer's options as changed from its registered defaults"},
+      {"replan_every", "the online drives' replanning within intervals: boundary (at the interval boundaries only) or "
+                       "the period [s] (0: every control tick); empty: not driven"},
       {"scenario", "scenario name"},
       {"variation", "label of the variation applied to the scenario"},
       {"T", "interval (step) duration T [s]"},

@@ -134,6 +134,9 @@ TEST_F(DriveCli, RefusesBadOptionsNamingThemAndWritesNothing) {
   refused({"--push", "1,2,x,0.1"}, "--push");
   refused({"--push", "1,2,3,0"}, "--push");
   refused({"--planner", "nope"}, "--planner");
+  refused({"--mode", "online", "--replan-every", "-0.01"}, "--replan-every: must be 'boundary' or seconds >= 0");
+  refused({"--mode", "online", "--replan-every", "often"}, "--replan-every: must be 'boundary' or seconds >= 0");
+  refused({"--replan-every", "0"}, "--replan-every: playback drives plans made beforehand");
   const auto missing = test::run_pedilab({"drive", (dir_ / "none.yaml").string(), "--out", out.string()}, "");
   EXPECT_EQ(missing.exit_code, 2) << missing.err;
   EXPECT_FALSE(fs::exists(out));

@@ -10,6 +10,10 @@
 // Tick/<planner>/<stabiliser>/walk-long/plan-ahead: the same with each next interval planned 50 ms
 // ahead in a second thread from the predicted state (the plan's end); also the boundaries whose
 // plan was not ready (late) and the largest prediction error at a boundary (mm, mm/s).
+// Tick/<planner>/dcm-tracking/walk-long/replan-every-tick: with capture-point stepping, the rest of
+// each interval replanned from the estimated state at every tick (DriveSettings::replan_every 0);
+// also the replans made and refused. A walk that does not end standing is an error (the counters
+// of a planner that cannot replan every tick stay absent).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -18,6 +22,8 @@
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/tick_statistics.hpp"
+#include "core/robot/planner_settings.hpp"
+#include "core/stepping/stepping_settings_for.hpp"
 #include "experiments/drive/stabiliser_choice.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/shipped_robot.hpp"
@@ -31,8 +37,11 @@ std::size_t ticks_wanted() {
   return text ? static_cast<std::size_t>(std::max(1L, std::atol(text))) : 100000;
 }
 
+enum class TickMode { Boundary, PlanAhead, ReplanEveryTick };
+
 void tick_walk(benchmark::State& state, const std::string& planner_name, const std::string& stabiliser_name,
-               bool ahead) {
+               TickMode mode) {
+  const bool ahead = mode == TickMode::PlanAhead;
   const auto model = test::shipped_robot();
   const Scenario s = test::shipped_scenario("walk-long");
   const auto planner = default_registries().planners.create(planner_name, test::robot_planner_settings());
@@ -43,10 +52,16 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, const s
   DriveSettings settings;
   settings.stabiliser = stabiliser.stabiliser.get();
   if (ahead) settings.plan_ahead = PlanAheadSettings{0.05};
+  std::unique_ptr<const SteppingLayer> stepping;
+  if (mode == TickMode::ReplanEveryTick) {
+    stepping = default_registries().stepping.create("capture-point", stepping_settings_for(planner_settings_for(*model)));
+    settings.stepping = stepping.get();
+    settings.replan_every = 0.0;
+  }
   const std::size_t wanted = ticks_wanted();
   std::vector<double> ticks;
   double boundary_max = 0.0;
-  int late = 0, walks = 0;
+  int late = 0, walks = 0, replans = 0, refused = 0;
   PredictionError prediction;
   for (auto _ : state) {
     ticks.clear();
@@ -59,6 +74,8 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, const s
       ticks.insert(ticks.end(), r.tick_seconds.begin(), r.tick_seconds.end());
       boundary_max = std::max(boundary_max, boundary_tick_max(r));
       late += r.plan_ahead_late;
+      replans += r.replans;
+      refused += r.replans_refused;
       const PredictionError e = plan_ahead_prediction_error(r);
       prediction.position = std::max(prediction.position, e.position);
       prediction.velocity = std::max(prediction.velocity, e.velocity);
@@ -78,6 +95,10 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, const s
   state.counters["walks"] = walks;
   state.counters["com_rms_mm"] = 1e3 * m.com_error_rms;
   state.counters["zmp_rms_mm"] = 1e3 * m.zmp_error_rms;
+  if (mode == TickMode::ReplanEveryTick) {
+    state.counters["replans"] = replans;
+    state.counters["refused"] = refused;
+  }
   if (ahead) {
     state.counters["late"] = late;
     state.counters["prediction_mm"] = 1e3 * prediction.position;
@@ -88,13 +109,18 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, const s
 const bool registered = [] {
   for (const auto& name : default_registries().planners.names()) {
     for (const auto& stabiliser : default_registries().stabilisers.names()) {
-      for (const bool ahead : {false, true}) {
-        const std::string label = "Tick/" + name + "/" + stabiliser + "/walk-long" + (ahead ? "/plan-ahead" : "");
-        benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, stabiliser, ahead)
+      for (const TickMode mode : {TickMode::Boundary, TickMode::PlanAhead}) {
+        const std::string label =
+            "Tick/" + name + "/" + stabiliser + "/walk-long" + (mode == TickMode::PlanAhead ? "/plan-ahead" : "");
+        benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, stabiliser, mode)
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond);
       }
     }
+    const std::string label = "Tick/" + name + "/dcm-tracking/walk-long/replan-every-tick";
+    benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, "dcm-tracking", TickMode::ReplanEveryTick)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
   }
   return true;
 }();

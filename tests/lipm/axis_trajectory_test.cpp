@@ -101,5 +101,48 @@ TEST(AxisTrajectory, RefusesUnorderedPieces) {
   EXPECT_THROW(trajectory.add_piece(LipmPiece{.t0 = 0.0}), std::logic_error);
 }
 
+// A replan's rest spliced in at t: what came before t stays bit for bit, from t on the rest's
+// pieces (their time shifted by t); a rest planned from the trajectory's own state at t makes
+// position and velocity continuous there, and the spliced whole still solves the model.
+TEST(AxisTrajectory, SplicedRestReplacesWhatFollowsAndKeepsWhatCameBefore) {
+  const double w = 5.8, T = 0.5, t = 0.2;
+  AxisTrajectory trajectory;
+  trajectory.reset(w, T);
+  trajectory.add_piece(AxisTrajectory::piece_from_state(w, 0.0, 0.0, 0.1, {0.01, 0.1, 0.0, 0.0}));
+  trajectory.add_piece(AxisTrajectory::piece_from_state(w, 0.3, 0.02, 0.1, {0.03, 0.0, 0.0, 0.0}));
+  const AxisSample before = trajectory.evaluate(0.1);
+  const AxisSample at = trajectory.evaluate(t);
+  AxisTrajectory rest;
+  rest.reset(w, T - t);
+  rest.add_piece(AxisTrajectory::piece_from_state(w, 0.0, at.position, at.velocity, {at.zmp, -0.2, 0.0, 0.0}));
+  trajectory.splice(t, rest);
+  ASSERT_EQ(trajectory.pieces().size(), 2u) << "the piece at 0.3 is replaced";
+  EXPECT_EQ(trajectory.evaluate(0.1).position, before.position);
+  EXPECT_EQ(trajectory.evaluate(0.1).zmp, before.zmp);
+  const AxisSample spliced = trajectory.evaluate(t);
+  EXPECT_NEAR(spliced.position, at.position, 1e-15);
+  EXPECT_NEAR(spliced.velocity, at.velocity, 1e-15);
+  EXPECT_NEAR(spliced.zmp, at.zmp, 1e-15);
+  EXPECT_NEAR(trajectory.evaluate(0.4).zmp, at.zmp - 0.2 * 0.2, 1e-15) << "the rest's local time is t - 0.2";
+  const auto reached = test::integrate_lipm(trajectory, 0.0, 0.1);
+  EXPECT_NEAR(trajectory.evaluate(T).position, reached.position, 1e-9);
+  EXPECT_NEAR(trajectory.evaluate(T).velocity, reached.velocity, 1e-9);
+}
+
+TEST(AxisTrajectory, RefusesASpliceOfAnotherOmegaOrOutsideTheInterval) {
+  AxisTrajectory trajectory;
+  trajectory.reset(5.8, 0.5);
+  trajectory.add_piece(AxisTrajectory::piece_from_state(5.8, 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}));
+  AxisTrajectory other;
+  other.reset(6.0, 0.3);
+  other.add_piece(AxisTrajectory::piece_from_state(6.0, 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}));
+  EXPECT_THROW(trajectory.splice(0.2, other), std::logic_error);
+  AxisTrajectory rest;
+  rest.reset(5.8, 0.3);
+  rest.add_piece(AxisTrajectory::piece_from_state(5.8, 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}));
+  EXPECT_THROW(trajectory.splice(0.0, rest), std::logic_error);
+  EXPECT_THROW(trajectory.splice(0.5, rest), std::logic_error);
+}
+
 }  // namespace
 }  // namespace pedilab

@@ -1,6 +1,6 @@
 """pedilab.drive against `pedilab drive`: the same simulated samples and metrics, open loop and
 with a stabiliser (its signals too); the stabiliser the robot's unless named; a stepping layer
-online; bad input named."""
+online; replanning within intervals as `--replan-every`; bad input named."""
 
 import numpy as np
 import pytest
@@ -122,6 +122,22 @@ def test_the_stepping_layer_moves_the_online_footsteps():
     assert pedilab.stepping_info("capture-point")["traits"]["feedback"] is True
     with pytest.raises(ValueError, match="nope"):
         pedilab.stepping_info("nope")
+
+
+def test_replanning_within_intervals_equals_the_clis(cli, tmp_path):
+    out = tmp_path / "replanned"
+    cli(["drive", pedilab.scenario("walk-forward"), "--mode", "online", "--stabiliser", "dcm-tracking",
+         "--replan-every", "0.05", "--no-plots", "--out", str(out)])
+    result = pedilab.drive(pedilab.scenario("walk-forward"), mode="online", stabiliser="dcm-tracking", replan_every=0.05)
+    assert result.metrics["replan_every"] == "0.05" and not result.fell
+    assert result.metrics["replans"]["made"] == read_json(out / "metrics.json")["replans"]["made"] > 0
+    sim = read_csv(out / "sim.csv")
+    np.testing.assert_array_equal(result.com[:, 0], sim["com_x"])
+    for bad, key in [(-0.01, "replan_every"), ("often", "replan_every")]:
+        with pytest.raises(ValueError, match=key):
+            pedilab.drive(pedilab.scenario("walk-forward"), mode="online", replan_every=bad)
+    with pytest.raises(ValueError, match="playback"):
+        pedilab.drive(pedilab.scenario("walk-forward"), replan_every=0)
 
 
 def test_the_drive_is_physical(online):

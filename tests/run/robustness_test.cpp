@@ -210,7 +210,7 @@ TEST_F(RobustnessRuns, RowsAreIdenticalWhateverTheThreadCountAndPairedAcrossPlan
     EXPECT_EQ(t.text(r, "direction_deg"), t.text(r % 3, "direction_deg"));
   }
   const std::string summary = test::read_file(dir_ / "1" / "robustness_summary.csv");
-  EXPECT_THAT(summary, HasSubstr("planner,stabiliser,stepping,scenario,mode,trials,falls,fall_rate,ci_low,ci_high"));
+  EXPECT_THAT(summary, HasSubstr("planner,stabiliser,stepping,replan_every,scenario,mode,trials,falls,fall_rate,ci_low,ci_high"));
   EXPECT_TRUE(fs::exists(dir_ / "1" / "paired.csv"));
 }
 

@@ -1,3 +1,4 @@
+#include "experiments/run/replan_every.hpp"
 #include "experiments/run/robustness/robustness_report.hpp"
 
 #include <algorithm>
@@ -6,6 +7,7 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "experiments/output/output_folder.hpp"
 #include "experiments/run/robustness/fall_statistics.hpp"
@@ -28,21 +30,29 @@ std::string case_of(const ResultsTable& t, std::size_t r) {
   return t.text(r, "scenario") + " (" + t.text(r, "mode") + ")";
 }
 
-// A planner with a stabiliser and a stepping layer: what the trials compare.
+// A planner with a stabiliser, a stepping layer and a replan rate: what the trials compare.
 struct Combination {
   std::string planner;
   std::string stabiliser;
   std::string stepping;
-  std::string label;  // in the plots' keys
-  // The stabiliser, with the stepping layer when it is not none (the tables' column).
-  std::string driving() const { return stepping == "none" ? stabiliser : stabiliser + " + " + stepping; }
+  std::string replan;  // "boundary" or the seconds (results' replan_every)
+  std::string label;   // in the plots' keys
+  // The stabiliser, with the stepping layer when it is not none and the replan rate when it is
+  // not the boundary (the tables' column).
+  std::string driving() const {
+    std::string out = stepping == "none" ? stabiliser : stabiliser + " + " + stepping;
+    if (replan != "boundary") out += ", replanned every " + (replan == "0" ? std::string("tick") : replan + " s");
+    return out;
+  }
   bool is(const ResultsTable& t, std::size_t r) const {
-    return t.text(r, "planner") == planner && t.text(r, "stabiliser") == stabiliser && t.text(r, "stepping") == stepping;
+    return t.text(r, "planner") == planner && t.text(r, "stabiliser") == stabiliser && t.text(r, "stepping") == stepping &&
+           t.text(r, "replan_every") == replan;
   }
 };
 
-std::string combination_key(const std::string& planner, const std::string& stabiliser, const std::string& stepping) {
-  return planner + "|" + stabiliser + "|" + stepping;
+std::string combination_key(const std::string& planner, const std::string& stabiliser, const std::string& stepping,
+                            const std::string& replan) {
+  return planner + "|" + stabiliser + "|" + stepping + "|" + replan;
 }
 
 // Per planner x stabiliser x case, the least and the mean push capacity over the directions.
@@ -61,11 +71,26 @@ std::vector<std::vector<std::string>> capacity_rows(const ResultsTable& cap, con
         sum += *impulse;
         ++n;
       }
+      if (n == 0 && k.replan != "boundary") continue;  // a replan rate in playback: no such drives
       rows.push_back({k.planner, k.driving(), c, n ? format_significant(least, 3) : "n/a",
                       n ? format_significant(sum / n, 3) : "n/a", std::to_string(n)});
     }
   }
   return rows;
+}
+
+}  // namespace
+
+namespace {
+
+// What the replan rates mean, for the section's description (empty at the boundaries only).
+std::string replan_sentence(const std::vector<std::optional<double>>& rates) {
+  if (rates.size() == 1 && !rates.front()) return "";
+  std::vector<std::string> labels;
+  for (const auto& rate : rates) labels.push_back(replan_every_label(rate));
+  return fmt::format("Online trials replan within each interval at each of the rates {} (s; 0: every control tick; "
+                     "boundary: at the interval boundaries only), paired like the other factors. ",
+                     fmt::join(labels, ", "));
 }
 
 }  // namespace
@@ -82,10 +107,13 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   for (const std::string& planner : spec.planners) {
     for (const std::string& stabiliser : spec.stabilisers) {
       for (const std::string& stepping : spec.stepping) {
-        Combination k{planner, stabiliser, stepping, planner};
-        if (spec.stabilisers.size() > 1) k.label += " / " + stabiliser;
-        if (spec.stepping.size() > 1) k.label += " / " + stepping;
-        combinations.push_back(k);
+        for (const std::optional<double>& rate : spec.replan_every) {
+          Combination k{planner, stabiliser, stepping, replan_every_label(rate), planner};
+          if (spec.stabilisers.size() > 1) k.label += " / " + stabiliser;
+          if (spec.stepping.size() > 1) k.label += " / " + stepping;
+          if (spec.replan_every.size() > 1) k.label += " / replan " + k.replan;
+          combinations.push_back(k);
+        }
       }
     }
   }
@@ -95,7 +123,8 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string c = case_of(t, r);
     if (std::find(case_order.begin(), case_order.end(), c) == case_order.end()) case_order.push_back(c);
-    Outcomes& o = by[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"), t.text(r, "stepping"))][c];
+    Outcomes& o = by[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"), t.text(r, "stepping"),
+                                     t.text(r, "replan_every"))][c];
     const auto trial = static_cast<std::size_t>(*t.number(r, "trial"));
     if (o.failed.size() <= trial) o.failed.resize(trial + 1), o.impulse.resize(trial + 1);
     o.failed[trial] = trial_failed(t, r);
@@ -105,20 +134,21 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
     o.other += o.failed[trial] && t.text(r, "fell") != "1";
   }
   const auto outcomes = [&](const Combination& k, const std::string& c) -> const Outcomes& {
-    return by[combination_key(k.planner, k.stabiliser, k.stepping)][c];
+    return by[combination_key(k.planner, k.stabiliser, k.stepping, k.replan)][c];
   };
   const auto scenario_of = [](const std::string& c) { return c.substr(0, c.find(" (")); };
   const auto mode_of = [](const std::string& c) { return c.substr(c.find('(') + 1, c.size() - c.find('(') - 2); };
 
   std::string summary =
-      "planner,stabiliser,stepping,scenario,mode,trials,falls,fall_rate,ci_low,ci_high,fell,other_failures\n";
+      "planner,stabiliser,stepping,replan_every,scenario,mode,trials,falls,fall_rate,ci_low,ci_high,fell,other_failures\n";
   std::vector<std::vector<std::string>> table;
   for (const Combination& k : combinations) {
     for (const std::string& c : case_order) {
       const Outcomes& o = outcomes(k, c);
       const int n = static_cast<int>(o.failed.size());
+      if (n == 0) continue;  // a replan rate in playback: no such trials
       const auto [lo, hi] = wilson_interval(o.falls, n);
-      summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", k.planner, k.stabiliser, k.stepping, scenario_of(c),
+      summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k.planner, k.stabiliser, k.stepping, k.replan, scenario_of(c),
                              mode_of(c), n, o.falls, static_cast<double>(o.falls) / n, lo, hi, o.fell, o.other);
       table.push_back({k.planner, k.driving(), c, std::to_string(n), std::to_string(o.falls),
                        fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100.0 * o.falls / n, 100.0 * lo, 100.0 * hi),
@@ -131,8 +161,8 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   // stepping layer, one planner with two stabilisers (the same stepping layer) or with two
   // stepping layers (the same stabiliser).
   std::string paired =
-      "scenario,mode,planner_a,stabiliser_a,stepping_a,planner_b,stabiliser_b,stepping_b,trials,a_only_fell,"
-      "b_only_fell,mcnemar_p\n";
+      "scenario,mode,planner_a,stabiliser_a,stepping_a,replan_every_a,planner_b,stabiliser_b,stepping_b,replan_every_b,"
+      "trials,a_only_fell,b_only_fell,mcnemar_p\n";
   std::vector<std::vector<std::string>> stabiliser_pairs;  // the report's table of stabilisers against each other
   for (const std::string& c : case_order) {
     for (std::size_t i = 0; i < combinations.size(); ++i) {
@@ -140,10 +170,12 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
         const Combination& ka = combinations[i];
         const Combination& kb = combinations[j];
         const bool same_planner = ka.planner == kb.planner;
-        const int differences = !same_planner + (ka.stabiliser != kb.stabiliser) + (ka.stepping != kb.stepping);
+        const int differences = !same_planner + (ka.stabiliser != kb.stabiliser) + (ka.stepping != kb.stepping) +
+                                (ka.replan != kb.replan);
         if (differences != 1) continue;
         const Outcomes& a = outcomes(ka, c);
         const Outcomes& b = outcomes(kb, c);
+        if (a.failed.empty() || b.failed.empty()) continue;  // a replan rate in playback
         const std::size_t n = std::min(a.failed.size(), b.failed.size());
         int a_only = 0, b_only = 0;
         for (std::size_t k = 0; k < n; ++k) {
@@ -151,8 +183,9 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
           b_only += b.failed[k] && !a.failed[k];
         }
         const double p = mcnemar_exact_p(a_only, b_only);
-        paired += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", scenario_of(c), mode_of(c), ka.planner,
-                              ka.stabiliser, ka.stepping, kb.planner, kb.stabiliser, kb.stepping, n, a_only, b_only, p);
+        paired += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", scenario_of(c), mode_of(c), ka.planner,
+                              ka.stabiliser, ka.stepping, ka.replan, kb.planner, kb.stabiliser, kb.stepping, kb.replan, n,
+                              a_only, b_only, p);
         if (same_planner) {
           stabiliser_pairs.push_back({ka.planner, c, ka.driving() + " / " + kb.driving(), std::to_string(n),
                                       fmt::format("{} / {}", a.falls, b.falls), std::to_string(a_only),
@@ -173,8 +206,10 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                     case_order.size());
   for (const std::string& c : case_order) {
     std::string plot = fmt::format("set title '{}'\nplot ", c);
+    bool first = true;
     for (std::size_t p = 0; p < combinations.size(); ++p) {
       const Outcomes& o = outcomes(combinations[p], c);
+      if (o.failed.empty()) continue;  // a replan rate in playback
       std::string data = "impulse,rate,low,high\n";
       for (int b = 0; b < kImpulseBins; ++b) {
         const double from = lo_i + (hi_i - lo_i) * b / kImpulseBins, to = lo_i + (hi_i - lo_i) * (b + 1) / kImpulseBins;
@@ -189,7 +224,8 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
       const std::string file = fmt::format("fall_{}_{}.csv", p, &c - &case_order.front());
       std::ofstream(figures / file) << data;
       plot += fmt::format("{}'{}' using 'impulse':'rate':'low':'high' with yerrorlines lw 1.5 title '{}'",
-                          p ? ", " : "", file, combinations[p].label);
+                          first ? "" : ", ", file, combinations[p].label);
+      first = false;
     }
     gp += plot + "\n";
   }
@@ -200,7 +236,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   s.title = "Robustness: fall rates over randomised pushes and model errors";
   s.body.paragraph(fmt::format(
       "{} trials per planner, stabiliser, stepping layer, scenario and mode (seed {}); the same disturbances in trial "
-      "i for every planner, stabiliser and stepping layer (paired trials; a stepping layer acts online only). One "
+      "i for every planner, stabiliser and stepping layer (paired trials; a stepping layer acts online only). {}One "
       "push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
       "direction U[{}, {}] deg, at U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], "
       "trunk COM offset up to {} mm, friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM "
@@ -208,7 +244,9 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
       "it standing (a fall, or a plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test on the same trials of "
       "every pair of planners with the same stabiliser and stepping layer and of every pair of stabilisers (or "
       "stepping layers) under the same planner.",
-      spec.trials, spec.seed, spec.push.impulse.first, spec.push.impulse.second, spec.push.duration,
+      spec.trials, spec.seed,
+      replan_sentence(spec.replan_every),
+      spec.push.impulse.first, spec.push.impulse.second, spec.push.duration,
       spec.push.direction_deg.first, spec.push.direction_deg.second, spec.push.time_share.first,
       spec.push.time_share.second, spec.perturb.mass_scale, 1e3 * spec.perturb.trunk_com_offset,
       spec.perturb.friction ? fmt::format("U[{}, {}]", spec.perturb.friction->first, spec.perturb.friction->second)

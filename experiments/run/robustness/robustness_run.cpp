@@ -23,9 +23,13 @@ std::vector<TrialCase> cases(const RobustnessSpec& r) {
   for (const std::string& planner : r.planners) {
     for (const std::string& stabiliser : r.stabilisers) {
       for (const std::string& stepping : r.stepping) {
-        for (const std::string& scenario : r.scenarios) {
-          for (const std::string& mode : r.modes) {
-            out.push_back({planner, stabiliser, stepping, scenario, *parse_drive_mode(mode)});
+        for (const std::optional<double>& rate : r.replan_every) {
+          for (const std::string& scenario : r.scenarios) {
+            for (const std::string& mode : r.modes) {
+              const DriveMode m = *parse_drive_mode(mode);
+              if (rate && m == DriveMode::Playback) continue;  // plans made beforehand do not replan
+              out.push_back({planner, stabiliser, stepping, scenario, m, rate});
+            }
           }
         }
       }
@@ -34,11 +38,13 @@ std::vector<TrialCase> cases(const RobustnessSpec& r) {
   return out;
 }
 
-// A stepping layer other than none joins the key after the stabiliser (the keys of runs before
-// stepping existed, unchanged).
+// A stepping layer other than none, then a replan rate, join the key after the stabiliser (the
+// keys of runs before either existed, unchanged).
 std::string case_key(const TrialCase& c) {
-  if (c.stepping == "none") return fmt::format("{}|{}|{}|{}", c.planner, c.stabiliser, c.scenario, to_string(c.mode));
-  return fmt::format("{}|{}|stepping={}|{}|{}", c.planner, c.stabiliser, c.stepping, c.scenario, to_string(c.mode));
+  std::string driving = c.stabiliser;
+  if (c.stepping != "none") driving += "|stepping=" + c.stepping;
+  if (c.replan_every) driving += "|replan=" + c.replan_label();
+  return fmt::format("{}|{}|{}|{}", c.planner, driving, c.scenario, to_string(c.mode));
 }
 
 // Runs `jobs` through their journal (only those not done yet) and returns every row in job order.

@@ -6,6 +6,7 @@
 
 #include "core/planning/registry.hpp"
 #include "experiments/run/experiment_spec.hpp"
+#include "experiments/run/replan_every.hpp"
 
 namespace pedilab {
 
@@ -62,8 +63,8 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
                                const Registries& registries) {
   const std::string p = "robustness";
   r.expect_map(node, p,
-               {"trials", "seed", "modes", "planners", "stabilisers", "stepping", "scenarios", "estimator", "push",
-                "perturb", "capacity"});
+               {"trials", "seed", "modes", "planners", "stabilisers", "stepping", "scenarios", "estimator", "replan_every",
+                "push", "perturb", "capacity"});
   RobustnessSpec s;
   const YAML::Node trials = r.required(node, p, "trials");
   s.trials = r.integer(trials, "robustness.trials");
@@ -143,6 +144,24 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
     s.estimator = r.string(*estimator, "robustness.estimator");
     if (s.estimator != "simulator" && s.estimator != "kinematic") {
       r.fail(*estimator, "robustness.estimator", "must be simulator or kinematic");
+    }
+  }
+  if (auto replan = r.optional(node, p, "replan_every")) {
+    const std::vector<std::string> rates = r.strings(*replan, "robustness.replan_every");
+    s.replan_every.clear();
+    for (std::size_t i = 0; i < rates.size(); ++i) {
+      const std::string path = index_path("robustness.replan_every", i);
+      std::optional<double> rate;
+      try {
+        rate = parse_replan_every(rates[i]);
+      } catch (const std::invalid_argument& e) {
+        r.fail((*replan)[i], path, e.what());
+      }
+      if (std::find(s.replan_every.begin(), s.replan_every.end(), rate) != s.replan_every.end()) r.fail((*replan)[i], path, "given twice");
+      if (rate && std::find(s.modes.begin(), s.modes.end(), "online") == s.modes.end()) {
+        r.fail((*replan)[i], path, "only online trials replan: modes has no online");
+      }
+      s.replan_every.push_back(rate);
     }
   }
   if (auto push = r.optional(node, p, "push")) {

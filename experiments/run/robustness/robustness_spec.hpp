@@ -10,6 +10,8 @@
 //     planners: [bcr, mpc]         # optional: the experiment's planners that are not cross-checks
 //     stabilisers: [none, dcm-tracking]   # optional: the experiment's stabilisers
 //     stepping: [none, capture-point]      # optional: the experiment's stepping layers (online only)
+//     replan_every: [boundary, 0]          # optional: online trials also replan within intervals
+//                                          # every this many s (0: every tick; default [boundary])
 //     scenarios: [walk-forward]    # optional: the experiment's scenarios
 //     estimator: simulator         # optional: simulator (truth) or kinematic (encoders + IMU)
 //     push:                        # one push per trial, on the trunk
@@ -95,6 +97,9 @@ struct RobustnessSpec {
   std::vector<std::string> stepping;     // the experiment's stepping variants' names
   std::vector<std::string> scenarios;  // scenario names
   std::string estimator = "simulator";
+  // The online trials' replanning within intervals (DriveSettings::replan_every; empty: at the
+  // boundaries only), a factor beside the stepping layers (playback trials: boundary only).
+  std::vector<std::optional<double>> replan_every{std::nullopt};
   PushDistribution push;
   PerturbationDistribution perturb;
   std::optional<CapacitySpec> capacity;

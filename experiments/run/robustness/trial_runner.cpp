@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/driver/drive_metrics.hpp"
+#include "experiments/run/replan_every.hpp"
 #include "experiments/run/robustness/trial_conditions.hpp"
 #include "experiments/run/stage.hpp"
 
@@ -18,9 +19,11 @@ std::string cell(double v) { return format_cell(Cell(v)); }
 
 }  // namespace
 
+std::string TrialCase::replan_label() const { return replan_every_label(replan_every); }
+
 const std::vector<std::string>& trial_columns() {
   static const std::vector<std::string> columns{
-      "planner", "stabiliser", "stepping", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration",
+      "planner", "stabiliser", "stepping", "replan_every", "scenario", "mode", "trial", "impulse", "direction_deg", "push_time", "duration",
       "mass_scale_min", "mass_scale_max", "total_mass_scale", "trunk_com_offset_x", "trunk_com_offset_y", "friction",
       "servo_gain_scale", "latency", "com_noise", "sensor_latency", "gyro_bias_x", "gyro_bias_y", "gyro_bias_z",
       "accelerometer_bias_x", "accelerometer_bias_y", "accelerometer_bias_z", "floor_tilt_deg", "floor_tilt_axis_deg",
@@ -30,7 +33,7 @@ const std::vector<std::string>& trial_columns() {
 }
 
 const std::vector<std::string>& capacity_columns() {
-  static const std::vector<std::string> columns{"planner", "stabiliser", "stepping", "scenario", "mode", "direction_deg",
+  static const std::vector<std::string> columns{"planner", "stabiliser", "stepping", "replan_every", "scenario", "mode", "direction_deg",
                                                 "impulse_max", "survived_max", "drives", "capacity_us"};
   return columns;
 }
@@ -70,6 +73,7 @@ const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push
   const Scenario& scenario = context_.spec->scenario_named(c.scenario);
   apply_trial_conditions(draw, context_.spec->robustness->estimator, scenario, sim_, settings);
   if (c.mode == DriveMode::Playback) return sim_.drive.playback(playback_plan(c).plans, settings);
+  settings.replan_every = c.replan_every;
   return sim_.drive.online(context_.variant_planner(c.planner), workspace(c.planner), scenario.initial, scenario.steps,
                            settings);
 }
@@ -77,7 +81,7 @@ const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push
 std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialDraw& draw) {
   const auto start = std::chrono::steady_clock::now();
   const double push_time = draw.push_time_share * duration(c.scenario);
-  std::vector<std::string> cells{c.planner,          c.stabiliser, c.stepping,      c.scenario,
+  std::vector<std::string> cells{c.planner,          c.stabiliser, c.stepping,      c.replan_label(), c.scenario,
                                  to_string(c.mode),  std::to_string(draw.trial), cell(draw.impulse),
                                  cell(draw.direction_deg), cell(push_time), cell(draw.push_duration)};
   double lo = 1e300, hi = 0.0, mass = 0.0, scaled = 0.0;
@@ -150,7 +154,8 @@ std::vector<std::string> TrialRunner::run_capacity(const TrialCase& c, double di
       return false;
     }
   };
-  std::vector<std::string> cells{c.planner, c.stabiliser, c.stepping, c.scenario, to_string(c.mode), cell(direction_deg)};
+  std::vector<std::string> cells{c.planner,  c.stabiliser,      c.stepping,        c.replan_label(),
+                                 c.scenario, to_string(c.mode), cell(direction_deg)};
   bool plannable = true;
   try {
     plannable = c.mode == DriveMode::Online || playback_plan(c).unsolved().empty();

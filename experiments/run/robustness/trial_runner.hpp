@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct TrialCase {
   std::string stepping;    // the experiment's stepping variant (inactive in playback)
   std::string scenario;  // scenario name
   DriveMode mode = DriveMode::Playback;
+  std::optional<double> replan_every;  // online: replanning within intervals (empty: boundary)
+  // results' `replan_every`: "boundary" or the seconds.
+  std::string replan_label() const;
 };
 
 // robustness.csv's columns (after the key).

@@ -42,6 +42,7 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
     if (mode_ == DriveMode::Playback) {
       result = &sim.drive.playback(point.run.plans, settings);
     } else {  // each interval replanned from the measured state by the point's own planner
+      settings.replan_every = point.replan_every;
       result = &sim.drive.online(*point.planner, *point.planner_workspace, point.scenario.initial, point.scenario.steps,
                                  settings);
     }

@@ -38,7 +38,11 @@ void TickStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell
     DriveSettings settings;
     settings.stabiliser = point.stabiliser;
     settings.stepping = point.stepping;
-    if (ahead) settings.plan_ahead = PlanAheadSettings{};
+    if (ahead) {
+      settings.plan_ahead = PlanAheadSettings{};  // plans made ahead cannot replan within intervals
+    } else {
+      settings.replan_every = point.replan_every;
+    }
     const DriveResult* result = nullptr;
     try {
       result = &sim.drive.online(*point.planner, *point.planner_workspace, point.scenario.initial,
