@@ -9,5 +9,5 @@ scenarios:
 stages: [drive, drive-online]
 stabilisers:
   - none
-  - dcm-tracking   # with robot.yaml's ankle_limit_share 1.0
-  - {name: com-zmp, stabiliser: com-zmp, options: {ankle_limit_share: 1.0}}   # the same
+  - dcm-tracking   # with robot.yaml's options (ankle_limit_share 1.0, touchdown_dwell_ms 6)
+  - {name: com-zmp, stabiliser: com-zmp, options: {ankle_limit_share: 1.0, touchdown_dwell_ms: 6}}   # the same

@@ -21,6 +21,7 @@ RealisationGains realisation_gains(const RealisationOptions& o, const Stabiliser
   g.max_com_offset = o.max_com_offset_share * 0.5 * s.sole.length;
   g.landing_speed = o.landing_speed;
   g.max_landing_depth = o.max_landing_depth_share * s.com_height;
+  g.touchdown_dwell = 1e-3 * o.touchdown_dwell_ms;
   check_realisation_gains(g);
   return g;
 }

@@ -38,6 +38,8 @@ struct RealisationOptions {
   // A late foot seeks the floor at this speed [m/s], at most this share of the COM height deep.
   double landing_speed = 0.05;
   double max_landing_depth_share = 0.05;
+  // A foot's contact counts for the force layer once it has held this long [ms] (0: at once).
+  double touchdown_dwell_ms = 0.0;
 };
 
 // Adds the keys of RealisationOptions, reached from Options by `access` (Options& -> RealisationOptions&).
@@ -73,7 +75,9 @@ void add_realisation_options(OptionsSchema<Options>& schema, Access access) {
       .real("landing_speed", key(&R::landing_speed),
             {.lower = 0.0, .upper = 1.0, .unit = "m/s", .doc = "a foot the plan has landed but the sensor has not descends at this speed"})
       .real("max_landing_depth_share", key(&R::max_landing_depth_share),
-            {.lower = 0.0, .upper = 0.3, .doc = "deepest landing search, share of the COM height"});
+            {.lower = 0.0, .upper = 0.3, .doc = "deepest landing search, share of the COM height"})
+      .real("touchdown_dwell_ms", key(&R::touchdown_dwell_ms),
+            {.lower = 0.0, .upper = 50.0, .unit = "ms", .doc = "a foot's contact counts once it has held this long (0: at once)"});
 }
 
 // The stated rules: margin = share x min(sole half extents); foot damping bandwidth 2 pi f;

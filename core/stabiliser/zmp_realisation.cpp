@@ -60,6 +60,7 @@ void check_realisation_gains(const RealisationGains& g) {
       {"max_com_offset", non_negative(g.max_com_offset)},
       {"landing_speed", non_negative(g.landing_speed)},
       {"max_landing_depth", non_negative(g.max_landing_depth)},
+      {"touchdown_dwell", non_negative(g.touchdown_dwell)},
   };
   for (const auto& [name, ok] : checks) {
     if (!ok) throw std::invalid_argument(fmt::format("stabiliser gain {} out of range", name));
@@ -122,8 +123,13 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
   // otherwise keep a sole that has left the floor in the support for 10 ms, the desired ZMP and
   // its share of the force under a foot in the air (measured: online drives on step-variation
   // stopped by the IK with preview, mpc, mpc-herdt and dcm; with this rule they complete).
+  // A contact the detector has just declared counts once it has held touchdown_dwell: a swing
+  // foot's sensor that rings (the humanoid's reads +-190 N at 100 Hz in the air before landing)
+  // would otherwise count as an early touchdown, whose landing logic holds the foot where it is.
   for (std::size_t f = 0; f < 2; ++f) {
-    m.feet[f].contact = measured.feet[f].contact && measured.feet[f].force.z() > min_force;
+    const bool loaded = measured.feet[f].contact && measured.feet[f].force.z() > min_force;
+    st.contact_held[f] = loaded ? st.contact_held[f] + dt : 0.0;
+    m.feet[f].contact = loaded && st.contact_held[f] >= g.touchdown_dwell - 1e-12;
   }
   m.zmp_defined = fz_sum > min_force;
   if (m.zmp_defined) m.zmp = zmp_sum / fz_sum;

@@ -48,6 +48,7 @@ struct RealisationGains {
   double max_com_offset = 0.02;       // [m]
   double landing_speed = 0.1;         // [m/s] a late foot's descent
   double max_landing_depth = 0.02;    // [m] the most a sole's height departs from the plan's
+  double touchdown_dwell = 0.0;       // [s] a foot's contact counts once it has held this long
 };
 
 // Checks the gains (std::invalid_argument naming the first bad one).
@@ -64,6 +65,7 @@ struct RealisationState {
   double height_difference = 0.0;          // left - right [m]
   std::array<double, 2> landing_offset{};  // sole height offset from the plan's [m]
   std::array<bool, 2> airborne{};          // lifted off and not yet touched down again
+  std::array<double, 2> contact_held{};    // how long each foot's contact has held [s]
 
   void clear() { *this = RealisationState{}; }
 };

@@ -45,5 +45,7 @@ held_joints: [abdomen_z, abdomen_y, abdomen_x,
 # The balance stabiliser `pedilab drive` uses when none is named. Its desired CoP may ask the whole
 # of an ankle's torque limit (the default 0.8 of it): the 20 N m ankles hold the CoP within 49 mm
 # of the ankle under the full weight, and 80 % of that leaves the online closing step's stop out
-# of reach (README "Stabilisers").
-stabiliser: {kind: dcm-tracking, options: {ankle_limit_share: 1.0}}
+# of reach (README "Stabilisers"). A foot's contact counts once it has held 6 ms: the swing foot's
+# ankle sensor rings (+-190 N at 100 Hz in the air before landing), which counted as an early
+# touchdown, held the foot 266 ms above the floor and felled bcr-adaptive's walk.
+stabiliser: {kind: dcm-tracking, options: {ankle_limit_share: 1.0, touchdown_dwell_ms: 6}}

@@ -148,6 +148,35 @@ TEST_P(StabiliserContract, AnUnloadedSoleIsNotInTheSupportWhateverTheDetectorSay
   EXPECT_TRUE(out.zmp_saturated);
 }
 
+// With touchdown_dwell_ms, a foot the detector has just declared in contact is not in the support
+// until its contact has held that long (a ringing swing sensor is no touchdown): the same
+// lifted-left stance as above, then the left sensor loaded and declared for 5 ms, then for 7.
+TEST_P(StabiliserContract, AContactCountsOnceItHasHeldTheTouchdownDwell) {
+  if (!entry().traits.feedback) GTEST_SKIP() << GetParam() << " declares no feedback";
+  const auto st = entry().create(settings(), OptionValues({{"touchdown_dwell_ms", 6.0}}));
+  const auto ws = st->make_workspace();
+  Standing s;
+  st->reset(s.reference, s.measured, *ws);
+  BalanceCommand out;
+  SensedFoot& left = s.measured.feet[0];
+  const Eigen::Vector3d loaded = left.force;
+  const Eigen::Vector3d loaded_torque = left.torque;
+  left.force.setZero();
+  left.torque.setZero();
+  left.contact = false;
+  for (int k = 0; k < 20; ++k) st->step(s.reference, s.measured, *ws, out);
+  ASSERT_TRUE(out.single_support);
+  left.force = loaded;
+  left.torque = loaded_torque;
+  left.contact = true;
+  for (int k = 0; k < 5; ++k) {  // 5 ms at the 1 ms period
+    st->step(s.reference, s.measured, *ws, out);
+    EXPECT_TRUE(out.single_support) << k << " ms: not yet a touchdown";
+  }
+  for (int k = 0; k < 2; ++k) st->step(s.reference, s.measured, *ws, out);
+  EXPECT_FALSE(out.single_support) << "held 7 ms: both feet support";
+}
+
 TEST_P(StabiliserContract, TheSameInputsGiveTheSameOutputs) {
   const auto st = make();
   std::mt19937_64 rng(7);
