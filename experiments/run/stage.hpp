@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/planning/foreign_workspace.hpp"
 #include "core/planning/planner.hpp"
 #include "core/planning/registry.hpp"
 #include "experiments/plan/plan_runner.hpp"
@@ -53,21 +54,43 @@ struct StageSettings {
   std::shared_ptr<const RobotModel> robot;  // shared read-only by every thread; nullptr without the robot layer
 };
 
+class Stage;
+
+// A stage's scratch space (its simulated robot, its checker). It belongs to the stage that made
+// it: Stage::own refuses one another stage made (ForeignWorkspace), as Planner::plan does.
 class StageWorkspace {
  public:
   virtual ~StageWorkspace() = default;
+
+ private:
+  friend class Stage;
+  const Stage* owner_ = nullptr;
 };
 
 class Stage {
  public:
   virtual ~Stage() = default;
   virtual const std::vector<std::string>& columns() const = 0;
-  virtual std::unique_ptr<StageWorkspace> make_workspace() const {
-    return std::make_unique<StageWorkspace>();
+  // A workspace for this stage (one per thread), stamped with its owner.
+  std::unique_ptr<StageWorkspace> make_workspace() const {
+    std::unique_ptr<StageWorkspace> workspace = new_workspace();
+    workspace->owner_ = this;
+    return workspace;
   }
   // Writes one cell per column into `cells` (which arrives empty). Throws only for bugs: a
   // point's failure is a result, written into the cells.
   virtual void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const = 0;
+
+ protected:
+  virtual std::unique_ptr<StageWorkspace> new_workspace() const { return std::make_unique<StageWorkspace>(); }
+  // The workspace as the W this stage's new_workspace made: the downcast checked for its owner.
+  template <class W>
+  W& own(StageWorkspace& workspace) const {
+    if (workspace.owner_ != this) {
+      throw ForeignWorkspace("Stage::run: the workspace was made by another stage; use this stage's make_workspace()");
+    }
+    return static_cast<W&>(workspace);
+  }
 };
 
 using StageRegistry = Registry<Stage, StageSettings>;

@@ -1,9 +1,10 @@
 // Every registered planner and interval solver refuses a workspace another instance made (its
 // layout could be another configuration's; PlannerWith and IntervalSolverWith cast it unchecked
-// otherwise), and plans in its own.
+// otherwise), and plans in its own; so does an experiment stage (Stage::own).
 #include <gtest/gtest.h>
 
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/run/stage.hpp"
 #include "tests/support/paper_interval.hpp"
 #include "tests/support/robot_settings.hpp"
 #include "tests/support/scenarios.hpp"
@@ -40,6 +41,36 @@ TEST(WorkspaceOwnership, EveryIntervalSolverRefusesAnotherSolversWorkspace) {
     solver->solve(problem, *own, out);
     EXPECT_EQ(out.diagnostics.status, SolveStatus::Solved) << out.diagnostics.detail;
   }
+}
+
+// A stage with a workspace of its own type, as the drive, tick and whole-body stages have.
+class CountingStage final : public Stage {
+ public:
+  struct Counter final : StageWorkspace {
+    int runs = 0;
+  };
+  const std::vector<std::string>& columns() const override { return columns_; }
+  void run(PointState&, StageWorkspace& workspace, std::span<Cell> cells) const override {
+    cells[0] = static_cast<double>(++own<Counter>(workspace).runs);
+  }
+
+ protected:
+  std::unique_ptr<StageWorkspace> new_workspace() const override { return std::make_unique<Counter>(); }
+
+ private:
+  std::vector<std::string> columns_{"runs"};
+};
+
+TEST(WorkspaceOwnership, AStageRefusesAnotherStagesWorkspace) {
+  const CountingStage stage, twin;
+  PointState point;
+  std::vector<Cell> cells(1);
+  const auto foreign = twin.make_workspace();
+  EXPECT_THROW(stage.run(point, *foreign, cells), ForeignWorkspace);
+  const auto own = stage.make_workspace();
+  stage.run(point, *own, cells);
+  stage.run(point, *own, cells);
+  EXPECT_EQ(std::get<double>(cells[0]), 2.0);
 }
 
 }  // namespace

@@ -30,10 +30,10 @@ DriveStage::DriveStage(const StageSettings& settings, DriveMode mode)
   }
 }
 
-std::unique_ptr<StageWorkspace> DriveStage::make_workspace() const { return std::make_unique<DriveWorkspace>(model_); }
+std::unique_ptr<StageWorkspace> DriveStage::new_workspace() const { return std::make_unique<DriveWorkspace>(model_); }
 
 void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const {
-  SimulatedDrive& sim = static_cast<DriveWorkspace&>(workspace).sim;
+  SimulatedDrive& sim = own<DriveWorkspace>(workspace).sim;
   DriveSettings settings;
   settings.stabiliser = point.stabiliser;
   settings.stepping = point.stepping;  // online only: the drive never moves a playback plan's footsteps

@@ -24,8 +24,10 @@ class DriveStage final : public Stage {
   // Without settings.robot, loads the default robot; throws ConfigError if it cannot.
   DriveStage(const StageSettings& settings, DriveMode mode);
   const std::vector<std::string>& columns() const override { return columns_; }
-  std::unique_ptr<StageWorkspace> make_workspace() const override;
   void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
+
+ protected:
+  std::unique_ptr<StageWorkspace> new_workspace() const override;
 
  private:
   std::shared_ptr<const RobotModel> model_;

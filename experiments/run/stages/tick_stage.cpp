@@ -28,10 +28,10 @@ TickStage::TickStage(const StageSettings& settings)
   }
 }
 
-std::unique_ptr<StageWorkspace> TickStage::make_workspace() const { return std::make_unique<TickWorkspace>(model_); }
+std::unique_ptr<StageWorkspace> TickStage::new_workspace() const { return std::make_unique<TickWorkspace>(model_); }
 
 void TickStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const {
-  SimulatedDrive& sim = static_cast<TickWorkspace&>(workspace).sim;
+  SimulatedDrive& sim = own<TickWorkspace>(workspace).sim;
   std::size_t i = 0;
   auto put = [&](Cell c) { cells[i++] = std::move(c); };
   for (const bool ahead : {false, true}) {

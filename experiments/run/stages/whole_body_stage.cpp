@@ -41,13 +41,13 @@ WholeBodyStage::WholeBodyStage(const StageSettings& settings) : settings_(settin
   columns_.emplace_back("wb.check_time_us");
 }
 
-std::unique_ptr<StageWorkspace> WholeBodyStage::make_workspace() const {
+std::unique_ptr<StageWorkspace> WholeBodyStage::new_workspace() const {
   return std::make_unique<WholeBodyStageWorkspace>(settings_.robot);
 }
 
 void WholeBodyStage::run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const {
   const auto start = std::chrono::steady_clock::now();
-  auto& ws = static_cast<WholeBodyStageWorkspace&>(workspace);
+  auto& ws = own<WholeBodyStageWorkspace>(workspace);
   sample_plan_targets(point.run.plans, kWholeBodySamplePeriod, ws.targets);
   run_whole_body(settings_.robot, ws.targets, {{}, settings_.planner.ground_height}, ws.check, ws.result);
   const WholeBodyResult& r = ws.result;

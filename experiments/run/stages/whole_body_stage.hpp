@@ -14,8 +14,10 @@ class WholeBodyStage final : public Stage {
   explicit WholeBodyStage(const StageSettings& settings);
   const std::vector<std::string>& columns() const override { return columns_; }
   // The thread's IK and inverse-dynamics data and result storage, reused from point to point.
-  std::unique_ptr<StageWorkspace> make_workspace() const override;
   void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
+
+ protected:
+  std::unique_ptr<StageWorkspace> new_workspace() const override;
 
  private:
   StageSettings settings_;
