@@ -2,6 +2,7 @@
 # (playback and online replanning) and its metrics.
 target_sources(pedilab_robot PRIVATE
   attitude_estimator.cpp
+  balance_metrics.cpp
   contact_detector.cpp
   drive.cpp
   drive_metrics.cpp

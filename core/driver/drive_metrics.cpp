@@ -98,6 +98,7 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   m.torque_ratio_max_limit_source = worst.limit_source;
   m.landings = measure_landings(result, model.total_mass() * model.gravity());
   m.sensing = measure_sensing(result, model.gravity());
+  m.balance = measure_balance(model, result, contact_threshold);
   return m;
 }
 

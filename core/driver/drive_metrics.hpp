@@ -1,12 +1,13 @@
 #pragma once
 // The figures of a drive, whichever planner made the motion: measured against planned ZMP and COM,
 // the measured ZMP's margin to the planned support region, foot slip, peak joint torques against
-// each joint's own limit; the landings and the sensing. Over the motion (t in (0, end]); the hold
+// each joint's own limit; the landings and the sensing; the balance against the loaded soles. Over the motion (t in (0, end]); the hold
 // after it only counts for the fall (and a late last landing).
 
 #include <string>
 #include <vector>
 
+#include "core/driver/balance_metrics.hpp"
 #include "core/driver/drive_result.hpp"
 #include "core/driver/landing_metrics.hpp"
 #include "core/driver/sensing_metrics.hpp"
@@ -52,6 +53,7 @@ struct DriveMetrics {
   double self_contact_time = 0.0;             // time with two links of the robot touching [s]
   LandingMetrics landings;                    // touchdowns against the plan, impacts, bounces
   SensingMetrics sensing;                     // sensed ZMP and the estimator against the truth
+  BalanceMetrics balance;                     // CoP and DCM against the soles actually loaded
 };
 
 // `contact_threshold`: the driver's (RobotDriver::contact_threshold()).

@@ -169,6 +169,9 @@ nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
       {"touchdown_timing_error_max_ms", 1e3 * m.landings.timing_error_max},
       {"impact_force_max_bw", m.landings.peak_force_max},
       {"impact_total_force_max_bw", m.landings.peak_total_force_max},
+      {"capture_margin_min", m.balance.capture_margin_min},
+      {"capture_margin_p5", m.balance.capture_margin_p5},
+      {"cop_edge_time", m.balance.cop_edge_time},
   };
 }
 
@@ -251,6 +254,13 @@ nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r,
       {"self_contact_time", m.self_contact_time},
       {"landings", landings_json(r, m.landings, model.total_mass() * model.gravity())},
       {"sensing", sensing_json(m.sensing)},
+      {"balance",
+       {{"cop_margin_min", m.balance.cop_margin_min},
+        {"cop_edge_time", m.balance.cop_edge_time},
+        {"capture_margin_min", m.balance.capture_margin_min},
+        {"capture_margin_min_time", m.balance.capture_margin_min_time},
+        {"capture_margin_p5", m.balance.capture_margin_p5},
+        {"unsupported_time", m.balance.unsupported_time}}},
       {"intervals", intervals},
       {"replans",
        {{"made", r.replans},

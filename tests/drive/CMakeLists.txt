@@ -6,6 +6,7 @@
 # the floor perturbations, `pedilab drive` and the drive stage.
 pedilab_test(drive_tests
   attitude_test.cpp
+  balance_metrics_test.cpp
   com_estimator_test.cpp
   contact_test.cpp
   drive_allocation_test.cpp

@@ -24,7 +24,8 @@ DriveStage::DriveStage(const StageSettings& settings, DriveMode mode)
   for (const char* c : {"status", "fell", "fall_time", "fall_cause", "end_time", "zmp_error_max", "zmp_error_rms",
                         "zmp_margin_min", "zmp_margin_p5", "zmp_violation_time", "zmp_violation_integral",
                         "com_error_max", "com_error_rms", "foot_slip_max", "torque_ratio_max",
-                        "landing_time_error_max", "impact_total_force_max", "wall_us", "simulation_us", "ik_us",
+                        "landing_time_error_max", "impact_total_force_max", "capture_margin_min",
+                        "capture_margin_p5", "cop_edge_time", "wall_us", "simulation_us", "ik_us",
                         "unfinished"}) {
     columns_.push_back(prefix + c);
   }
@@ -72,6 +73,9 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   put(m.torque_ratio_max);
   put(m.landings.landed > 0 ? Cell(m.landings.timing_error_max) : Cell());
   put(m.landings.landed > 0 ? Cell(m.landings.peak_total_force_max) : Cell());
+  put(m.balance.capture_margin_min);
+  put(m.balance.capture_margin_p5);
+  put(m.balance.cop_edge_time);
   put(r.timing.total * 1e6);
   put(r.timing.simulation * 1e6);
   put(r.timing.ik * 1e6);
