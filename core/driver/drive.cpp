@@ -210,7 +210,8 @@ struct OnlineSource final : Drive::Source {
     call.seconds = seconds_since(start);
     if (rest_.diagnostics.status != SolveStatus::Solved) {
       call.refused = true;
-      error = fmt::format("steps[{}] at t = {:.3f} s: the rest is unsolved ({})", k, tau, describe_outcome(rest_.diagnostics));
+      error = fmt::format("steps[{}] at t = {:.3f} s: the rest is unsolved ({})", k, tau,
+                          describe_outcome(rest_.diagnostics));
       return;
     }
     for (std::size_t a = 0; a < 2; ++a) {
@@ -219,7 +220,8 @@ struct OnlineSource final : Drive::Source {
       // time that the next one keeps too): the interval's first replan allocates, the others
       // splice in place.
       const std::size_t rest_pieces = rest_.axes[a].trajectory.pieces().size();
-      axis.trajectory.reserve(axis.trajectory.pieces().size() + rest_pieces + 2 * static_cast<std::size_t>(ticks_left) + 2);
+      axis.trajectory.reserve(axis.trajectory.pieces().size() + rest_pieces +
+                              2 * static_cast<std::size_t>(ticks_left) + 2);
       axis.trajectory.splice(tau, rest_.axes[a].trajectory);
       axis.planned.zmp_end = rest_.axes[a].planned.zmp_end;
       axis.planned.com_end = rest_.axes[a].planned.com_end;
@@ -556,7 +558,7 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
       bool ok = references_.advance();
       result_.timing.ik += seconds_since(ik_start);
       if (!ok) return ik_failed();
-      if (replan_due(settings, *plan, i + 1)) {
+      if (replan_due(source, settings, *plan, i + 1)) {
         replan(source, k, i + 1, steps, settings);
         ik_start = Clock::now();
         ok = references_.refresh();  // the next posture from the replanned rest
@@ -577,15 +579,14 @@ ComEstimate Drive::observed_for_planning(const Source& source, const DriveSettin
   return observed;
 }
 
-bool Drive::replan_due(const DriveSettings& settings, const IntervalPlan& plan, int tick) const {
-  if (!settings.replan_every || tick == 0) return false;
+bool Drive::replan_due(const Source& source, const DriveSettings& settings, const IntervalPlan& plan, int tick) const {
+  if (!source.replans() || !settings.replan_every || tick == 0) return false;
   const double dt = driver_.control_period();
   if (plan.T - tick * dt < kReplanGuard - 1e-9) return false;
   return (tick - last_replan_tick_) * dt >= *settings.replan_every - 1e-9;
 }
 
 void Drive::replan(Source& source, std::size_t k, int tick, int steps, const DriveSettings& settings) {
-  if (!source.replans()) return;
   const ComEstimate observed = observed_for_planning(source, settings);
   ReplanCall call;
   const double tau = tick * driver_.control_period();
@@ -706,7 +707,7 @@ bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, s
   for (int i = 0; i < steps; ++i) {
     if (i > 0) {
       tick_.resume();  // the boundary tick is running already
-      if (replan_due(settings, plan, i)) replan(source, k, i, steps, settings);
+      if (replan_due(source, settings, plan, i)) replan(source, k, i, steps, settings);
     }
     const double local_end = i + 1 >= steps ? plan.T : (i + 1) * dt;
     if (!stabilise(settings, plan, local_end, pivot, false)) {

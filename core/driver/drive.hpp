@@ -86,7 +86,7 @@ class Drive {
   // The estimate a plan is made from: online, with the settings' COM noise (one draw per plan).
   ComEstimate observed_for_planning(const Source& source, const DriveSettings& settings);
   // Whether the interval's tick `tick` replans its rest (DriveSettings::replan_every), and the replan.
-  bool replan_due(const DriveSettings& settings, const IntervalPlan& plan, int tick) const;
+  bool replan_due(const Source& source, const DriveSettings& settings, const IntervalPlan& plan, int tick) const;
   void replan(Source& source, std::size_t k, int tick, int steps, const DriveSettings& settings);
   void hold(const DriveSettings& settings, int last_interval);
   // Closed loop (a feedback stabiliser): the tick's stabilised references for the plan at local

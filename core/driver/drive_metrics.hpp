@@ -1,8 +1,9 @@
 #pragma once
 // The figures of a drive, whichever planner made the motion: measured against planned ZMP and COM,
 // the measured ZMP's margin to the planned support region, foot slip, peak joint torques against
-// each joint's own limit; the landings and the sensing; the balance against the loaded soles. Over the motion (t in (0, end]); the hold
-// after it only counts for the fall (and a late last landing).
+// each joint's own limit; the landings and the sensing; the balance against the loaded soles.
+// Over the motion (t in (0, end]); the hold after it only counts for the fall (and a late last
+// landing).
 
 #include <string>
 #include <vector>

@@ -41,9 +41,12 @@ void check_drive_settings(const DriveSettings& s) {
   }
   if (s.replan_every) {
     if (!(*s.replan_every >= 0.0) || !std::isfinite(*s.replan_every)) {
-      throw std::invalid_argument(fmt::format("replan_every: must be >= 0 [s] (0: every control tick), got {}", *s.replan_every));
+      throw std::invalid_argument(
+          fmt::format("replan_every: must be >= 0 [s] (0: every control tick), got {}", *s.replan_every));
     }
-    if (s.plan_ahead) throw std::invalid_argument("replan_every: not with plan_ahead (plans made ahead cannot replan within an interval)");
+    if (s.plan_ahead) {
+      throw std::invalid_argument("replan_every: not with plan_ahead (plans made ahead cannot replan within an interval)");
+    }
   }
 }
 

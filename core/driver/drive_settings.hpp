@@ -93,9 +93,10 @@ struct DriveSettings {
   std::optional<double> replan_every;
 };
 
-// No replan in an interval's last 20 ms: as T - t goes to 0 the boundary map of the rest grows
-// ill-conditioned (its goal values are reached by ever larger ZMP excursions), and a replan there
-// could not act before the next boundary's plan anyway.
+// No replan in an interval's last 20 ms: as T - t goes to 0 the rest's boundary map loses its
+// hold on the goal (a ZMP offset moves x(T) by about omega^2 (T - t)^2 / 2 of itself, so a goal
+// gap asks for a ZMP excursion growing as 1 / (T - t)^2), and a replan there could not act before
+// the next boundary's plan anyway.
 inline constexpr double kReplanGuard = 0.02;  // [s]
 
 // Throws std::invalid_argument naming the setting (e.g. "pushes[1].duration: must be > 0").

@@ -35,7 +35,9 @@ void begin_interval(const PlanRequest& request, const PlannerSettings& settings,
   if (!s.com.position.allFinite() || !s.com.velocity.allFinite()) {
     throw InvalidCommand("com", "the COM state is not finite");
   }
-  if (request.zmp_start && !request.zmp_start->allFinite()) throw InvalidCommand("zmp_start", "the held ZMP start is not finite");
+  if (request.zmp_start && !request.zmp_start->allFinite()) {
+    throw InvalidCommand("zmp_start", "the replan's ZMP start is not finite");
+  }
   if (!s.feet.left.allFinite() || !s.feet.right.allFinite()) {
     throw InvalidCommand("feet", "the foot positions are not finite");
   }

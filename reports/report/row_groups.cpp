@@ -22,6 +22,16 @@ std::vector<std::string> stepping_of(const ResultsTable& results) {
   return out;
 }
 
+std::vector<std::string> replan_rates_of(const ResultsTable& results) {
+  std::vector<std::string> out;
+  if (!results.column("replan_every")) return out;
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    const std::string& s = results.text(r, "replan_every");
+    if (!s.empty() && std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  }
+  return out;
+}
+
 std::string RowGrouping::label(const ResultsTable& results, std::size_t row) const {
   std::string label = results.text(row, "planner");
   const std::string& stabiliser = results.text(row, "stabiliser");
@@ -29,6 +39,10 @@ std::string RowGrouping::label(const ResultsTable& results, std::size_t row) con
   if (by_stepping) {
     const std::string& stepping = results.text(row, "stepping");
     if (!stepping.empty()) label += " / " + stepping;
+  }
+  if (by_replan) {
+    const std::string& rate = results.text(row, "replan_every");
+    if (!rate.empty()) label += " / replan " + rate;
   }
   return label;
 }

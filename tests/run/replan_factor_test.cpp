@@ -108,6 +108,10 @@ TEST_F(ReplanFactor, ARunCarriesTheColumnAndTheTrialsArePairedAcrossRates) {
   EXPECT_EQ(t.text(0, "replan_every"), "boundary");
   EXPECT_EQ(t.text(1, "replan_every"), "0");
   EXPECT_EQ(t.text(1, "drive_online.status"), "completed");
+  // The report keeps the rates apart (no table mixes them).
+  const std::string report = test::read_file(dir_ / "out" / "report.md");
+  EXPECT_THAT(report, HasSubstr("| bcr / replan boundary |"));
+  EXPECT_THAT(report, HasSubstr("| bcr / replan 0 |"));
   const ResultsTable trials = ResultsTable::from_csv(test::read_file(dir_ / "out" / "robustness.csv"));
   // playback at the boundary only; online at both rates: 3 cases x 2 trials.
   ASSERT_EQ(trials.rows.size(), 3u * 2u);
