@@ -90,7 +90,7 @@ struct DriveSettings {
   // many seconds (0: every control tick), besides the boundary; empty: at the boundaries only.
   // Not with plan_ahead (a planner too slow for the boundary is too slow for this), never in an
   // interval's last kReplanGuard seconds, applied at the tick that asked (see drive.hpp).
-  std::optional<double> replan_every;
+  std::optional<double> replan_every = std::nullopt;
 };
 
 // No replan in an interval's last 20 ms: as T - t goes to 0 the rest's boundary map loses its

@@ -59,7 +59,7 @@ struct PlanRequest {
   // starts from, the reference in force when it was asked. begin_interval makes it the desired
   // xZ0 with the weight kReplanZmpStartWeight, so the relaxed QP keeps the ZMP near continuous (a
   // planner that replaces the weights keeps q1 by hold_zmp_start). Empty at a boundary.
-  std::optional<Eigen::Vector2d> zmp_start;
+  std::optional<Eigen::Vector2d> zmp_start = std::nullopt;
 };
 
 // q1 of a replan's ZMP start (the relaxed cost weighs xZ0's deviation from the reference ZMP by

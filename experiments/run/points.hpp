@@ -21,7 +21,7 @@ struct ExperimentPoint {
   OptionValues options;          // its option overrides: the variant's, then the variation's
   std::string stabiliser;        // the stabiliser variant's name (results.csv's `stabiliser`); empty: not driven
   std::string stepping;          // the stepping variant's name (results.csv's `stepping`); empty: not driven
-  std::optional<double> replan_every;  // the online drives' replan rate (results.csv's `replan_every`)
+  std::optional<double> replan_every = std::nullopt;  // the online drives' replan rate (results.csv's `replan_every`)
   int scenario = 0;              // into ExperimentSpec::scenarios
   IntervalOverrides variation;   // applied to the scenario's defaults
   std::string label;             // "T=0.6 beta=0.5", "study:s12 weights.y=[...]", or "base"

@@ -39,7 +39,7 @@ struct PointState {
   // no stage drives or the planner chooses its footsteps. Playback stages ignore it.
   const SteppingLayer* stepping = nullptr;
   // The online driving stages' replan rate within intervals (DriveSettings::replan_every).
-  std::optional<double> replan_every;
+  std::optional<double> replan_every = std::nullopt;
   Scenario scenario;  // with the point's variation applied
   double dt = 0.005;
   // Filled by the lipm stage:

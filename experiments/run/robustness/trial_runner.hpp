@@ -25,7 +25,7 @@ struct TrialCase {
   std::string stepping;    // the experiment's stepping variant (inactive in playback)
   std::string scenario;  // scenario name
   DriveMode mode = DriveMode::Playback;
-  std::optional<double> replan_every;  // online: replanning within intervals (empty: boundary)
+  std::optional<double> replan_every = std::nullopt;  // online: replanning within intervals (empty: boundary)
   // results' `replan_every`: "boundary" or the seconds.
   std::string replan_label() const;
 };
