@@ -2,8 +2,6 @@
 // robot with a stabiliser (the robot's default unless named; both modes, the chosen one's samples
 // returned: sim.csv's columns as arrays), intervals.csv and footsteps.csv as dicts, metrics.json
 // as a dict.
-#include <cmath>
-
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
@@ -134,18 +132,12 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
   settings.estimator.kind = *kind;
   settings.pushes = pushes_argument(pushes);
   if (!replan_every.is_none()) {
-    if (py::isinstance<py::str>(replan_every)) {
-      try {
-        settings.replan_every = parse_replan_every(replan_every.cast<std::string>());
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError(std::string("replan_every: ") + e.what());
-      }
-    } else {
-      const double seconds = py::cast<double>(replan_every);
-      if (!(seconds >= 0.0) || !std::isfinite(seconds)) {
-        throw ConfigError(fmt::format("replan_every: must be None, 'boundary' or seconds >= 0 (0: every control tick), got {}", seconds));
-      }
-      settings.replan_every = seconds;
+    try {  // "boundary", a rate's text, or seconds as a number
+      settings.replan_every = py::isinstance<py::str>(replan_every)
+                                  ? parse_replan_every(replan_every.cast<std::string>())
+                                  : std::optional<double>(checked_replan_every(py::cast<double>(replan_every)));
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(std::string("replan_every: ") + e.what());
     }
     if (settings.replan_every && *drive_mode == DriveMode::Playback) {
       throw ConfigError("replan_every: playback drives plans made beforehand; use mode='online'");

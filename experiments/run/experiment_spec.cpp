@@ -253,28 +253,6 @@ SteppingVariant read_stepping_variant(const YamlReader& r, const YAML::Node& nod
   return v;
 }
 
-// `replan_every`: a non-empty list of "boundary" or seconds >= 0, each once.
-std::vector<std::optional<double>> read_replan_every(const YamlReader& r, const YAML::Node& node) {
-  if (!node.IsSequence() || node.size() == 0) {
-    r.fail(node, "replan_every", "must be a non-empty list of 'boundary' or seconds >= 0 (0: every control tick)");
-  }
-  std::vector<std::optional<double>> out;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::string path = index_path("replan_every", i);
-    std::optional<double> value;
-    try {
-      value = parse_replan_every(r.string(node[i], path));
-    } catch (const std::invalid_argument& e) {
-      r.fail(node[i], path, e.what());
-    }
-    if (std::find(out.begin(), out.end(), value) != out.end()) {
-      r.fail(node[i], path, fmt::format("'{}' is named twice", replan_every_label(value)));
-    }
-    out.push_back(value);
-  }
-  return out;
-}
-
 std::vector<SteppingVariant> read_stepping(const YamlReader& r, const YAML::Node& node, const Registries& registries) {
   if (!node.IsSequence() || node.size() == 0) r.fail(node, "stepping", "must be a non-empty list of stepping layers and variants");
   std::vector<SteppingVariant> out;
@@ -488,7 +466,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   const auto stepping = r.optional(root, "", "stepping");
   spec.stepping = stepping ? read_stepping(r, *stepping, registries) : std::vector<SteppingVariant>{{"none", "none", {}}};
   const auto replan_every = r.optional(root, "", "replan_every");
-  if (replan_every) spec.replan_every = read_replan_every(r, *replan_every);
+  if (replan_every) spec.replan_every = read_replan_rates(r, *replan_every, "replan_every");
 
   if (auto dt = r.optional(root, "", "dt")) spec.dt = r.positive(*dt, "dt");
   if (auto robot = r.optional(root, "", "robot")) {

@@ -6,11 +6,20 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/config/yaml_reader.hpp"
 
 namespace pedilab {
 
 // Throws std::invalid_argument ("must be 'boundary' or seconds >= 0 ..., got 'x'").
 std::optional<double> parse_replan_every(std::string_view text);
+// The seconds given as a number (Python): the same rule and message.
+double checked_replan_every(double seconds);
+// A YAML list of rates at `path` (an experiment's `replan_every`, the robustness block's): each
+// parsed, none twice, the list not empty; fails at the item's line (ConfigError).
+std::vector<std::optional<double>> read_replan_rates(const YamlReader& r, const YAML::Node& node,
+                                                     const std::string& path);
 // "boundary" or the seconds, shortest round trip (results.csv's `replan_every`).
 std::string replan_every_label(const std::optional<double>& replan_every);
 

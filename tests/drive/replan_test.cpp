@@ -18,15 +18,19 @@
 namespace pedilab {
 namespace {
 
-// The replans an interval of T makes at `every` seconds on the control grid dt.
-int expected_replans(double T, double dt, double every) {
-  const int steps = static_cast<int>(std::lround(T / dt));
-  int n = 0, last = 0;
-  for (int i = 1; i < steps; ++i) {
-    if (T - i * dt < kReplanGuard - 1e-9) break;
-    if ((i - last) * dt >= every - 1e-9) {
-      ++n;
-      last = i;
+// The replans a drive's intervals make at `every` seconds on its control grid, counted afresh.
+int expected_replans(const DriveResult& r, double every) {
+  const double dt = r.control_period;
+  int n = 0;
+  for (const IntervalRecord& interval : r.intervals) {
+    const int steps = static_cast<int>(std::lround(interval.T / dt));
+    int last = 0;
+    for (int i = 1; i < steps; ++i) {
+      if (interval.T - i * dt < kReplanGuard - 1e-9) break;
+      if ((i - last) * dt >= every - 1e-9) {
+        ++n;
+        last = i;
+      }
     }
   }
   return n;
@@ -49,9 +53,7 @@ TEST(Replan, EveryTickReplansAllButTheBoundaryAndTheGuardAndKeepsTheZmpNearConti
   Replanned drive;
   const DriveResult& r = drive.online(0.0);
   ASSERT_EQ(r.end, DriveEnd::Completed) << r.failure;
-  int expected = 0;
-  for (const IntervalRecord& i : r.intervals) expected += expected_replans(i.T, r.control_period, 0.0);
-  EXPECT_EQ(r.replans, expected);
+  EXPECT_EQ(r.replans, expected_replans(r, 0.0));
   EXPECT_EQ(r.replans_refused, 0) << r.replan_refusal;
   std::cout << fmt::format("walk-forward, bcr, dcm-tracking, replanned every tick: {} replans, ZMP jump max {:.3f} mm\n",
                            r.replans, 1e3 * r.replan_zmp_jump_max);
@@ -60,13 +62,13 @@ TEST(Replan, EveryTickReplansAllButTheBoundaryAndTheGuardAndKeepsTheZmpNearConti
   EXPECT_GT(r.replan_zmp_jump_max, 0.0) << "the start is relaxed, not held exactly";
 }
 
-TEST(Replan, EachRestStartsFromTheEstimatedComAndEveryPieceSolvesTheModel) {
+// (Each piece is an exact LIPM solution by construction, and a splice keeps what came before:
+// tests/lipm/axis_trajectory_test.cpp; across a replan the state jumps to the estimate.)
+TEST(Replan, EachRestStartsExactlyFromTheEstimatedCom) {
   Replanned drive;
   const DriveResult& r = drive.online(0.05);
   ASSERT_EQ(r.end, DriveEnd::Completed) << r.failure;
-  int expected = 0;
-  for (const IntervalRecord& i : r.intervals) expected += expected_replans(i.T, r.control_period, 0.05);
-  EXPECT_EQ(r.replans, expected);
+  EXPECT_EQ(r.replans, expected_replans(r, 0.05));
   // Each spliced piece starts at a replan's tick from the state the drive estimated there (the
   // simulator's truth at the tick before the piece's command): exact initial continuity of the
   // rest, checked against the samples recorded at those ticks.

@@ -147,21 +147,12 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
     }
   }
   if (auto replan = r.optional(node, p, "replan_every")) {
-    const std::vector<std::string> rates = r.strings(*replan, "robustness.replan_every");
-    s.replan_every.clear();
-    for (std::size_t i = 0; i < rates.size(); ++i) {
-      const std::string path = index_path("robustness.replan_every", i);
-      std::optional<double> rate;
-      try {
-        rate = parse_replan_every(rates[i]);
-      } catch (const std::invalid_argument& e) {
-        r.fail((*replan)[i], path, e.what());
+    s.replan_every = read_replan_rates(r, *replan, "robustness.replan_every");
+    const bool online = std::find(s.modes.begin(), s.modes.end(), "online") != s.modes.end();
+    for (std::size_t i = 0; i < s.replan_every.size(); ++i) {
+      if (s.replan_every[i] && !online) {
+        r.fail((*replan)[i], index_path("robustness.replan_every", i), "only online trials replan: modes has no online");
       }
-      if (std::find(s.replan_every.begin(), s.replan_every.end(), rate) != s.replan_every.end()) r.fail((*replan)[i], path, "given twice");
-      if (rate && std::find(s.modes.begin(), s.modes.end(), "online") == s.modes.end()) {
-        r.fail((*replan)[i], path, "only online trials replan: modes has no online");
-      }
-      s.replan_every.push_back(rate);
     }
   }
   if (auto push = r.optional(node, p, "push")) {
