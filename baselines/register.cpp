@@ -78,6 +78,7 @@ void register_baseline_planners(Registries& registries) {
                     "support foot; stepwise, double support with a sliding sole, no yaw";
   herdt.zmp_constraint = ZmpConstraintTrait{HerdtOptions{}.margin, "margin", 5e-4};
   herdt.chooses_footsteps = true;
+  herdt.turns = false;  // its footstep variables live in world-aligned reach boxes (herdt_planner.hpp)
   herdt.allocation_free_when_warm = true;
   herdt.iterations = "active-set iterations (rows added or dropped), summed over the interval's horizon QPs";
   planners.add({"mpc-herdt", "Herdt 2010 MPC with automatic footstep placement: velocity reference, landings in the "

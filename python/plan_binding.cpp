@@ -22,7 +22,8 @@ const char* support_name(StepFoot support) {
 
 void add_trajectory(py::dict& out, const std::vector<TimedSample>& samples) {
   const std::size_t n = samples.size();
-  RowArray t(n, 1), com(n, 3), velocity(n, 3), acceleration(n, 2), zmp(n, 2), left(n, 3), right(n, 3), margin(n, 1);
+  RowArray t(n, 1), com(n, 3), velocity(n, 3), acceleration(n, 2), zmp(n, 2), left(n, 3), right(n, 3), margin(n, 1),
+      yaw(n, 2);
   std::vector<int> interval;
   interval.reserve(n);
   py::list support;
@@ -36,6 +37,7 @@ void add_trajectory(py::dict& out, const std::vector<TimedSample>& samples) {
     zmp.add_vector(p.zmp);
     left.add_vector(p.feet.left);
     right.add_vector(p.feet.right);
+    yaw.add(p.feet.left_yaw, p.feet.right_yaw);
     margin.add(s.zmp_margin);
     support.append(support_name(p.support));
   }
@@ -47,6 +49,7 @@ void add_trajectory(py::dict& out, const std::vector<TimedSample>& samples) {
   out["zmp"] = zmp.release();
   out["left_foot"] = left.release();
   out["right_foot"] = right.release();
+  out["foot_yaw"] = yaw.release();
   out["zmp_margin"] = margin.release();
   out["support"] = support;
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/planning/foot_support.hpp"
+
 namespace pedilab {
 
 namespace {
@@ -51,27 +53,26 @@ SupportBox box_around(const Eigen::Vector2d& centre, double scale, const SoleGeo
 
 }  // namespace
 
-SupportBox sole_box(const Eigen::Vector2d& centre, const SoleGeometry& sole) {
-  return {sole_range(centre.x(), sole, 0), sole_range(centre.y(), sole, 1)};
+SupportBox sole_box(const Feet& feet, StepFoot foot, const SoleGeometry& sole) {
+  return {sole_range_of(feet, foot, sole, 0), sole_range_of(feet, foot, sole, 1)};
 }
 
-SupportBox double_support_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                              const SoleGeometry& sole) {
-  const SupportBox box_a = sole_box(a, sole);
-  const SupportBox box_b = sole_box(b, sole);
+SupportBox double_support_box(const Feet& feet, const SoleGeometry& sole) {
+  const SupportBox box_a = sole_box(feet, StepFoot::Left, sole);
+  const SupportBox box_b = sole_box(feet, StepFoot::Right, sole);
   const Range x_overlap = overlap(box_a.x, box_b.x);
   if (x_overlap.lower <= x_overlap.upper) return {x_overlap, span(box_a.y, box_b.y)};
   const Range y_overlap = overlap(box_a.y, box_b.y);
   if (y_overlap.lower <= y_overlap.upper) return {span(box_a.x, box_b.x), y_overlap};
-  const Eigen::Vector2d middle = 0.5 * (a + b);  // inside the hull, so the scale is positive
-  return box_around(middle, largest_scale(middle, SupportRegion::hull_of_soles(a, b, sole), sole), sole);
+  // Midway between the soles: inside the hull, so the scale is positive.
+  const Eigen::Vector2d middle = 0.5 * (feet.left.head<2>() + feet.right.head<2>());
+  return box_around(middle, largest_scale(middle, double_support_region(feet, sole), sole), sole);
 }
 
-SupportBox double_support_box_containing(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                         const SoleGeometry& sole, const Eigen::Vector2d& point) {
-  const SupportBox box = double_support_box(a, b, sole);
+SupportBox double_support_box_containing(const Feet& feet, const SoleGeometry& sole, const Eigen::Vector2d& point) {
+  const SupportBox box = double_support_box(feet, sole);
   if (box.contains(point)) return box;
-  const double scale = largest_scale(point, SupportRegion::hull_of_soles(a, b, sole), sole);
+  const double scale = largest_scale(point, double_support_region(feet, sole), sole);
   return scale >= 0.0 ? box_around(point, scale, sole) : box;
 }
 

@@ -13,12 +13,16 @@ namespace {
 
 bool stays(const StepCommand& c) { return c.foot == StepFoot::Stay; }
 
+// The offset is along the support foot's own x.
 Eigen::Vector2d support_vrp(const StepCommand& c, const Feet& feet, const DcmOptions& options) {
-  return feet.of(other_foot(c.foot)).head<2>() + Eigen::Vector2d(options.vrp_offset_x, 0.0);
+  const StepFoot support = other_foot(c.foot);
+  return feet.of(support).head<2>() + Eigen::Rotation2Dd(feet.yaw_of(support)) * Eigen::Vector2d(options.vrp_offset_x, 0.0);
 }
 
 void land(const StepCommand& c, Feet& feet) {
-  if (!stays(c)) feet.of(c.foot) = c.target;
+  if (stays(c)) return;
+  feet.of(c.foot) = c.target;
+  feet.yaw_of(c.foot) = c.yaw;
 }
 
 double blend_duration(const StepCommand& c, const DcmOptions& options) {

@@ -76,6 +76,12 @@ std::unique_ptr<HerdtWorkspace> HerdtPlanner::create_workspace() const {
 }
 
 void HerdtPlanner::plan_axes(const PlanRequest& request, HerdtWorkspace& ws, IntervalPlan& out) const {
+  // Herdt et al. fix the feet's orientations before the QP; the landing variables here live in
+  // world-aligned reach boxes, which a turned support foot would rotate: not built.
+  const bool turned = request.state.feet.left_yaw != 0.0 || request.state.feet.right_yaw != 0.0 ||
+                      std::any_of(request.commands.begin(), request.commands.end(),
+                                  [](const StepCommand& c) { return c.foot != StepFoot::Stay && c.yaw != 0.0; });
+  if (turned) throw InvalidCommand("yaw_deg", "mpc-herdt plans without foot yaw (its reach boxes are world-aligned)");
   const double w = out.omega;
   const int N = options_.horizon_steps;
   const int periods = MpcPlanner::periods_in(out.T, options_.period);

@@ -20,8 +20,9 @@
 // Departures from the paper: the stepwise contract re-seeds the horizon at each interval's
 // reached state and plans the current interval's periods ahead on the model; double support is
 // modelled (the paper's steps switch support instantly) with a sliding sole where the hull of two
-// undecided feet is not linear (footstep_schedule.hpp); the feet keep the world orientation (no
-// yaw yet: the paper's orientations are fixed beforehand too); the kinematic polygon is a
+// undecided feet is not linear (footstep_schedule.hpp); the feet keep the world orientation: a
+// request with a turned foot is refused (InvalidCommand "yaw_deg", traits.turns false; the paper fixes
+// the orientations beforehand, so turning would rotate its polygons, not built); the kinematic polygon is a
 // rectangle (the paper's is a polygon of the robot's leg), its numbers UT-mu2's.
 
 #include <array>

@@ -17,8 +17,7 @@ Eigen::Matrix<double, 3, 2> initial_cart_table_state(const PlanRequest& request)
 
 bool starts_in_support_sole(const IntervalPlan& plan, const Eigen::Vector2d& zmp, const SoleGeometry& sole) {
   if (plan.command.foot == StepFoot::Stay) return false;
-  const Eigen::Vector3d& support = plan.start.feet.of(other_foot(plan.command.foot));
-  return sole_range(support.x(), sole, 0).contains(zmp.x()) && sole_range(support.y(), sole, 1).contains(zmp.y());
+  return sole_region(plan.start.feet, other_foot(plan.command.foot), sole).contains(zmp);
 }
 
 Eigen::Matrix<double, 3, 2> apply_period_jerk(const CartTablePrediction& prediction, double w, int j, double period,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/planning/foot_support.hpp"
 #include "core/planning/step_targets.hpp"
 
 namespace pedilab {
@@ -16,7 +17,10 @@ constexpr double kBoundary = 1e-9;
 Eigen::Vector2d midpoint(const Feet& feet) { return 0.5 * (feet.left.head<2>() + feet.right.head<2>()); }
 
 Feet feet_after(const StepCommand& c, Feet feet) {
-  if (c.foot != StepFoot::Stay) feet.of(c.foot) = c.target;
+  if (c.foot != StepFoot::Stay) {
+    feet.of(c.foot) = c.target;
+    feet.yaw_of(c.foot) = c.yaw;
+  }
   return feet;
 }
 
@@ -83,9 +87,8 @@ void sample_support_schedule(const Feet& start_feet, std::span<const StepCommand
       last_reference = desired_zmp_ends(commands[index], feet).end;
       feet = feet_after(commands[index], feet);
     }
-    const Eigen::Vector2d left = feet.left.head<2>(), right = feet.right.head<2>();
     if (q.past_end) {
-      s.polygon = HalfPlanes::of(SupportRegion::hull_of_soles(left, right, sole));
+      s.polygon = HalfPlanes::of(double_support_region(feet, sole));
       s.zmp_reference = last_reference;
       s.velocity_reference.setZero();
       continue;
@@ -93,10 +96,10 @@ void sample_support_schedule(const Feet& start_feet, std::span<const StepCommand
     const StepCommand& c = commands[index];
     const DesiredZmpEnds ends = desired_zmp_ends(c, feet);
     if (q.single_support) {
-      s.polygon = HalfPlanes::of(SupportRegion::sole(feet.of(other_foot(c.foot)).head<2>(), sole));
+      s.polygon = HalfPlanes::of(sole_region(feet, other_foot(c.foot), sole));
       s.zmp_reference = ends.end;
     } else {
-      s.polygon = HalfPlanes::of(SupportRegion::hull_of_soles(left, right, sole));
+      s.polygon = HalfPlanes::of(double_support_region(feet, sole));
       s.zmp_reference = ends.start + q.progress * (ends.end - ends.start);
     }
     s.velocity_reference = queue_velocity(c, feet);

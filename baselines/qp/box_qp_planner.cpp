@@ -53,22 +53,21 @@ std::array<ZmpEndConstraints, 2> end_constraints(const IntervalPlan& plan,
                                                  const std::array<Eigen::Vector4d, 2>& free,
                                                  const SoleGeometry& sole, const BoxQpOptions& options) {
   const StepCommand& c = plan.command;
-  const Eigen::Vector2d left = plan.start.feet.left.head<2>();
-  const Eigen::Vector2d right = plan.start.feet.right.head<2>();
+  const Feet& feet = plan.start.feet;
   const Eigen::Vector2d free_start(free[0](0), free[1](0));
   const Eigen::Vector2d free_end(free[0](1), free[1](1));
-  SupportBox start = double_support_box_containing(left, right, sole, free_start);
-  SupportBox end = double_support_box_containing(left, right, sole, free_end);
+  SupportBox start = double_support_box_containing(feet, sole, free_start);
+  SupportBox end = double_support_box_containing(feet, sole, free_end);
   double entry_weight = 0.0;  // E = e^{-beta w t_e}: zmp(t_e) = E xZ0 + (1 - E) xZT
   const bool stepping = c.foot != StepFoot::Stay;
   if (stepping) {
-    end = sole_box(plan.start.feet.of(other_foot(c.foot)).head<2>(), sole);
+    end = sole_box(feet, other_foot(c.foot), sole);
     entry_weight = std::exp(-c.beta * plan.omega * options.lift_deadline_share * plan.T);
     // A start box the ZMP cannot enter the support sole from by t_e would make the rows
     // infeasible; the inscribed box always can (it spans the support sole on one axis and
     // overlaps it on the other).
     if (!can_enter(start.x, end.x, entry_weight) || !can_enter(start.y, end.y, entry_weight)) {
-      start = double_support_box(left, right, sole);
+      start = double_support_box(feet, sole);
     }
   }
   start = shrink(start, options.margin);
@@ -100,7 +99,7 @@ ZmpEndConstraints capture_in_support(const IntervalPlan& plan, int axis, const Z
                                      double margin) {
   const Eigen::Vector2d free_capture(free[0](2) + free[0](3), free[1](2) + free[1](3));
   const SupportBox landed = shrink(
-      double_support_box_containing(plan.feet_end.left.head<2>(), plan.feet_end.right.head<2>(), sole, free_capture),
+      double_support_box_containing(plan.feet_end, sole, free_capture),
       margin);
   const IntervalProblem& p = plan.axes[static_cast<std::size_t>(axis)].problem;
   const double grown = capture_row(plan).growth * (p.initial.position + p.initial.velocity / plan.omega);

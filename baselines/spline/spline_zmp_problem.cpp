@@ -196,8 +196,8 @@ TransferAxis transfer_axis(const IntervalPlan& plan, const SoleGeometry& sole) {
   TransferAxis best;
   double widest_gap = 0.0;
   for (int a = 0; a < 2; ++a) {
-    const Range k = sole_range(kick(a), sole, a);
-    const Range s = sole_range(support(a), sole, a);
+    const Range k = sole_range_of(feet, plan.command.foot, sole, a);
+    const Range s = sole_range_of(feet, other_foot(plan.command.foot), sole, a);
     const double gap = std::max(s.lower - k.upper, k.lower - s.upper);
     if (gap > widest_gap) {
       widest_gap = gap;
@@ -241,10 +241,10 @@ void pose_spline_problem(const IntervalPlan& plan, const SoleGeometry& sole,
   }
 
   const Feet& feet = plan.start.feet;
-  const SupportRegion hull = SupportRegion::hull_of_soles(feet.left.head<2>(), feet.right.head<2>(), sole);
+  const SupportRegion hull = double_support_region(feet, sole);
   const TransferAxis transfer = stepping ? transfer_axis(plan, sole) : TransferAxis{};
   const SupportRegion support_sole =
-      stepping ? SupportRegion::sole(feet.of(other_foot(plan.command.foot)).head<2>(), sole) : hull;
+      stepping ? sole_region(feet, other_foot(plan.command.foot), sole) : hull;
   // Sample j sits at t = j h / 4; single support from sample index share * 4M on.
   out.first_single_sample =
       stepping ? static_cast<int>(std::ceil(options.single_support_share * (kSupportSamples - 1) - 1e-9))

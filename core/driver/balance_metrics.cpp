@@ -21,8 +21,12 @@ BalanceMetrics measure_balance(const RobotModel& model, const DriveResult& resul
   // The hull of the soles whose normal force is above `threshold` (nullopt: none is).
   const auto soles_above = [&](const DriveSample& s, double threshold) -> std::optional<SupportRegion> {
     const bool left = s.left_force > threshold, right = s.right_force > threshold;
-    if (left && right) return SupportRegion::hull_of_soles(s.left_sole.head<2>(), s.right_sole.head<2>(), sole);
-    if (left || right) return SupportRegion::sole((left ? s.left_sole : s.right_sole).head<2>(), sole);
+    if (left && right) {
+      return SupportRegion::hull_of_soles(s.left_sole.head<2>(), s.right_sole.head<2>(), sole, s.left_sole_yaw,
+                                          s.right_sole_yaw);
+    }
+    if (left) return SupportRegion::sole(s.left_sole.head<2>(), sole, s.left_sole_yaw);
+    if (right) return SupportRegion::sole(s.right_sole.head<2>(), sole, s.right_sole_yaw);
     return std::nullopt;
   };
   for (const DriveSample& s : result.samples) {

@@ -136,8 +136,10 @@ struct OnlineSource final : Drive::Source {
     if (ahead_ && k > 0) return pick_up(k, error, call);
     PlannerState state;
     state.com = observed.com;
-    // Measured sole centres on the floor: their heights are the plan's (the feet stand on it).
+    // Measured sole centres on the floor: their heights and headings are the plan's (the feet stand
+    // on it, turned as the IK was asked to).
     const Feet& planned = k == 0 ? initial_.feet : plans_[k - 1].feet_end;
+    state.feet = planned;
     state.feet.left << observed.soles.left.head<2>(), planned.left.z();
     state.feet.right << observed.soles.right.head<2>(), planned.right.z();
     // The acceleration is the controller's own state, as a real robot's planner keeps it: the
@@ -188,6 +190,7 @@ struct OnlineSource final : Drive::Source {
     // it; the relaxed QP's desired ZMP end and COM goal do not depend on the kicking foot).
     if (current.command.foot != StepFoot::Stay && tau > current.lift_off_time) {
       request.state.feet.of(current.command.foot) = current.start.feet.of(other_foot(current.command.foot));
+      request.state.feet.yaw_of(current.command.foot) = current.start.feet.yaw_of(other_foot(current.command.foot));
     }
     request.state.com_acceleration = before.com_acceleration.head<2>();
     request.zmp_start = before.zmp;
@@ -384,6 +387,8 @@ void Drive::record(const WholeBodyTarget& planned, int interval, bool holding, c
   s.estimated_dcm = estimate_.dcm;
   s.left_sole = m.left.sole_centre;
   s.right_sole = m.right.sole_centre;
+  s.left_sole_yaw = m.left.yaw;
+  s.right_sole_yaw = m.right.yaw;
   s.push = push;
   s.self_contact = m.self_contact;
   if (result_.closed_loop) {

@@ -82,6 +82,11 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
         m.foot_slip_max_time = t;
       }
     }
+    const Eigen::Matrix3d trunk = s.base_orientation.normalized().toRotationMatrix();
+    m.trunk_yaw_end = std::atan2(trunk(1, 0), trunk(0, 0));
+    m.planned_heading_end = s.planned.feet.heading();
+    m.heading_error_end = yaw_difference(m.trunk_yaw_end, m.planned_heading_end);
+    m.heading_error_max = std::max(m.heading_error_max, std::abs(m.heading_error_end));
     const auto tau = result.torques.col(static_cast<Eigen::Index>(k));
     for (std::size_t j = 0; j < joints.size(); ++j) m.torque_peaks[j].add(joints[j].torque_limit, tau(static_cast<Eigen::Index>(j)), t);
   }

@@ -52,6 +52,12 @@ struct DriveMetrics {
   double torque_ratio_max_limit = 0.0;        // that joint's limit [N m]
   std::string torque_ratio_max_limit_source;  // TorqueLimit::source
   double self_contact_time = 0.0;             // time with two links of the robot touching [s]
+  // The trunk's heading (its x axis about the world z) measured against the plan's (the feet's
+  // heading, Feet::heading), wrapped to (-pi, pi] [rad]: at the last motion sample and the largest.
+  double trunk_yaw_end = 0.0;
+  double planned_heading_end = 0.0;
+  double heading_error_end = 0.0;
+  double heading_error_max = 0.0;
   LandingMetrics landings;                    // touchdowns against the plan, impacts, bounces
   SensingMetrics sensing;                     // sensed ZMP and the estimator against the truth
   BalanceMetrics balance;                     // CoP and DCM against the soles actually loaded

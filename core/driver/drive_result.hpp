@@ -54,6 +54,8 @@ struct DriveSample {
   Eigen::Vector2d estimated_dcm = Eigen::Vector2d::Zero();
   Eigen::Vector3d left_sole = Eigen::Vector3d::Zero();  // measured sole centres
   Eigen::Vector3d right_sole = Eigen::Vector3d::Zero();
+  double left_sole_yaw = 0.0;  // measured headings [rad]
+  double right_sole_yaw = 0.0;
   Eigen::Vector2d push = Eigen::Vector2d::Zero();       // external force applied [N]
   bool self_contact = false;
   StabiliserSample stabiliser;

@@ -248,6 +248,7 @@ void MujocoRobot::measure() {
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d_->xmat + 9 * body);
     FootMeasurement& f = foot == StepFoot::Left ? out.left : out.right;
     f.sole_centre = origin + rotation * model_->sole_centre_in_foot(foot);
+    f.yaw = std::atan2(rotation(1, 0), rotation(0, 0));
     const int k = foot == StepFoot::Left ? 0 : 1;
     f.wrench.position = f.sole_centre;
     f.wrench.force = foot_force_sum_[k] / settings_.substeps;

@@ -34,6 +34,7 @@ struct FootWrench {
 
 struct FootMeasurement {
   Eigen::Vector3d sole_centre = Eigen::Vector3d::Zero();  // world [m]
+  double yaw = 0.0;  // the foot's heading: its x axis about the world z [rad] (Feet::left_yaw)
   double normal_force = 0.0;                              // vertical force of the floor on this sole [N] (true contact)
   FootWrench wrench;                                      // sensed (after any sensor perturbation)
   // The foot's ZMP from its sensor on the floor plane (z = ground height), world: the point where

@@ -12,13 +12,27 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-void sole_corners(const Eigen::Vector2d& c, const SoleGeometry& sole, Eigen::Vector2d* out) {
-  const double hx = 0.5 * sole.length;
-  const double hy = 0.5 * sole.width;
-  out[0] = c + Eigen::Vector2d(-hx, -hy);
-  out[1] = c + Eigen::Vector2d(hx, -hy);
-  out[2] = c + Eigen::Vector2d(hx, hy);
-  out[3] = c + Eigen::Vector2d(-hx, hy);
+// The corners of the box [lower, upper] of a frame at `origin` turned by `yaw`, counter-clockwise.
+void turned_box_corners(const Eigen::Vector2d& origin, double yaw, const Eigen::Vector2d& lower,
+                        const Eigen::Vector2d& upper, Eigen::Vector2d* out) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const auto world = [&](double x, double y) { return Eigen::Vector2d(origin.x() + c * x - s * y, origin.y() + s * x + c * y); };
+  out[0] = world(lower.x(), lower.y());
+  out[1] = world(upper.x(), lower.y());
+  out[2] = world(upper.x(), upper.y());
+  out[3] = world(lower.x(), upper.y());
+}
+
+void sole_corners(const Eigen::Vector2d& centre, const SoleGeometry& sole, double yaw, Eigen::Vector2d* out) {
+  const Eigen::Vector2d half(0.5 * sole.length, 0.5 * sole.width);
+  if (yaw == 0.0) {  // exactly the axis-aligned corners
+    out[0] = centre - half;
+    out[1] = centre + Eigen::Vector2d(half.x(), -half.y());
+    out[2] = centre + half;
+    out[3] = centre + Eigen::Vector2d(-half.x(), half.y());
+    return;
+  }
+  turned_box_corners(centre, yaw, -half, half, out);
 }
 
 Eigen::Vector2d segment_closest(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -32,47 +46,57 @@ double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
   return (segment_closest(p, a, b) - p).norm();
 }
 
-void box_corners(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper, Eigen::Vector2d* out) {
-  out[0] = lower;
-  out[1] = {upper.x(), lower.y()};
-  out[2] = upper;
-  out[3] = {lower.x(), upper.y()};
-}
-
 }  // namespace
 
-Range sole_range(double centre, const SoleGeometry& sole, int axis) {
-  const double half = 0.5 * (axis == 0 ? sole.length : sole.width);
+Range sole_range(double centre, const SoleGeometry& sole, int axis, double yaw) {
+  const double A = 0.5 * sole.length, B = 0.5 * sole.width;
+  if (yaw == 0.0) {
+    const double half = axis == 0 ? A : B;
+    return {centre - half, centre + half};
+  }
+  // A centred box of half extents (a, b) lies in the sole turned by yaw where its corners do:
+  // a |cos| + b |sin| <= A and a |sin| + b |cos| <= B. Of the boxes (s A, s B) and (s B, s A), the
+  // larger.
+  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  const auto scale = [&](double a, double b) {
+    const double u = a * c + b * s, v = a * s + b * c;
+    return std::min(u > 0.0 ? A / u : 0.0, v > 0.0 ? B / v : 0.0);
+  };
+  const double own = scale(A, B), transposed = scale(B, A);
+  const double half = own >= transposed ? own * (axis == 0 ? A : B) : transposed * (axis == 0 ? B : A);
   return {centre - half, centre + half};
 }
 
-SupportRegion SupportRegion::sole(const Eigen::Vector2d& centre, const SoleGeometry& sole) {
+SupportRegion SupportRegion::sole(const Eigen::Vector2d& centre, const SoleGeometry& sole, double yaw) {
   SupportRegion r;
-  sole_corners(centre, sole, r.vertices_.data());
+  sole_corners(centre, sole, yaw, r.vertices_.data());
   r.count_ = 4;
   return r;
 }
 
-SupportRegion SupportRegion::box(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper) {
+SupportRegion SupportRegion::turned_box(const Eigen::Vector2d& origin, double yaw, const Eigen::Vector2d& lower,
+                                        const Eigen::Vector2d& upper) {
   SupportRegion r;
-  box_corners(lower, upper, r.vertices_.data());
+  turned_box_corners(origin, yaw, lower, upper, r.vertices_.data());
   r.count_ = 4;
   return r;
 }
 
-SupportRegion SupportRegion::hull_of_soles(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                           const SoleGeometry& sole) {
+SupportRegion SupportRegion::hull_of_turned_boxes(const Eigen::Vector2d& origin_a, double yaw_a,
+                                                  const Eigen::Vector2d& lower_a, const Eigen::Vector2d& upper_a,
+                                                  const Eigen::Vector2d& origin_b, double yaw_b,
+                                                  const Eigen::Vector2d& lower_b, const Eigen::Vector2d& upper_b) {
   std::array<Eigen::Vector2d, 8> pts;
-  sole_corners(a, sole, pts.data());
-  sole_corners(b, sole, pts.data() + 4);
+  turned_box_corners(origin_a, yaw_a, lower_a, upper_a, pts.data());
+  turned_box_corners(origin_b, yaw_b, lower_b, upper_b, pts.data() + 4);
   return hull_of_corners(pts);
 }
 
-SupportRegion SupportRegion::hull_of_boxes(const Eigen::Vector2d& lower_a, const Eigen::Vector2d& upper_a,
-                                           const Eigen::Vector2d& lower_b, const Eigen::Vector2d& upper_b) {
+SupportRegion SupportRegion::hull_of_soles(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                           const SoleGeometry& sole, double yaw_a, double yaw_b) {
   std::array<Eigen::Vector2d, 8> pts;
-  box_corners(lower_a, upper_a, pts.data());
-  box_corners(lower_b, upper_b, pts.data() + 4);
+  sole_corners(a, sole, yaw_a, pts.data());
+  sole_corners(b, sole, yaw_b, pts.data() + 4);
   return hull_of_corners(pts);
 }
 

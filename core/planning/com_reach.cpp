@@ -152,12 +152,13 @@ Bounds axis_bounds(const AxisTrajectory& trajectory, PieceShape& shape, bool fro
   return b;
 }
 
-// The squared distance of the box's farthest corner from a sole rectangle (the farthest point of
-// the box).
-double farthest_from_sole_squared(const Bounds& x, const Bounds& y, const Eigen::Vector2d& centre,
+// The squared distance of the box's farthest corner from a foot's sole (the farthest point of the
+// box); from a turned sole's world-aligned inner box (sole_range), which is never nearer.
+double farthest_from_sole_squared(const Bounds& x, const Bounds& y, const Feet& feet, StepFoot foot,
                                   const SoleGeometry& sole) {
-  const double dx = std::max(0.0, std::max(centre.x() - x.lower, x.upper - centre.x()) - 0.5 * sole.length);
-  const double dy = std::max(0.0, std::max(centre.y() - y.lower, y.upper - centre.y()) - 0.5 * sole.width);
+  const Range sx = sole_range_of(feet, foot, sole, 0), sy = sole_range_of(feet, foot, sole, 1);
+  const double dx = std::max(0.0, std::max(sx.lower - x.lower, x.upper - sx.upper));
+  const double dy = std::max(0.0, std::max(sy.lower - y.lower, y.upper - sy.upper));
   return dx * dx + dy * dy;
 }
 
@@ -170,12 +171,12 @@ double com_reach_bound(const PlannerSettings& settings, const IntervalPlan& plan
 
 std::optional<ComExcursion> com_beyond_reach(const IntervalPlan& plan, const SoleGeometry& sole, double reach) {
   const bool stepping = plan.swing.active;
-  const Eigen::Vector2d left = plan.start.feet.left.head<2>();
-  const Eigen::Vector2d right = plan.start.feet.right.head<2>();
+  const Feet& feet = plan.start.feet;
   // The smallest region of the interval: every region of it contains that sole.
   const auto farthest_squared = [&](const Bounds& x, const Bounds& y) {
-    return stepping ? farthest_from_sole_squared(x, y, plan.start.feet.of(other_foot(plan.swing.foot)).head<2>(), sole)
-                    : std::min(farthest_from_sole_squared(x, y, left, sole), farthest_from_sole_squared(x, y, right, sole));
+    return stepping ? farthest_from_sole_squared(x, y, feet, other_foot(plan.swing.foot), sole)
+                    : std::min(farthest_from_sole_squared(x, y, feet, StepFoot::Left, sole),
+                               farthest_from_sole_squared(x, y, feet, StepFoot::Right, sole));
   };
   PieceShape shape;
   for (const bool from_start : {false, true}) {
@@ -184,9 +185,8 @@ std::optional<ComExcursion> com_beyond_reach(const IntervalPlan& plan, const Sol
     if (farthest_squared(x, y) <= reach * reach) return std::nullopt;
   }
 
-  const SupportRegion both = SupportRegion::hull_of_soles(left, right, sole);
-  const SupportRegion single =
-      stepping ? SupportRegion::sole(plan.start.feet.of(other_foot(plan.swing.foot)).head<2>(), sole) : both;
+  const SupportRegion both = double_support_region(feet, sole);
+  const SupportRegion single = stepping ? sole_region(feet, other_foot(plan.swing.foot), sole) : both;
   std::optional<ComExcursion> beyond;
   for (int k = 0; k <= kSampleSteps; ++k) {
     const double t = k == kSampleSteps ? plan.T : plan.T * k / kSampleSteps;

@@ -34,6 +34,13 @@ Eigen::Vector3d SwingMotion::position(double t) const {
   return p;
 }
 
+double SwingMotion::yaw(double t) const {
+  if (!active || t <= lift_off) return start_yaw;
+  if (t >= duration) return target_yaw;
+  const double u = (t - lift_off) / (duration - lift_off);
+  return start_yaw + yaw_difference(target_yaw, start_yaw) * smooth_step(u)(0);
+}
+
 Eigen::Vector3d SwingMotion::velocity(double t) const {
   const double swing = duration - lift_off;
   if (!active || !(swing > 0.0) || t < lift_off || t > duration) return Eigen::Vector3d::Zero();
@@ -64,17 +71,18 @@ PlanSample IntervalPlan::sample(double t) const {
   out.com_velocity.z() = z(1);
   out.com_acceleration.z() = z(2);
   out.feet = start.feet;
-  if (swing.active) out.feet.of(swing.foot) = swing.position(t);
+  if (swing.active) {
+    out.feet.of(swing.foot) = swing.position(t);
+    out.feet.yaw_of(swing.foot) = swing.yaw(t);
+  }
   out.single_support = swing.active && t > lift_off_time;
   out.support = out.single_support ? other_foot(swing.foot) : StepFoot::Stay;
   return out;
 }
 
 SupportRegion IntervalPlan::support_region(double t, const SoleGeometry& sole) const {
-  if (swing.active && t > lift_off_time) {
-    return SupportRegion::sole(start.feet.of(other_foot(swing.foot)).head<2>(), sole);
-  }
-  return SupportRegion::hull_of_soles(start.feet.left.head<2>(), start.feet.right.head<2>(), sole);
+  if (swing.active && t > lift_off_time) return sole_region(start.feet, other_foot(swing.foot), sole);
+  return double_support_region(start.feet, sole);
 }
 
 PlannerState IntervalPlan::end_state() const {

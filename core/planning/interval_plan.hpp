@@ -12,6 +12,7 @@
 #include "core/lipm/axis_trajectory.hpp"
 #include "core/lipm/axis_types.hpp"
 #include "core/lipm/interval_solution.hpp"
+#include "core/planning/foot_support.hpp"
 #include "core/planning/state.hpp"
 #include "core/planning/step_command.hpp"
 
@@ -47,7 +48,12 @@ struct SwingMotion {
   double lift_off = 0.0;            // Ts
   double duration = 0.0;            // T
   double height = 0.0;              // hK
+  // The foot's heading at lift-off and landing [rad]; it turns on the profile of eq. (27), the
+  // shorter way round.
+  double start_yaw = 0.0;
+  double target_yaw = 0.0;
   Eigen::Vector3d position(double t) const;
+  double yaw(double t) const;
   // d/dt position on the swing [Ts, T] (its ends as one-sided limits: the landing speed is
   // velocity(T)); zero before lift-off, after landing and for S intervals.
   Eigen::Vector3d velocity(double t) const;

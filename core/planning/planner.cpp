@@ -50,7 +50,10 @@ void begin_interval(const PlanRequest& request, const PlannerSettings& settings,
   out.omega = std::sqrt(settings.gravity / height);  // (6) with zG''(0) = 0 by (9)
   out.start = s;
   out.feet_end = s.feet;
-  if (c.foot != StepFoot::Stay) out.feet_end.of(c.foot) = c.target;
+  if (c.foot != StepFoot::Stay) {
+    out.feet_end.of(c.foot) = c.target;
+    out.feet_end.yaw_of(c.foot) = c.yaw;
+  }
   out.vertical = {s.com.position.z(), c.com_height, c.T};
   out.diagnostics = {};
   for (int a = 0; a < 2; ++a) {
@@ -82,11 +85,11 @@ void finish_interval(const PlannerSettings& settings, IntervalPlan& out) {
     }
     axis.zmp_entry_time = -1.0;
     if (stepping) {
-      const double support = out.start.feet.of(other_foot(c.foot))(a);
+      const StepFoot stance = other_foot(c.foot);
       // The and the paper's rule: lift off once the ZMP has entered the support sole (for
       // the paper's monotone ZMP it then stays). A planner whose ZMP leaves the sole again shows
       // it in the support-region margin after lift-off, which the metrics report.
-      if (auto entry = axis.trajectory.first_entry(sole_range(support, settings.sole, a))) {
+      if (auto entry = axis.trajectory.first_entry(sole_range_of(out.start.feet, stance, settings.sole, a))) {
         axis.zmp_entry_time = *entry;
         lift_off = std::max(lift_off, *entry);
       } else {
@@ -100,6 +103,8 @@ void finish_interval(const PlannerSettings& settings, IntervalPlan& out) {
   out.swing = {};
   if (stepping) {
     out.swing = {true, c.foot, out.start.feet.of(c.foot), out.feet_end.of(c.foot), lift_off, out.T, c.lift};
+    out.swing.start_yaw = out.start.feet.yaw_of(c.foot);
+    out.swing.target_yaw = out.feet_end.yaw_of(c.foot);
   }
   // Whatever the solver says, a COM beyond the leg's reach of the support is a diverged plan.
   if (out.diagnostics.status == SolveStatus::Solved) {

@@ -42,6 +42,9 @@ struct PlannerTraits {
   // The planner chooses where an L/R step lands (Planner::landing_region) instead of landing on
   // the command's target; the conformance suite checks the landing against that region.
   bool chooses_footsteps = false;
+  // The planner plans steps that turn a foot (StepCommand::yaw, feet of any heading); one that
+  // does not refuses such a request with InvalidCommand("yaw_deg").
+  bool turns = true;
   // No heap allocation in plan() once the workspace has planned each interval shape once.
   bool allocation_free_when_warm = false;
   // What its iteration count counts; empty if it does not iterate.

@@ -18,6 +18,7 @@ const char* to_string(StepFoot foot) {
 std::optional<FieldError> check_step_command(const StepCommand& c) {
   auto bad = [](const char* key, const std::string& why) { return FieldError{key, why}; };
   if (!c.target.allFinite()) return bad("target", "must be finite numbers");
+  if (!std::isfinite(c.yaw)) return bad("yaw_deg", "must be a finite number");
   if (!std::isfinite(c.T) || !(c.T > 0.0)) return bad("T", fmt::format("must be > 0, got {}", c.T));
   if (!std::isfinite(c.beta) || !(c.beta > 0.0)) {
     return bad("beta", fmt::format("must be > 0, got {}", c.beta));

@@ -17,6 +17,8 @@ struct StepCommand {
   StepFoot foot = StepFoot::Stay;  // L / R: kick and step by that foot; S: stay on both feet
   // L / R: landing sole centre of the kicking foot; S: horizontal COM target (z unused) [m].
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  // L / R: the landing foot's heading about z, world frame [rad] (scenarios: yaw_deg); S: unused.
+  double yaw = 0.0;
   double T = 0.7;                  // interval length [s]
   double beta = 0.5;               // kick responsivity of the ZMP function (10)
   double lift = 0.02;              // swing foot lift height hK [m]
@@ -25,7 +27,7 @@ struct StepCommand {
   std::array<RelaxationWeights, 2> weights{};  // q1..q4 for x and y
 };
 
-// Refuses non-finite values, T <= 0, beta <= 0, lift < 0, alpha < 0, com_height <= 0 and weights
+// Refuses non-finite values (yaw included), T <= 0, beta <= 0, lift < 0, alpha < 0, com_height <= 0 and weights
 // that are not positive; keys are named as in scenario files.
 std::optional<FieldError> check_step_command(const StepCommand& command);
 

@@ -102,7 +102,7 @@ void Stabiliser::step(const BalanceReference& reference, const BalanceMeasuremen
 void pass_through(const BalanceReference& reference, BalanceCommand& out) {
   out.com = reference.com;
   out.feet = reference.feet;
-  out.foot_orientation = {Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()};
+  out.foot_orientation = {heading_rotation(reference.feet.left_yaw), heading_rotation(reference.feet.right_yaw)};
   out.single_support = reference.single_support;
   out.support = reference.support;
   out.desired_zmp = reference.zmp;

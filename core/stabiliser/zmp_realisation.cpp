@@ -15,14 +15,19 @@ namespace {
 
 constexpr std::array<StepFoot, 2> kFeet{StepFoot::Left, StepFoot::Right};
 
-// A sole's box on the floor, cut to what its ankle can hold under the whole weight and shrunk by
-// the margin; a sole whose ankle cannot hold any offset is the ankle's point (clamped into it).
+// The world rotation of a foot's heading (2-D).
+Eigen::Matrix2d heading(double yaw) { return Eigen::Rotation2Dd(yaw).toRotationMatrix(); }
+
+// A sole's box, cut to what its ankle can hold under the whole weight and shrunk by the margin; a
+// sole whose ankle cannot hold any offset is the ankle's point (clamped into it). The box is in
+// the world turned by the foot's yaw (SupportRegion::turned_box about the origin): for yaw 0 the
+// world's own numbers, to the last bit.
 void holdable_box(const StabiliserSettings& s, const RealisationGains& g, std::size_t f, const Eigen::Vector3d& sole,
-                  Eigen::Vector2d& lower, Eigen::Vector2d& upper) {
+                  double yaw, Eigen::Vector2d& lower, Eigen::Vector2d& upper) {
   const Eigen::Vector2d half(0.5 * s.sole.length - g.zmp_margin, 0.5 * s.sole.width - g.zmp_margin);
-  const Eigen::Vector2d centre = sole.head<2>();
+  const Eigen::Vector2d centre = heading(yaw).transpose() * sole.head<2>();
   const Eigen::Vector2d ankle = centre + s.ankle_from_sole[f].head<2>();
-  // The ankle's reach: pitch torque moves the CoP along x, roll torque along y.
+  // The ankle's reach: pitch torque moves the CoP along the foot's x, roll torque along its y.
   const Eigen::Vector2d reach(g.ankle_limit_share * s.ankle_limits[f].pitch / s.weight(),
                               g.ankle_limit_share * s.ankle_limits[f].roll / s.weight());
   for (int a = 0; a < 2; ++a) {
@@ -81,6 +86,7 @@ bool foot_cop(const SensedFoot& foot, double ground_height, double min_force, Ei
 SupportRegion contact_support(const StabiliserSettings& s, const RealisationGains& g, const BalanceReference& r,
                               const BalanceMeasurement& m) {
   std::array<Eigen::Vector2d, 2> lower, upper;
+  std::array<double, 2> yaw{r.feet.left_yaw, r.feet.right_yaw};
   std::array<bool, 2> loaded{m.feet[0].contact, m.feet[1].contact};
   if (!loaded[0] && !loaded[1]) {
     // In the air (or before any load): the plan's support.
@@ -88,11 +94,14 @@ SupportRegion contact_support(const StabiliserSettings& s, const RealisationGain
   }
   for (std::size_t f = 0; f < 2; ++f) {
     const Eigen::Vector3d& sole = m.feet[f].contact ? m.feet[f].sole_centre : r.feet.of(kFeet[f]);
-    holdable_box(s, g, f, sole, lower[f], upper[f]);
+    holdable_box(s, g, f, sole, yaw[f], lower[f], upper[f]);
   }
-  if (loaded[0] && loaded[1]) return SupportRegion::hull_of_boxes(lower[0], upper[0], lower[1], upper[1]);
+  const Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  if (loaded[0] && loaded[1]) {
+    return SupportRegion::hull_of_turned_boxes(origin, yaw[0], lower[0], upper[0], origin, yaw[1], lower[1], upper[1]);
+  }
   const std::size_t f = loaded[0] ? 0 : 1;
-  return SupportRegion::box(lower[f], upper[f]);
+  return SupportRegion::turned_box(origin, yaw[f], lower[f], upper[f]);
 }
 
 void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const BalanceReference& r,
@@ -154,7 +163,9 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
   std::array<double, 2> share{left ? 1.0 : 0.0, right ? 1.0 : 0.0};
   if (left && right) {
     std::array<Eigen::Vector2d, 2> ankle;
-    for (std::size_t f = 0; f < 2; ++f) ankle[f] = m.feet[f].sole_centre.head<2>() + s.ankle_from_sole[f].head<2>();
+    for (std::size_t f = 0; f < 2; ++f) {
+      ankle[f] = m.feet[f].sole_centre.head<2>() + heading(r.feet.yaw_of(kFeet[f])) * s.ankle_from_sole[f].head<2>();
+    }
     const Eigen::Vector2d span = ankle[0] - ankle[1];
     const double length2 = span.squaredNorm();
     const double alpha =
@@ -162,14 +173,16 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
     const Eigen::Vector2d offset = out.desired_zmp - (alpha * ankle[0] + (1.0 - alpha) * ankle[1]);
     for (std::size_t f = 0; f < 2; ++f) {
       Eigen::Vector2d lo, hi;
-      holdable_box(s, g, f, m.feet[f].sole_centre, lo, hi);
-      cop_desired[f] = SupportRegion::box(lo, hi).closest_point(ankle[f] + offset);
+      const double yaw = r.feet.yaw_of(kFeet[f]);
+      holdable_box(s, g, f, m.feet[f].sole_centre, yaw, lo, hi);
+      cop_desired[f] = SupportRegion::turned_box(Eigen::Vector2d::Zero(), yaw, lo, hi).closest_point(ankle[f] + offset);
     }
     share = {alpha, 1.0 - alpha};
   }
 
-  // 3. Foot damping on every loaded sole.
+  // 3. Foot damping on every loaded sole, in the foot's frame.
   for (std::size_t f = 0; f < 2; ++f) {
+    const double yaw = r.feet.yaw_of(kFeet[f]);
     Eigen::Vector2d& tilt = st.tilt[f];
     Eigen::Vector2d cop;
     const SensedFoot& foot = m.feet[f];
@@ -177,14 +190,14 @@ void realise_zmp(const StabiliserSettings& s, const RealisationGains& g, const B
       const double fz = foot.force.z();
       const AnkleStiffness& k = s.ankle_stiffness[f];
       // Toe down (pitch > 0) moves the CoP forward; the +y edge down (roll < 0) moves it to +y.
-      const Eigen::Vector2d error = cop_desired[f] - cop;
+      const Eigen::Vector2d error = heading(yaw).transpose() * (cop_desired[f] - cop);
       if (k.roll > 0.0) tilt.x() += dt * (-g.foot_damping_bandwidth * fz * error.y() / k.roll);
       if (k.pitch > 0.0) tilt.y() += dt * (g.foot_damping_bandwidth * fz * error.x() / k.pitch);
     }
     tilt.x() = std::clamp(decay(tilt.x(), dt, g.tilt_return_time), -g.max_tilt, g.max_tilt);
     tilt.y() = std::clamp(decay(tilt.y(), dt, g.tilt_return_time), -g.max_tilt, g.max_tilt);
     out.foot_tilt[f] = tilt;
-    out.foot_orientation[f] = tilt_rotation(tilt);
+    out.foot_orientation[f] = heading_rotation(yaw) * tilt_rotation(tilt);
   }
 
   // 4. Foot force difference in double support.

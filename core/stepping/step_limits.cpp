@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace pedilab {
 
 double step_reach(double leg_reach, double com_height) {
@@ -12,7 +14,9 @@ double step_reach(double leg_reach, double com_height) {
 StepLimits step_limits(const SteppingSettings& s, const SteppingInput& in, double height, double min_gap,
                        double reach_share) {
   StepLimits l;
-  l.stance = in.feet.of(other_foot(in.commanded.foot)).head<2>();
+  const StepFoot stance = other_foot(in.commanded.foot);
+  l.stance = in.feet.of(stance).head<2>();
+  l.yaw = in.feet.yaw_of(stance) + 0.5 * yaw_difference(in.commanded.yaw, in.feet.yaw_of(stance));
   l.outward = in.commanded.foot == StepFoot::Left ? 1.0 : -1.0;
   l.min_width = s.sole.width + min_gap;
   l.reach = reach_share * step_reach(s.leg_reach, height);
@@ -20,12 +24,14 @@ StepLimits step_limits(const SteppingSettings& s, const SteppingInput& in, doubl
 }
 
 bool clip_step(const StepLimits& l, Eigen::Vector2d& target) {
-  const Eigen::Vector2d d = target - l.stance;
+  const Eigen::Rotation2Dd frame(l.yaw);
+  const Eigen::Vector2d d = frame.inverse() * (target - l.stance);
   const double lateral = std::clamp(l.outward * d.y(), l.min_width, l.reach);
   const double forward_reach = std::sqrt(std::max(l.reach * l.reach - lateral * lateral, 0.0));
   const double forward = std::clamp(d.x(), -forward_reach, forward_reach);
-  target = l.stance + Eigen::Vector2d(forward, l.outward * lateral);
-  return forward != d.x() || lateral != l.outward * d.y();
+  const bool moved = forward != d.x() || lateral != l.outward * d.y();
+  target = l.stance + frame * Eigen::Vector2d(forward, l.outward * lateral);
+  return moved;
 }
 
 }  // namespace pedilab

@@ -6,7 +6,9 @@
 //  - reach: the horizontal distance at most share x 2 sqrt(l^2 - h^2), l the leg's reach (hip to
 //    sole centre, legs straight), h the nominal COM height above the ground (at least the hips'
 //    height): both legs straight from hips at height h.
-// A placement is clipped laterally first (to [min width, reach]), then forward to the circle.
+// A placement is clipped laterally first (to [min width, reach]), then forward to the circle, in the
+// step's frame: halfway between the stance foot's heading and the landing's (the world's for a walk
+// that does not turn).
 
 #include <Eigen/Core>
 
@@ -20,6 +22,7 @@ double step_reach(double leg_reach, double com_height);
 
 struct StepLimits {
   Eigen::Vector2d stance = Eigen::Vector2d::Zero();  // the stance foot's sole centre [m]
+  double yaw = 0.0;        // the step frame's heading [rad]
   double outward = 1.0;    // +1 for a left step (it lands at larger y), -1 for a right one
   double min_width = 0.0;  // [m] lateral, outward
   double reach = 0.0;      // [m]

@@ -10,8 +10,8 @@
 namespace pedilab {
 
 SupportRegion support_region(const WholeBodyTarget& target, const SoleGeometry& sole) {
-  if (target.phase == SupportPhase::Single) return SupportRegion::sole(target.feet.of(target.support).head<2>(), sole);
-  return SupportRegion::hull_of_soles(target.feet.left.head<2>(), target.feet.right.head<2>(), sole);
+  if (target.phase == SupportPhase::Single) return sole_region(target.feet, target.support, sole);
+  return double_support_region(target.feet, sole);
 }
 
 WholeBodyTarget plan_target(const IntervalPlan& plan, double local_t, double t, StepFoot pivot) {
@@ -20,6 +20,9 @@ WholeBodyTarget plan_target(const IntervalPlan& plan, double local_t, double t, 
   target.t = t;
   target.com = s.com;
   target.feet = s.feet;
+  target.left_orientation = heading_rotation(s.feet.left_yaw);
+  target.right_orientation = heading_rotation(s.feet.right_yaw);
+  target.trunk_orientation = heading_rotation(s.feet.heading());
   target.zmp = s.zmp;
   target.phase = s.single_support ? SupportPhase::Single : SupportPhase::Double;
   target.support = pivot;

@@ -21,8 +21,9 @@ struct WholeBodyTarget {
   double t = 0.0;                                   // [s], from the start of the motion
   Eigen::Vector3d com = Eigen::Vector3d::Zero();    // world [m]
   Feet feet;                                        // sole centres, z = 0 on the ground
-  // Orientation targets, world frame: identity is a level sole facing +x and an upright trunk (the
-  // planners' soles never tilt); a stabiliser tilts a stance sole (foot damping control).
+  // Orientation targets, world frame: identity is a level sole facing +x and an upright trunk. The
+  // plan turns each sole by its foot's yaw and the trunk to the feet's heading (Feet::heading); a
+  // stabiliser tilts a stance sole in the foot's frame (foot damping control).
   Eigen::Quaterniond left_orientation = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond right_orientation = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond trunk_orientation = Eigen::Quaterniond::Identity();

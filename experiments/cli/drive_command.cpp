@@ -122,6 +122,9 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
                      1e3 * metrics.zmp_error_max, 1e3 * metrics.zmp_error_rms, 1e3 * metrics.com_error_max,
                      1e3 * metrics.com_error_rms, 1e3 * metrics.foot_slip_max, 100.0 * metrics.torque_ratio_max,
                      metrics.torque_ratio_max_joint, metrics.torque_ratio_max_limit);
+  out << fmt::format("  trunk heading at the end {:.1f} deg (planned {:.1f} deg), its error max {:.1f} deg\n",
+                     kDegreesPerRadian * metrics.trunk_yaw_end, kDegreesPerRadian * metrics.planned_heading_end,
+                     kDegreesPerRadian * metrics.heading_error_max);
   out << fmt::format("  stabiliser {} ({})\n", stabiliser,
                      driven.stabiliser.entry->traits.feedback ? "feedback" : "open loop");
   if (driven.stepping.entry->traits.feedback) {

@@ -16,7 +16,7 @@ namespace {
 nlohmann::json traits_json(const PlannerTraits& t) {
   nlohmann::json j{{"family", to_string(t.family)}, {"reference", t.reference},
                    {"allocation_free_when_warm", t.allocation_free_when_warm}, {"iterations", t.iterations},
-                   {"chooses_footsteps", t.chooses_footsteps}};
+                   {"chooses_footsteps", t.chooses_footsteps}, {"turns", t.turns}};
   if (t.zmp_constraint) {
     j["zmp_constraint"] = {{"margin", t.zmp_constraint->margin},
                            {"margin_option", t.zmp_constraint->margin_option},

@@ -1,5 +1,6 @@
 #include "experiments/conformance/conformance_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -156,15 +157,23 @@ CheckFailures check_landings(const PlannerTraits& traits, const Planner& planner
     const IntervalPlan& plan = run.plans[k];
     const StepCommand& c = plan.command;
     if (c.foot == StepFoot::Stay) {
-      if (plan.feet_end.left != plan.start.feet.left || plan.feet_end.right != plan.start.feet.right) {
-        failures.push_back(fmt::format("interval {}: a stay interval moves a foot", k));
+      if (plan.feet_end.left != plan.start.feet.left || plan.feet_end.right != plan.start.feet.right ||
+          plan.feet_end.left_yaw != plan.start.feet.left_yaw || plan.feet_end.right_yaw != plan.start.feet.right_yaw) {
+        failures.push_back(fmt::format("interval {}: a stay interval moves or turns a foot", k));
       }
       continue;
     }
     const Eigen::Vector3d& landing = plan.feet_end.of(c.foot);
     const Eigen::Vector2d support = plan.start.feet.of(other_foot(c.foot)).head<2>();
-    if (plan.feet_end.of(other_foot(c.foot)) != plan.start.feet.of(other_foot(c.foot))) {
-      failures.push_back(fmt::format("interval {}: the support foot moves", k));
+    if (plan.feet_end.of(other_foot(c.foot)) != plan.start.feet.of(other_foot(c.foot)) ||
+        plan.feet_end.yaw_of(other_foot(c.foot)) != plan.start.feet.yaw_of(other_foot(c.foot))) {
+      failures.push_back(fmt::format("interval {}: the support foot moves or turns", k));
+    }
+    // Every planner lands the foot at the commanded heading, and the swing turns it there.
+    if (plan.feet_end.yaw_of(c.foot) != c.yaw || plan.swing.target_yaw != c.yaw ||
+        plan.swing.start_yaw != plan.start.feet.yaw_of(c.foot)) {
+      failures.push_back(fmt::format("interval {}: the foot lands at yaw {:.6g} rad (swing {:.6g} -> {:.6g}), commanded {:.6g}",
+                                     k, plan.feet_end.yaw_of(c.foot), plan.swing.start_yaw, plan.swing.target_yaw, c.yaw));
     }
     if (plan.swing.target != landing) {
       failures.push_back(fmt::format("interval {}: the swing ends at ({:.6g}, {:.6g}), the plan's feet at ({:.6g}, "
@@ -260,12 +269,33 @@ CheckFailures check_settings_refused(const PlannerRegistry::Entry& entry, const 
   return failures;
 }
 
+CheckFailures check_turning_refused(const Planner& planner, PlannerWorkspace& workspace, const Scenario& scenario) {
+  // The first turning step, planned from the initial state: a planner that does not turn must say so.
+  const auto turning = std::find_if(scenario.steps.begin(), scenario.steps.end(),
+                                    [](const StepCommand& c) { return c.foot != StepFoot::Stay && c.yaw != 0.0; });
+  if (turning == scenario.steps.end()) return {};
+  IntervalPlan out;
+  try {
+    planner.plan({scenario.initial, std::span<const StepCommand>(&*turning, scenario.steps.end() - turning)}, workspace, out);
+  } catch (const InvalidCommand& e) {
+    if (e.key() == "yaw_deg") return {};
+    return {fmt::format("a turning step refused naming '{}', expected 'yaw_deg': {}", e.key(), e.what())};
+  }
+  return {"the traits say the planner does not turn, but it planned a turning step"};
+}
+
+bool turns(const Scenario& scenario) {
+  return std::any_of(scenario.steps.begin(), scenario.steps.end(),
+                     [](const StepCommand& c) { return c.foot != StepFoot::Stay && c.yaw != 0.0; });
+}
+
 ConformanceReport check_planner_conformance(const PlannerRegistry::Entry& entry, const PlannerSettings& settings,
                                             std::span<const std::filesystem::path> scenarios) {
   ConformanceReport report;
   report.planner = entry.name;
   report.checks = {"finite", "initial_state", "lipm", "deterministic", "bad_commands", "landing"};
   if (entry.traits.zmp_constraint) report.checks.push_back("zmp_support");
+  if (!entry.traits.turns) report.checks.push_back("turning");
   report.checks.push_back("settings");
   const auto add = [&](const std::string& check, const std::string& scenario, const CheckFailures& failures) {
     for (const std::string& message : failures) report.failures.push_back({check, scenario, message});
@@ -277,6 +307,10 @@ ConformanceReport check_planner_conformance(const PlannerRegistry::Entry& entry,
     try {
       const std::unique_ptr<const Planner> planner = entry.create(settings);
       const std::unique_ptr<PlannerWorkspace> workspace = planner->make_workspace();
+      if (!entry.traits.turns && turns(scenario)) {
+        add("turning", scenario.name, check_turning_refused(*planner, *workspace, scenario));
+        continue;
+      }
       const PlanRun run = run_plan(entry.name, *planner, *workspace, scenario);
       add("finite", scenario.name, check_finite_and_solved(run, settings.sole));
       add("initial_state", scenario.name, check_initial_states(scenario, run));

@@ -10,7 +10,10 @@
 //   bad_commands:  bad commands and states refused naming the key (T, beta, weights.y, com, steps);
 //   landing:       every L/R interval's kicking foot lands where its plan's end feet say and the
 //                  other stays: on the command's target, or for planners that choose footsteps
-//                  (PlannerTraits::chooses_footsteps) inside their landing region;
+//                  (PlannerTraits::chooses_footsteps) inside their landing region; at the
+//                  commanded heading, turned by its swing;
+//   turning:       planners whose traits say they do not turn (PlannerTraits::turns false) refuse
+//                  a scenario's turning step naming yaw_deg (its other checks are skipped);
 //   zmp_support:   for planners declaring a hard ZMP constraint, the LIPM ZMP inside the support
 //                  region every 0.1 ms, and the interval's end `margin` inside;
 //   settings:      settings without the robot's sole (or with a bad one) refused at construction.
@@ -36,6 +39,10 @@ CheckFailures check_deterministic(const Planner& planner, PlannerWorkspace& used
                                   const PlanRun& run);
 CheckFailures check_bad_commands_refused(const Planner& planner, const Scenario& scenario);
 CheckFailures check_landings(const PlannerTraits& traits, const Planner& planner, const PlanRun& run);
+// For planners whose traits say they do not turn, on a scenario that does: the first turning step
+// is refused with InvalidCommand("yaw_deg").
+CheckFailures check_turning_refused(const Planner& planner, PlannerWorkspace& workspace, const Scenario& scenario);
+bool turns(const Scenario& scenario);
 CheckFailures check_zmp_in_support(const ZmpConstraintTrait& trait, const PlanRun& run, const SoleGeometry& sole);
 // `good` are valid settings (the robot's): they must be accepted, the broken variants refused.
 CheckFailures check_settings_refused(const PlannerRegistry::Entry& entry, const PlannerSettings& good);

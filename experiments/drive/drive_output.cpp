@@ -172,6 +172,10 @@ nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
       {"capture_margin_min", m.balance.capture_margin_min},
       {"capture_margin_p5", m.balance.capture_margin_p5},
       {"cop_edge_time", m.balance.cop_edge_time},
+      {"trunk_yaw_end_deg", kDegreesPerRadian * m.trunk_yaw_end},
+      {"planned_heading_end_deg", kDegreesPerRadian * m.planned_heading_end},
+      {"heading_error_end_deg", kDegreesPerRadian * m.heading_error_end},
+      {"heading_error_max_deg", kDegreesPerRadian * m.heading_error_max},
   };
 }
 

@@ -22,14 +22,14 @@ const char* support_name(StepFoot support) {
 void write_trajectory_csv(const std::filesystem::path& path, std::span<const TimedSample> samples) {
   CsvWriter csv(path, {"t", "interval", "com_x", "com_y", "com_z", "com_vx", "com_vy", "zmp_x",
                        "zmp_y", "lfoot_x", "lfoot_y", "lfoot_z", "rfoot_x", "rfoot_y", "rfoot_z",
-                       "com_vz", "com_ax", "com_ay", "support", "zmp_margin"});
+                       "com_vz", "com_ax", "com_ay", "support", "zmp_margin", "lfoot_yaw", "rfoot_yaw"});
   for (const TimedSample& s : samples) {
     const PlanSample& p = s.plan;
     csv << s.t << s.interval << p.com.x() << p.com.y() << p.com.z() << p.com_velocity.x()
         << p.com_velocity.y() << p.zmp.x() << p.zmp.y() << p.feet.left.x() << p.feet.left.y()
         << p.feet.left.z() << p.feet.right.x() << p.feet.right.y() << p.feet.right.z()
         << p.com_velocity.z() << p.com_acceleration.x() << p.com_acceleration.y() << support_name(p.support)
-        << s.zmp_margin;
+        << s.zmp_margin << p.feet.left_yaw << p.feet.right_yaw;
     csv.end_row();
   }
   csv.close();

@@ -30,7 +30,10 @@ std::string version_text();
 // Metrics 4: the drive's metrics.json has replan_every and replans (made, refused, first_refusal,
 // zmp_jump_max). Results 4: the column replan_every (robustness.csv, capacity.csv,
 // robustness_summary.csv: replan_every; paired.csv: replan_every_a, replan_every_b).
-inline constexpr int kMetricsSchemaVersion = 4;  // metrics.json of plan and drive
-inline constexpr int kResultsSchemaVersion = 4;  // results.csv (+ columns.json)
+// Metrics 5 (turning): the drive's metrics.json has trunk_yaw_end_deg, planned_heading_end_deg,
+// heading_error_end_deg, heading_error_max_deg; the plan's trajectory.csv lfoot_yaw, rfoot_yaw [rad].
+// Results 5: the columns drive.heading_error_max, drive_online.heading_error_max [deg].
+inline constexpr int kMetricsSchemaVersion = 5;  // metrics.json of plan and drive
+inline constexpr int kResultsSchemaVersion = 5;  // results.csv (+ columns.json)
 
 }  // namespace pedilab

@@ -1,5 +1,8 @@
 #include "experiments/scenario/scenario.hpp"
 
+#include <cmath>
+#include <numbers>
+
 #include <fmt/format.h>
 
 namespace pedilab {
@@ -34,7 +37,34 @@ StepCommand resolve(const StepSpec& spec, const IntervalSettings& defaults) {
 
 void resolve_steps(Scenario& s) {
   s.steps.clear();
-  for (const StepSpec& spec : s.specs) s.steps.push_back(resolve(spec, s.defaults));
+  Feet feet = s.initial.feet;  // a step without a heading keeps its foot's
+  for (const StepSpec& spec : s.specs) {
+    StepCommand c = resolve(spec, s.defaults);
+    if (c.foot != StepFoot::Stay) {
+      c.yaw = spec.yaw.value_or(feet.yaw_of(c.foot));
+      feet.yaw_of(c.foot) = c.yaw;
+    }
+    s.steps.push_back(c);
+  }
+}
+
+constexpr double kDegree = 1.0 / kDegreesPerRadian;  // [rad]
+
+// Each step's heading at most kMaxStepYaw from its stance foot's.
+void check_step_turns(const YamlReader& r, const YAML::Node& steps, const Scenario& s) {
+  Feet feet = s.initial.feet;
+  for (std::size_t i = 0; i < s.specs.size(); ++i) {
+    const StepSpec& spec = s.specs[i];
+    if (spec.foot == StepFoot::Stay) continue;
+    const double yaw = spec.yaw.value_or(feet.yaw_of(spec.foot));
+    const double turn = yaw_difference(yaw, feet.yaw_of(other_foot(spec.foot)));
+    if (std::abs(turn) > kMaxStepYaw + 1e-12) {
+      r.fail(steps[i], child_path(index_path("steps", i), "yaw_deg"),
+             fmt::format("{:.1f} deg from the stance foot's heading, beyond the {:.0f} deg a step may turn",
+                         turn / kDegree, kMaxStepYaw / kDegree));
+    }
+    feet.yaw_of(spec.foot) = yaw;
+  }
 }
 
 Eigen::Vector3d vector3(const YamlReader& r, const YAML::Node& node, const std::string& path) {
@@ -94,7 +124,7 @@ StepFoot foot_of(const YamlReader& r, const YAML::Node& node, const std::string&
 }
 
 StepSpec read_step(const YamlReader& r, const YAML::Node& node, const std::string& path) {
-  r.expect_map(node, path, {"foot", "target", "T", "beta", "lift", "alpha", "com_height", "weights"});
+  r.expect_map(node, path, {"foot", "target", "yaw_deg", "T", "beta", "lift", "alpha", "com_height", "weights"});
   StepSpec spec;
   spec.foot = foot_of(r, r.required(node, path, "foot"), child_path(path, "foot"));
   const YAML::Node target = r.required(node, path, "target");
@@ -107,6 +137,11 @@ StepSpec read_step(const YamlReader& r, const YAML::Node& node, const std::strin
     spec.target = {v[0], v[1], 0.0};
   } else {
     spec.target = vector3(r, target, target_path);
+  }
+  if (const auto yaw = r.optional(node, path, "yaw_deg")) {
+    const std::string yaw_path = child_path(path, "yaw_deg");
+    if (spec.foot == StepFoot::Stay) r.fail(*yaw, yaw_path, "a stay (S) does not turn a foot");
+    spec.yaw = r.number(*yaw, yaw_path) * kDegree;
   }
   spec.overrides = read_overrides(r, node, path);
   if (auto w = r.optional(node, path, "weights")) {
@@ -134,6 +169,7 @@ void make_velocity_specs(Scenario& s) {
     StepSpec spec;
     spec.foot = v.foot;
     spec.target = v.target;
+    if (v.foot != StepFoot::Stay) spec.yaw = v.yaw;
     if (v.foot == StepFoot::Stay) spec.overrides.alpha = Eigen::Vector2d::Zero();  // come to rest
     s.specs.push_back(spec);
   }
@@ -145,10 +181,7 @@ VelocityCommand read_velocity_command(const YamlReader& r, const YAML::Node& nod
   c.t = r.non_negative(r.required(node, path, "t"), child_path(path, "t"));
   c.velocity.x() = r.number(r.required(node, path, "vx"), child_path(path, "vx"));
   c.velocity.y() = r.number(r.required(node, path, "vy"), child_path(path, "vy"));
-  if (const auto yaw = r.optional(node, path, "yaw_rate")) {
-    const double rate = r.number(*yaw, child_path(path, "yaw_rate"));
-    if (rate != 0.0) r.fail(*yaw, child_path(path, "yaw_rate"), fmt::format("{} deg/s: turning is not built (0 only)", rate));
-  }
+  if (const auto yaw = r.optional(node, path, "yaw_rate")) c.yaw_rate = r.number(*yaw, child_path(path, "yaw_rate")) * kDegree;
   return c;
 }
 
@@ -162,11 +195,17 @@ void read_velocity_commands(const YamlReader& r, const YAML::Node& list, Scenari
     if (i > 0 && !(c.t > s.velocity_commands.back().t)) {
       r.fail(list[i], child_path(path, "t"), fmt::format("{} s is not after the command before ({} s)", c.t, s.velocity_commands.back().t));
     }
+    if (std::abs(c.yaw_rate) * s.defaults.T > kMaxStepYaw + 1e-12) {
+      r.fail(list[i]["yaw_rate"], child_path(path, "yaw_rate"),
+             fmt::format("{} deg/s turns a foot {:.1f} deg per step at T = {} s, beyond the {:.0f} deg a step may turn",
+                         c.yaw_rate / kDegree, std::abs(c.yaw_rate) * s.defaults.T / kDegree, s.defaults.T,
+                         kMaxStepYaw / kDegree));
+    }
     s.velocity_commands.push_back(c);
   }
   if (!s.velocity_commands.back().stops()) {
     r.fail(list[list.size() - 1], index_path("velocity_commands", list.size() - 1),
-           "the last command must be a stop (vx = vy = 0): the walk has to end");
+           "the last command must be a stop (vx = vy = yaw_rate = 0): the walk has to end");
   }
   // A bound on the queue (a typo's hour-long walk at T = 1 ms would be millions of intervals).
   constexpr double kMaxIntervals = 1e4;
@@ -208,6 +247,7 @@ Scenario read_scenario(const YamlReader& r) {
     const YAML::Node steps = r.required(root, "", "steps");
     if (!steps.IsSequence() || steps.size() == 0) r.fail(steps, "steps", "must be a non-empty list of steps");
     for (std::size_t i = 0; i < steps.size(); ++i) s.specs.push_back(read_step(r, steps[i], index_path("steps", i)));
+    check_step_turns(r, steps, s);
   }
   resolve_steps(s);
   return s;

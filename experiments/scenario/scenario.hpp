@@ -9,6 +9,8 @@
 //   defaults: {T: 0.7, beta: 0.5, lift: 0.02, alpha: [ax, ay], com_height: 0.29}
 //   steps:
 //     - {foot: L, target: [x, y, z]}       # L / R: kick and step by that foot to the sole centre
+//     - {foot: R, target: [x, y, z], yaw_deg: 10}   # landing turned to that heading (world, deg;
+//                                          # default: unchanged), at most kMaxStepYaw from the stance's
 //     - {foot: S, target: [x, y]}          # S: stay on both feet, horizontal COM target
 //     # any default, and weights: {x: [...], y: [...]} (either axis), may be overridden per step
 //
@@ -16,7 +18,8 @@
 // that turns them into steps of the defaults' T; the stays get alpha [0, 0]):
 //   velocity_commands:
 //     - {t: 0.0, vx: 0.1, vy: 0.0}          # [s], [m/s]; t from 0, increasing
-//     - {t: 2.8, vx: 0.0, vy: 0.0, yaw_rate: 0}   # the last one a stop; yaw_rate [deg/s] must be 0
+//     - {t: 1.4, vx: 0.05, vy: 0.0, yaw_rate: 15}  # turning left at 15 deg/s (|yaw_rate| T <= kMaxStepYaw)
+//     - {t: 2.8, vx: 0.0, vy: 0.0}          # the last one a stop (vx = vy = yaw_rate = 0)
 //
 // Errors are ConfigError `file:line: key: reason`.
 
@@ -55,6 +58,7 @@ struct IntervalOverrides {
 struct StepSpec {
   StepFoot foot = StepFoot::Stay;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  std::optional<double> yaw;    // [rad] the landing heading; none: the kicking foot's own
   IntervalOverrides overrides;  // the step's own values, over the defaults
 };
 

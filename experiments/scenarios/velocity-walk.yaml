@@ -1,5 +1,4 @@
-# A walk commanded by velocities (the paper's sudden start and stop, without the turn: turning is
-# not built): from standing, 0.1 m/s forward from t = 0, a stop command at 2.1 s, then at rest.
+# A walk commanded by velocities (the paper's sudden start and stop; turn-walk.yaml turns): from standing, 0.1 m/s forward from t = 0, a stop command at 2.1 s, then at rest.
 name: velocity-walk
 description: from standing, velocity commands 0.1 m/s forward, then a stop at 2.1 s
 initial:

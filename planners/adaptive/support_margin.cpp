@@ -7,14 +7,14 @@ namespace pedilab {
 IntervalSupport interval_support(const IntervalPlan& plan, const PlannerSettings& settings) {
   const Feet& feet = plan.start.feet;
   IntervalSupport s;
-  s.double_support = SupportRegion::hull_of_soles(feet.left.head<2>(), feet.right.head<2>(), settings.sole);
+  s.double_support = double_support_region(feet, settings.sole);
   s.stepping = plan.command.foot != StepFoot::Stay;
   s.duration = plan.T;
   s.fallback_lift_off = settings.fallback_lift_off_share * plan.T;
   if (s.stepping) {
-    const Eigen::Vector3d& support = feet.of(other_foot(plan.command.foot));
-    s.support_sole = SupportRegion::sole(support.head<2>(), settings.sole);
-    for (int a = 0; a < 2; ++a) s.sole_ranges[static_cast<std::size_t>(a)] = sole_range(support(a), settings.sole, a);
+    const StepFoot support = other_foot(plan.command.foot);
+    s.support_sole = sole_region(feet, support, settings.sole);
+    for (int a = 0; a < 2; ++a) s.sole_ranges[static_cast<std::size_t>(a)] = sole_range_of(feet, support, settings.sole, a);
   }
   return s;
 }

@@ -31,39 +31,46 @@ std::string fig6_script(const std::string& title, const PlanFigureNames& names) 
 
 std::string fig12c_script(const std::string& title, std::span<const IntervalPlan> plans,
                           const SoleGeometry& sole, const PlanFigureNames& names) {
-  // Every foot placement of the run: the initial stance and each landing.
-  std::vector<Eigen::Vector2d> footprints;
-  auto add = [&](const Eigen::Vector3d& p) {
-    for (const auto& f : footprints) {
-      if ((f - p.head<2>()).norm() < 1e-9) return;
+  // Every foot placement of the run, turned by its heading: the initial stance and each landing.
+  std::vector<SupportRegion> footprints;
+  std::vector<Eigen::Vector2d> centres;
+  auto add = [&](const Eigen::Vector3d& p, double yaw) {
+    for (const auto& c : centres) {
+      if ((c - p.head<2>()).norm() < 1e-9) return;
     }
-    footprints.push_back(p.head<2>());
+    centres.push_back(p.head<2>());
+    footprints.push_back(SupportRegion::sole(p.head<2>(), sole, yaw));
   };
   if (!plans.empty()) {
-    add(plans.front().start.feet.left);
-    add(plans.front().start.feet.right);
+    add(plans.front().start.feet.left, plans.front().start.feet.left_yaw);
+    add(plans.front().start.feet.right, plans.front().start.feet.right_yaw);
   }
   for (const IntervalPlan& plan : plans) {
-    if (plan.swing.active) add(plan.swing.target);
+    if (plan.swing.active) add(plan.swing.target, plan.swing.target_yaw);
   }
   std::string s = gnuplot_preamble(names.xy + ".png", 900, 900);
   s += fmt::format("set title '{} on the xy-plane (cf. {})'\n", title, names.xy_figure);
   s += "set key autotitle columnhead\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
   // gnuplot's autoscale ignores objects: frame the footprints explicitly.
-  Eigen::Vector2d lo = footprints.empty() ? Eigen::Vector2d::Zero() : footprints.front();
+  Eigen::Vector2d lo = centres.empty() ? Eigen::Vector2d::Zero() : centres.front();
   Eigen::Vector2d hi = lo;
-  for (const auto& f : footprints) {
-    lo = lo.cwiseMin(f);
-    hi = hi.cwiseMax(f);
+  for (const SupportRegion& f : footprints) {
+    for (int i = 0; i < f.vertex_count(); ++i) {
+      lo = lo.cwiseMin(f.vertex(i));
+      hi = hi.cwiseMax(f.vertex(i));
+    }
   }
-  const Eigen::Vector2d half(0.5 * sole.length + 0.02, 0.5 * sole.width + 0.02);
-  s += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", lo.x() - half.x(), hi.x() + half.x(),
-                   lo.y() - half.y(), hi.y() + half.y());
+  constexpr double kFrame = 0.02;  // [m] around the footprints
+  s += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", lo.x() - kFrame, hi.x() + kFrame, lo.y() - kFrame,
+                   hi.y() + kFrame);
   int id = 1;
-  for (const auto& f : footprints) {
-    s += fmt::format(
-        "set object {} rect center {},{} size {},{} fs empty border lc rgb '#555555' lw 1\n", id++,
-        f.x(), f.y(), sole.length, sole.width);
+  for (const SupportRegion& f : footprints) {
+    s += fmt::format("set object {} polygon from {},{}", id++, f.vertex(0).x(), f.vertex(0).y());
+    for (int i = 1; i <= f.vertex_count(); ++i) {
+      const Eigen::Vector2d& v = f.vertex(i % f.vertex_count());
+      s += fmt::format(" to {},{}", v.x(), v.y());
+    }
+    s += " fs empty border lc rgb '#555555' lw 1\n";
   }
   s += "plot '../trajectory.csv' using 'com_x':'com_y' with lines lw 2 lc rgb '#1f77b4' title 'COM', \\\n"
        "     '../trajectory.csv' using 'zmp_x':'zmp_y' with lines lw 1 lc rgb '#d62728' title 'ZMP'\n";

@@ -40,6 +40,7 @@ void markers_at(const DriveResult& drive, const SoleGeometry& sole, const std::v
     m.shape = FloorMarker::Shape::Box;
     m.position = now.planned.feet.of(foot).head<2>();
     m.half_size = Eigen::Vector2d(0.5 * sole.length, 0.5 * sole.width);
+    m.yaw = now.planned.feet.yaw_of(foot);
     m.rgba = kSupportSole;
     m.lift = 0.0005;
     out.push_back(m);

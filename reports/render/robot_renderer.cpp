@@ -65,7 +65,10 @@ void RobotRenderer::add_marker(const FloorMarker& marker) {
   const mjtNum size[3] = {marker.half_size.x(), disc ? marker.half_size.x() : marker.half_size.y(), thickness};
   const mjtNum pos[3] = {marker.position.x(), marker.position.y(), ground_height_ + marker.lift + thickness};
   const float rgba[4] = {marker.rgba[0], marker.rgba[1], marker.rgba[2], marker.rgba[3]};
-  mjv_initGeom(&g, disc ? mjGEOM_CYLINDER : mjGEOM_BOX, size, pos, nullptr, rgba);
+  // MuJoCo's geom frame: a row-major rotation about z by the marker's yaw.
+  const mjtNum c = std::cos(marker.yaw), s = std::sin(marker.yaw);
+  const mjtNum rotation[9] = {c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0};
+  mjv_initGeom(&g, disc ? mjGEOM_CYLINDER : mjGEOM_BOX, size, pos, rotation, rgba);
   g.category = mjCAT_DECOR;
   g.emission = 0.4F;  // markers keep their colour in shadow
   g.transparent = marker.rgba[3] < 1.0F ? 1 : 0;

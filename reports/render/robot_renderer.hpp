@@ -36,6 +36,7 @@ struct FloorMarker {
   enum class Shape { Disc, Box } shape = Shape::Disc;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Vector2d half_size = Eigen::Vector2d(0.01, 0.01);
+  double yaw = 0.0;     // a box's heading about z [rad] (a turned sole)
   double lift = 0.001;  // above the floor [m], so later markers draw over earlier ones
   Rgba rgba{0.0F, 0.0F, 0.0F, 1.0F};
 };

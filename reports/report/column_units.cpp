@@ -24,6 +24,7 @@ std::string column_unit(const std::string& c) {
   if (has(c, "acceleration")) return "m/s^2";
   if (has(c, "velocity") || has(c, "speed")) return "m/s";
   if (has(c, "tau_peak")) return "N m";
+  if (has(c, "heading")) return "deg";
   if (has(c, "fz_")) return "N";
   if (has(c, "gap") || has(c, "error") || has(c, "margin") || has(c, "jump") || has(c, "slip")) return "m";
   return "";

@@ -29,8 +29,7 @@ double margin_at(const IntervalPlan& plan, double t) {
 
 // The support sole's margin at t, whichever phase t is in.
 double sole_margin_at(const IntervalPlan& plan, double t) {
-  const Eigen::Vector3d& support = plan.start.feet.of(other_foot(plan.command.foot));
-  return SupportRegion::sole(support.head<2>(), settings().sole).signed_distance(plan.sample(t).zmp);
+  return sole_region(plan.start.feet, other_foot(plan.command.foot), settings().sole).signed_distance(plan.sample(t).zmp);
 }
 
 // Wider than a study's bounds, so that some ZMPs leave the support region and some never enter

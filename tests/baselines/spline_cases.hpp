@@ -64,9 +64,9 @@ inline SupportRegion formulation_region(const IntervalPlan& plan, const SplineZm
   const SoleGeometry& sole = robot_planner_settings().sole;
   const double single_from = problem.first_single_sample * problem.basis.h / kSamplesPerSegment;
   if (plan.command.foot != StepFoot::Stay && t >= single_from - 1e-12) {
-    return SupportRegion::sole(plan.start.feet.of(other_foot(plan.command.foot)).head<2>(), sole);
+    return sole_region(plan.start.feet, other_foot(plan.command.foot), sole);
   }
-  return SupportRegion::hull_of_soles(plan.start.feet.left.head<2>(), plan.start.feet.right.head<2>(), sole);
+  return double_support_region(plan.start.feet, sole);
 }
 
 // The least of (distance inside the formulation's region - margin) over [0, T], every 0.1 ms:

@@ -66,8 +66,7 @@ TEST_P(ForwardWalk, PlansTheWalkAndTheStop) {
   const PlannerState end = plans.back().end_state();
   if (test::planner_traits(c.planner).chooses_footsteps) {
     // Its own footsteps, and no COM target (a velocity reference): at rest over its final stance.
-    const SupportRegion stance =
-        SupportRegion::hull_of_soles(end.feet.left.head<2>(), end.feet.right.head<2>(), settings.sole);
+    const SupportRegion stance = double_support_region(end.feet, settings.sole);
     EXPECT_GT(stance.signed_distance(end.com.position.head<2>()), 0.02) << c.planner;
   } else {
     EXPECT_NEAR(end.com.position.x(), 0.20, 0.005) << c.planner;

@@ -22,6 +22,7 @@
 #include <fmt/format.h>
 
 #include "core/planning/com_reach.hpp"
+#include "experiments/conformance/conformance_checks.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/robot/robot_layer.hpp"
@@ -143,6 +144,7 @@ TEST_P(OptionRange, PlansWithinTheLegsReachOrReportsUnsolved) {
     if (option) overrides.set(option->key, value);
     const std::string label = option ? fmt::format("{}={}", option->key, format_option_value(*option, value)) : "defaults";
     for (const RobotScenario& s : robot_scenarios()) {
+      if (!entry.traits.turns && turns(s.scenario)) continue;  // refused naming yaw_deg (ConformanceTurning)
       const std::unique_ptr<const Planner> planner = entry.create(s.settings, overrides);
       const std::unique_ptr<PlannerWorkspace> workspace = planner->make_workspace();
       PlanRun run;

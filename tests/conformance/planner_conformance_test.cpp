@@ -34,10 +34,15 @@ struct Case {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.planner << " on " << c.scenario.stem().string(); }
 
+// Every planner on every shipped scenario, but a turning scenario for a planner whose traits say it
+// does not turn (ConformanceTurning checks that it refuses it).
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
   for (const auto& name : default_registries().planners.names()) {
-    for (const auto& scenario : test::shipped_scenarios()) cases.push_back({name, scenario});
+    for (const auto& scenario : test::shipped_scenarios()) {
+      if (!test::planner_traits(name).turns && turns(load_scenario(scenario))) continue;
+      cases.push_back({name, scenario});
+    }
   }
   return cases;
 }
@@ -106,6 +111,22 @@ TEST_P(Conformance, RefusesBadCommandsClearly) {
 
 TEST_P(Conformance, LandsOnTheCommandOrInsideItsLandingRegion) {
   EXPECT_THAT(check_landings(test::planner_traits(GetParam().planner), *planner_, run_), IsEmpty());
+}
+
+TEST(ConformanceTurning, EveryPlannerThatDoesNotTurnRefusesATurningStepNamingItsHeading) {
+  int turning = 0;
+  for (const auto& file : test::shipped_scenarios()) {
+    const Scenario scenario = load_scenario(file);
+    if (!turns(scenario)) continue;
+    ++turning;
+    for (const auto& entry : default_registries().planners.entries()) {
+      if (entry.traits.turns) continue;
+      const auto planner = entry.create(test::robot_planner_settings());
+      const auto workspace = planner->make_workspace();
+      EXPECT_THAT(check_turning_refused(*planner, *workspace, scenario), IsEmpty()) << entry.name << " on " << scenario.name;
+    }
+  }
+  EXPECT_GE(turning, 1) << "no shipped scenario turns: every planner's turning goes unchecked";
 }
 
 TEST(ConformanceSettings, EveryPlannerRefusesSettingsWithoutTheRobotsSole) {

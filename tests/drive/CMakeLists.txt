@@ -26,6 +26,7 @@ pedilab_test(drive_tests
   robot_driver_settings_test.cpp
   sensing_test.cpp
   tick_test.cpp
+  turn_walk_test.cpp
   velocity_walk_test.cpp
 )
 pedilab_bench_sources(drive_bench.cpp tick_bench.cpp)

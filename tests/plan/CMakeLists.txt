@@ -1,5 +1,6 @@
 pedilab_test(plan_tests
   com_reach_test.cpp
+  foot_heading_test.cpp
   lock_wait_test.cpp
   plan_cli_test.cpp
   paper_walk_test.cpp

@@ -88,7 +88,7 @@ TEST_P(StepwiseRules, TheKickingFootLiftsOnceTheZmpIsInTheSupportSoleAndLands) {
     EXPECT_DOUBLE_EQ(Ts, std::max(plan.axes[0].zmp_entry_time, plan.axes[1].zmp_entry_time));
     for (double t = Ts + 1e-9; t <= plan.T; t += 0.01) {
       const PlanSample s = plan.sample(t);
-      EXPECT_GE(SupportRegion::sole(support.head<2>(), settings_.sole).signed_distance(s.zmp), -1e-9)
+      EXPECT_GE(sole_region(plan.start.feet, other_foot(c.foot), settings_.sole).signed_distance(s.zmp), -1e-9)
           << "interval " << k << " t " << t;
     }
     const Eigen::Vector3d start = plan.start.feet.of(c.foot);
@@ -96,6 +96,12 @@ TEST_P(StepwiseRules, TheKickingFootLiftsOnceTheZmpIsInTheSupportSoleAndLands) {
     EXPECT_EQ(plan.sample(plan.T).feet.of(c.foot), c.target);
     EXPECT_EQ(plan.feet_end.of(c.foot), c.target);
     EXPECT_EQ(plan.sample(0.5 * plan.T).feet.of(other_foot(c.foot)), support);
+    // The heading: the kicking foot's own until lift-off, the command's at landing, turned on the
+    // swing's profile (half way at the swing's middle); the support foot's never changes.
+    EXPECT_EQ(plan.sample(0.5 * Ts).feet.yaw_of(c.foot), plan.start.feet.yaw_of(c.foot));
+    EXPECT_EQ(plan.sample(plan.T).feet.yaw_of(c.foot), c.yaw);
+    EXPECT_EQ(plan.sample(0.5 * plan.T).feet.yaw_of(other_foot(c.foot)), plan.start.feet.yaw_of(other_foot(c.foot)));
+    EXPECT_NEAR(plan.swing.yaw(0.5 * (Ts + plan.T)), 0.5 * (plan.start.feet.yaw_of(c.foot) + c.yaw), 1e-12);
     // Eq. (28): the lift height at the middle of the swing, for a level step.
     const double middle = 0.5 * (Ts + plan.T);
     if (std::abs(c.target.z() - start.z()) < 1e-12) {

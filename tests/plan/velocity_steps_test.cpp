@@ -93,8 +93,14 @@ TEST(VelocitySteps, BadCommandsAreRefusedNamingTheKey) {
     const char* body;
     const char* key;
   } cases[] = {
-      {"velocity_commands:\n  - {t: 0, vx: 0.1, vy: 0, yaw_rate: 10}\n  - {t: 1, vx: 0, vy: 0}\n",
+      // 40 deg/s at T = 0.5 s turns a foot 20 deg a step, beyond kMaxStepYaw (15 deg).
+      {"velocity_commands:\n  - {t: 0, vx: 0.1, vy: 0, yaw_rate: 40}\n  - {t: 1, vx: 0, vy: 0}\n",
        "velocity_commands[0].yaw_rate"},
+      {"steps:\n  - {foot: L, target: [0.05, 0.047, 0], yaw_deg: 20}\n", "steps[0].yaw_deg"},
+      {"steps:\n  - {foot: L, target: [0.05, 0.047, 0], yaw_deg: 10}\n  - {foot: R, target: [0.1, -0.047, 0], "
+       "yaw_deg: -10}\n",
+       "steps[1].yaw_deg"},
+      {"steps:\n  - {foot: S, target: [0, 0], yaw_deg: 10}\n", "steps[0].yaw_deg"},
       {"velocity_commands:\n  - {t: 0.2, vx: 0.1, vy: 0}\n  - {t: 1, vx: 0, vy: 0}\n", "velocity_commands[0].t"},
       {"velocity_commands:\n  - {t: 0, vx: 0.1, vy: 0}\n  - {t: 0, vx: 0, vy: 0}\n", "velocity_commands[1].t"},
       {"velocity_commands:\n  - {t: 0, vx: 0.1, vy: 0}\n", "velocity_commands[0]"},
@@ -112,6 +118,62 @@ TEST(VelocitySteps, BadCommandsAreRefusedNamingTheKey) {
       EXPECT_NE(std::string(e.what()).find(c.key), std::string::npos) << c.key << " not in: " << e.what();
     }
   }
+}
+
+TEST(VelocitySteps, AYawRateTurnsEachLandingFootByItsShareAndTheStopClosesAtTheHeading) {
+  // 10 deg/s at T = 0.5 s: each landing 5 deg past its stance foot's heading, left first.
+  const Scenario s = parse_scenario(std::string(kHeader) + R"(velocity_commands:
+  - {t: 0, vx: 0.1, vy: 0, yaw_rate: 10}
+  - {t: 2.0, vx: 0, vy: 0}
+)",
+                                    "turn.yaml");
+  constexpr double kStep = 5.0 / kDegreesPerRadian;
+  ASSERT_GE(s.steps.size(), 6u);
+  Feet feet = s.initial.feet;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const StepCommand& c = s.steps[k];
+    ASSERT_EQ(c.foot, k % 2 == 0 ? StepFoot::Left : StepFoot::Right) << k;
+    EXPECT_NEAR(c.yaw, (k + 1) * kStep, 1e-12) << k;
+    // The landing: (vx T, +-w) from the stance sole in the frame halfway between the headings.
+    const StepFoot stance = other_foot(c.foot);
+    const double frame = feet.yaw_of(stance) + 0.5 * kStep;
+    const Eigen::Vector2d offset = Eigen::Rotation2Dd(-frame) * (c.target - feet.of(stance)).head<2>();
+    EXPECT_NEAR(offset.x(), 0.05, 1e-12) << k;
+    EXPECT_NEAR(offset.y(), c.foot == StepFoot::Left ? 0.094 : -0.094, 1e-12) << k;
+    feet.of(c.foot) = c.target;
+    feet.yaw_of(c.foot) = c.yaw;
+  }
+  // The stop: the trailing foot closes beside the stance, turned to its heading, then stays.
+  const StepCommand& closing = s.steps[4];
+  EXPECT_EQ(closing.foot, StepFoot::Left);
+  EXPECT_NEAR(closing.yaw, 4 * kStep, 1e-12);
+  const Eigen::Vector2d beside = Eigen::Rotation2Dd(-4 * kStep) * (closing.target - feet.right).head<2>();
+  EXPECT_NEAR(beside.x(), 0.0, 1e-12);
+  EXPECT_NEAR(beside.y(), 0.094, 1e-12);
+  EXPECT_EQ(s.steps[5].foot, StepFoot::Stay);
+}
+
+TEST(VelocitySteps, TurningRightOpensWithTheRightFoot) {
+  const Scenario s = parse_scenario(std::string(kHeader) + R"(velocity_commands:
+  - {t: 0, vx: 0, vy: 0, yaw_rate: -20}
+  - {t: 1.0, vx: 0, vy: 0}
+)",
+                                    "turn.yaml");
+  ASSERT_EQ(s.steps[0].foot, StepFoot::Right);
+  EXPECT_NEAR(s.steps[0].yaw, -10.0 / kDegreesPerRadian, 1e-12);
+  EXPECT_NEAR(s.steps[1].yaw, -20.0 / kDegreesPerRadian, 1e-12);
+}
+
+TEST(VelocitySteps, GivenStepsKeepTheirFootsHeadingUnlessTheyTurnIt) {
+  const Scenario s = parse_scenario(std::string(kHeader) + R"(steps:
+  - {foot: L, target: [0.05, 0.047, 0], yaw_deg: 10}
+  - {foot: R, target: [0.1, -0.047, 0]}
+  - {foot: L, target: [0.15, 0.047, 0]}
+)",
+                                    "steps.yaml");
+  EXPECT_NEAR(s.steps[0].yaw, 10.0 / kDegreesPerRadian, 1e-15);
+  EXPECT_EQ(s.steps[1].yaw, 0.0);
+  EXPECT_NEAR(s.steps[2].yaw, 10.0 / kDegreesPerRadian, 1e-15);
 }
 
 TEST(VelocitySteps, TheShippedVelocityWalkIsOneOfTheScenarios) {

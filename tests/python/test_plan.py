@@ -17,6 +17,7 @@ TRAJECTORY = {  # trajectory.csv's columns in the result's arrays
     "zmp_x": ("zmp", 0), "zmp_y": ("zmp", 1),
     "lfoot_x": ("left_foot", 0), "lfoot_y": ("left_foot", 1), "lfoot_z": ("left_foot", 2),
     "rfoot_x": ("right_foot", 0), "rfoot_y": ("right_foot", 1), "rfoot_z": ("right_foot", 2),
+    "lfoot_yaw": ("foot_yaw", 0), "rfoot_yaw": ("foot_yaw", 1),
 }
 
 

@@ -152,6 +152,7 @@ TEST(ColumnUnits, ReadTheUnitOffTheName) {
   EXPECT_EQ(column_unit("lipm.y.com_goal_gap_max"), "m");
   EXPECT_EQ(column_unit("lipm.plan_time_median_us"), "us");
   EXPECT_EQ(column_unit("wb.zmp_violation_time"), "s");
+  EXPECT_EQ(column_unit("drive_online.heading_error_max"), "deg");
   EXPECT_EQ(column_unit("lipm.x.velocity_goal_gap_max"), "m/s");
   EXPECT_EQ(column_unit("drive.fell"), "count");
   EXPECT_EQ(column_label("planner"), "planner");

@@ -29,9 +29,13 @@ std::string solution_defect(const RobotModel& model, RobotData& check, const Eig
   if ((check.com() - target.com).norm() > kPositionTolerance) return "COM";
   for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
     if ((check.sole_centre(foot) - target.feet.of(foot)).norm() > kPositionTolerance) return "sole centre";
-    if (rotation_angle(check.body_rotation(model.foot_body(foot))) > kOrientationTolerance) return "foot level";
+    const Eigen::Matrix3d foot_error =
+        check.body_rotation(model.foot_body(foot)).transpose() * target.orientation_of(foot).toRotationMatrix();
+    if (rotation_angle(foot_error) > kOrientationTolerance) return "foot level, at its heading";
   }
-  if (rotation_angle(check.body_rotation(model.trunk_body())) > kOrientationTolerance) return "trunk upright";
+  const Eigen::Matrix3d trunk_error =
+      check.body_rotation(model.trunk_body()).transpose() * target.trunk_orientation.toRotationMatrix();
+  if (rotation_angle(trunk_error) > kOrientationTolerance) return "trunk upright, at its heading";
   for (const RobotJoint& j : model.joints()) {
     if (j.limited && !j.range.contains(q(j.qpos))) return j.name + " beyond its limit";
     if (j.held && q(j.qpos) != j.nominal) return j.name + " not held";

@@ -25,7 +25,7 @@ DriveStage::DriveStage(const StageSettings& settings, DriveMode mode)
                         "zmp_margin_min", "zmp_margin_p5", "zmp_violation_time", "zmp_violation_integral",
                         "com_error_max", "com_error_rms", "foot_slip_max", "torque_ratio_max",
                         "landing_time_error_max", "impact_total_force_max", "capture_margin_min",
-                        "capture_margin_p5", "cop_edge_time", "wall_us", "simulation_us", "ik_us",
+                        "capture_margin_p5", "cop_edge_time", "heading_error_max", "wall_us", "simulation_us", "ik_us",
                         "unfinished"}) {
     columns_.push_back(prefix + c);
   }
@@ -76,6 +76,7 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   put(m.balance.capture_margin_min);
   put(m.balance.capture_margin_p5);
   put(m.balance.cop_edge_time);
+  put(kDegreesPerRadian * m.heading_error_max);
   put(r.timing.total * 1e6);
   put(r.timing.simulation * 1e6);
   put(r.timing.ik * 1e6);
