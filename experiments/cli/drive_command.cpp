@@ -141,7 +141,12 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
                        *settings.replan_every, r.replans, r.replans_refused, 1e3 * r.replan_zmp_jump_max);
   }
   if (!r.replan_refusal.empty()) err << "pedilab drive: note: first refused replan: " << r.replan_refusal << '\n';
-  if (!r.failure.empty()) err << "pedilab drive: warning: the run ended early: " << r.failure << '\n';
+  // A drive stopped by an unsolved plan or an IK failure did not drive the motion: its outputs are
+  // written (they show where and why), and the exit status says it failed. A fall is a result.
+  if (!r.failure.empty()) {
+    err << fmt::format("pedilab drive: the run ended early ({}): {}\n", to_string(r.end), r.failure);
+    return kExitFailure;
+  }
   return kExitOk;
 }
 

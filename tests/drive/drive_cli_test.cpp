@@ -41,6 +41,20 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// A lateral push of 1.5 N s at t = 1.0 s stops the open-loop online walk by the IK (README
+// "pedilab drive"): the outputs are written, the exit status is 1 with one line saying why.
+TEST_F(DriveCli, ARunStoppedByTheIkFailsWithItsOutputsWritten) {
+  const fs::path out = dir_ / "stopped";
+  const auto r = test::run_pedilab({"drive", scenario("walk-forward"), "--planner", "bcr", "--mode", "online",
+                                    "--push", "1.0,0,15,0.1", "--no-plots", "--out", out.string()},
+                                   "");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("pedilab drive: the run ended early (ik_failed): t = "), std::string::npos) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(test::read_file(out / "metrics.json"));
+  EXPECT_EQ(m["end"], "ik_failed");
+  EXPECT_TRUE(fs::is_regular_file(out / "sim.csv"));
+}
+
 TEST_F(DriveCli, WritesSimulationMetricsComparisonAndPlots) {
   const fs::path out = dir_ / "online";
   const auto r = test::run_pedilab({"drive", scenario("walk-forward"), "--planner", "bcr", "--mode", "online",
