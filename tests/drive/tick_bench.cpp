@@ -14,6 +14,8 @@
 // each interval replanned from the estimated state at every tick (DriveSettings::replan_every 0);
 // also the replans made and refused. A walk that does not end standing is an error (the counters
 // of a planner that cannot replan every tick stay absent).
+// Tick/<planner>/dcm-tracking/turn-walk: the boundary loop through the shipped 90 degree turn, for
+// every planner that turns (PlannerTraits::turns): the cost of turned soles and headings.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -40,10 +42,10 @@ std::size_t ticks_wanted() {
 enum class TickMode { Boundary, PlanAhead, ReplanEveryTick };
 
 void tick_walk(benchmark::State& state, const std::string& planner_name, const std::string& stabiliser_name,
-               TickMode mode) {
+               TickMode mode, const std::string& scenario) {
   const bool ahead = mode == TickMode::PlanAhead;
   const auto model = test::shipped_robot();
-  const Scenario s = test::shipped_scenario("walk-long");
+  const Scenario s = test::shipped_scenario(scenario);
   const auto planner = default_registries().planners.create(planner_name, test::robot_planner_settings());
   const auto workspace = planner->make_workspace();
   SimulatedDrive sim(model);
@@ -112,15 +114,21 @@ const bool registered = [] {
       for (const TickMode mode : {TickMode::Boundary, TickMode::PlanAhead}) {
         const std::string label =
             "Tick/" + name + "/" + stabiliser + "/walk-long" + (mode == TickMode::PlanAhead ? "/plan-ahead" : "");
-        benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, stabiliser, mode)
+        benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, stabiliser, mode, "walk-long")
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond);
       }
     }
     const std::string label = "Tick/" + name + "/dcm-tracking/walk-long/replan-every-tick";
-    benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, "dcm-tracking", TickMode::ReplanEveryTick)
+    benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, "dcm-tracking", TickMode::ReplanEveryTick, "walk-long")
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
+    if (default_registries().planners.at(name).traits.turns) {
+      const std::string turn = "Tick/" + name + "/dcm-tracking/turn-walk";
+      benchmark::RegisterBenchmark(turn.c_str(), tick_walk, name, "dcm-tracking", TickMode::Boundary, "turn-walk")
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    }
   }
   return true;
 }();
