@@ -133,7 +133,7 @@ TEST(VelocitySteps, AYawRateTurnsEachLandingFootByItsShareAndTheStopClosesAtTheH
   for (std::size_t k = 0; k < 4; ++k) {
     const StepCommand& c = s.steps[k];
     ASSERT_EQ(c.foot, k % 2 == 0 ? StepFoot::Left : StepFoot::Right) << k;
-    EXPECT_NEAR(c.yaw, (k + 1) * kStep, 1e-12) << k;
+    EXPECT_NEAR(c.yaw, static_cast<double>(k + 1) * kStep, 1e-12) << k;
     // The landing: (vx T, +-w) from the stance sole in the frame halfway between the headings.
     const StepFoot stance = other_foot(c.foot);
     const double frame = feet.yaw_of(stance) + 0.5 * kStep;
