@@ -1,7 +1,6 @@
 #include "experiments/scenario/scenario.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
