@@ -15,6 +15,7 @@ add_executable(scenario_fuzzer
   ${root}/experiments/scenario/scenario.cpp
   ${root}/experiments/scenario/velocity_steps.cpp
   ${root}/core/config/yaml_reader.cpp
+  ${root}/core/planning/state.cpp
 )
 target_include_directories(scenario_fuzzer PRIVATE ${root})
 target_compile_options(scenario_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
