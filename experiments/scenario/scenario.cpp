@@ -49,20 +49,19 @@ void resolve_steps(Scenario& s) {
 
 constexpr double kDegree = 1.0 / kDegreesPerRadian;  // [rad]
 
-// Each step's heading at most kMaxStepYaw from its stance foot's.
+// Each resolved step's heading at most kMaxStepYaw from its stance foot's.
 void check_step_turns(const YamlReader& r, const YAML::Node& steps, const Scenario& s) {
   Feet feet = s.initial.feet;
-  for (std::size_t i = 0; i < s.specs.size(); ++i) {
-    const StepSpec& spec = s.specs[i];
-    if (spec.foot == StepFoot::Stay) continue;
-    const double yaw = spec.yaw.value_or(feet.yaw_of(spec.foot));
-    const double turn = yaw_difference(yaw, feet.yaw_of(other_foot(spec.foot)));
+  for (std::size_t i = 0; i < s.steps.size(); ++i) {
+    const StepCommand& c = s.steps[i];
+    if (c.foot == StepFoot::Stay) continue;
+    const double turn = yaw_difference(c.yaw, feet.yaw_of(other_foot(c.foot)));
     if (std::abs(turn) > kMaxStepYaw + 1e-12) {
       r.fail(steps[i], child_path(index_path("steps", i), "yaw_deg"),
              fmt::format("{:.1f} deg from the stance foot's heading, beyond the {:.0f} deg a step may turn",
                          turn / kDegree, kMaxStepYaw / kDegree));
     }
-    feet.yaw_of(spec.foot) = yaw;
+    feet.yaw_of(c.foot) = c.yaw;
   }
 }
 
@@ -241,14 +240,15 @@ Scenario read_scenario(const YamlReader& r) {
   const auto velocity = r.optional(root, "", "velocity_commands");
   if (velocity && root["steps"]) r.fail(*velocity, "velocity_commands", "give steps or velocity_commands, not both");
   if (velocity) {
-    read_velocity_commands(r, *velocity, s);
-  } else {
-    const YAML::Node steps = r.required(root, "", "steps");
-    if (!steps.IsSequence() || steps.size() == 0) r.fail(steps, "steps", "must be a non-empty list of steps");
-    for (std::size_t i = 0; i < steps.size(); ++i) s.specs.push_back(read_step(r, steps[i], index_path("steps", i)));
-    check_step_turns(r, steps, s);
+    read_velocity_commands(r, *velocity, s);  // its rule bounds the turns (yaw_rate)
+    resolve_steps(s);
+    return s;
   }
+  const YAML::Node steps = r.required(root, "", "steps");
+  if (!steps.IsSequence() || steps.size() == 0) r.fail(steps, "steps", "must be a non-empty list of steps");
+  for (std::size_t i = 0; i < steps.size(); ++i) s.specs.push_back(read_step(r, steps[i], index_path("steps", i)));
   resolve_steps(s);
+  check_step_turns(r, steps, s);
   return s;
 }
 
