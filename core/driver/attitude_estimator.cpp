@@ -31,6 +31,8 @@ void AttitudeEstimator::start(const Eigen::Quaterniond& orientation, double dt, 
   }
   orientation_ = orientation.normalized();
   bias_.setZero();
+  last_rate_.setZero();
+  has_last_rate_ = false;
   dt_ = dt;
   gravity_ = gravity;
   settings_ = settings;
@@ -46,13 +48,24 @@ void AttitudeEstimator::set_standing(bool standing) {
   ki_ = tilt_bias ? 0.25 * kp_ * kp_ : 0.0;
 }
 
-void AttitudeEstimator::update(const ImuMeasurement& imu) {
+void AttitudeEstimator::update(const ImuMeasurement& imu, const Eigen::Vector3d& lever_arm) {
+  // The rotation about the support, as the gyro sees it, taken out of the accelerometer's reading.
+  const Eigen::Vector3d rate_seen = imu.gyro - bias_;
+  const Eigen::Vector3d angular_acceleration =
+      has_last_rate_ ? Eigen::Vector3d((rate_seen - last_rate_) / dt_) : Eigen::Vector3d::Zero();
+  last_rate_ = rate_seen;
+  has_last_rate_ = true;
+  // Standing, the robot rocks on its soles as one body; walking, its legs move and the low fc
+  // leaves the accelerometer little say.
+  const Eigen::Vector3d arm = standing_ ? lever_arm : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d specific_force = imu.accelerometer - angular_acceleration.cross(arm) -
+                                         rate_seen.cross(rate_seen.cross(arm));
   Eigen::Vector3d correction = Eigen::Vector3d::Zero();
-  const double magnitude = imu.accelerometer.norm();
+  const double magnitude = specific_force.norm();
   const double trust = std::max(0.0, 1.0 - std::abs(magnitude - gravity_) / (settings_.gate * gravity_));
   if (trust > 0.0) {
     const Eigen::Vector3d up_estimated = orientation_.conjugate() * Eigen::Vector3d::UnitZ();
-    const Eigen::Vector3d error = (imu.accelerometer / magnitude).cross(up_estimated);
+    const Eigen::Vector3d error = (specific_force / magnitude).cross(up_estimated);
     correction = trust * error;
   }
   bias_ -= ki_ * dt_ * correction;  // the correction is horizontal: the tilt axes' bias

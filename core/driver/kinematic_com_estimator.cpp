@@ -26,6 +26,7 @@ void KinematicComEstimator::solve_kinematics(const RobotMeasurement& m) {
   for (std::size_t j = 0; j < joints.size(); ++j) q(joints[j].qpos) = m.joint_positions(static_cast<Eigen::Index>(j));
   data_.update_kinematics();
   com_ = data_.com();
+  trunk_ = data_.body_position(model.trunk_body());
   soles_.left = data_.sole_centre(StepFoot::Left);
   soles_.right = data_.sole_centre(StepFoot::Right);
   if (!com_.allFinite() || !soles_.left.allFinite() || !soles_.right.allFinite()) {
@@ -78,7 +79,8 @@ void KinematicComEstimator::set_stance(StepFoot stance) {
 
 void KinematicComEstimator::update(const RobotMeasurement& m) {
   const Eigen::Vector3d before = com_from(stance_);
-  attitude_.update(m.imu);
+  // The IMU (at the trunk's origin, 0 in the kinematics' frame) from the stance sole, trunk frame.
+  attitude_.update(m.imu, attitude_.orientation().conjugate() * (trunk_ - soles_.of(stance_)));
   solve_kinematics(m);
   const Eigen::Vector3d difference = (com_from(stance_) - before) / dt_;
   velocity_ += alpha_ * (difference - velocity_);

@@ -4,7 +4,8 @@
 //
 // Orientation: the IMU's gyro and accelerometer through AttitudeEstimator (a complementary filter,
 // attitude_estimator.hpp), started from the posture the robot is set down in (the drive's first
-// IK posture, which the controller commanded).
+// IK posture, which the controller commanded); the accelerometer's lever arm is the IMU's position
+// from the stance sole centre (the robot rocks about its support).
 //
 // Position: forward kinematics of the nominal model (the robot's own, not a perturbed copy) with
 // the trunk oriented as estimated gives the COM relative to each sole; the stance sole stands
@@ -90,6 +91,7 @@ class KinematicComEstimator {
   Eigen::Vector3d stance_sole_ = Eigen::Vector3d::Zero();  // world [m]
   Eigen::Vector3d com_ = Eigen::Vector3d::Zero();          // kinematics, trunk origin at 0, world axes
   Feet soles_;                                             // likewise
+  Eigen::Vector3d trunk_ = Eigen::Vector3d::Zero();        // the trunk body's origin (the IMU), likewise
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   ComEstimate estimate_;
 };

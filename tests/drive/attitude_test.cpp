@@ -4,6 +4,7 @@
 // simulator's true orientation, and the estimated DCM.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -89,6 +90,64 @@ TEST(AttitudeEstimator, CalibratesTheGyroBiasWithinTheSettlingTime) {
   EXPECT_LT(d.gyro_bias().head<2>().norm(), 1e-12);
 }
 
+// A rigid body rocking about a support point below its IMU, as UT-mu2 rocks on a floor tilted under
+// soles set down level (1.6 deg, +-1.5 deg at 3.6 Hz, the IMU 0.3 m above the pivot): what the IMU
+// reads, gyro and specific force in the body frame.
+ImuMeasurement rocking_reading(double t, const Eigen::Vector3d& lever_arm) {
+  constexpr double kMean = 1.6 * std::numbers::pi / 180.0, kAmplitude = 1.5 * std::numbers::pi / 180.0;
+  constexpr double kFrequency = 2.0 * std::numbers::pi * 3.6;
+  const double roll = kMean + kAmplitude * std::sin(kFrequency * t);
+  const Eigen::Vector3d rate(kAmplitude * kFrequency * std::cos(kFrequency * t), 0.0, 0.0);
+  const Eigen::Vector3d acceleration(-kAmplitude * kFrequency * kFrequency * std::sin(kFrequency * t), 0.0, 0.0);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+  return {rate, q.conjugate() * Eigen::Vector3d(0.0, 0.0, kG) + acceleration.cross(lever_arm) +
+                    rate.cross(rate.cross(lever_arm))};
+}
+
+double rocking_roll(double t) {
+  return (1.6 + 1.5 * std::sin(2.0 * std::numbers::pi * 3.6 * t)) * std::numbers::pi / 180.0;
+}
+
+TEST(AttitudeEstimator, TakesTheRockingAboutTheSupportOutOfTheAccelerometer) {
+  // Settling 0.5 s from an upright start. The pivot is the sole's edge, 35 mm beside the sole
+  // centre the estimator takes for it.
+  const Eigen::Vector3d pivot_to_imu(0.0, 0.035, 0.3), centre_to_imu(0.0, 0.0, 0.3);
+  const auto settle = [&](const Eigen::Vector3d& lever_arm) {
+    AttitudeFilterSettings s;
+    s.estimate_gyro_bias = false;
+    AttitudeEstimator e;
+    e.start(Eigen::Quaterniond::Identity(), kDt, kG, s);
+    e.set_standing(true);
+    double worst = 0.0;
+    for (int k = 0; k < 500; ++k) {
+      e.update(rocking_reading(k * kDt, pivot_to_imu), lever_arm);
+      const Eigen::Quaterniond truth(Eigen::AngleAxisd(rocking_roll(k * kDt), Eigen::Vector3d::UnitX()));
+      if (k >= 300) worst = std::max(worst, e.orientation().angularDistance(truth));  // after 5 time constants
+    }
+    return worst * 180.0 / std::numbers::pi;
+  };
+  const double uncompensated = settle(Eigen::Vector3d::Zero()), compensated = settle(centre_to_imu);
+  std::cout << fmt::format("rocking settle, tilt error max over its last 0.2 s: {:.2f} deg uncompensated, "
+                           "{:.3f} deg with the lever arm\n",
+                           uncompensated, compensated);
+  EXPECT_GT(uncompensated, 5.0);   // the rocking's 2.5 m/s^2 at the IMU taken for gravity
+  EXPECT_LT(compensated, 0.3);     // the pivot's 35 mm offset and the half-period lag
+  // Without rocking the lever arm changes nothing: a body at rest reads gravity alone.
+  AttitudeFilterSettings exact;
+  exact.estimate_gyro_bias = false;  // else the bias estimate is a rotation the lever arm acts on
+  AttitudeEstimator a, b;
+  a.start(Eigen::Quaterniond::Identity(), kDt, kG, exact);
+  b.start(Eigen::Quaterniond::Identity(), kDt, kG, exact);
+  a.set_standing(true);
+  b.set_standing(true);
+  const Eigen::Quaterniond tilted(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitY()));
+  for (int k = 0; k < 200; ++k) {
+    a.update(imu_reading(tilted, Eigen::Vector3d::Zero()));
+    b.update(imu_reading(tilted, Eigen::Vector3d::Zero()), centre_to_imu);
+  }
+  EXPECT_LT(a.orientation().angularDistance(b.orientation()), 1e-15);
+}
+
 TEST(AttitudeEstimator, RefusesBadSettings) {
   AttitudeEstimator e;
   AttitudeFilterSettings s;
@@ -125,7 +184,7 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 // stance soles' roll and slip) stays the larger part.
 TEST(AttitudeEstimator, OnTheWalkingRobotStaysWithinAFewTenthsOfADegree) {
   const SensingMetrics forward = sensing_of_walk("walk-forward");
-  // Stated bounds. Reached: 0.18 deg; 4.7 mm (RMS 2.7); DCM 7.2 mm (RMS 3.2).
+  // Stated bounds. Reached: 0.20 deg; 4.7 mm (RMS 2.7); DCM 7.2 mm (RMS 3.2).
   EXPECT_LT(forward.attitude_error_max, 0.5 * kDegree);
   EXPECT_LT(forward.com_error_max, 0.0055);
   EXPECT_LT(forward.com_error_rms, 0.0035);
@@ -143,16 +202,49 @@ TEST(AttitudeEstimator, WithAGyroAndAccelerometerOfRealisticNoiseAndBias) {
   p.sensors.accelerometer_sd = 0.02;
   p.sensors.noise_seed = 5;
   const SensingMetrics noisy = sensing_of_walk("walk-forward", p);
-  // Noise alone: reached 0.18 deg, COM 4.6 mm.
+  // Noise alone: reached 0.45 deg (0.18 before the settling's lever-arm compensation, whose gyro
+  // difference carries the noise), COM 5.0 mm.
   EXPECT_LT(noisy.attitude_error_max, 0.5 * kDegree);
   EXPECT_LT(noisy.com_error_max, 0.0055);
   p.sensors.gyro_bias = {0.0087, -0.0087, 0.005};  // 0.5 deg/s
   p.sensors.accelerometer_bias = {0.05, -0.05, 0.05};
   const SensingMetrics biased = sensing_of_walk("walk-forward", p);
-  // The tilt axes' bias is pulled in only while walking, slowly: reached 1.6 deg, COM 8.4 mm (the
+  // The tilt axes' bias is pulled in only while walking, slowly: reached 1.9 deg, COM 9.9 mm (the
   // accelerometer's bias alone tilts its "up" by 0.4 deg, which no filter can see).
   EXPECT_LT(biased.attitude_error_max, 2.0 * kDegree);
   EXPECT_LT(biased.com_error_max, 0.010);
+}
+
+// On a floor tilted under soles set down level the robot rocks on them through the settling; the
+// accelerometer's lever arm takes the rocking out (rocking_reading above). Without it (measured on
+// these walks) the estimate started 5.9 deg (roll) and 2.9 deg (pitch) off, the COM estimate 26
+// and 17 mm; in the unpushed tilted-floor trials the online walks started from a COM estimate up
+// to 37 mm off (README "Stabilisers").
+TEST(AttitudeEstimator, OnATiltedFloorTheSettlingRockingIsNotTakenForGravity) {
+  const auto model = test::shipped_robot();
+  const test::PlannedScenario walk = test::planned("walk-forward");
+  for (const double axis_deg : {0.0, 90.0}) {  // roll, then pitch
+    SimulatedDrive sim(model);
+    ModelPerturbation p;
+    p.floor_tilt = 1.6 * kDegree;
+    p.floor_tilt_axis = axis_deg * kDegree;
+    sim.robot.perturb(p);
+    DriveSettings settings;
+    settings.estimator.kind = ComEstimatorKind::Kinematic;
+    const DriveResult& r = sim.drive.playback(walk.run.plans, settings);
+    ASSERT_EQ(r.end, DriveEnd::Completed) << "axis " << axis_deg << " deg";
+    const DriveSample& first = r.samples.front();
+    const double settled = first.estimated_orientation.angularDistance(first.base_orientation);
+    const SensingMetrics m = measure_drive(*model, r, sim.robot.contact_threshold()).sensing;
+    std::cout << fmt::format("floor tilted 1.6 deg about {:.0f} deg: attitude error {:.2f} deg after settling, "
+                             "max {:.2f} over the walk; COM error max {:.1f} mm\n",
+                             axis_deg, settled / kDegree, m.attitude_error_max / kDegree, 1e3 * m.com_error_max);
+    // Reached: 0.37 and 0.78 deg settled; over the walk 0.56 and 2.03 deg (pitch: the walking
+    // filter's slow pull on the slope, not the settling), COM 13.1 and 6.4 mm.
+    EXPECT_LT(settled, 1.0 * kDegree) << "axis " << axis_deg << " deg";
+    EXPECT_LT(m.attitude_error_max, 2.5 * kDegree) << "axis " << axis_deg << " deg";
+    EXPECT_LT(m.com_error_max, 0.015) << "axis " << axis_deg << " deg";
+  }
 }
 
 }  // namespace
