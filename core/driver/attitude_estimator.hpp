@@ -23,8 +23,8 @@
 //   a_gravity = a - (alpha x r + w x (w x r)),  w = gyro - b, alpha w's difference over a period
 // (unfiltered: a low-pass's lag leaves the rocking in, 2.7 deg at 20 Hz in a rigid rocking model,
 // 0.2 deg without; the gyro's 0.002 rad/s noise per sample then moves the standing tilt by 0.1 deg
-// rms at rest). Walking, the legs move (the body is not rigid) and the low fc leaves the accelerometer little
-// say: no compensation.
+// rms at rest). Walking, the legs move (the body is not rigid) and the low fc leaves the
+// accelerometer little say: no compensation.
 // Yaw is the gyro's alone while walking.
 // Lag: none for the rotation the gyro sees (its readings are the control period's mean, so the
 // estimate lags the truth by half a period, 0.5 ms); the accelerometer's non-gravity part enters
