@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "core/config/yaml_reader.hpp"
+#include "core/driver/replan_blend.hpp"
 #include "experiments/drive/drive_output.hpp"
 #include "experiments/drive/drive_run.hpp"
 #include "experiments/drive/push_option.hpp"
@@ -123,7 +124,8 @@ void add_samples(py::dict& out, const DrivenScenario& driven, const py::capsule&
 py::dict drive(const py::object& scenario, const std::string& planner, const std::string& mode,
                const py::object& pushes, const py::object& robot, const py::object& options,
                const std::string& estimator, const py::object& stabiliser, const py::object& stabiliser_options,
-               const py::object& stepping, const py::object& stepping_options, const py::object& replan_every) {
+               const py::object& stepping, const py::object& stepping_options, const py::object& replan_every,
+               double replan_blend) {
   const std::optional<DriveMode> drive_mode = parse_drive_mode(mode);
   if (!drive_mode) throw ConfigError(fmt::format("mode: must be 'playback' or 'online', got '{}'", mode));
   DriveSettings settings;
@@ -143,6 +145,13 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
       throw ConfigError("replan_every: playback drives plans made beforehand; use mode='online'");
     }
   }
+  if (!(replan_blend >= 0.0 && replan_blend <= kMaxReplanBlend)) {
+    throw ConfigError(fmt::format("replan_blend: must be within [0, {}] s, got {}", kMaxReplanBlend, replan_blend));
+  }
+  if (replan_blend != 0.0 && *drive_mode == DriveMode::Playback) {
+    throw ConfigError("replan_blend: playback never replans; use mode='online'");
+  }
+  settings.replan_blend = replan_blend;
   auto [loaded, source] = load_scenario_argument(scenario);
   const PlannerChoice choice = planner_choice(planner, options);
   const StabiliserChoice stabilising = stabiliser_choice(stabiliser, stabiliser_options);
@@ -178,7 +187,7 @@ void bind_drive(py::module_& m) {
         py::arg("estimator") = "simulator", py::arg("stabiliser") = py::none(),
         py::arg("stabiliser_options") = py::none(), py::arg("stepping") = py::none(),
         py::arg("stepping_options") = py::none(), py::arg("replan_every") = py::none(),
-        "`pedilab drive` as arrays (see pedilab.drive)");
+        py::arg("replan_blend") = 0.0, "`pedilab drive` as arrays (see pedilab.drive)");
 }
 
 }  // namespace pedilab::python

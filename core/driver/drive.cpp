@@ -603,6 +603,7 @@ void Drive::replan(Source& source, std::size_t k, int tick, int steps, const Dri
     return;
   }
   ++result_.replans;
+  blend_.pending = true;
   result_.replan_zmp_jump_max = std::max(result_.replan_zmp_jump_max, call.zmp_jump);
 }
 
@@ -695,6 +696,7 @@ bool Drive::stabilise(const DriveSettings& settings, const IntervalPlan& plan, d
   WholeBodyTarget target = plan_target(plan, local_end, r.t, pivot);
   target.com = balance_command_.com;
   target.feet = balance_command_.feet;
+  if (settings.replan_blend > 0.0) blend_replan(target, pivot);
   target.left_orientation = balance_command_.foot_orientation[0];
   target.right_orientation = balance_command_.foot_orientation[1];
   const auto ik_start = Clock::now();
@@ -703,12 +705,25 @@ bool Drive::stabilise(const DriveSettings& settings, const IntervalPlan& plan, d
   return ok;
 }
 
+void Drive::blend_replan(WholeBodyTarget& target, StepFoot pivot) {
+  // The COM relative to the stance sole is what the joints hold: kept across a replan, then let go.
+  const Eigen::Vector3d relative = target.com - target.feet.of(pivot);
+  if (blend_.pending && blend_.has_last) blend_.offset = (blend_.last_com - blend_.last_feet.of(pivot)) - relative;
+  blend_.pending = false;
+  target.com += blend_.offset;
+  blend_.offset *= blend_.decay;
+  blend_.last_com = target.com;
+  blend_.last_feet = target.feet;
+  blend_.has_last = true;
+}
+
 bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, std::size_t k,
                                      const DriveSettings& settings, StepFoot pivot, int steps, int look_ahead_tick,
                                      IntervalRecord& record_k) {
   const double dt = driver_.control_period();
   last_plan_ = &plan;
   last_pivot_ = pivot;
+  if (source.replans()) blend_.pending = true;  // a plan from the estimated state starts here
   for (int i = 0; i < steps; ++i) {
     if (i > 0) {
       tick_.resume();  // the boundary tick is running already
@@ -743,6 +758,11 @@ void Drive::run(Source& source, const DriveSettings& settings) {
   tick_.reset();
   StepFoot pivot = source.first_pivot();
   last_target_ = source.first_target(pivot);
+  blend_ = {};
+  blend_.decay = settings.replan_blend > 0.0 ? std::exp(-driver_.control_period() / settings.replan_blend) : 0.0;
+  blend_.last_com = last_target_.com;  // the settling posture's: the first plan starts from it
+  blend_.last_feet = last_target_.feet;
+  blend_.has_last = true;
   if (settle(settings, last_target_)) {
     if (closed_loop(settings)) start_stabiliser(settings);
     bool going = true;

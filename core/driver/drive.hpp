@@ -89,6 +89,8 @@ class Drive {
   bool replan_due(const Source& source, const DriveSettings& settings, const IntervalPlan& plan, int tick) const;
   void replan(Source& source, std::size_t k, int tick, int steps, const DriveSettings& settings);
   void hold(const DriveSettings& settings, int last_interval);
+  // Keeps the target's COM relative to the stance sole continuous across a replan (replan_blend).
+  void blend_replan(WholeBodyTarget& target, StepFoot pivot);
   // Closed loop (a feedback stabiliser): the tick's stabilised references for the plan at local
   // time `local_end` of `plan` (the end of the coming tick); false on an IK failure.
   bool stabilise(const DriveSettings& settings, const IntervalPlan& plan, double local_end, StepFoot pivot,
@@ -130,6 +132,16 @@ class Drive {
   int last_replan_tick_ = 0;   // the current interval's tick of its last plan (0: the boundary)
   std::string replan_error_;   // a refused replan's reason (kept: its storage is reused)
   WholeBodyTarget last_target_;  // the plan at the end of the current step
+  // Bumpless replans (DriveSettings::replan_blend): the IK target's COM offset from the replanned
+  // one, decaying per tick, and the last target it is kept continuous with.
+  struct ReplanBlend {
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    double decay = 0.0;  // exp(-dt / replan_blend)
+    bool pending = false;
+    bool has_last = false;
+    Eigen::Vector3d last_com = Eigen::Vector3d::Zero();
+    Feet last_feet;
+  } blend_;
   // Closed loop: the stabiliser's workspace (made again only for another stabiliser), its
   // references and this tick's signals.
   std::unique_ptr<StabiliserWorkspace> stabiliser_workspace_;

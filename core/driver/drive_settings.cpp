@@ -39,6 +39,11 @@ void check_drive_settings(const DriveSettings& s) {
   if (s.plan_ahead && (!(s.plan_ahead->lead > 0.0) || !std::isfinite(s.plan_ahead->lead))) {
     throw std::invalid_argument(fmt::format("plan_ahead.lead: must be > 0 [s], got {}", s.plan_ahead->lead));
   }
+  if (!(s.replan_blend >= 0.0 && s.replan_blend <= kMaxReplanBlend)) {
+    throw std::invalid_argument(
+        fmt::format("replan_blend: must be within [0, {}] s (0: the replanned target at once), got {}", kMaxReplanBlend,
+                    s.replan_blend));
+  }
   if (s.replan_every) {
     if (!(*s.replan_every >= 0.0) || !std::isfinite(*s.replan_every)) {
       throw std::invalid_argument(

@@ -13,6 +13,7 @@
 #include "core/driver/attitude_estimator.hpp"
 #include "core/driver/contact_detector.hpp"
 #include "core/driver/fall_detector.hpp"
+#include "core/driver/replan_blend.hpp"
 
 namespace pedilab {
 
@@ -91,6 +92,12 @@ struct DriveSettings {
   // Not with plan_ahead (a planner too slow for the boundary is too slow for this), never in an
   // interval's last kReplanGuard seconds, applied at the tick that asked (see drive.hpp).
   std::optional<double> replan_every = std::nullopt;
+  // Online mode with a feedback stabiliser: bumpless replans. A replan starts the plan at the
+  // estimated state, so the IK's COM target would step by the tracking error (on a 1.6 deg floor
+  // by the robot's lean on its feet, 5-13 mm: the robot hops and its feet slide). With a time
+  // constant > 0 the target keeps its COM relative to the stance sole across the replan and passes
+  // to the new plan's as exp(-t / replan_blend) (drive.hpp); 0: at once, as before. [s], [0, 2].
+  double replan_blend = 0.0;
 };
 
 // No replan in an interval's last 20 ms: as T - t goes to 0 the rest's boundary map loses its

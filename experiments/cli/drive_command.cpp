@@ -65,6 +65,16 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     err << "pedilab drive: --replan-every: playback drives plans made beforehand; use --mode online\n";
     return kExitBadInput;
   }
+  settings.replan_blend = o.replan_blend;
+  if (!(o.replan_blend >= 0.0 && o.replan_blend <= kMaxReplanBlend)) {
+    err << fmt::format("pedilab drive: --replan-blend: must be within [0, {}] s, got {}\n", kMaxReplanBlend,
+                       o.replan_blend);
+    return kExitBadInput;
+  }
+  if (settings.replan_blend != 0.0 && *mode == DriveMode::Playback) {
+    err << "pedilab drive: --replan-blend: playback never replans; use --mode online\n";
+    return kExitBadInput;
+  }
   for (const std::string& text : o.pushes) {
     try {
       settings.pushes.push_back(parse_push(text));

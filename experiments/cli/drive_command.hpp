@@ -37,6 +37,7 @@ struct DriveOptions {
   std::string mode = "playback";
   std::string estimator = "simulator";  // what online replanning is given: simulator | kinematic
   std::string replan_every = "boundary";  // online: also replan within intervals (parse_replan_every)
+  double replan_blend = 0.0;               // online, feedback stabiliser: bumpless replans [s]
   std::vector<std::string> pushes;  // each T,FX,FY,DUR
   std::filesystem::path robot;      // robot.yaml; empty: the default robot
   std::vector<std::filesystem::path> package_path;  // --package-path: a URDF's package:// folders

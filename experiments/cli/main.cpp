@@ -97,6 +97,10 @@ int run_cli(int argc, char** argv, const pedilab::MpiSession& mpi) {
                     "online: also replan the rest of each interval from the estimated state every DT s (0: every "
                     "control tick; boundary: at the interval boundaries only)")
       ->capture_default_str();
+  drive->add_option("--replan-blend", drive_options.replan_blend,
+                    "online with a feedback stabiliser: the IK target passes from the old plan to a replanned one "
+                    "over this time constant [s] (0: at once)")
+      ->capture_default_str();
   drive->add_option("--estimator", drive_options.estimator,
                     "COM state for online replanning: simulator (truth) or kinematic (encoders + IMU)")
       ->capture_default_str();

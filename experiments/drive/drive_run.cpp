@@ -77,6 +77,7 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
   json["schema_version"] = kMetricsSchemaVersion;
   json["estimator"] = to_string(r.estimator);
   json["replan_every"] = replan_every_label(settings.replan_every);
+  json["replan_blend"] = settings.replan_blend;
   if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
   nlohmann::json pushes = nlohmann::json::array();
   for (const Push& p : settings.pushes) {

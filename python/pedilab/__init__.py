@@ -87,7 +87,8 @@ def plan(scenario, planner="bcr", dt=0.005, whole_body=False, robot=None, option
 
 
 def drive(scenario, planner="bcr", mode="playback", pushes=(), robot=None, options=None, estimator="simulator",
-          stabiliser=None, stabiliser_options=None, stepping=None, stepping_options=None, replan_every=None):
+          stabiliser=None, stabiliser_options=None, stepping=None, stepping_options=None, replan_every=None,
+          replan_blend=0.0):
     """Drives a scenario on the simulated robot as `pedilab drive` does (mode "playback" or
     "online"; pushes: (t, fx, fy, duration) each) and returns a DriveResult. A fall is a result
     (result.fell), not an error. stabiliser: the balance stabiliser (see stabilisers()); None: the
@@ -97,9 +98,11 @@ def drive(scenario, planner="bcr", mode="playback", pushes=(), robot=None, optio
     footsteps; a layer that moves them is refused in playback (ValueError). stepping_options:
     {key: value}. replan_every: online, also replan the rest of each interval every this many
     seconds (0: every control tick; None or "boundary": at the boundaries only; refused in
-    playback, ValueError)."""
+    playback, ValueError). replan_blend: online with a feedback stabiliser, the time constant [s]
+    over which the IK target passes to a replanned plan (0: at once; refused in playback)."""
     return DriveResult(_pedilab.drive(scenario, planner, mode, pushes, robot, options, estimator, stabiliser,
-                                      stabiliser_options, stepping, stepping_options, replan_every))
+                                      stabiliser_options, stepping, stepping_options, replan_every,
+                                      float(replan_blend)))
 
 
 def run(experiment, out, threads=0, restart=False):

@@ -248,6 +248,10 @@ std::vector<BadCall> bad_calls() {
       {"DriveMalformedOptionsFile", with(drive, {"{S}", "--planner-options", "{D}/bad-options.yaml"}), "", 2},
       {"DriveOptionOutOfRange", with(drive, {"{S}", "--option", "weights.x.q1=-5"}), "", 2},
       {"DriveBadPush", with(drive, {"{S}", "--push", "1,2,x,0.1"}), "", 2},
+      {"DriveReplanBlendOutOfRange", with(drive, {"{S}", "--mode", "online", "--replan-blend", "3"}), "", 2, false, true,
+       {"--replan-blend", "[0, 2]"}},
+      {"DriveReplanBlendInPlayback", with(drive, {"{S}", "--replan-blend", "0.2"}), "", 2, false, true,
+       {"--replan-blend", "playback"}},
       {"DriveOutUnderAFile", {"drive", "--no-plots", "{S}", "--out", "{D}/a-file/out"}, "", 2},
       // pedilab run
       {"RunMissingExperiment", {"run", "{D}/none.yaml", "--out", out}, "", 2},

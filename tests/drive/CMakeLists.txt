@@ -22,6 +22,7 @@ pedilab_test(drive_tests
   mujoco_robot_test.cpp
   push_test.cpp
   reference_history_test.cpp
+  replan_blend_test.cpp
   replan_test.cpp
   robot_driver_settings_test.cpp
   sensing_test.cpp

@@ -16,6 +16,8 @@
 // of a planner that cannot replan every tick stay absent).
 // Tick/<planner>/dcm-tracking/turn-walk: the boundary loop through the shipped 90 degree turn, for
 // every planner that turns (PlannerTraits::turns): the cost of turned soles and headings.
+// Tick/bcr/dcm-tracking/walk-long/replan-blend: the boundary loop with bumpless replans
+// (DriveSettings::replan_blend 0.2 s).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -39,7 +41,7 @@ std::size_t ticks_wanted() {
   return text ? static_cast<std::size_t>(std::max(1L, std::atol(text))) : 100000;
 }
 
-enum class TickMode { Boundary, PlanAhead, ReplanEveryTick };
+enum class TickMode { Boundary, PlanAhead, ReplanEveryTick, Blended };
 
 void tick_walk(benchmark::State& state, const std::string& planner_name, const std::string& stabiliser_name,
                TickMode mode, const std::string& scenario) {
@@ -60,6 +62,7 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, const s
     settings.stepping = stepping.get();
     settings.replan_every = 0.0;
   }
+  if (mode == TickMode::Blended) settings.replan_blend = 0.2;
   const std::size_t wanted = ticks_wanted();
   std::vector<double> ticks;
   double boundary_max = 0.0;
@@ -123,6 +126,12 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(label.c_str(), tick_walk, name, "dcm-tracking", TickMode::ReplanEveryTick, "walk-long")
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
+    if (name == "bcr") {  // the blend is the driver's, the same for every planner
+      benchmark::RegisterBenchmark("Tick/bcr/dcm-tracking/walk-long/replan-blend", tick_walk, name, "dcm-tracking",
+                                   TickMode::Blended, "walk-long")
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    }
     if (default_registries().planners.at(name).traits.turns) {
       const std::string turn = "Tick/" + name + "/dcm-tracking/turn-walk";
       benchmark::RegisterBenchmark(turn.c_str(), tick_walk, name, "dcm-tracking", TickMode::Boundary, "turn-walk")

@@ -182,3 +182,18 @@ def test_torques_are_a_view_of_the_drive():
 def test_bad_input_raises_value_error_naming_the_key(kwargs, key):
     with pytest.raises(ValueError, match=key):
         pedilab.drive(pedilab.scenario("walk-forward"), **kwargs)
+
+
+def test_bumpless_replans_equal_the_clis(cli, tmp_path):
+    out = tmp_path / "blended"
+    cli(["drive", pedilab.scenario("walk-forward"), "--mode", "online", "--stabiliser", "dcm-tracking",
+         "--replan-blend", "0.2", "--no-plots", "--out", str(out)])
+    result = pedilab.drive(pedilab.scenario("walk-forward"), mode="online", stabiliser="dcm-tracking", replan_blend=0.2)
+    assert result.metrics["replan_blend"] == 0.2 and not result.fell
+    sim = read_csv(out / "sim.csv")
+    np.testing.assert_array_equal(result.com[:, 0], sim["com_x"])
+    for bad in [-0.1, 2.5]:
+        with pytest.raises(ValueError, match="replan_blend"):
+            pedilab.drive(pedilab.scenario("walk-forward"), mode="online", replan_blend=bad)
+    with pytest.raises(ValueError, match="playback"):
+        pedilab.drive(pedilab.scenario("walk-forward"), replan_blend=0.2)

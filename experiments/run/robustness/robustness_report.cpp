@@ -240,7 +240,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
       "push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
       "direction U[{}, {}] deg, at U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], "
       "trunk COM offset up to {} mm, friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM "
-      "noise {} mm (online). COM measured by the {} estimator. A trial counts as a fall when the robot does not end "
+      "noise {} mm (online). COM measured by the {} estimator.{} A trial counts as a fall when the robot does not end "
       "it standing (a fall, or a plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test on the same trials of "
       "every pair of planners with the same stabiliser and stepping layer and of every pair of stabilisers (or "
       "stepping layers) under the same planner.",
@@ -252,7 +252,11 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
       spec.perturb.friction ? fmt::format("U[{}, {}]", spec.perturb.friction->first, spec.perturb.friction->second)
                             : std::string("the robot's"),
       spec.perturb.servo_gain_scale, 1e3 * spec.perturb.latency.first, 1e3 * spec.perturb.latency.second,
-      1e3 * spec.perturb.com_noise, spec.estimator));
+      1e3 * spec.perturb.com_noise, spec.estimator,
+      spec.replan_blend > 0.0
+          ? fmt::format(" Online replans are bumpless: the IK target passes to each replanned plan over {} s.",
+                        spec.replan_blend)
+          : std::string()));
   s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "trials", "falls", "fall rate [95 % interval]",
                 "plan/IK failures"},
                table);

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/driver/replan_blend.hpp"
 #include "core/planning/registry.hpp"
 #include "experiments/run/experiment_spec.hpp"
 #include "experiments/run/replan_every.hpp"
@@ -64,7 +65,7 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
   const std::string p = "robustness";
   r.expect_map(node, p,
                {"trials", "seed", "modes", "planners", "stabilisers", "stepping", "scenarios", "estimator", "replan_every",
-                "push", "perturb", "capacity"});
+                "replan_blend", "push", "perturb", "capacity"});
   RobustnessSpec s;
   const YAML::Node trials = r.required(node, p, "trials");
   s.trials = r.integer(trials, "robustness.trials");
@@ -139,6 +140,12 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
     }
   } else {
     for (const Scenario& sc : spec.scenarios) s.scenarios.push_back(sc.name);
+  }
+  if (auto blend = r.optional(node, p, "replan_blend")) {
+    s.replan_blend = r.number(*blend, "robustness.replan_blend");
+    if (!(s.replan_blend >= 0.0 && s.replan_blend <= kMaxReplanBlend)) {
+      r.fail(*blend, "robustness.replan_blend", fmt::format("must be within [0, {}] s", kMaxReplanBlend));
+    }
   }
   if (auto estimator = r.optional(node, p, "estimator")) {
     s.estimator = r.string(*estimator, "robustness.estimator");

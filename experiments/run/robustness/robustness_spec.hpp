@@ -14,6 +14,7 @@
 //                                          # every this many s (0: every tick; default [boundary])
 //     scenarios: [walk-forward]    # optional: the experiment's scenarios
 //     estimator: simulator         # optional: simulator (truth) or kinematic (encoders + IMU)
+//     replan_blend: 0.2            # optional: online trials' bumpless replans [s] (DriveSettings)
 //     push:                        # one push per trial, on the trunk
 //       impulse: [0.0, 3.0]        # N s, uniform
 //       duration: 0.1              # s (force = impulse / duration)
@@ -97,6 +98,7 @@ struct RobustnessSpec {
   std::vector<std::string> stepping;     // the experiment's stepping variants' names
   std::vector<std::string> scenarios;  // scenario names
   std::string estimator = "simulator";
+  double replan_blend = 0.0;  // DriveSettings::replan_blend of every trial [s]
   // The online trials' replanning within intervals (DriveSettings::replan_every; empty: at the
   // boundaries only), a factor beside the stepping layers (playback trials: boundary only).
   std::vector<std::optional<double>> replan_every{std::nullopt};

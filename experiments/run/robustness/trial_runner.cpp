@@ -74,6 +74,7 @@ const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push
   apply_trial_conditions(draw, context_.spec->robustness->estimator, scenario, sim_, settings);
   if (c.mode == DriveMode::Playback) return sim_.drive.playback(playback_plan(c).plans, settings);
   settings.replan_every = c.replan_every;
+  settings.replan_blend = context_.spec->robustness->replan_blend;
   return sim_.drive.online(context_.variant_planner(c.planner), workspace(c.planner), scenario.initial, scenario.steps,
                            settings);
 }
