@@ -145,8 +145,10 @@ py::dict drive(const py::object& scenario, const std::string& planner, const std
       throw ConfigError("replan_every: playback drives plans made beforehand; use mode='online'");
     }
   }
-  if (!(replan_blend >= 0.0 && replan_blend <= kMaxReplanBlend)) {
-    throw ConfigError(fmt::format("replan_blend: must be within [0, {}] s, got {}", kMaxReplanBlend, replan_blend));
+  try {
+    checked_replan_blend(replan_blend);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("replan_blend: ") + e.what());
   }
   if (replan_blend != 0.0 && *drive_mode == DriveMode::Playback) {
     throw ConfigError("replan_blend: playback never replans; use mode='online'");

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -39,10 +40,10 @@ void check_drive_settings(const DriveSettings& s) {
   if (s.plan_ahead && (!(s.plan_ahead->lead > 0.0) || !std::isfinite(s.plan_ahead->lead))) {
     throw std::invalid_argument(fmt::format("plan_ahead.lead: must be > 0 [s], got {}", s.plan_ahead->lead));
   }
-  if (!(s.replan_blend >= 0.0 && s.replan_blend <= kMaxReplanBlend)) {
-    throw std::invalid_argument(
-        fmt::format("replan_blend: must be within [0, {}] s (0: the replanned target at once), got {}", kMaxReplanBlend,
-                    s.replan_blend));
+  try {
+    checked_replan_blend(s.replan_blend);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("replan_blend: ") + e.what());
   }
   if (s.replan_every) {
     if (!(*s.replan_every >= 0.0) || !std::isfinite(*s.replan_every)) {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
+#include "core/driver/replan_blend.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/drive/drive_mode.hpp"
 #include "experiments/drive/drive_run.hpp"
@@ -65,10 +66,10 @@ int run_drive_command(const DriveOptions& o, std::ostream& out, std::ostream& er
     err << "pedilab drive: --replan-every: playback drives plans made beforehand; use --mode online\n";
     return kExitBadInput;
   }
-  settings.replan_blend = o.replan_blend;
-  if (!(o.replan_blend >= 0.0 && o.replan_blend <= kMaxReplanBlend)) {
-    err << fmt::format("pedilab drive: --replan-blend: must be within [0, {}] s, got {}\n", kMaxReplanBlend,
-                       o.replan_blend);
+  try {
+    settings.replan_blend = checked_replan_blend(o.replan_blend);
+  } catch (const std::invalid_argument& e) {
+    err << "pedilab drive: --replan-blend: " << e.what() << '\n';
     return kExitBadInput;
   }
   if (settings.replan_blend != 0.0 && *mode == DriveMode::Playback) {

@@ -142,9 +142,10 @@ RobustnessSpec read_robustness(const YamlReader& r, const YAML::Node& node, cons
     for (const Scenario& sc : spec.scenarios) s.scenarios.push_back(sc.name);
   }
   if (auto blend = r.optional(node, p, "replan_blend")) {
-    s.replan_blend = r.number(*blend, "robustness.replan_blend");
-    if (!(s.replan_blend >= 0.0 && s.replan_blend <= kMaxReplanBlend)) {
-      r.fail(*blend, "robustness.replan_blend", fmt::format("must be within [0, {}] s", kMaxReplanBlend));
+    try {
+      s.replan_blend = checked_replan_blend(r.number(*blend, "robustness.replan_blend"));
+    } catch (const std::invalid_argument& e) {
+      r.fail(*blend, "robustness.replan_blend", e.what());
     }
   }
   if (auto estimator = r.optional(node, p, "estimator")) {
