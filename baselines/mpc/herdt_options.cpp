@@ -6,9 +6,10 @@ OptionsSchema<HerdtOptions> herdt_options_schema() {
   OptionsSchema<HerdtOptions> s;
   // The lower end of reach.outward and the upper end of reach.clearance keep a lateral landing
   // range on every shipped robot at the other's default (tests/conformance/option_range_test.cpp):
-  // the landing's lateral distance runs from the sole's width plus the clearance to reach.outward,
-  // and a planner whose range is empty is refused at creation; the humanoid's 0.114 m sole, the
-  // wider one, leaves 0.124 m to 0.18 m at the defaults. A robot with a wider sole is refused so.
+  // the landing's lateral distance runs from the robot's narrowest stance plus the clearance to
+  // reach.outward, and a planner whose range is empty is refused at creation; the humanoid's
+  // 0.12 m narrowest stance (its robot.yaml), the wider one, leaves 0.13 m to 0.18 m at the
+  // defaults. A robot standing wider is refused so.
   s.integer("horizon_steps", &HerdtOptions::horizon_steps,
             {.lower = 2, .upper = 64, .unit = "", .doc = "N, periods in the receding horizon"});
   s.real("period", &HerdtOptions::period,
@@ -28,11 +29,12 @@ OptionsSchema<HerdtOptions> herdt_options_schema() {
   s.real("reach.backward", [](HerdtOptions& o) -> double& { return o.reach.backward; },
          {.lower = 0.0, .upper = 1.0, .unit = "m", .doc = "a landing at most this far behind the support foot"});
   s.real("reach.outward", [](HerdtOptions& o) -> double& { return o.reach.outward; },
-         {.lower = 0.13, .upper = 1.0, .unit = "m",
+         {.lower = 0.14, .upper = 1.0, .unit = "m",
           .doc = "the largest lateral distance of a landing from the support foot"});
   s.real("reach.clearance", [](HerdtOptions& o) -> double& { return o.reach.clearance; },
-         {.lower = 0.0, .upper = 0.06, .unit = "m",
-          .doc = "no crossing: the smallest gap between the soles' inner edges"});
+         {.lower = 0.0, .upper = 0.05, .unit = "m",
+          .doc = "no crossing: a landing at least this much wider than the robot's narrowest stance (robot.yaml "
+                 "narrowest_stance, else the soles side by side)"});
   s.real("double_support_share", &HerdtOptions::double_support_share,
          {.lower = 0.0, .upper = 1.0, .unit = "",
           .doc = "L/R steps: share of T in double support before the support sole alone"});

@@ -30,8 +30,9 @@ struct StepReach {
   double forward = 0.12;   // [m] ahead of the support foot
   double backward = 0.08;  // [m] behind it
   double outward = 0.18;   // [m] the largest lateral distance of the sole centres
-  // [m] no crossing: the soles' inner edges stay this far apart, so the lateral distance is at
-  // least the sole's width plus this (UT-mu2: 0.079 m). The IK alone lets the feet overlap.
+  // [m] no crossing: the lateral distance is at least the robot's narrowest stance plus this
+  // (min_stance_width: robot.yaml `narrowest_stance`, else the sole's width, soles side by side;
+  // UT-mu2: 0.069 + 0.01 = 0.079 m). The IK alone lets the feet overlap.
   double clearance = 0.01;
 };
 

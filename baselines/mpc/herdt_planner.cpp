@@ -17,17 +17,17 @@ namespace {
 constexpr const char* kSolverName = "Goldfarb-Idnani dual active set";
 
 // The rectangle of `reach` for a foot landing on `side` (+1 left, -1 right) of a support foot at the origin.
-SupportRegion reach_rectangle(const StepReach& reach, const SoleGeometry& sole, double side,
+SupportRegion reach_rectangle(const StepReach& reach, const PlannerSettings& settings, double side,
                               const Eigen::Vector2d& support) {
-  const double inner = sole.width + reach.clearance;
+  const double inner = min_stance_width(settings) + reach.clearance;
   const Eigen::Vector2d centre(0.5 * (reach.forward - reach.backward), side * 0.5 * (inner + reach.outward));
   return SupportRegion::sole(support + centre, {reach.forward + reach.backward, reach.outward - inner});
 }
 
 // A point of the plane moved into that rectangle (the nearest point of it; a point inside unchanged).
-Eigen::Vector2d clamp_into(const StepReach& reach, const SoleGeometry& sole, double side,
+Eigen::Vector2d clamp_into(const StepReach& reach, const PlannerSettings& settings, double side,
                            const Eigen::Vector2d& support, const Eigen::Vector2d& p) {
-  const double inner = sole.width + reach.clearance;
+  const double inner = min_stance_width(settings) + reach.clearance;
   const double y_low = support.y() + (side > 0.0 ? inner : -reach.outward);
   const double y_high = support.y() + (side > 0.0 ? reach.outward : -inner);
   return {std::clamp(p.x(), support.x() - reach.backward, support.x() + reach.forward),
@@ -56,19 +56,20 @@ HerdtPlanner::HerdtPlanner(const PlannerSettings& settings, const HerdtOptions& 
         "mpc-herdt: horizon_steps >= 2, period > 0, weights.jerk > 0, other weights >= 0, double_support_share in "
         "[0, 1], margin >= 0, max_iterations >= 1, reach.forward, reach.backward, reach.clearance >= 0");
   }
-  const double inner = settings.sole.width + r.clearance;
+  const double inner = min_stance_width(settings) + r.clearance;
   if (!(r.outward > inner)) {
     throw std::invalid_argument(fmt::format(
-        "mpc-herdt: reach.outward = {} leaves no landing: it must exceed the sole's width plus reach.clearance ({} m)",
+        "mpc-herdt: reach.outward = {} leaves no landing: it must exceed the robot's narrowest stance plus "
+        "reach.clearance ({} m)",
         r.outward, inner));
   }
-  reach_ = {HalfPlanes::of(reach_rectangle(r, settings.sole, 1.0, Eigen::Vector2d::Zero())),
-            HalfPlanes::of(reach_rectangle(r, settings.sole, -1.0, Eigen::Vector2d::Zero()))};
+  reach_ = {HalfPlanes::of(reach_rectangle(r, settings, 1.0, Eigen::Vector2d::Zero())),
+            HalfPlanes::of(reach_rectangle(r, settings, -1.0, Eigen::Vector2d::Zero()))};
 }
 
 std::optional<SupportRegion> HerdtPlanner::landing_region(StepFoot kicking, const Eigen::Vector2d& support) const {
   if (kicking == StepFoot::Stay) return std::nullopt;
-  return reach_rectangle(options_.reach, settings().sole, side_of(kicking), support);
+  return reach_rectangle(options_.reach, settings(), side_of(kicking), support);
 }
 
 std::unique_ptr<HerdtWorkspace> HerdtPlanner::create_workspace() const {
@@ -154,7 +155,7 @@ void HerdtPlanner::plan_axes(const PlanRequest& request, HerdtWorkspace& ws, Int
   if (v >= 0 && last_finite) {
     landing.head<2>() = ws.qp.footstep(v);
   } else {
-    landing.head<2>() = clamp_into(options_.reach, settings().sole, side_of(kicking),
+    landing.head<2>() = clamp_into(options_.reach, settings(), side_of(kicking),
                                    out.start.feet.of(other_foot(kicking)).head<2>(), landing.head<2>());
   }
 }

@@ -25,7 +25,7 @@ class SettingsParser {
     if (root.IsMap() && root["extends"]) return extended(root);
     yaml_.expect_map(root, "",
                      {"model", "trunk", "feet", "rated_torque", "nominal_posture_deg", "held_joints", "trunk_yield_deg",
-                      "driver", "stabiliser"});
+                      "narrowest_stance", "driver", "stabiliser"});
 
     settings_.model = existing_file(yaml_.required(root, "", "model"), "model");
     settings_.trunk = name(root, "", "trunk");
@@ -70,6 +70,16 @@ class SettingsParser {
       if (deg > kYieldLimitDeg) yaml_.fail(*yield, "trunk_yield_deg", fmt::format("{} is above {} deg", deg, kYieldLimitDeg));
       settings_.trunk_yield = deg * std::numbers::pi / 180.0;
       note("trunk_yield_deg", *yield);
+    }
+    if (const auto stance = yaml_.optional(root, "", "narrowest_stance")) {
+      const double width = yaml_.positive(*stance, "narrowest_stance");
+      const double soles = settings_.sole_geometry().width;
+      if (width < soles) {
+        yaml_.fail(*stance, "narrowest_stance",
+                   fmt::format("{} m is narrower than the soles' width ({} m): they would overlap", width, soles));
+      }
+      settings_.narrowest_stance = width;
+      note("narrowest_stance", *stance);
     }
     if (const auto section = yaml_.optional(root, "", "driver")) settings_.driver = driver(*section);
     if (const auto stabiliser = yaml_.optional(root, "", "stabiliser")) {

@@ -93,6 +93,10 @@ struct RobotSettings {
   // where the legs cannot otherwise reach the COM and feet targets (a joint at its limit); 0: the
   // trunk is held like every other task (core/wholebody/whole_body_ik.hpp).
   double trunk_yield = 0.0;
+  // [m] (robot.yaml `narrowest_stance`): the smallest lateral distance of the sole centres the
+  // robot walks on; a planner or stepping layer that chooses landings keeps to it (mpc-herdt,
+  // capture-point). None: the soles' width, soles side by side (what the legs alone allow).
+  std::optional<double> narrowest_stance;
   RobotDriverSettings driver;
   std::optional<RobotStabiliserSettings> stabiliser;  // none: the robot names no stabiliser (none drives it)
   std::map<std::string, SettingLocation> locations;  // key as written (e.g. "feet.left.body") -> where

@@ -534,7 +534,10 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
   record_k.planned_ahead = call.ahead;
   record_k.plan_ahead_late = call.late;
   record_k.commanded_target = source.commanded(k).target;
-  record_k.realised_target = plan->command.target;
+  // Where the plan puts the foot: the command after the stepping layer, or the planner's own
+  // landing if it chooses footsteps (mpc-herdt).
+  record_k.realised_target =
+      plan->command.foot == StepFoot::Stay ? plan->command.target : plan->feet_end.of(plan->command.foot);
   record_k.stepping_moved = call.moved;
   record_k.stepping = call.stepping;
   const auto ik_failed = [&] {

@@ -80,8 +80,9 @@ struct IntervalRecord {
   // whether the loop had to wait for it at the boundary (a deadline miss).
   bool planned_ahead = false;
   bool plan_ahead_late = false;
-  // The foot placement: as commanded, and as planned (after the stepping layer: the same unless
-  // it moved it); the layer's signals at this boundary (zero where it did not run).
+  // The foot placement: as commanded, and as planned at the boundary (after the stepping layer,
+  // the same unless it moved it or the planner chooses its landings); the layer's signals at this
+  // boundary (zero where it did not run).
   Eigen::Vector3d commanded_target = Eigen::Vector3d::Zero();
   Eigen::Vector3d realised_target = Eigen::Vector3d::Zero();
   bool stepping_moved = false;

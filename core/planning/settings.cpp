@@ -1,6 +1,7 @@
 // Validation of the planner settings every planner is configured with.
 #include "core/planning/settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,6 +20,10 @@ void require_positive(double value, const char* name, const char* hint = "") {
 
 }  // namespace
 
+double min_stance_width(double narrowest_stance, const SoleGeometry& sole) {
+  return std::max(narrowest_stance, sole.width);
+}
+
 void check_planner_settings(const PlannerSettings& s) {
   require_positive(s.gravity, "gravity");
   if (!std::isfinite(s.ground_height)) {
@@ -34,6 +39,10 @@ void check_planner_settings(const PlannerSettings& s) {
   if (!(s.leg_reach >= 0.0) || !std::isfinite(s.leg_reach)) {
     throw std::invalid_argument(
         fmt::format("planner setting leg_reach: must be >= 0 (0: the COM height), got {}", s.leg_reach));
+  }
+  if (!(s.narrowest_stance >= 0.0) || !std::isfinite(s.narrowest_stance)) {
+    throw std::invalid_argument(fmt::format(
+        "planner setting narrowest_stance: must be >= 0 (0: the sole's width), got {}", s.narrowest_stance));
   }
   require_positive(s.solver.tolerance, "solver.tolerance");
   if (s.solver.max_iterations < 1) {

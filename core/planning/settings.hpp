@@ -22,8 +22,16 @@ struct PlannerSettings {
   // unsolved (core/planning/com_reach.hpp). The robot's leg reach (planner_settings_for(RobotModel));
   // 0: the COM's height above the ground, where no robot model is loaded.
   double leg_reach = 0.0;
+  // [m] The narrowest lateral distance of the sole centres the robot walks on (robot.yaml
+  // `narrowest_stance`); 0: the sole's width. Read it through min_stance_width().
+  double narrowest_stance = 0.0;
   SolverSettings solver;         // for planners built on an interval solver
 };
+
+// The narrowest lateral distance of the sole centres a planner or stepping layer may choose [m]:
+// the robot's narrowest stance (0: none stated), at least the sole's width (soles side by side).
+double min_stance_width(double narrowest_stance, const SoleGeometry& sole);
+inline double min_stance_width(const PlannerSettings& s) { return min_stance_width(s.narrowest_stance, s.sole); }
 
 // Throws std::invalid_argument naming the first bad setting (e.g. a sole left unset).
 void check_planner_settings(const PlannerSettings& settings);

@@ -11,7 +11,8 @@
 // The placement is then limited (core/stepping/step_limits.hpp), relative to the stance foot's
 // measured sole centre:
 //  - no crossing: the step's lateral distance from the stance foot, outward (left of it for a
-//    left step), at least the sole's width plus `min_gap`: the soles cannot overlap or cross
+//    left step), at least the robot's narrowest stance (its sole's width unless robot.yaml says
+//    `narrowest_stance`) plus `min_gap`: the soles cannot overlap or cross
 //    (UT-mu2: 0.069 m + 0.01 m, its commanded width 0.094 m);
 //  - reach: the step's horizontal distance from the stance foot at most reach_share x
 //    2 sqrt(l^2 - h^2), l the leg's reach (hip to sole centre, legs straight: 0.311 m on UT-mu2),

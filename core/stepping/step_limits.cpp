@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "core/planning/settings.hpp"
+
 namespace pedilab {
 
 double step_reach(double leg_reach, double com_height) {
@@ -18,7 +20,7 @@ StepLimits step_limits(const SteppingSettings& s, const SteppingInput& in, doubl
   l.stance = in.feet.of(stance).head<2>();
   l.yaw = in.feet.yaw_of(stance) + 0.5 * yaw_difference(in.commanded.yaw, in.feet.yaw_of(stance));
   l.outward = in.commanded.foot == StepFoot::Left ? 1.0 : -1.0;
-  l.min_width = s.sole.width + min_gap;
+  l.min_width = min_stance_width(s.narrowest_stance, s.sole) + min_gap;
   l.reach = reach_share * step_reach(s.leg_reach, height);
   return l;
 }

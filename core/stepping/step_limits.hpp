@@ -2,7 +2,8 @@
 // Where a step may land, relative to the stance foot's measured sole centre, from the robot model
 // (shared by the stepping layers that choose a placement):
 //  - no crossing: the lateral distance outward (left of the stance foot for a left step) at least
-//    the sole's width plus a gap: the soles cannot overlap or cross;
+//    the robot's narrowest stance (min_stance_width: robot.yaml `narrowest_stance`, else the sole's
+//    width) plus a gap: the soles cannot overlap or cross, nor stand narrower than the legs walk;
 //  - reach: the horizontal distance at most share x 2 sqrt(l^2 - h^2), l the leg's reach (hip to
 //    sole centre, legs straight), h the nominal COM height above the ground (at least the hips'
 //    height): both legs straight from hips at height h.

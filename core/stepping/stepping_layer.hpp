@@ -29,6 +29,8 @@ struct SteppingSettings {
   SoleGeometry sole;           // the sole rectangle about its centre (both feet)
   // The longer leg's reach, hip to sole centre, legs straight (core/robot/planner_settings.hpp) [m].
   double leg_reach = 0.0;
+  // [m] The robot's narrowest stance (PlannerSettings::narrowest_stance); 0: the sole's width.
+  double narrowest_stance = 0.0;
 };
 
 // Throws std::invalid_argument naming the first bad setting (a leg reach of 0: no robot model).

@@ -36,8 +36,8 @@ void write_sim_csv(const std::filesystem::path& path, const RobotModel& model, c
 // COM states, their errors, the ZMP and COM error maxima and the plan time.
 Table drive_intervals_table(const DriveResult& result);
 // footsteps.csv, one row per touchdown: its timing and impact; `weight` = m g [N]. Then the foot
-// placement as commanded and as realised (the target the planner was given after the stepping
-// layer `stepping`), `moved_by` (`stepping` if it moved this one, else "none") and the layer's
+// placement as commanded and as realised (the landing of the plan at the step's boundary: the
+// target after the stepping layer `stepping`, or a footstep-choosing planner's own), `moved_by` (`stepping` if it moved this one, else "none") and the layer's
 // capture-point offset at the step's boundary.
 Table footsteps_table(const DriveResult& result, const DriveMetrics& metrics, double weight, const std::string& stepping);
 void write_footsteps_csv(const std::filesystem::path& path, const DriveResult& result, const DriveMetrics& metrics,

@@ -37,6 +37,16 @@ nominal_posture_deg:
 # the legs cannot reach, the IK lets the trunk roll, at most this far (README "A second robot").
 trunk_yield_deg: 5
 
+# The narrowest stance it walks on [m], lateral distance of the sole centres (the landings a
+# planner or stepping layer chooses keep to it; soles side by side would be 0.097). The same
+# hips stop an upright pelvis short of a stance sole: the IK carries the COM no nearer than
+# 33-45 mm to it in single support at 0.09-0.2 m stances (tests/mpc/herdt_reach_test.cpp), and a
+# walk narrower than this brings the COM's sway that near. mpc-herdt, which chooses its landings
+# and keeps them as narrow as it may, at 0.107 m stopped online (the IK: the trunk would roll
+# beyond 5 deg, the COM 8 mm from the stance sole); at 0.117 m still stopped, from 0.122 m walked
+# played back and online with either stabiliser (README "A second robot").
+narrowest_stance: 0.12
+
 # Joints the walking IK keeps at the nominal posture: the abdomen (the trunk is guided as a whole)
 # and the arms (not used for balance).
 held_joints: [abdomen_z, abdomen_y, abdomen_x,

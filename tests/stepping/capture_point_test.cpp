@@ -94,6 +94,18 @@ TEST(CapturePointStepping, NoCrossingClipsAnInwardStepAtTheSoleWidthPlusTheGap) 
   EXPECT_NEAR(0.047 - wide_gap.out.target.y(), kSoleWidth + 0.03, 1e-15);
 }
 
+// A robot that walks no narrower than its narrowest stance (robot.yaml): the clip is there instead.
+TEST(CapturePointStepping, NoCrossingKeepsTheRobotsNarrowestStance) {
+  SteppingSettings s = settings();
+  s.narrowest_stance = 0.09;
+  const CapturePointStepping layer(s, CapturePointOptions{});
+  StepCommand out;
+  SteppingSignals signals;
+  EXPECT_TRUE(layer.adjust(right_step({0.0, 0.06}), out, signals));
+  EXPECT_TRUE(signals.clipped);
+  EXPECT_NEAR(0.047 - out.target.y(), 0.09 + 0.01, 1e-15);
+}
+
 // Far outward, then far forward: clipped to the reach circle about the stance foot.
 TEST(CapturePointStepping, TheReachClipsTheLateralThenTheForwardDistance) {
   const double reach = step_reach(kLegReach, kHeight);

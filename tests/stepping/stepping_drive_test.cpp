@@ -80,6 +80,29 @@ TEST(SteppingDrive, CapturePointUnpushedMovesTheStepsLittleAndWalksToTheEnd) {
   }
 }
 
+// A planner that chooses its landings (mpc-herdt) records them as realised: its plan's, not the
+// command's (its left landings sit at the inner edge of its rectangle: "mpc-herdt").
+TEST(SteppingDrive, AFootstepChoosingPlannersLandingsAreRecordedAsRealised) {
+  test::PlannedScenario walk = test::planned("walk-forward", "mpc-herdt");
+  SimulatedDrive sim(test::shipped_robot());
+  const auto dcm = default_registries().stabilisers.create("dcm-tracking", stabiliser_settings_for(sim.robot));
+  DriveSettings settings;
+  settings.stabiliser = dcm.get();
+  const DriveResult& r = online(sim, walk, settings);
+  EXPECT_EQ(r.end, DriveEnd::Completed) << r.failure;
+  int chosen = 0;
+  for (std::size_t k = 0; k < r.intervals.size(); ++k) {
+    const IntervalRecord& i = r.intervals[k];
+    const StepFoot foot = r.plans[k].command.foot;
+    EXPECT_FALSE(i.stepping_moved);
+    EXPECT_EQ(i.commanded_target, walk.scenario.steps[k].target) << k;
+    if (foot == StepFoot::Stay) continue;
+    EXPECT_EQ(i.realised_target, r.plans[k].feet_end.of(foot)) << k;
+    chosen += (i.realised_target - i.commanded_target).head<2>().norm() > 1e-3 ? 1 : 0;
+  }
+  EXPECT_GE(chosen, 1) << "mpc-herdt landed every step on its command";
+}
+
 TEST(SteppingDrive, ASecondOnlineDriveWithCapturePointAllocatesNothing) {
   if (!test::allocations_counted()) GTEST_SKIP() << "allocations are not counted under AddressSanitizer";
   test::PlannedScenario walk = test::planned("walk-forward");

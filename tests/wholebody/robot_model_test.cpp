@@ -248,7 +248,25 @@ TEST(RobotSettings, RefusalsNameFileLineAndKey) {
                                  "free joint"),
             std::string::npos);
 
+  bad = y + "narrowest_stance: 0.05\n";
+  EXPECT_EQ(load_error(bad), fmt::format("{}:{}: narrowest_stance: 0.05 m is narrower than the soles' width (0.069172 m): "
+                                         "they would overlap",
+                                         file, line_of(bad, "narrowest_stance")));
+
   EXPECT_NE(load_error("model: [").find(file + ":"), std::string::npos) << "YAML syntax errors name the file";
+}
+
+// The planners' narrowest stance: robot.yaml's where it gives one (the humanoid), else the soles'
+// width, soles side by side (UT-mu2).
+TEST(RobotSettings, TheNarrowestStanceIsTheFilesElseTheSolesWidth) {
+  const PlannerSettings ut_mu2 = planner_settings_for(load_robot_settings(fs::path(PEDILAB_SOURCE_DIR) / "models/ut-mu2/robot.yaml"));
+  EXPECT_EQ(ut_mu2.narrowest_stance, 0.0);
+  EXPECT_EQ(min_stance_width(ut_mu2), ut_mu2.sole.width);
+  const PlannerSettings humanoid =
+      planner_settings_for(*RobotModel::load(fs::path(PEDILAB_SOURCE_DIR) / "models/mujoco-humanoid/robot.yaml"));
+  EXPECT_EQ(humanoid.narrowest_stance, 0.12);
+  EXPECT_EQ(min_stance_width(humanoid), 0.12);
+  EXPECT_LT(humanoid.sole.width, 0.12);
 }
 
 }  // namespace
