@@ -107,7 +107,10 @@ struct OnlineSource final : Drive::Source {
   const StepCommand& commanded(std::size_t k) const override { return commands_[k]; }
   bool steps_adjusted() const override { return stepping_ != nullptr; }
   std::size_t size() const override { return commands_.size(); }
-  double duration(std::size_t k) const override { return commands_[k].T; }
+  // The longest the interval may last: a timing stepping layer may lengthen it.
+  double duration(std::size_t k) const override {
+    return stepping_ ? stepping_->longest_duration(commands_[k]) : commands_[k].T;
+  }
   StepFoot first_pivot() const override {
     return commands_[0].foot == StepFoot::Stay ? StepFoot::Left : other_foot(commands_[0].foot);
   }

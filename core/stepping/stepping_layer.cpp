@@ -20,10 +20,11 @@ const char* non_finite_input(const SteppingInput& in) {
   return nullptr;
 }
 
-// Every field but the target's x and y is the command's.
-bool only_target_moved(const StepCommand& given, const StepCommand& out) {
-  return out.foot == given.foot && out.target.z() == given.target.z() && out.T == given.T && out.beta == given.beta &&
-         out.lift == given.lift && out.alpha == given.alpha && out.com_height == given.com_height;
+// Every field but the target's x and y (and, if `timing`, T) is the command's.
+bool only_target_moved(const StepCommand& given, const StepCommand& out, bool timing) {
+  return out.foot == given.foot && out.target.z() == given.target.z() && (timing || out.T == given.T) &&
+         out.yaw == given.yaw && out.beta == given.beta && out.lift == given.lift && out.alpha == given.alpha &&
+         out.com_height == given.com_height;
 }
 
 }  // namespace
@@ -52,10 +53,14 @@ bool SteppingLayer::adjust(const SteppingInput& input, StepCommand& out, Steppin
   if (!out.target.allFinite() || !signals.capture_point_offset.allFinite()) {
     throw SteppingError(fmt::format("t = {} s: the stepping layer's target is not finite", input.t));
   }
-  if (!only_target_moved(input.commanded, out)) {
+  if (!only_target_moved(input.commanded, out, moves_timing())) {
     throw SteppingError(fmt::format("t = {} s: the stepping layer changed more than the step's target", input.t));
   }
-  return out.target != input.commanded.target;
+  if (!(out.T > 0.0) || !(out.T <= longest_duration(input.commanded))) {
+    throw SteppingError(fmt::format("t = {} s: the stepping layer's duration {} s is outside (0, {}] s", input.t, out.T,
+                                    longest_duration(input.commanded)));
+  }
+  return out.target != input.commanded.target || out.T != input.commanded.T;
 }
 
 }  // namespace pedilab

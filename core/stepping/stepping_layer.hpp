@@ -10,7 +10,7 @@
 // plan expected there, the stance foot), so it needs no workspace and adjust() allocates nothing.
 // adjust() is a template method: the shared checks run around the layer's own move(): a
 // non-finite input or output is never passed on, a stay command (S) is never moved, and only the
-// target is a layer's to change.
+// target is a layer's to change (and the duration T, for a layer that adapts the step's timing).
 
 #include <stdexcept>
 
@@ -66,10 +66,15 @@ class SteppingLayer {
   SteppingLayer(const SteppingLayer&) = delete;
   SteppingLayer& operator=(const SteppingLayer&) = delete;
 
-  // `out` gets the command the planner plans: input.commanded with the layer's target. Returns
-  // true if the target differs from the commanded one. Throws SteppingError for a non-finite
-  // input or result, or a layer that changed more than an L/R step's target.
+  // `out` gets the command the planner plans: input.commanded with the layer's target (and T).
+  // Returns true if the target (or T) differs from the commanded one. Throws SteppingError for a
+  // non-finite input or result, a layer that changed more than an L/R step's target (and, timing
+  // layers, T within (0, longest_duration]).
   bool adjust(const SteppingInput& input, StepCommand& out, SteppingSignals& signals) const;
+
+  // The longest the interval of `commanded` may last once adjusted (the drive sizes its buffers by
+  // it): the commanded T, or a timing layer's bound.
+  virtual double longest_duration(const StepCommand& commanded) const { return commanded.T; }
 
   // True for `none`: the commanded footsteps, never moved.
   virtual bool identity() const { return false; }
@@ -78,8 +83,10 @@ class SteppingLayer {
 
  protected:
   // On entry `out` holds input.commanded (an L or R step) and `signals` zero. The layer sets
-  // out.target (x, y; z is kept: the foot lands on the floor).
+  // out.target (x, y; z is kept: the foot lands on the floor), a timing layer out.T as well.
   virtual void move(const SteppingInput& input, StepCommand& out, SteppingSignals& signals) const = 0;
+  // The layer may change the step's duration (SteppingTraits::moves_timing says so in the registry).
+  virtual bool moves_timing() const { return false; }
 
  private:
   SteppingSettings settings_;

@@ -1,0 +1,53 @@
+#pragma once
+// step-timing: the next step's place and duration from the measured DCM, through one small QP at
+// the interval boundary: Khadiv, Herzog, Moosavian, Righetti, "Walking control based on step
+// timing adaptation" (T-RO 2020). The DCM xi = c + c'/omega at the touchdown is the landing u plus
+// the offset b. Nominally (the command as given, from the state the plan expected here) it is
+// xi_n(T_n) = the command's goal COM + goal velocity / omega (eq. (23)-(24)), b_n = xi_n(T_n) - u_n.
+// Measured, the boundary's DCM offset delta has grown to delta e^{omega T_n} by then, and in
+// single support the DCM runs from the stance sole centre u0 (the paper's stance VRP), so a step
+// ended at T = T_n + dT reaches xi(T) = u0 + (xi_n(T_n) + delta e^{omega T_n} - u0) kappa,
+// kappa = e^{omega dT} (the paper's tau = e^{omega T} relative to the nominal). The QP, over the
+// landing's move e = u - u_n and s = kappa - 1, b eliminated through that equality:
+//   min  step_weight |e|^2 + time_weight s^2 + offset_weight |b - b_n|^2
+//   s.t. the landing within the step's box in the step frame (core/stepping/step_limits.hpp:
+//        lateral in [sole width + min_gap, reach], forward within +-sqrt(reach^2 - min_width^2)),
+//        T in [min_duration_share, max_duration_share] x the commanded T.
+// On the plan (delta = 0) nothing moves. Three variables and box bounds: solved exactly by trying
+// every active set (27, fixed-size, no allocation). The landing is then clipped to the reach circle.
+// Departures from the paper: it solves once per boundary, before the interval is planned (the
+// stepping contract), not at every control tick during the swing; the nominal offset is the
+// command's own goal, not a periodic gait's; the weights are ours: time and place weigh alike per
+// metre of DCM error at a 10 cm lever |xi(T) - u0| (a step's length).
+
+#include "core/planning/options.hpp"
+#include "core/stepping/stepping_layer.hpp"
+
+namespace pedilab {
+
+struct StepTimingOptions {
+  double step_weight = 1.0;      // [1/m^2] on the landing's move
+  double time_weight = 0.01;     // on kappa's change (kappa = e^{omega dT}, dimensionless)
+  double offset_weight = 100.0;  // [1/m^2] on the touchdown DCM offset's change
+  double min_duration_share = 0.6;  // of the commanded T
+  double max_duration_share = 1.4;
+  double min_gap = 0.01;         // [m] between the soles' inner edges at least
+  double reach_share = 1.0;      // of the straight-legged step reach
+};
+
+OptionsSchema<StepTimingOptions> step_timing_options_schema();
+
+class StepTimingStepping final : public SteppingLayer {
+ public:
+  StepTimingStepping(const SteppingSettings& settings, const StepTimingOptions& options);
+  double longest_duration(const StepCommand& commanded) const override;
+
+ protected:
+  void move(const SteppingInput& input, StepCommand& out, SteppingSignals& signals) const override;
+  bool moves_timing() const override { return true; }
+
+ private:
+  StepTimingOptions options_;
+};
+
+}  // namespace pedilab
