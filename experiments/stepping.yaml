@@ -1,15 +1,15 @@
 # The stepping layers against each other (README "Stepping"): bcr replanned online with the
-# default stabiliser, the commanded footsteps against capture-point stepping, on robustness.yaml's
+# default stabiliser, the commanded footsteps against capture-point and step-timing, on robustness.yaml's
 # push and model-error distribution (paired trials) and by push capacity in 8 directions.
 name: stepping
-description: push recovery online with and without capture-point stepping (bcr, dcm-tracking)
+description: push recovery online with the commanded footsteps, capture-point and step-timing stepping (bcr, dcm-tracking)
 planners: [bcr]
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/side-step.yaml
 stages: [lipm]
 stabilisers: [dcm-tracking]
-stepping: [none, capture-point]
+stepping: [none, capture-point, step-timing]
 robustness:
   trials: 96
   seed: 7

@@ -32,7 +32,8 @@ bool clip_step(const StepLimits& l, Eigen::Vector2d& target) {
   const double forward_reach = std::sqrt(std::max(l.reach * l.reach - lateral * lateral, 0.0));
   const double forward = std::clamp(d.x(), -forward_reach, forward_reach);
   const bool moved = forward != d.x() || lateral != l.outward * d.y();
-  target = l.stance + frame * Eigen::Vector2d(forward, l.outward * lateral);
+  // A target within the limits is left to the bit (the frame's round trip would move it by an ulp).
+  if (moved) target = l.stance + frame * Eigen::Vector2d(forward, l.outward * lateral);
   return moved;
 }
 

@@ -35,7 +35,7 @@ struct StepLimits {
 StepLimits step_limits(const SteppingSettings& settings, const SteppingInput& input, double height, double min_gap,
                        double reach_share);
 
-// `target` clipped to the limits (needs can_step()); true if it was moved.
+// `target` clipped to the limits (needs can_step()); true if it was moved (else it is untouched).
 bool clip_step(const StepLimits& limits, Eigen::Vector2d& target);
 
 }  // namespace pedilab

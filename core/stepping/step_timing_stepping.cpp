@@ -65,7 +65,11 @@ OptionsSchema<StepTimingOptions> step_timing_options_schema() {
              .doc = "no crossing: the soles' inner edges at least this far apart laterally"})
       .real("reach_share", &StepTimingOptions::reach_share,
             {.lower = 0.0, .upper = 1.0, .lower_open = true,
-             .doc = "share of the straight-legged step reach 2 sqrt(l^2 - h^2) a step may go from the stance foot"});
+             .doc = "share of the straight-legged step reach 2 sqrt(l^2 - h^2) a step may go from the stance foot"})
+      .real("ankle_share", &StepTimingOptions::ankle_share,
+            {.lower = 0.0, .upper = 1.0,
+             .doc = "share of the stance sole's half-length and half-width the ZMP may move to absorb the DCM "
+                    "offset before the step does (0: the paper's, the CoP held at the sole's centre)"});
   return schema;
 }
 
@@ -104,7 +108,13 @@ void StepTimingStepping::move(const SteppingInput& in, StepCommand& out, Steppin
   // G = xi_n(T_n) + r - u0, the commanded landing; then b - b_n = r + G s - e.
   const Eigen::Rotation2Dd frame(limits.yaw);
   const double growth = std::exp(omega * in.commanded.T);
-  const Eigen::Vector2d r = frame.inverse() * (growth * signals.capture_point_offset);
+  // A ZMP moved by d for the step's whole duration moves the touchdown DCM by d (growth - 1)
+  // against the offset: the replanning planner and the stabiliser do that within the sole, so the
+  // step answers only what that room leaves (per axis of the step frame).
+  const Eigen::Vector2d room = options_.ankle_share * 0.5 * Eigen::Vector2d(s.sole.length, s.sole.width);
+  const Eigen::Vector2d grown = frame.inverse() * (growth * signals.capture_point_offset);
+  const Eigen::Vector2d absorbed = (growth - 1.0) * room;
+  const Eigen::Vector2d r = grown.cwiseSign().cwiseProduct((grown.cwiseAbs() - absorbed).cwiseMax(0.0));
   const Eigen::Vector2d lever = frame.inverse() * (goal_dcm - limits.stance) + r;
   const Eigen::Vector2d landing = frame.inverse() * (in.commanded.target.head<2>() - limits.stance);
   const double wu = options_.step_weight, wt = options_.time_weight, wb = options_.offset_weight;
@@ -125,14 +135,14 @@ void StepTimingStepping::move(const SteppingInput& in, StepCommand& out, Steppin
   const Eigen::Vector3d upper(forward - landing.x(), lateral_high - landing.y(),
                               std::exp(omega * (options_.max_duration_share - 1.0) * T) - 1.0);
   const Eigen::Vector3d z = box_qp(H, c, lower.cwiseMin(0.0), upper.cwiseMax(0.0));
-  // On the plan the QP's answer is zero: the command stands to the bit.
-  if (z.head<2>() != Eigen::Vector2d::Zero()) {
-    Eigen::Vector2d target = in.commanded.target.head<2>() + frame * z.head<2>();
-    const bool clipped = clip_step(limits, target);
-    out.target.head<2>() = target;
-    signals.clipped = clipped || (z.head<2>().array() <= lower.head<2>().array() + 1e-12).any() ||
-                      (z.head<2>().array() >= upper.head<2>().array() - 1e-12).any();
-  }
+  // On the plan the QP's answer is zero: a command within the limits stands to the bit. One that
+  // is not (the stance foot moved by an earlier step) is clipped, moved or not.
+  Eigen::Vector2d target = in.commanded.target.head<2>();
+  if (z.head<2>() != Eigen::Vector2d::Zero()) target += frame * z.head<2>();
+  const bool clipped = clip_step(limits, target);
+  out.target.head<2>() = target;
+  signals.clipped = clipped || (z.head<2>().array() <= lower.head<2>().array() + 1e-12).any() ||
+                    (z.head<2>().array() >= upper.head<2>().array() - 1e-12).any();
   if (z(2) != 0.0) out.T = std::clamp(T + std::log1p(z(2)) / omega, options_.min_duration_share * T,
                                       options_.max_duration_share * T);
 }

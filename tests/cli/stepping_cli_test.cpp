@@ -40,6 +40,10 @@ TEST(SteppingCli, ListShowsTheSteppingLayersWithTraitsAndOptions) {
   EXPECT_EQ(stepping[1]["traits"]["moves_timing"], false);
   EXPECT_EQ(stepping[1]["options"][0]["key"], "gain");
   EXPECT_EQ(stepping[1]["options"][0]["default"], 1.0);
+  ASSERT_GE(stepping.size(), 3u);
+  EXPECT_EQ(stepping[2]["name"], "step-timing");
+  EXPECT_EQ(stepping[2]["traits"]["moves_timing"], true);
+  EXPECT_EQ(stepping[2]["traits"]["feedback"], true);
 }
 
 TEST(SteppingCli, BadInputExitsTwoWithOneLineNamingTheKey) {

@@ -96,7 +96,8 @@ TEST_P(SteppingContract, AFeedbackLayerStepsWithTheCapturePointOffset) {
   const auto layer = make();
   SteppingInput in = boundary();
   const double omega = std::sqrt(settings().gravity / 0.29);
-  in.measured.velocity = {0.02 * omega, 0.01 * omega, 0.0};
+  // An offset beyond what a layer leaves to the stance sole's ZMP (step-timing's ankle_share).
+  in.measured.velocity = {0.06 * omega, 0.04 * omega, 0.0};
   StepCommand out;
   SteppingSignals signals;
   const bool moved = layer->adjust(in, out, signals);
