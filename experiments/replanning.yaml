@@ -1,18 +1,18 @@
 # Replanning at control rate against replanning at the boundaries (README "Replanning within
-# intervals"): the paper's planner (bcr) with the commanded footsteps and with capture-point
-# stepping, and Herdt's MPC (footsteps as QP variables), online with the default stabiliser, on
+# intervals"): the paper's planner (bcr) with the commanded footsteps, with capture-point and with
+# step-timing stepping, and Herdt's MPC (footsteps as QP variables), online with the default stabiliser, on
 # stepping.yaml's push and model-error distribution (paired trials) and by push capacity in 8
 # directions. mpc-herdt replanned within intervals re-chooses its landing while the swing keeps
 # the boundary's target: its every-tick rows say what that does.
 name: replanning
-description: push recovery online, replanned at the boundaries and at every tick (bcr with and without capture-point stepping, mpc-herdt; dcm-tracking)
+description: push recovery online, replanned at the boundaries and at every tick (bcr with the commanded footsteps, capture-point and step-timing stepping, mpc-herdt; dcm-tracking)
 planners: [bcr, mpc-herdt]
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/side-step.yaml
 stages: [lipm]
 stabilisers: [dcm-tracking]
-stepping: [none, capture-point]
+stepping: [none, capture-point, step-timing]
 robustness:
   trials: 96
   seed: 7

@@ -31,7 +31,7 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   for (const RobotJoint& joint : joints) m.torque_peaks.emplace_back(joint);
   double zmp_square_sum = 0.0, com_square_sum = 0.0;
   std::size_t zmp_count = 0;
-  m.zmp_margin_min = std::numeric_limits<double>::infinity();
+  m.zmp_margin.min = std::numeric_limits<double>::infinity();
   SlipTracker left, right;
   MarginProfile profile;
   profile.reserve(result.samples.size());
@@ -62,9 +62,9 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
     }
     const SupportRegion region = support_region(s.planned, sole);
     const double margin = s.zmp_defined ? region.signed_distance(s.zmp) : 0.0;
-    if (s.zmp_defined && margin < m.zmp_margin_min) {
-      m.zmp_margin_min = margin;
-      m.zmp_margin_min_time = t;
+    if (s.zmp_defined && margin < m.zmp_margin.min) {
+      m.zmp_margin.min = margin;
+      m.zmp_margin.min_time = t;
     }
     // The step ending at this sample, against the region planned for its end.
     const DriveSample* before = previous_motion_sample;
@@ -92,10 +92,10 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   }
   if (m.samples > 0) m.com_error_rms = std::sqrt(com_square_sum / static_cast<double>(m.samples));
   if (zmp_count > 0) m.zmp_error_rms = std::sqrt(zmp_square_sum / static_cast<double>(zmp_count));
-  if (zmp_count == 0) m.zmp_margin_min = 0.0;
-  m.zmp_violation_time = profile.violation_time();
-  m.zmp_violation_integral = profile.violation_integral();
-  m.zmp_margin_p5 = zmp_count > 0 ? profile.percentile(0.05) : 0.0;
+  if (zmp_count == 0) m.zmp_margin.min = 0.0;
+  m.zmp_margin.violation_time = profile.violation_time();
+  m.zmp_margin.violation_integral = profile.violation_integral();
+  m.zmp_margin.p5 = zmp_count > 0 ? profile.percentile(0.05) : 0.0;
   const TorqueRatioMax worst(m.torque_peaks);
   m.torque_ratio_max = worst.ratio;
   m.torque_ratio_max_joint = worst.joint;

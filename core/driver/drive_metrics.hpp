@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/metrics/margin_figures.hpp"
 #include "core/driver/balance_metrics.hpp"
 #include "core/driver/drive_result.hpp"
 #include "core/driver/landing_metrics.hpp"
@@ -33,11 +34,8 @@ struct DriveMetrics {
   // seams, which fall on control steps; a lift-off inside a step counts from its start) with the
   // margin linear between the measured ZMPs at its ends (core/metrics/margin_profile.hpp; the
   // first step holds its end's margin); a step with no ZMP at an end counts as outside.
-  double zmp_margin_min = 0.0;           // least over the samples with a ZMP
-  double zmp_margin_min_time = 0.0;
-  double zmp_margin_p5 = 0.0;            // time-weighted 5th percentile
-  double zmp_violation_time = 0.0;       // [s]
-  double zmp_violation_integral = 0.0;   // integral of max(0, -margin) dt [m s]
+  // Its least over the samples with a ZMP.
+  MarginFigures zmp_margin;
   // Measured COM minus planned COM, Euclidean in 3-D [m].
   double com_error_max = 0.0;
   double com_error_max_time = 0.0;

@@ -44,7 +44,7 @@ const LipmPiece& piece_from(const AxisTrajectory& trajectory, double t) {
 
 class MarginAccumulator {
  public:
-  MarginAccumulator(double grid, LipmMarginFigures& out) : grid_(grid), out_(out) {}
+  MarginAccumulator(double grid, MarginFigures& out) : grid_(grid), out_(out) {}
 
   void measure(const Stretch& s, double a, double b, double interval_start) {
     sample(s, a, b, interval_start);
@@ -56,9 +56,9 @@ class MarginAccumulator {
 
  private:
   void note_least(double t, double margin) {
-    if (margin < out_.least) {
-      out_.least = margin;
-      out_.least_time = t;
+    if (margin < out_.min) {
+      out_.min = margin;
+      out_.min_time = t;
     }
   }
 
@@ -124,17 +124,17 @@ class MarginAccumulator {
   }
 
   double grid_;
-  LipmMarginFigures& out_;
+  MarginFigures& out_;
   std::vector<GridPoint> grid_points_, extra_points_;
   MarginProfile profile_;
 };
 
 }  // namespace
 
-LipmMarginFigures measure_lipm_margin(std::span<const IntervalPlan> plans, const SoleGeometry& sole, double grid) {
+MarginFigures measure_lipm_margin(std::span<const IntervalPlan> plans, const SoleGeometry& sole, double grid) {
   if (!(grid > 0.0)) throw std::invalid_argument("measure_lipm_margin: grid must be > 0");
-  LipmMarginFigures out;
-  out.least = std::numeric_limits<double>::infinity();
+  MarginFigures out;
+  out.min = std::numeric_limits<double>::infinity();
   MarginAccumulator accumulator(grid, out);
   std::vector<double> breaks;
   double interval_start = 0.0;
@@ -167,7 +167,7 @@ LipmMarginFigures measure_lipm_margin(std::span<const IntervalPlan> plans, const
     }
     interval_start += plan.T;
   }
-  if (plans.empty()) out.least = 0.0;
+  if (plans.empty()) out.min = 0.0;
   out.p5 = plans.empty() ? 0.0 : accumulator.profile().percentile(0.05);
   return out;
 }

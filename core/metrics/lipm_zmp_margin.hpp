@@ -19,22 +19,15 @@
 #include <span>
 
 #include "core/geometry/support_region.hpp"
+#include "core/metrics/margin_figures.hpp"
 #include "core/planning/interval_plan.hpp"
 
 namespace pedilab {
 
-struct LipmMarginFigures {
-  double least = 0.0;               // [m]
-  double least_time = 0.0;          // global time of the least margin [s]
-  double p5 = 0.0;                  // [m]
-  double violation_time = 0.0;      // [s]
-  double violation_integral = 0.0;  // [m s]
-};
-
 inline constexpr double kLipmMarginGrid = 1e-3;  // [s]
 
 // Throws std::domain_error if the planned ZMP is not finite somewhere on the grid.
-LipmMarginFigures measure_lipm_margin(std::span<const IntervalPlan> plans, const SoleGeometry& sole,
+MarginFigures measure_lipm_margin(std::span<const IntervalPlan> plans, const SoleGeometry& sole,
                                       double grid = kLipmMarginGrid);
 
 }  // namespace pedilab

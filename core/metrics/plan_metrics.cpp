@@ -81,12 +81,7 @@ PlanMetrics compute_plan_metrics(std::span<const IntervalPlan> plans, const Sole
   for (std::size_t a = 0; a < 2; ++a) {
     raise(m.axes[a].com_jerk_rms, m.duration > 0.0 ? std::sqrt(jerk_squared[a] / m.duration) : 0.0);
   }
-  const LipmMarginFigures margin = measure_lipm_margin(plans, sole);
-  m.zmp_margin_min = margin.least;
-  m.zmp_margin_min_time = margin.least_time;
-  m.zmp_margin_p5 = margin.p5;
-  m.zmp_violation_time = margin.violation_time;
-  m.zmp_violation_integral = margin.violation_integral;
+  m.zmp_margin = measure_lipm_margin(plans, sole);
   return m;
 }
 

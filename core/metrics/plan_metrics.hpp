@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "core/metrics/margin_figures.hpp"
 #include "core/geometry/support_region.hpp"
 #include "core/planning/interval_plan.hpp"
 
@@ -47,11 +48,7 @@ struct PlanMetrics {
   double duration = 0.0;                // [s]
   // The planned ZMP's signed margin to the support region (positive inside), exact on the
   // closed forms (core/metrics/lipm_zmp_margin.hpp).
-  double zmp_margin_min = 0.0;          // [m]
-  double zmp_margin_min_time = 0.0;     // when it occurs [s]
-  double zmp_margin_p5 = 0.0;           // time-weighted 5th percentile [m]
-  double zmp_violation_time = 0.0;      // time with the ZMP outside [s]
-  double zmp_violation_integral = 0.0;  // integral of max(0, -margin) dt [m s]
+  MarginFigures zmp_margin;
   // Speed of the swing foot at landing, |d/dt foot(T-)| of eq. (27)-(28) [m/s]: zero by
   // construction of that profile, a check on every planner's swing.
   double swing_touchdown_speed_max = 0.0;

@@ -23,7 +23,8 @@ void register_stepping_layers(Registries& registries) {
               "within the leg's reach, without crossing",
               SteppingTraits{.reference = "Khadiv, Herzog, Moosavian, Righetti 2020 (step timing adaptation): the "
                                           "location / duration / DCM-offset QP, solved once per boundary (not every "
-                                          "tick), the plan's own nominal offset, our weights",
+                                          "tick), the plan's own nominal offset, the offset the stance sole's ZMP can "
+                                          "answer left to it, our weights",
                              .moves_timing = true},
               step_timing_options_schema().descriptors(),
               typed_factory<StepTimingStepping>(step_timing_options_schema())});

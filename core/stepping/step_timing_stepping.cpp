@@ -62,7 +62,8 @@ OptionsSchema<StepTimingOptions> step_timing_options_schema() {
             {.lower = 1.0, .upper = 3.0, .doc = "the longest step, a share of the commanded T"})
       .real("min_gap", &StepTimingOptions::min_gap,
             {.lower = 0.0, .upper = 0.2, .unit = "m",
-             .doc = "no crossing: the soles' inner edges at least this far apart laterally"})
+             .doc = "no crossing: a landing at least this much wider than the robot's narrowest stance (its soles side "
+                    "by side unless robot.yaml says narrowest_stance)"})
       .real("reach_share", &StepTimingOptions::reach_share,
             {.lower = 0.0, .upper = 1.0, .lower_open = true,
              .doc = "share of the straight-legged step reach 2 sqrt(l^2 - h^2) a step may go from the stance foot"})

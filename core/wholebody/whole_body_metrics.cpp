@@ -23,7 +23,7 @@ void measure_dynamics(const RobotModel& model, std::span<const WholeBodyTarget> 
   double squared_sum = 0.0;
   double defined_time = 0.0;
   metrics.zmp_error_max = 0.0;
-  metrics.zmp_margin_min = std::numeric_limits<double>::infinity();
+  metrics.zmp_margin.min = std::numeric_limits<double>::infinity();
   metrics.zmp_seam_jump_max = 0.0;
   metrics.fz_min = std::numeric_limits<double>::infinity();
   metrics.fz_nonpositive_samples = 0;
@@ -52,9 +52,9 @@ void measure_dynamics(const RobotModel& model, std::span<const WholeBodyTarget> 
         metrics.zmp_error_max_time = t;
       }
       margin = support_region(targets[k], sole).signed_distance(zmp);
-      if (margin < metrics.zmp_margin_min) {
-        metrics.zmp_margin_min = margin;
-        metrics.zmp_margin_min_time = t;
+      if (margin < metrics.zmp_margin.min) {
+        metrics.zmp_margin.min = margin;
+        metrics.zmp_margin.min_time = t;
       }
     } else {
       ++metrics.fz_nonpositive_samples;
@@ -76,9 +76,9 @@ void measure_dynamics(const RobotModel& model, std::span<const WholeBodyTarget> 
     previous_margin = margin;
   }
   metrics.zmp_error_rms = defined_time > 0.0 ? std::sqrt(squared_sum / defined_time) : 0.0;
-  metrics.zmp_margin_p5 = profile.percentile(0.05);
-  metrics.zmp_violation_time = profile.violation_time();
-  metrics.zmp_violation_integral = profile.violation_integral();
+  metrics.zmp_margin.p5 = profile.percentile(0.05);
+  metrics.zmp_margin.violation_time = profile.violation_time();
+  metrics.zmp_margin.violation_integral = profile.violation_integral();
 
   const auto joints = model.joints();
   metrics.torque_peaks.clear();

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/metrics/margin_figures.hpp"
 #include "core/robot/robot_model.hpp"
 #include "core/robot/torque_peak.hpp"
 #include "core/wholebody/whole_body_ik.hpp"
@@ -48,11 +49,8 @@ struct WholeBodyMetrics {
   // Signed distance of the inverse-dynamics ZMP to the support region (positive inside), linear
   // between consecutive samples of a stretch (core/metrics/margin_profile.hpp): a seam's or a
   // lift-off's jump takes no time; a stretch next to a sample with fz <= 0 counts as outside.
-  double zmp_margin_min = 0.0;            // least over the samples [m]; +inf without any ZMP
-  double zmp_margin_min_time = 0.0;
-  double zmp_margin_p5 = 0.0;             // time-weighted 5th percentile [m]
-  double zmp_violation_time = 0.0;        // [s]
-  double zmp_violation_integral = 0.0;    // integral of max(0, -margin) dt [m s]
+  // Its least over the samples (+inf without any ZMP).
+  MarginFigures zmp_margin;
   // The ZMP's jump between the two samples of an interval seam (its left and right limits) [m].
   double zmp_seam_jump_max = 0.0;
   // The ground can only push: fz <= 0 anywhere is flagged.

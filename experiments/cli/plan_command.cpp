@@ -62,7 +62,7 @@ int run_plan_command(const PlanOptions& o, std::ostream& out, std::ostream& err)
   out << fmt::format("  COM goal gap max: x {:.1f} mm, y {:.1f} mm; ZMP end gap max (L/R steps): x {:.1f} mm, y {:.1f} mm; least LIPM ZMP margin {:.1f} mm\n",
                      1e3 * metrics.axes[0].com_goal_gap_max, 1e3 * metrics.axes[1].com_goal_gap_max,
                      1e3 * metrics.axes[0].zmp_end_gap_max.step, 1e3 * metrics.axes[1].zmp_end_gap_max.step,
-                     1e3 * metrics.zmp_margin_min);
+                     1e3 * metrics.zmp_margin.min);
   if (!solved) {
     const int first = metrics.unsolved_intervals.front();
     err << fmt::format("pedilab plan: unsolved: steps[{}] ({}); unsolved intervals {}{}\n", first,

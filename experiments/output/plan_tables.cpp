@@ -99,11 +99,11 @@ nlohmann::json plan_metrics_json(const PlanMetrics& m, const PlanRun& run) {
   j["com_goal_gap_max"] = m.com_goal_gap_max;
   j["intervals"] = run.plans.size();
   j["duration"] = m.duration;
-  j["lipm_zmp_margin_min"] = m.zmp_margin_min;
-  j["lipm_zmp_margin_min_time"] = m.zmp_margin_min_time;
-  j["lipm_zmp_margin_p5"] = m.zmp_margin_p5;
-  j["lipm_zmp_violation_time"] = m.zmp_violation_time;
-  j["lipm_zmp_violation_integral"] = kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral;
+  j["lipm_zmp_margin_min"] = m.zmp_margin.min;
+  j["lipm_zmp_margin_min_time"] = m.zmp_margin.min_time;
+  j["lipm_zmp_margin_p5"] = m.zmp_margin.p5;
+  j["lipm_zmp_violation_time"] = m.zmp_margin.violation_time;
+  j["lipm_zmp_violation_integral"] = kMillimetreSecondsPerMetreSecond * m.zmp_margin.violation_integral;
   j["swing_touchdown_speed_max"] = m.swing_touchdown_speed_max;
   j["lift_off_fallbacks"] = m.lift_off_fallbacks;
   j["unsolved_intervals"] = m.unsolved_intervals;

@@ -58,7 +58,7 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
   nlohmann::json failures = nlohmann::json::array();
   for (std::size_t i = 0; i < m.ik_failures.size() && i < 10; ++i) failures.push_back(m.ik_failures[i].message);
   // A run without a single defined ZMP has no margin; JSON has no infinity.
-  const bool any_zmp = std::isfinite(m.zmp_margin_min);
+  const bool any_zmp = std::isfinite(m.zmp_margin.min);
   const auto margin = [&](double v) { return any_zmp ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {
       {"robot", model.settings().file.string()},
@@ -67,11 +67,11 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
       {"zmp_error_max", m.zmp_error_max},
       {"zmp_error_max_time", m.zmp_error_max_time},
       {"zmp_error_rms", m.zmp_error_rms},
-      {"zmp_margin_min", margin(m.zmp_margin_min)},
-      {"zmp_margin_min_time", m.zmp_margin_min_time},
-      {"zmp_margin_p5", margin(m.zmp_margin_p5)},
-      {"zmp_violation_time", m.zmp_violation_time},
-      {"zmp_violation_integral", kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral},
+      {"zmp_margin_min", margin(m.zmp_margin.min)},
+      {"zmp_margin_min_time", m.zmp_margin.min_time},
+      {"zmp_margin_p5", margin(m.zmp_margin.p5)},
+      {"zmp_violation_time", m.zmp_margin.violation_time},
+      {"zmp_violation_integral", kMillimetreSecondsPerMetreSecond * m.zmp_margin.violation_integral},
       {"zmp_seam_jump_max", m.zmp_seam_jump_max},
       {"sample_period", kWholeBodySamplePeriod},
       {"fz_min", m.fz_min},

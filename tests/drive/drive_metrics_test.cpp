@@ -37,11 +37,11 @@ TEST(DriveMetrics, TheMarginIsLinearBetweenControlSamples) {
   const DriveResult r = record(*model, {-0.001, 0.002, 0.002, -0.001});
   const DriveMetrics m = measure_drive(*model, r, 1.0);
   const double triangle = 0.001 * 2.0 / 3.0;
-  EXPECT_NEAR(m.zmp_violation_time, 0.001 + 2.0 * triangle, 1e-15);
-  EXPECT_NEAR(m.zmp_violation_integral, 0.001 * 0.002 + 2.0 * 0.5 * triangle * 0.002, 1e-17);
-  EXPECT_NEAR(m.zmp_margin_min, -0.002, 1e-15);
-  EXPECT_DOUBLE_EQ(m.zmp_margin_min_time, 0.002);
-  EXPECT_LT(m.zmp_margin_p5, 0.0);
+  EXPECT_NEAR(m.zmp_margin.violation_time, 0.001 + 2.0 * triangle, 1e-15);
+  EXPECT_NEAR(m.zmp_margin.violation_integral, 0.001 * 0.002 + 2.0 * 0.5 * triangle * 0.002, 1e-17);
+  EXPECT_NEAR(m.zmp_margin.min, -0.002, 1e-15);
+  EXPECT_DOUBLE_EQ(m.zmp_margin.min_time, 0.002);
+  EXPECT_LT(m.zmp_margin.p5, 0.0);
 }
 
 TEST(DriveMetrics, AStepWithoutAZmpCountsAsOutside) {
@@ -49,8 +49,8 @@ TEST(DriveMetrics, AStepWithoutAZmpCountsAsOutside) {
   DriveResult r = record(*model, {-0.001, -0.001, -0.001, -0.001});
   r.samples[2].zmp_defined = false;  // the floor carries nothing at the 3rd sample
   const DriveMetrics m = measure_drive(*model, r, 1.0);
-  EXPECT_NEAR(m.zmp_violation_time, 0.002, 1e-15) << "the two steps next to it";
-  EXPECT_EQ(m.zmp_violation_integral, 0.0);
+  EXPECT_NEAR(m.zmp_margin.violation_time, 0.002, 1e-15) << "the two steps next to it";
+  EXPECT_EQ(m.zmp_margin.violation_integral, 0.0);
 }
 
 TEST(DriveMetrics, EachStepIsMeasuredAgainstTheRegionPlannedForItsEnd) {
@@ -65,8 +65,8 @@ TEST(DriveMetrics, EachStepIsMeasuredAgainstTheRegionPlannedForItsEnd) {
   const DriveMetrics m = measure_drive(*model, r, 1.0);
   const double depth = 0.05 - 0.5 * model->sole_geometry().width;
   ASSERT_GT(depth, 0.0);
-  EXPECT_NEAR(m.zmp_violation_time, 0.002, 1e-15) << "the steps ending at the 3rd and 4th samples";
-  EXPECT_NEAR(m.zmp_violation_integral, 0.002 * depth, 1e-15);
+  EXPECT_NEAR(m.zmp_margin.violation_time, 0.002, 1e-15) << "the steps ending at the 3rd and 4th samples";
+  EXPECT_NEAR(m.zmp_margin.violation_integral, 0.002 * depth, 1e-15);
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ TEST(MujocoHumanoid, PlansAndPassesTheWholeBodyCheck) {
   const WholeBodyMetrics& m = r.metrics;
   std::cout << fmt::format("humanoid walk-forward / bcr whole body: ZMP error RMS {:.1f} mm, outside the support {:.3f} "
                            "of {:.2f} s, least margin {:.1f} mm, peak torque {:.0f} % ({})\n",
-                           1e3 * m.zmp_error_rms, m.zmp_violation_time, m.duration, 1e3 * m.zmp_margin_min,
+                           1e3 * m.zmp_error_rms, m.zmp_margin.violation_time, m.duration, 1e3 * m.zmp_margin.min,
                            100 * m.torque_ratio_max, m.torque_ratio_max_joint);
   ASSERT_TRUE(r.ik_ok()) << r.metrics.ik_failures.front().message;
   EXPECT_FALSE(m.fz_negative());
@@ -106,8 +106,8 @@ TEST(MujocoHumanoid, PlansAndPassesTheWholeBodyCheck) {
   // legs' inertia moves the inverse-dynamics ZMP out of the narrow support. Reached: 0.237 s of
   // 4.1 s outside (5.8 %), least margin -141 mm (at 0.728 s, 0.19 m behind the stance ankle); ZMP
   // error RMS 32.7 mm.
-  EXPECT_LT(m.zmp_violation_time, 0.07 * m.duration) << "inverse-dynamics ZMP outside the support [s]";
-  EXPECT_GT(m.zmp_margin_min, -0.16) << "[m]";
+  EXPECT_LT(m.zmp_margin.violation_time, 0.07 * m.duration) << "inverse-dynamics ZMP outside the support [s]";
+  EXPECT_GT(m.zmp_margin.min, -0.16) << "[m]";
   EXPECT_LT(m.zmp_error_rms, 0.035) << "[m]";
   // Against each joint's own limit (its servo's forcerange), the plan asks more of the ankles than
   // they have: the right ankle pitch 77.6 N m of its 20 (3.88) at that instant, the right knee 1.52,

@@ -80,10 +80,10 @@ TEST_F(PaperWalk, TheStopBringsTheComToRestAboveTheStance) {
 }
 
 TEST_F(PaperWalk, TheLipmZmpStaysInTheSupportRegion) {
-  EXPECT_GE(metrics_.zmp_margin_min, -1e-9);
-  EXPECT_LT(metrics_.zmp_violation_time, 1e-9);
-  EXPECT_LT(metrics_.zmp_violation_integral, 1e-15);
-  EXPECT_GT(metrics_.zmp_margin_p5, 0.002) << "mostly well inside";
+  EXPECT_GE(metrics_.zmp_margin.min, -1e-9);
+  EXPECT_LT(metrics_.zmp_margin.violation_time, 1e-9);
+  EXPECT_LT(metrics_.zmp_margin.violation_integral, 1e-15);
+  EXPECT_GT(metrics_.zmp_margin.p5, 0.002) << "mostly well inside";
   EXPECT_TRUE(metrics_.lift_off_fallbacks.empty());
 }
 

@@ -206,8 +206,8 @@ TEST(InverseDynamics, SlowMotionAgreesWithTheLipmZmp) {
   // The neglected term is about a fifth of the ZMP-COM offset (<= 4 mm in this motion).
   EXPECT_LT(largest, 1.2e-3) << "max |ID ZMP - LIPM ZMP| [m]";
   EXPECT_LT(std::sqrt(squared / static_cast<double>(targets.size())), 2e-4) << "RMS [m]";
-  EXPECT_GT(run.metrics.zmp_margin_min, 0.02) << "the slow sway keeps the ZMP well inside";
-  EXPECT_EQ(run.metrics.zmp_violation_time, 0.0);
+  EXPECT_GT(run.metrics.zmp_margin.min, 0.02) << "the slow sway keeps the ZMP well inside";
+  EXPECT_EQ(run.metrics.zmp_margin.violation_time, 0.0);
 }
 
 TEST(InverseDynamics, AtKicksTheZmpJumpsWithThePlanAndLeavesSupportOnlyBriefly) {
@@ -237,7 +237,7 @@ TEST(InverseDynamics, AtKicksTheZmpJumpsWithThePlanAndLeavesSupportOnlyBriefly) 
   }
   EXPECT_LT(worst_away, 0.015) << "deviation from the plan away from kicks [m]";
   EXPECT_GT(worst_away, 0.002) << "the torque about the COM is not zero";
-  EXPECT_LT(run.metrics.zmp_violation_time, 0.03);
+  EXPECT_LT(run.metrics.zmp_margin.violation_time, 0.03);
 
   int kicks = 0;
   for (std::size_t k = 0; k + 1 < targets.size(); ++k) {

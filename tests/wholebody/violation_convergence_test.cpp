@@ -27,7 +27,7 @@ Violation violation_at(const test::PlannedMotion& motion, double period, WholeBo
   sample_plan_targets(motion.plans, period, targets);
   run_whole_body(test::robot(), targets, {}, workspace, result);
   EXPECT_TRUE(result.ik_ok()) << motion.name;
-  return {result.metrics.zmp_violation_time, result.metrics.zmp_violation_integral};
+  return {result.metrics.zmp_margin.violation_time, result.metrics.zmp_margin.violation_integral};
 }
 
 TEST(WholeBodyViolation, HalvingTheSamplePeriodMovesTheIntegralByLessThanTenPercent) {

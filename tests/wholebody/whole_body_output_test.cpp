@@ -153,10 +153,10 @@ TEST_F(WholeBodyOutput, MetricsJsonCarriesTheRunFigures) {
   EXPECT_TRUE(j.at("ik").at("ok").get<bool>());
   EXPECT_EQ(j.at("ik").at("failures").get<int>(), 0);
   EXPECT_DOUBLE_EQ(j.at("zmp_error_max").get<double>(), m.zmp_error_max);
-  EXPECT_DOUBLE_EQ(j.at("zmp_margin_min").get<double>(), m.zmp_margin_min);
-  EXPECT_DOUBLE_EQ(j.at("zmp_margin_p5").get<double>(), m.zmp_margin_p5);
-  EXPECT_DOUBLE_EQ(j.at("zmp_violation_time").get<double>(), m.zmp_violation_time);
-  EXPECT_DOUBLE_EQ(j.at("zmp_violation_integral").get<double>(), 1e3 * m.zmp_violation_integral) << "mm s";
+  EXPECT_DOUBLE_EQ(j.at("zmp_margin_min").get<double>(), m.zmp_margin.min);
+  EXPECT_DOUBLE_EQ(j.at("zmp_margin_p5").get<double>(), m.zmp_margin.p5);
+  EXPECT_DOUBLE_EQ(j.at("zmp_violation_time").get<double>(), m.zmp_margin.violation_time);
+  EXPECT_DOUBLE_EQ(j.at("zmp_violation_integral").get<double>(), 1e3 * m.zmp_margin.violation_integral) << "mm s";
   EXPECT_DOUBLE_EQ(j.at("sample_period").get<double>(), kWholeBodySamplePeriod);
   EXPECT_FALSE(j.at("fz_negative").get<bool>());
   EXPECT_EQ(j.at("torque_peaks").size(), 20u);
@@ -237,15 +237,15 @@ TEST(WholeBodyMetrics, HandMadeSeries) {
   EXPECT_NEAR(m.zmp_error_max, 0.02, 1e-12);
   EXPECT_DOUBLE_EQ(m.zmp_error_max_time, 0.1);
   EXPECT_NEAR(m.zmp_error_rms, std::sqrt(0.1 * 0.02 * 0.02 / 0.15), 1e-12);  // weights 0.05, 0.1
-  EXPECT_NEAR(m.zmp_margin_min, -0.01, 1e-12);
+  EXPECT_NEAR(m.zmp_margin.min, -0.01, 1e-12);
   // The margin runs linearly from `edge` (the centre) to -0.01 over the first 0.1 s: outside for
   // the last 0.1 * 0.01 / (edge + 0.01) s of it, a triangle of depth 0.01 m; the second stretch
   // ends at the sample without a ZMP: outside, no depth.
   const double crossing = 0.1 * 0.01 / (edge + 0.01);
-  EXPECT_NEAR(m.zmp_violation_time, crossing + 0.1, 1e-12);
-  EXPECT_NEAR(m.zmp_violation_integral, 0.5 * crossing * 0.01, 1e-15);
+  EXPECT_NEAR(m.zmp_margin.violation_time, crossing + 0.1, 1e-12);
+  EXPECT_NEAR(m.zmp_margin.violation_integral, 0.5 * crossing * 0.01, 1e-15);
   // 5 % of the defined 0.1 s below the p5 margin, on that line.
-  EXPECT_NEAR(m.zmp_margin_p5, -0.01 + 0.05 * (edge + 0.01), 1e-9);
+  EXPECT_NEAR(m.zmp_margin.p5, -0.01 + 0.05 * (edge + 0.01), 1e-9);
   EXPECT_EQ(m.fz_nonpositive_samples, 1u);
   EXPECT_TRUE(m.fz_negative());
   EXPECT_DOUBLE_EQ(m.fz_min, -1.0);
@@ -281,8 +281,8 @@ TEST(WholeBodyMetrics, AJumpAtASeamTakesNoTimeAndIsMeasuredAsAJump) {
   measure_dynamics(*model, targets, d, m);
   // 0.02 -> -0.004 over 0.05 s: outside for 0.05 * 0.004 / 0.024 s.
   const double outside = 0.05 * 0.004 / 0.024;
-  EXPECT_NEAR(m.zmp_violation_time, outside, 1e-15);
-  EXPECT_NEAR(m.zmp_violation_integral, 0.5 * outside * 0.004, 1e-15);
+  EXPECT_NEAR(m.zmp_margin.violation_time, outside, 1e-15);
+  EXPECT_NEAR(m.zmp_margin.violation_integral, 0.5 * outside * 0.004, 1e-15);
   EXPECT_NEAR(m.zmp_seam_jump_max, 0.024, 1e-15);
 }
 

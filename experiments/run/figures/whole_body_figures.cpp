@@ -51,8 +51,8 @@ FigureSection make_fig7(const FigureCase& c, const FigureContext& context) {
       "The ZMP of the full multibody motion (IK of the plan, inverse dynamics) against the planned ZMP, with the "
       "support region shaded. Error max {:.1f} mm, RMS {:.1f} mm; least margin {:.1f} mm; {:.4f} s outside the "
       "support region, {:.4f} mm s of violation (the integral of the depth outside).{}",
-      1e3 * m.zmp_error_max, 1e3 * m.zmp_error_rms, 1e3 * m.zmp_margin_min, m.zmp_violation_time,
-      kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral, ik_note(checked.result)));
+      1e3 * m.zmp_error_max, 1e3 * m.zmp_error_rms, 1e3 * m.zmp_margin.min, m.zmp_margin.violation_time,
+      kMillimetreSecondsPerMetreSecond * m.zmp_margin.violation_integral, ik_note(checked.result)));
   s.body.image("figures/fig7/fig7_zmp_check.png", "planned and inverse-dynamics ZMP (cf. Fig. 7)");
   return s;
 }
@@ -118,10 +118,10 @@ FigureSection make_fig10(const FigureCase& c, const FigureContext& context) {
     const WholeBodyMetrics& m = checked.result.metrics;
     const PlanMetrics lipm = compute_plan_metrics(checked.run.plans, context.settings.sole);
     rows.push_back({fmt::format("{}", c.sweep[i]),
-                    format_significant(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral),
-                    format_significant(kMillimetreSecondsPerMetreSecond * lipm.zmp_violation_integral),
-                    format_significant(m.zmp_violation_time), format_significant(1e3 * m.zmp_error_max),
-                    format_significant(1e3 * m.zmp_error_rms), format_significant(1e3 * m.zmp_margin_min),
+                    format_significant(kMillimetreSecondsPerMetreSecond * m.zmp_margin.violation_integral),
+                    format_significant(kMillimetreSecondsPerMetreSecond * lipm.zmp_margin.violation_integral),
+                    format_significant(m.zmp_margin.violation_time), format_significant(1e3 * m.zmp_error_max),
+                    format_significant(1e3 * m.zmp_error_rms), format_significant(1e3 * m.zmp_margin.min),
                     checked.result.ik_ok() ? "yes" : "no"});
     const double hue = c.sweep.size() > 1 ? static_cast<double>(i) / static_cast<double>(c.sweep.size() - 1) : 0.0;
     plots += fmt::format("{}'{}' using 's':'{{AXIS}}' with lines lw 1.2 lc palette frac {} title 'T = {}'",

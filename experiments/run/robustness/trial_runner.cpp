@@ -119,7 +119,7 @@ std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialD
       cells.push_back(r.fell() ? "1" : "0");
       cells.push_back(r.fall ? cell(r.fall->time) : "");
       cells.push_back(r.fall ? to_string(r.fall->cause) : "");
-      for (double v : {dm.com_error_max, dm.com_error_rms, dm.zmp_error_rms, dm.zmp_margin_min, dm.foot_slip_max,
+      for (double v : {dm.com_error_max, dm.com_error_rms, dm.zmp_error_rms, dm.zmp_margin.min, dm.foot_slip_max,
                        dm.torque_ratio_max}) {
         cells.push_back(cell(v));
       }

@@ -6,6 +6,7 @@
 #include "core/metrics/margin_profile.hpp"
 #include "core/driver/simulated_drive.hpp"
 #include "experiments/robot/default_robot.hpp"
+#include "experiments/run/stages/margin_columns.hpp"
 
 namespace pedilab {
 
@@ -21,9 +22,11 @@ struct DriveWorkspace final : StageWorkspace {
 DriveStage::DriveStage(const StageSettings& settings, DriveMode mode)
     : model_(settings.robot ? settings.robot : RobotModel::load(default_robot_settings_path())), mode_(mode) {
   const std::string prefix = mode == DriveMode::Playback ? "drive." : "drive_online.";
-  for (const char* c : {"status", "fell", "fall_time", "fall_cause", "end_time", "zmp_error_max", "zmp_error_rms",
-                        "zmp_margin_min", "zmp_margin_p5", "zmp_violation_time", "zmp_violation_integral",
-                        "com_error_max", "com_error_rms", "foot_slip_max", "torque_ratio_max",
+  for (const char* c : {"status", "fell", "fall_time", "fall_cause", "end_time", "zmp_error_max", "zmp_error_rms"}) {
+    columns_.push_back(prefix + c);
+  }
+  append_margin_columns(columns_, prefix);
+  for (const char* c : {"com_error_max", "com_error_rms", "foot_slip_max", "torque_ratio_max",
                         "landing_time_error_max", "impact_total_force_max", "capture_margin_min",
                         "capture_margin_p5", "cop_edge_time", "heading_error_max", "wall_us", "simulation_us", "ik_us",
                         "unfinished"}) {
@@ -63,10 +66,7 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   put(r.end_time);
   put(m.zmp_error_max);
   put(m.zmp_error_rms);
-  put(m.zmp_margin_min);
-  put(m.zmp_margin_p5);
-  put(m.zmp_violation_time);
-  put(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral);
+  for (double v : margin_cells(m.zmp_margin)) put(v);
   put(m.com_error_max);
   put(m.com_error_rms);
   put(m.foot_slip_max);

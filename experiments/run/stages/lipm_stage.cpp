@@ -5,6 +5,7 @@
 #include "core/metrics/margin_profile.hpp"
 #include "core/metrics/plan_metrics.hpp"
 #include "core/metrics/timing.hpp"
+#include "experiments/run/stages/margin_columns.hpp"
 
 namespace pedilab {
 
@@ -18,9 +19,9 @@ LipmStage::LipmStage(const StageSettings& settings) : settings_(settings) {
       columns_.push_back(std::string("lipm.") + a + "." + m);
     }
   }
-  for (const char* m : {"lipm.com_goal_gap_max", "lipm.zmp_margin_min", "lipm.zmp_margin_p5",
-                        "lipm.zmp_violation_time", "lipm.zmp_violation_integral", "lipm.swing_touchdown_speed_max",
-                        "lipm.lift_off_fallbacks", "lipm.unsolved_intervals", "lipm.solver_iterations",
+  columns_.emplace_back("lipm.com_goal_gap_max");
+  append_margin_columns(columns_, "lipm.");
+  for (const char* m : {"lipm.swing_touchdown_speed_max", "lipm.lift_off_fallbacks", "lipm.unsolved_intervals", "lipm.solver_iterations",
                         "lipm.plan_time_median_us", "lipm.plan_time_p99_us"}) {
     columns_.emplace_back(m);
   }
@@ -58,10 +59,7 @@ void LipmStage::run(PointState& point, StageWorkspace&, std::span<Cell> cells) c
     }
   }
   put(m.com_goal_gap_max);
-  put(m.zmp_margin_min);
-  put(m.zmp_margin_p5);
-  put(m.zmp_violation_time);
-  put(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral);
+  for (double v : margin_cells(m.zmp_margin)) put(v);
   put(m.swing_touchdown_speed_max);
   put(static_cast<double>(m.lift_off_fallbacks.size()));
   put(static_cast<double>(m.unsolved_intervals.size()));

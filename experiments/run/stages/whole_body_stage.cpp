@@ -5,6 +5,7 @@
 #include "core/metrics/margin_profile.hpp"
 #include "core/wholebody/whole_body_pipeline.hpp"
 #include "core/wholebody/whole_body_target.hpp"
+#include "experiments/run/stages/margin_columns.hpp"
 
 namespace pedilab {
 
@@ -21,22 +22,12 @@ struct WholeBodyStageWorkspace final : StageWorkspace {
 
 WholeBodyStage::WholeBodyStage(const StageSettings& settings) : settings_(settings) {
   if (!settings_.robot) throw std::invalid_argument("the whole-body stage needs a robot model");
-  columns_ = {"wb.status",
-              "wb.ik_failures",
-              "wb.samples",
-              "wb.zmp_error_max",
-              "wb.zmp_error_rms",
-              "wb.zmp_margin_min",
-              "wb.zmp_margin_p5",
-              "wb.zmp_violation_time",
-              "wb.zmp_violation_integral",
-              "wb.zmp_seam_jump_max",
-              "wb.fz_min",
-              "wb.fz_nonpositive_samples",
-              "wb.torque_ratio_max",
-              "wb.torque_ratio_max_joint",
-              "wb.joints_over_rating",
-              "wb.ik_iterations_max"};
+  columns_ = {"wb.status", "wb.ik_failures", "wb.samples", "wb.zmp_error_max", "wb.zmp_error_rms"};
+  append_margin_columns(columns_, "wb.");
+  for (const char* c : {"wb.zmp_seam_jump_max", "wb.fz_min", "wb.fz_nonpositive_samples", "wb.torque_ratio_max",
+                        "wb.torque_ratio_max_joint", "wb.joints_over_rating", "wb.ik_iterations_max"}) {
+    columns_.emplace_back(c);
+  }
   for (const RobotJoint& j : settings_.robot->joints()) columns_.push_back("wb.tau_peak." + j.name);
   columns_.emplace_back("wb.check_time_us");
 }
@@ -59,10 +50,7 @@ void WholeBodyStage::run(PointState& point, StageWorkspace& workspace, std::span
   put(static_cast<double>(m.samples));
   put(m.zmp_error_max);
   put(m.zmp_error_rms);
-  put(m.zmp_margin_min);
-  put(m.zmp_margin_p5);
-  put(m.zmp_violation_time);
-  put(kMillimetreSecondsPerMetreSecond * m.zmp_violation_integral);
+  for (double v : margin_cells(m.zmp_margin)) put(v);
   put(m.zmp_seam_jump_max);
   put(m.fz_min);
   put(static_cast<double>(m.fz_nonpositive_samples));
