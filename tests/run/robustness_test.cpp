@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(FallStatistics, WilsonIntervalMatchesHandComputedCases) {
   // p = 3/10, z = 1.96: centre (0.3 + 0.19208) / 1.38415 = 0.35548, half-width
@@ -212,6 +213,23 @@ TEST_F(RobustnessRuns, RowsAreIdenticalWhateverTheThreadCountAndPairedAcrossPlan
   const std::string summary = test::read_file(dir_ / "1" / "robustness_summary.csv");
   EXPECT_THAT(summary, HasSubstr("planner,stabiliser,stepping,replan_every,scenario,mode,trials,falls,fall_rate,ci_low,ci_high"));
   EXPECT_TRUE(fs::exists(dir_ / "1" / "paired.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "1" / "figures" / "robustness" / "fall_rate.png"));
+}
+
+// Unpushed trials (one impulse): no fall rate against the impulse, a sentence instead of a plot whose
+// every trial is one bin.
+TEST_F(RobustnessRuns, UnpushedTrialsHaveNoPlotAgainstTheImpulse) {
+  PEDILAB_SKIP_UNLESS_ROBOT_LAYER_BUILT();
+  const fs::path file = dir_ / "r.yaml";
+  std::ofstream(file) << "name: r\nplanners: [bcr]\nscenarios: [" << (test::scenario_folder() / "walk-forward.yaml").string()
+                      << "]\nstages: [lipm]\nrobustness:\n  trials: 2\n  modes: [playback]\n"
+                      << "  push: {impulse: [0.0, 0.0]}\n";
+  const auto r = test::run_pedilab({"run", file.string(), "--out", (dir_ / "out").string()}, "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "figures" / "robustness" / "fall_rate.png"));
+  const std::string report = test::read_file(dir_ / "out" / "report.md");
+  EXPECT_THAT(report, HasSubstr("Every push has the same impulse, 0 N s"));
+  EXPECT_THAT(report, Not(HasSubstr("fall_rate.png")));
 }
 
 TEST(RobustnessSection, BadSectionsAreRefusedAtTheirLine) {

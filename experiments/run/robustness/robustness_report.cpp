@@ -97,6 +97,47 @@ std::string replan_sentence(const std::vector<std::optional<double>>& rates) {
 
 bool trial_failed(const ResultsTable& trials, std::size_t row) { return trials.text(row, "end") != "completed"; }
 
+// figures/robustness/fall_rate.png: the fall rate against the push impulse in equal bins over the
+// drawn range [impulse.first, impulse.second] (a range, not a point), per combination and case, with
+// Wilson intervals.
+template <class OutcomesOf>
+void write_fall_rate_figure(const std::filesystem::path& figures, std::pair<double, double> impulse,
+                            const std::vector<Combination>& combinations, const std::vector<std::string>& case_order,
+                            const OutcomesOf& outcomes) {
+  const auto [lo_i, hi_i] = impulse;
+  std::string gp = gnuplot_preamble("fall_rate.png", 1200, static_cast<int>(330 * case_order.size() + 80));
+  gp += fmt::format("set multiplot layout {},1 title 'fall rate against the push impulse (bins; bars: Wilson 95 %% "
+                    "intervals)'\nset yrange [-0.05:1.05]\nset xlabel 'push impulse [N s]'\nset ylabel 'fall rate'\n",
+                    case_order.size());
+  for (const std::string& c : case_order) {
+    std::string plot = fmt::format("set title '{}'\nplot ", c);
+    bool first = true;
+    for (std::size_t p = 0; p < combinations.size(); ++p) {
+      const Outcomes& o = outcomes(combinations[p], c);
+      if (o.failed.empty()) continue;  // a replan rate in playback
+      std::string data = "impulse,rate,low,high\n";
+      for (int b = 0; b < kImpulseBins; ++b) {
+        const double from = lo_i + (hi_i - lo_i) * b / kImpulseBins, to = lo_i + (hi_i - lo_i) * (b + 1) / kImpulseBins;
+        int n = 0, k = 0;
+        for (std::size_t i = 0; i < o.failed.size(); ++i) {
+          if (o.impulse[i] >= from && (o.impulse[i] < to || b == kImpulseBins - 1)) ++n, k += o.failed[i];
+        }
+        if (n == 0) continue;
+        const auto [low, high] = wilson_interval(k, n);
+        data += fmt::format("{},{},{},{}\n", 0.5 * (from + to), static_cast<double>(k) / n, low, high);
+      }
+      const std::string file = fmt::format("fall_{}_{}.csv", p, &c - &case_order.front());
+      std::ofstream(figures / file) << data;
+      plot += fmt::format("{}'{}' using 'impulse':'rate':'low':'high' with yerrorlines lw 1.5 title '{}'",
+                          first ? "" : ", ", file, combinations[p].label);
+      first = false;
+    }
+    gp += plot + "\n";
+  }
+  gp += "unset multiplot\n";
+  run_gnuplot(figures, "fall_rate", gp);
+}
+
 FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTables& tables,
                                 const std::filesystem::path& folder) {
   const ResultsTable& t = tables.trials;
@@ -198,39 +239,9 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
 
   const auto figures = folder / "figures" / "robustness";
   std::filesystem::create_directories(figures);
-  // Fall rate against the impulse: equal bins over the drawn range, per planner and case.
-  const double lo_i = spec.push.impulse.first, hi_i = std::max(spec.push.impulse.second, lo_i + 1e-9);
-  std::string gp = gnuplot_preamble("fall_rate.png", 1200, static_cast<int>(330 * case_order.size() + 80));
-  gp += fmt::format("set multiplot layout {},1 title 'fall rate against the push impulse (bins; bars: Wilson 95 %% "
-                    "intervals)'\nset yrange [-0.05:1.05]\nset xlabel 'push impulse [N s]'\nset ylabel 'fall rate'\n",
-                    case_order.size());
-  for (const std::string& c : case_order) {
-    std::string plot = fmt::format("set title '{}'\nplot ", c);
-    bool first = true;
-    for (std::size_t p = 0; p < combinations.size(); ++p) {
-      const Outcomes& o = outcomes(combinations[p], c);
-      if (o.failed.empty()) continue;  // a replan rate in playback
-      std::string data = "impulse,rate,low,high\n";
-      for (int b = 0; b < kImpulseBins; ++b) {
-        const double from = lo_i + (hi_i - lo_i) * b / kImpulseBins, to = lo_i + (hi_i - lo_i) * (b + 1) / kImpulseBins;
-        int n = 0, k = 0;
-        for (std::size_t i = 0; i < o.failed.size(); ++i) {
-          if (o.impulse[i] >= from && (o.impulse[i] < to || b == kImpulseBins - 1)) ++n, k += o.failed[i];
-        }
-        if (n == 0) continue;
-        const auto [low, high] = wilson_interval(k, n);
-        data += fmt::format("{},{},{},{}\n", 0.5 * (from + to), static_cast<double>(k) / n, low, high);
-      }
-      const std::string file = fmt::format("fall_{}_{}.csv", p, &c - &case_order.front());
-      std::ofstream(figures / file) << data;
-      plot += fmt::format("{}'{}' using 'impulse':'rate':'low':'high' with yerrorlines lw 1.5 title '{}'",
-                          first ? "" : ", ", file, combinations[p].label);
-      first = false;
-    }
-    gp += plot + "\n";
-  }
-  gp += "unset multiplot\n";
-  run_gnuplot(figures, "fall_rate", gp);
+  // No plot where every push has the same impulse (unpushed trials: one bin, the table's row).
+  const bool impulse_spread = spec.push.impulse.second > spec.push.impulse.first;
+  if (impulse_spread) write_fall_rate_figure(figures, spec.push.impulse, combinations, case_order, outcomes);
 
   FigureSection s;
   s.title = "Robustness: fall rates over randomised pushes and model errors";
@@ -268,7 +279,13 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                   "only b fell", "McNemar p"},
                  stabiliser_pairs);
   }
-  s.body.image("figures/robustness/fall_rate.png", "fall rate against the push impulse");
+  if (impulse_spread) {
+    s.body.image("figures/robustness/fall_rate.png", "fall rate against the push impulse");
+  } else {
+    s.body.paragraph(fmt::format(
+        "Every push has the same impulse, {} N s: the fall rates are the table's, with no plot against the impulse.",
+        spec.push.impulse.first));
+  }
 
   if (tables.capacity) {
     const ResultsTable& cap = *tables.capacity;
