@@ -769,7 +769,8 @@ void Drive::run(Source& source, const DriveSettings& settings) {
   blend_.last_com = last_target_.com;  // the settling posture's: the first plan starts from it
   blend_.last_feet = last_target_.feet;
   blend_.has_last = true;
-  if (settle(settings, last_target_)) {
+  const bool settled = settle(settings, last_target_);
+  if (settled) {
     if (closed_loop(settings)) start_stabiliser(settings);
     bool going = true;
     for (std::size_t k = 0; k < source.size() && going; ++k) going = run_interval(source, k, settings, pivot);
@@ -781,6 +782,7 @@ void Drive::run(Source& source, const DriveSettings& settings) {
   result_.plans = source.plans();
   result_.ik_trunk_yield_max = ik_workspace_.trunk_yield_max();
   result_.ik_trunk_yielded_solves = ik_workspace_.trunk_yielded_solves();
+  result_.ik_near_misses = settled && closed_loop(settings) ? stabilised_.near_misses() : 0;
   result_.timing.total = seconds_since(run_start);
 }
 

@@ -127,6 +127,9 @@ struct DriveResult {
   // trunk's orientation target the IK took [rad], and in how many solves.
   double ik_trunk_yield_max = 0.0;
   long ik_trunk_yielded_solves = 0;
+  // Closed loop: the corrected targets the IK reached only to within ten times its tolerances and
+  // that were commanded all the same (StabilisedReferences::near_misses); 0 open loop.
+  int ik_near_misses = 0;
   bool stepping_active = false;  // a stepping layer other than `none` ran at the boundaries (online)
   // Replans inside the intervals (DriveSettings::replan_every): how many were made, how many the
   // planner refused (the interval's plan then kept, the first reason in replan_refusal), and the

@@ -82,6 +82,8 @@ TEST_F(DriveCli, WritesSimulationMetricsComparisonAndPlots) {
   EXPECT_EQ(m["torque_peaks"]["left_knee_flexion"]["limit"], 4.8);
   EXPECT_TRUE(m["torque_ratio_max_limit_source"].is_string());
   EXPECT_EQ(m["pushes"].size(), 1u);
+  EXPECT_EQ(m["ik"]["near_misses"], 0) << "open loop: no stabiliser's target to fall short of";
+  EXPECT_TRUE(m["ik"]["trunk_yielded_solves"].is_number_integer());
   for (const char* mode : {"playback", "online"}) {
     ASSERT_TRUE(m["comparison"].contains(mode)) << mode;
     for (const char* key : {"fell", "zmp_error_max", "zmp_error_rms", "zmp_margin_p5", "zmp_violation_time",
