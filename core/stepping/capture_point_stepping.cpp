@@ -10,15 +10,8 @@ namespace pedilab {
 OptionsSchema<CapturePointOptions> capture_point_options_schema() {
   OptionsSchema<CapturePointOptions> schema;
   schema.real("gain", &CapturePointOptions::gain,
-              {.lower = 0.0, .upper = 5.0, .doc = "k: the step moved k times the capture point's offset at the boundary"})
-      .real("min_gap", &CapturePointOptions::min_gap,
-            {.lower = 0.0, .upper = 0.2, .unit = "m",
-             .doc = "no crossing: a landing at least this much wider than the robot's narrowest stance (its soles side "
-                    "by side unless robot.yaml says narrowest_stance)"})
-      .real("reach_share", &CapturePointOptions::reach_share,
-            {.lower = 0.0, .upper = 1.0, .lower_open = true,
-             .doc = "share of the straight-legged step reach 2 sqrt(l^2 - h^2) a step may go from the stance foot"});
-  return schema;
+              {.lower = 0.0, .upper = 5.0, .doc = "k: the step moved k times the capture point's offset at the boundary"});
+  return add_step_limit_options(schema);
 }
 
 Eigen::Vector2d capture_point(const ComState& com, double omega) {

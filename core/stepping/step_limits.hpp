@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "core/planning/options.hpp"
 #include "core/stepping/stepping_layer.hpp"
 
 namespace pedilab {
@@ -34,6 +35,20 @@ struct StepLimits {
 // The limits of input's L/R step; `height` the nominal COM height above the ground [m].
 StepLimits step_limits(const SteppingSettings& settings, const SteppingInput& input, double height, double min_gap,
                        double reach_share);
+
+// The two options of a layer that limits its placements so (its Options has `min_gap` and
+// `reach_share`): their keys, ranges and documentation, the same for every such layer.
+template <class Options>
+OptionsSchema<Options>& add_step_limit_options(OptionsSchema<Options>& schema) {
+  return schema
+      .real("min_gap", &Options::min_gap,
+            {.lower = 0.0, .upper = 0.2, .unit = "m",
+             .doc = "no crossing: a landing at least this much wider than the robot's narrowest stance (its soles side "
+                    "by side unless robot.yaml says narrowest_stance)"})
+      .real("reach_share", &Options::reach_share,
+            {.lower = 0.0, .upper = 1.0, .lower_open = true,
+             .doc = "share of the straight-legged step reach 2 sqrt(l^2 - h^2) a step may go from the stance foot"});
+}
 
 // `target` clipped to the limits (needs can_step()); true if it was moved (else it is untouched).
 bool clip_step(const StepLimits& limits, Eigen::Vector2d& target);

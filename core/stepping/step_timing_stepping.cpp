@@ -60,18 +60,11 @@ OptionsSchema<StepTimingOptions> step_timing_options_schema() {
             {.lower = 0.2, .upper = 1.0, .doc = "the shortest step, a share of the commanded T"})
       .real("max_duration_share", &StepTimingOptions::max_duration_share,
             {.lower = 1.0, .upper = 3.0, .doc = "the longest step, a share of the commanded T"})
-      .real("min_gap", &StepTimingOptions::min_gap,
-            {.lower = 0.0, .upper = 0.2, .unit = "m",
-             .doc = "no crossing: a landing at least this much wider than the robot's narrowest stance (its soles side "
-                    "by side unless robot.yaml says narrowest_stance)"})
-      .real("reach_share", &StepTimingOptions::reach_share,
-            {.lower = 0.0, .upper = 1.0, .lower_open = true,
-             .doc = "share of the straight-legged step reach 2 sqrt(l^2 - h^2) a step may go from the stance foot"})
       .real("ankle_share", &StepTimingOptions::ankle_share,
             {.lower = 0.0, .upper = 1.0,
              .doc = "share of the stance sole's half-length and half-width the ZMP may move to absorb the DCM "
                     "offset before the step does (0: the paper's, the CoP held at the sole's centre)"});
-  return schema;
+  return add_step_limit_options(schema);
 }
 
 StepTimingStepping::StepTimingStepping(const SteppingSettings& settings, const StepTimingOptions& options)

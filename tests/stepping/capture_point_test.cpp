@@ -6,35 +6,18 @@
 #include <cmath>
 
 #include "core/stepping/capture_point_stepping.hpp"
+#include "tests/stepping/ut_mu2_step.hpp"
 
 namespace pedilab {
 namespace {
 
-constexpr double kSoleWidth = 0.069172;  // UT-mu2
-constexpr double kLegReach = 0.311;
-constexpr double kHeight = 0.29;
+constexpr double kSoleWidth = test::kUtMu2SoleWidth;
+constexpr double kLegReach = test::kUtMu2LegReach;
+constexpr double kHeight = test::kUtMu2ComHeight;
 const double kOmega = std::sqrt(9.80665 / kHeight);
 
-SteppingSettings settings() {
-  SteppingSettings s;
-  s.sole = {0.096172, kSoleWidth};
-  s.leg_reach = kLegReach;
-  return s;
-}
-
-// A right step of 5 cm from the left foot at (0.05, 0.047), the plan at rest over the feet; the
-// measured capture point `offset` from the plan's (by the COM's velocity alone).
-SteppingInput right_step(const Eigen::Vector2d& offset) {
-  SteppingInput in;
-  in.commanded.foot = StepFoot::Right;
-  in.commanded.target = {0.10, -0.047, 0.0};
-  in.nominal.position = {0.05, 0.0, kHeight};
-  in.measured = in.nominal;
-  in.measured.velocity.head<2>() = offset * kOmega;
-  in.feet.left = {0.05, 0.047, 0.0};
-  in.feet.right = {0.0, -0.047, 0.0};
-  return in;
-}
+SteppingSettings settings() { return test::ut_mu2_stepping_settings(); }
+SteppingInput right_step(const Eigen::Vector2d& offset) { return test::ut_mu2_right_step(offset); }
 
 struct Moved {
   StepCommand out;

@@ -5,37 +5,15 @@
 // or forward, and sooner.
 #include <gtest/gtest.h>
 
-#include <cmath>
 
 #include "core/stepping/step_timing_stepping.hpp"
+#include "tests/stepping/ut_mu2_step.hpp"
 
 namespace pedilab {
 namespace {
 
-constexpr double kHeight = 0.29;
-const double kOmega = std::sqrt(9.80665 / kHeight);
-
-SteppingSettings settings() {
-  SteppingSettings s;
-  s.sole = {0.096172, 0.069172};  // UT-mu2's
-  s.leg_reach = 0.311;
-  return s;
-}
-
-// A right step of 5 cm from the left foot at (0.05, 0.047), T 0.5 s, the plan at rest over the
-// feet; the measured capture point `offset` from the plan's (by the COM's velocity alone).
-SteppingInput right_step(const Eigen::Vector2d& offset) {
-  SteppingInput in;
-  in.commanded.foot = StepFoot::Right;
-  in.commanded.target = {0.10, -0.047, 0.0};
-  in.commanded.T = 0.5;
-  in.nominal.position = {0.05, 0.0, kHeight};
-  in.measured = in.nominal;
-  in.measured.velocity.head<2>() = offset * kOmega;
-  in.feet.left = {0.05, 0.047, 0.0};
-  in.feet.right = {0.0, -0.047, 0.0};
-  return in;
-}
+SteppingSettings settings() { return test::ut_mu2_stepping_settings(); }
+SteppingInput right_step(const Eigen::Vector2d& offset) { return test::ut_mu2_right_step(offset); }
 
 struct Answer {
   StepCommand out;
