@@ -1,15 +1,16 @@
 # The stepping layers against each other (README "Stepping"): bcr replanned online with the
-# default stabiliser, the commanded footsteps against capture-point and step-timing, on robustness.yaml's
-# push and model-error distribution (paired trials) and by push capacity in 8 directions.
+# default stabiliser, the commanded footsteps against capture-point (at the boundary, and with the step
+# in flight retargeted every tick: capture-point-swing) and step-timing, on robustness.yaml's push and
+# model-error distribution (paired trials) and by push capacity in 8 directions.
 name: stepping
-description: push recovery online with the commanded footsteps, capture-point and step-timing stepping (bcr, dcm-tracking)
+description: push recovery online with the commanded footsteps, capture-point (boundary, in the swing) and step-timing stepping (bcr, dcm-tracking)
 planners: [bcr]
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/side-step.yaml
 stages: [lipm]
 stabilisers: [dcm-tracking]
-stepping: [none, capture-point, step-timing]
+stepping: [none, capture-point, step-timing, {name: capture-point-swing, stepping: capture-point, options: {in_swing: true}}]
 robustness:
   trials: 96
   seed: 7

@@ -63,6 +63,14 @@ struct Drive::Source {
   // Online: replans the rest of interval k from its local time tau and the estimated state into
   // the interval's plan (AxisTrajectory::splice); on a refusal keeps the plan, `error` set.
   virtual void replan_rest(std::size_t, double, int, const ComEstimate&, std::string&, ReplanCall& call) { call = {}; }
+  // Online with a stepping layer that retargets in the swing: the layer's landing for interval k
+  // at its local time tau (absolute time t) from the estimated state; a moved one retargets the
+  // plan's swing and landed feet. True if it moved; throws SteppingError if the layer refused.
+  virtual bool retargets_swing() const { return false; }
+  virtual bool retarget_swing(std::size_t, double, double, const ComEstimate&, SteppingSignals&) { return false; }
+  // Interval k ended at its local time tau < T, at the swing foot's touchdown: the next boundary's
+  // nominal state and handed-on acceleration are the plan's at tau, not its end state.
+  virtual void ended_early(std::size_t, double) {}
   // Plan-ahead mode: starts planning interval k + 1 from interval k's predicted end (no-op else).
   virtual void look_ahead(std::size_t) {}
   virtual bool plans_ahead() const { return false; }
@@ -146,13 +154,16 @@ struct OnlineSource final : Drive::Source {
     state.feet.left << observed.soles.left.head<2>(), planned.left.z();
     state.feet.right << observed.soles.right.head<2>(), planned.right.z();
     // The acceleration is the controller's own state, as a real robot's planner keeps it: the
-    // previous plan's at its end (the measured one is a second difference of noisy positions).
-    if (k > 0) state.com_acceleration = plans_[k - 1].end_state().com_acceleration;
+    // previous plan's at its end (the measured one is a second difference of noisy positions), or
+    // where it ended early.
+    const PlannerState previous_end = k == 0 ? initial_ : previous_end_state(k - 1);
+    if (k > 0) state.com_acceleration = previous_end.com_acceleration;
     const auto start = Clock::now();
     if (stepping_) {
       // Before the planner: the foot placement from the measured state against the one the plan
-      // expected here (the previous plan's end; the initial state at the first boundary).
-      const ComState nominal = k == 0 ? initial_.com : plans_[k - 1].end_state().com;
+      // expected here (the previous plan's end, or its state where it ended early at a touchdown;
+      // the initial state at the first boundary).
+      const ComState nominal = previous_end.com;
       try {
         call.moved = stepping_->adjust({t, commands_[k], observed.com, nominal, state.feet}, steps_[k], call.stepping);
       } catch (const SteppingError& e) {  // a non-finite state: the run's result, as a refused plan
@@ -171,13 +182,46 @@ struct OnlineSource final : Drive::Source {
     call.seconds = seconds_since(start);
     return checked(k, error);
   }
+  bool retargets_swing() const override { return stepping_ && stepping_->retargets_in_swing(); }
+  void ended_early(std::size_t k, double tau) override {
+    early_interval_ = k;
+    early_end_ = tau;
+  }
+  // Interval k's plan where it ended: its end state, or its state at an early touchdown.
+  PlannerState previous_end_state(std::size_t k) const {
+    const IntervalPlan& plan = plans_[k];
+    if (k != early_interval_) return plan.end_state();
+    const PlanSample s = plan.sample(early_end_);
+    PlannerState state;
+    state.com = {s.com, s.com_velocity};
+    state.feet = plan.feet_end;
+    state.com_acceleration = s.com_acceleration.head<2>();
+    return state;
+  }
+  bool retarget_swing(std::size_t k, double tau, double t, const ComEstimate& observed,
+                      SteppingSignals& signals) override {
+    IntervalPlan& current = plans_[k];
+    const StepCommand& boundary = steps_[k];  // the interval's command as the layer left it
+    if (!current.swing.active || boundary.foot == StepFoot::Stay) return false;
+    const PlanSample planned = current.sample(tau);
+    Feet feet = planned.feet;  // the kicking foot where the plan has it now
+    const StepFoot stance = other_foot(boundary.foot);
+    feet.of(stance).head<2>() = observed.soles.of(stance).head<2>();
+    StepCommand moved;
+    stepping_->adjust({t, boundary, observed.com, {planned.com, planned.com_velocity}, feet}, moved, signals);
+    const Eigen::Vector2d landing = moved.target.head<2>();
+    if (landing == current.swing.target.head<2>()) return false;
+    current.swing.retarget(tau, landing);
+    current.feet_end.of(boundary.foot).head<2>() = landing;
+    return true;
+  }
   // The rest of the interval as a new interval of T - tau from the estimated COM: its own feet
   // (the support where it stands, the swing's start), its COM height (so omega is the
   // interval's: the pieces splice), the reference's ZMP and acceleration at tau (the ZMP start
   // weighed with q1 = kReplanZmpStartWeight, PlanRequest::zmp_start). Only the horizontal COM/ZMP
   // is replaced (intervals.csv's planned end stays the boundary plan's): the swing, the
-  // vertical COM and the lift-off stay the interval's (the foot is where it is). The stepping
-  // layer acts at the boundaries only.
+  // vertical COM and the lift-off stay the interval's (the foot is where it is), the landing the
+  // plan's (a layer that retargets in the swing has moved it before).
   void replan_rest(std::size_t k, double tau, int ticks_left, const ComEstimate& observed, std::string& error,
                    ReplanCall& call) override {
     call = {};
@@ -267,6 +311,8 @@ struct OnlineSource final : Drive::Source {
   const SteppingLayer* stepping_;  // nullptr: the commanded footsteps
   std::vector<StepCommand>& steps_;
   IntervalPlan rest_;  // a replan's rest of the interval, reused
+  std::size_t early_interval_ = static_cast<std::size_t>(-1);  // the last interval that ended early
+  double early_end_ = 0.0;                                    // ... at this local time
 };
 
 }  // namespace
@@ -529,6 +575,7 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
   record_k.index = static_cast<int>(k);
   record_k.start_time = time_;
   record_k.T = steps * dt;
+  record_k.planned_T = record_k.T;
   record_k.foot = plan->command.foot;
   record_k.planned_start = plan->start.com;
   record_k.measured_start = m.com;
@@ -563,14 +610,21 @@ bool Drive::run_interval(Source& source, std::size_t k, const DriveSettings& set
     const bool standing = control_step(settings, static_cast<int>(k), false);
     track_interval(result_.samples.back(), record_k);
     if (!standing) return false;
+    if (i + 1 < steps && touched_down_early(source, *plan, i + 1)) {
+      end_early(source, *plan, k, i + 1, record_k);
+      break;
+    }
     if (i + 1 < steps) {
       tick_.resume();  // the next tick: the IK step ahead, then (loop top) its joint references
       ik_start = Clock::now();
       bool ok = references_.advance();
       result_.timing.ik += seconds_since(ik_start);
       if (!ok) return ik_failed();
-      if (replan_due(source, settings, *plan, i + 1)) {
-        replan(source, k, i + 1, steps, settings);
+      bool retargeted = false;
+      if (retarget_due(source, *plan, i + 1) && !retarget_swing(source, k, i + 1, settings, retargeted)) return false;
+      const bool replanned = replan_due(source, settings, *plan, i + 1);
+      if (replanned) replan(source, k, i + 1, steps, settings);
+      if (retargeted || replanned) {
         ik_start = Clock::now();
         ok = references_.refresh();  // the next posture from the replanned rest
         result_.timing.ik += seconds_since(ik_start);
@@ -611,6 +665,35 @@ void Drive::replan(Source& source, std::size_t k, int tick, int steps, const Dri
   ++result_.replans;
   blend_.pending = true;
   result_.replan_zmp_jump_max = std::max(result_.replan_zmp_jump_max, call.zmp_jump);
+}
+
+bool Drive::retarget_due(const Source& source, const IntervalPlan& plan, int tick) const {
+  if (!source.retargets_swing() || !plan.swing.active || tick == 0) return false;
+  return plan.T - tick * driver_.control_period() >= kSwingRetargetGuard - 1e-9;
+}
+
+bool Drive::retarget_swing(Source& source, std::size_t k, int tick, const DriveSettings& settings, bool& moved) {
+  const ComEstimate observed = observed_for_planning(source, settings);
+  IntervalRecord& record = result_.intervals[k];
+  const double tau = tick * driver_.control_period();
+  const auto start = Clock::now();
+  try {
+    moved = source.retarget_swing(k, tau, record.start_time + tau, observed, record.stepping);
+  } catch (const SteppingError& e) {  // a non-finite state: the run's result, as a refused plan
+    result_.timing.plan += seconds_since(start);
+    result_.end = DriveEnd::PlanFailed;
+    result_.failure = fmt::format("steps[{}] at t = {:.3f} s: the stepping layer refused the measured state: {}", k,
+                                  tau, e.what());
+    return false;
+  }
+  result_.timing.plan += seconds_since(start);
+  if (moved) {
+    const IntervalPlan& plan = source.plans()[k];
+    record.realised_target = plan.feet_end.of(plan.command.foot);
+    record.stepping_moved = record.realised_target != record.commanded_target;
+    ++record.swing_retargets;
+  }
+  return true;
 }
 
 void Drive::hold(const DriveSettings& settings, int last_interval) {
@@ -733,6 +816,8 @@ bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, s
   for (int i = 0; i < steps; ++i) {
     if (i > 0) {
       tick_.resume();  // the boundary tick is running already
+      bool retargeted = false;
+      if (retarget_due(source, plan, i) && !retarget_swing(source, k, i, settings, retargeted)) return false;
       if (replan_due(source, settings, plan, i)) replan(source, k, i, steps, settings);
     }
     const double local_end = i + 1 >= steps ? plan.T : (i + 1) * dt;
@@ -748,9 +833,27 @@ bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, s
     const bool standing = control_step(settings, static_cast<int>(k), false);
     track_interval(result_.samples.back(), record_k);
     if (!standing) return false;
+    if (i + 1 < steps && touched_down_early(source, plan, i + 1)) {
+      end_early(source, plan, k, i + 1, record_k);
+      break;
+    }
   }
   record_k.finished = true;
   return true;
+}
+
+bool Drive::touched_down_early(const Source& source, const IntervalPlan& plan, int tick) const {
+  if (!source.retargets_swing() || !plan.swing.active) return false;
+  const double tau = tick * driver_.control_period();
+  const double half_swing = plan.lift_off_time + 0.5 * (plan.T - plan.lift_off_time);
+  return tau >= half_swing && contact_detector_.touched_down(plan.swing.foot);
+}
+
+void Drive::end_early(Source& source, const IntervalPlan& plan, std::size_t k, int tick, IntervalRecord& record) {
+  record.T = tick * driver_.control_period();
+  // The foot came down where its swing was then, short of the plan's landing.
+  record.realised_target.head<2>() = plan.swing.position(record.T).head<2>();
+  source.ended_early(k, record.T);
 }
 
 void Drive::run(Source& source, const DriveSettings& settings) {

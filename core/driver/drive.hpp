@@ -15,6 +15,13 @@
 //             replan applied at the tick that asked for it (its time in that tick's), so drives
 //             stay deterministic: the rest's horizontal COM/ZMP is spliced into the interval's
 //             plan, its swing, vertical COM and lift-off kept (OnlineSource::replan_rest).
+//             A stepping layer that retargets in the swing (retargets_in_swing) is also asked
+//             at every tick of an L/R interval until kSwingRetargetGuard before its end, before
+//             any replan of that tick: a moved landing retargets the plan's swing in place
+//             (SwingMotion::retarget) and its landed feet, and a replan plans the rest to it.
+//             With such a layer a step also ends where its foot touches down (detected in the
+//             second half of its swing), early or not: the next interval starts there, from the
+//             measured state, the stepping layer's nominal state the plan's at that time.
 //
 // "Measured" is the settings' estimator: the simulator's truth, or KinematicComEstimator (joint
 // encoders and IMU, from the stance sole: the interval's pivot), run every control step; online,
@@ -88,6 +95,15 @@ class Drive {
   // Whether the interval's tick `tick` replans its rest (DriveSettings::replan_every), and the replan.
   bool replan_due(const Source& source, const DriveSettings& settings, const IntervalPlan& plan, int tick) const;
   void replan(Source& source, std::size_t k, int tick, int steps, const DriveSettings& settings);
+  // The stepping layer's move of the step in flight at the interval's tick (retargets_in_swing);
+  // true if the swing was retargeted. False with result_ ended (PlanFailed) if the layer refused.
+  bool retarget_due(const Source& source, const IntervalPlan& plan, int tick) const;
+  bool retarget_swing(Source& source, std::size_t k, int tick, const DriveSettings& settings, bool& moved);
+  // With a layer that retargets in the swing: the swing foot touched down (ContactDetector) at the
+  // interval's tick, in the second half of its swing; the interval then ends there.
+  bool touched_down_early(const Source& source, const IntervalPlan& plan, int tick) const;
+  // Ends interval k at its tick (the touchdown): the record's T and realised landing, the source told.
+  void end_early(Source& source, const IntervalPlan& plan, std::size_t k, int tick, IntervalRecord& record);
   void hold(const DriveSettings& settings, int last_interval);
   // Keeps the target's COM relative to the stance sole continuous across a replan (replan_blend).
   void blend_replan(WholeBodyTarget& target, StepFoot pivot);

@@ -65,6 +65,9 @@ struct IntervalRecord {
   int index = 0;
   double start_time = 0.0;  // [s] from the motion's start
   double T = 0.0;           // as executed: a whole number of control periods
+  // As planned (whole control periods): longer than T where the step ended at an early touchdown
+  // (a stepping layer that retargets in the swing; drive.hpp).
+  double planned_T = 0.0;
   StepFoot foot = StepFoot::Stay;
   ComState planned_start;   // the state the interval was planned from
   ComState measured_start;  // the simulation's truth
@@ -87,6 +90,10 @@ struct IntervalRecord {
   Eigen::Vector3d realised_target = Eigen::Vector3d::Zero();
   bool stepping_moved = false;
   SteppingSignals stepping;
+  // A layer that retargets in the swing: how many ticks moved the step in flight; the realised
+  // target is then the landing the swing went to (where it was at an early touchdown), `stepping`
+  // the last tick's signals.
+  int swing_retargets = 0;
 };
 
 enum class DriveEnd { Completed, Fell, IkFailed, PlanFailed };

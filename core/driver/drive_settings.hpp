@@ -105,6 +105,11 @@ struct DriveSettings {
 // gap asks for a ZMP excursion growing as 1 / (T - t)^2), and a replan there could not act before
 // the next boundary's plan anyway.
 inline constexpr double kReplanGuard = 0.02;  // [s]
+// A stepping layer that retargets the step in flight stops this long before its touchdown: the
+// swing's last 50 ms bring the foot within 3 mm of the floor (a 2 cm lift over a 0.4 s swing),
+// where a landing moved would scuff it, and a quintic over a shorter time asks for large
+// accelerations.
+inline constexpr double kSwingRetargetGuard = 0.05;  // [s]
 
 // Throws std::invalid_argument naming the setting (e.g. "pushes[1].duration: must be > 0").
 void check_drive_settings(const DriveSettings& settings);

@@ -36,7 +36,7 @@ LandingMetrics measure_landings(const DriveResult& r, double weight) {
     Touchdown t;
     t.interval = interval.index;
     t.foot = interval.foot;
-    t.planned_time = interval.start_time + interval.T;
+    t.planned_time = interval.start_time + (interval.planned_T > 0.0 ? interval.planned_T : interval.T);
     const std::size_t lift = first_with(samples, cursor, t.foot, false, interval.index);
     if (lift < samples.size()) {
       const std::size_t f = index_of(t.foot);

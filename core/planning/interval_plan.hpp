@@ -52,12 +52,31 @@ struct SwingMotion {
   // shorter way round.
   double start_yaw = 0.0;
   double target_yaw = 0.0;
+  // Set by retarget(): from `retarget_time` on, the horizontal path is the quintic
+  // `retarget_path` (rows: coefficients of (t - retarget_time)^0..5, columns x, y); before it the
+  // planned profile, to the target it had at the first retarget in the air (`profile_target`).
+  bool retargeted = false;
+  double retarget_time = 0.0;
+  Eigen::Matrix<double, 6, 2> retarget_path = Eigen::Matrix<double, 6, 2>::Zero();
+  Eigen::Vector2d profile_target = Eigen::Vector2d::Zero();
+
   Eigen::Vector3d position(double t) const;
   double yaw(double t) const;
   // d/dt position on the swing [Ts, T] (its ends as one-sided limits: the landing speed is
   // velocity(T)); zero before lift-off, after landing and for S intervals.
   Eigen::Vector3d velocity(double t) const;
   bool airborne(double t) const { return active && t > lift_off && t < duration; }
+  // Moves the landing to `landing` (x, y; its height kept) from local time t in [0, T): before
+  // lift-off only the target changes; in the air the horizontal path becomes a quintic from the
+  // path's position, velocity and acceleration at t to the landing at rest at T (continuous to the
+  // acceleration: the joints see no jump), the vertical path and the yaw as they were. Only the
+  // latest quintic is kept (fixed size): evaluated before the latest retarget the path is the
+  // planned profile, what was driven there only up to the first retarget.
+  void retarget(double t, const Eigen::Vector2d& landing);
+
+ private:
+  // The horizontal position, velocity and acceleration at t (columns).
+  Eigen::Matrix<double, 2, 3> horizontal(double t) const;
 };
 
 // Where a diverged plan's COM was farthest from the support region (SolveStatus::Diverged).

@@ -11,6 +11,9 @@ OptionsSchema<CapturePointOptions> capture_point_options_schema() {
   OptionsSchema<CapturePointOptions> schema;
   schema.real("gain", &CapturePointOptions::gain,
               {.lower = 0.0, .upper = 5.0, .doc = "k: the step moved k times the capture point's offset at the boundary"});
+  schema.flag("in_swing", &CapturePointOptions::in_swing,
+              "also move the step in flight, at every control tick until it lands, from the offset against the "
+              "interval's plan at that time");
   return add_step_limit_options(schema);
 }
 

@@ -20,6 +20,11 @@
 //    i.e. both legs straight from hips at height h (UT-mu2 at h = 0.29 m: 0.2247 m). The lateral
 //    distance is clipped first (to [min width, that reach]), then the forward one to the circle.
 // Stay commands are not moved (the contract's rule).
+// `in_swing`: the same rule at every control tick of the step in flight, against the interval's
+// plan at that time (xi_nominal from IntervalPlan::sample(t)), relative to the landing the layer
+// chose at the boundary: the foot follows the capture point's offset until it lands, so the step
+// that lands is placed from the offset at touchdown (Pratt 2006's rule, applied when it matters)
+// instead of the offset T earlier. The swing is retargeted smoothly (SwingMotion::retarget).
 
 #include "core/planning/options.hpp"
 #include "core/stepping/step_limits.hpp"
@@ -31,6 +36,7 @@ struct CapturePointOptions {
   double gain = 1.0;         // k
   double min_gap = 0.01;     // [m] between the soles' inner edges at least
   double reach_share = 1.0;  // of the straight-legged step reach
+  bool in_swing = false;     // also retarget the step in flight, every control tick
 };
 
 OptionsSchema<CapturePointOptions> capture_point_options_schema();
@@ -41,6 +47,7 @@ Eigen::Vector2d capture_point(const ComState& com, double omega);
 class CapturePointStepping final : public SteppingLayer {
  public:
   CapturePointStepping(const SteppingSettings& settings, const CapturePointOptions& options);
+  bool retargets_in_swing() const override { return options_.in_swing; }
 
  protected:
   void move(const SteppingInput& input, StepCommand& out, SteppingSignals& signals) const override;

@@ -36,14 +36,18 @@ struct SteppingSettings {
 // Throws std::invalid_argument naming the first bad setting (a leg reach of 0: no robot model).
 void check_stepping_settings(const SteppingSettings& settings);
 
-// One boundary: the command to adjust and what the layer may read.
+// One boundary (or, for a layer that retargets in the swing, one control tick of the interval):
+// the command to adjust and what the layer may read.
 struct SteppingInput {
-  double t = 0.0;                  // the boundary's time from the motion's start [s]
-  StepCommand commanded;           // the command as given (what `none` passes on)
-  ComState measured;               // the estimated COM state the planner starts from
-  ComState nominal;                // what the plan expected here: the previous plan's end state
-                                   // (the initial state at the first boundary)
-  Feet feet;                       // the measured sole centres (heights: the plan's)
+  double t = 0.0;                  // the time from the motion's start [s]
+  StepCommand commanded;           // the command as given (what `none` passes on); in the swing, the
+                                   // interval's as the layer left it at the boundary
+  ComState measured;               // the estimated COM state (the planner's start at a boundary)
+  ComState nominal;                // what the plan expected here: at a boundary the previous plan's
+                                   // end state (the initial state at the first), in the swing the
+                                   // interval's plan at t
+  Feet feet;                       // the measured sole centres (heights: the plan's); in the swing
+                                   // the kicking foot's is where the plan has it at t
 };
 
 // What a layer reports about a boundary (recorded per interval; sim.csv's stepping signals).
@@ -78,6 +82,10 @@ class SteppingLayer {
 
   // True for `none`: the commanded footsteps, never moved.
   virtual bool identity() const { return false; }
+
+  // True if the drive also calls adjust() at every control tick of an L/R interval (until
+  // kSwingRetargetGuard before its end) and moves the landing of the step in flight.
+  virtual bool retargets_in_swing() const { return false; }
 
   const SteppingSettings& settings() const { return settings_; }
 

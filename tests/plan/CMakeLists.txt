@@ -6,6 +6,7 @@ pedilab_test(plan_tests
   paper_walk_test.cpp
   scenario_file_test.cpp
   stepwise_rules_test.cpp
+  swing_retarget_test.cpp
   velocity_steps_test.cpp
 )
 pedilab_bench_sources(plan_bench.cpp)

@@ -1,0 +1,95 @@
+// A swing retargeted in flight (SwingMotion::retarget): continuous to the acceleration where it is
+// retargeted, landing at rest on the new target at T, its height and yaw as planned; before
+// lift-off only the target changes; an untouched swing is the planned profile.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Core>
+
+#include "core/planning/interval_plan.hpp"
+
+namespace pedilab {
+namespace {
+
+SwingMotion right_step() {
+  SwingMotion s;
+  s.active = true;
+  s.foot = StepFoot::Right;
+  s.start = {0.10, -0.047, 0.0};
+  s.target = {0.15, -0.047, 0.0};
+  s.lift_off = 0.1;
+  s.duration = 0.5;
+  s.height = 0.02;
+  return s;
+}
+
+// The horizontal acceleration by central differences of the velocity.
+Eigen::Vector2d acceleration(const SwingMotion& s, double t, double h = 1e-6) {
+  return (s.velocity(t + h).head<2>() - s.velocity(t - h).head<2>()) / (2.0 * h);
+}
+
+TEST(SwingRetarget, IsContinuousToTheAccelerationWhereItIsRetargeted) {
+  const SwingMotion planned = right_step();
+  SwingMotion moved = planned;
+  const double t = 0.27;
+  moved.retarget(t, {0.21, -0.09});
+  EXPECT_LT((moved.position(t) - planned.position(t)).norm(), 1e-15);
+  EXPECT_LT((moved.velocity(t) - planned.velocity(t)).norm(), 1e-14);
+  // Just after t (differences inside the retargeted part): the accelerations differ by the jerk's
+  // step times 2 us, where a jump would be of the order of the planned 2 m/s^2.
+  EXPECT_LT((acceleration(moved, t + 2e-6) - acceleration(planned, t + 2e-6)).norm(), 2e-3);
+  // Before the retarget the path is the planned one.
+  EXPECT_EQ(moved.position(0.2), planned.position(0.2));
+}
+
+TEST(SwingRetarget, LandsAtRestOnTheNewTargetWithItsHeightAndYawAsPlanned) {
+  const SwingMotion planned = right_step();
+  SwingMotion moved = planned;
+  moved.retarget(0.3, {0.21, -0.09});
+  EXPECT_LT((moved.position(0.5) - Eigen::Vector3d(0.21, -0.09, 0.0)).norm(), 1e-15);
+  EXPECT_LT((moved.position(0.5 - 1e-9) - Eigen::Vector3d(0.21, -0.09, 0.0)).norm(), 1e-9);
+  EXPECT_LT(moved.velocity(0.5).head<2>().norm(), 1e-12);
+  EXPECT_LT(acceleration(moved, 0.5 - 1e-5).norm(), 0.02);  // the jerk times 10 us; a planned one is 2 m/s^2
+  for (double t : {0.32, 0.4, 0.45}) {
+    EXPECT_DOUBLE_EQ(moved.position(t).z(), planned.position(t).z());
+    EXPECT_DOUBLE_EQ(moved.velocity(t).z(), planned.velocity(t).z());
+    EXPECT_DOUBLE_EQ(moved.yaw(t), planned.yaw(t));
+  }
+}
+
+TEST(SwingRetarget, RetargetsComposeFromThePathInForce) {
+  SwingMotion moved = right_step();
+  moved.retarget(0.2, {0.18, -0.06});
+  const SwingMotion once = moved;
+  moved.retarget(0.35, {0.16, -0.08});
+  EXPECT_LT((moved.position(0.35) - once.position(0.35)).norm(), 1e-15);
+  EXPECT_LT((moved.velocity(0.35) - once.velocity(0.35)).norm(), 1e-13);
+  EXPECT_LT((moved.position(0.5).head<2>() - Eigen::Vector2d(0.16, -0.08)).norm(), 1e-15);
+  // Before the latest retarget: the planned profile to the first target (what was driven before 0.2 s).
+  EXPECT_EQ(moved.position(0.15), right_step().position(0.15));
+}
+
+TEST(SwingRetarget, BeforeLiftOffOnlyTheTargetChanges) {
+  const SwingMotion planned = right_step();
+  SwingMotion moved = planned;
+  moved.retarget(0.05, {0.2, -0.05});
+  EXPECT_FALSE(moved.retargeted);
+  EXPECT_EQ(moved.position(0.05), planned.start);
+  // The planned profile to the new target: half way at the swing's middle.
+  EXPECT_NEAR(moved.position(0.3).x(), 0.15, 1e-15);
+}
+
+TEST(SwingRetarget, AnUntouchedSwingIsThePlannedProfile) {
+  // Eq. (27)-(28) evaluated directly: the retarget's machinery leaves the planned swing to the bit.
+  const SwingMotion s = right_step();
+  const double t = 0.23;
+  const double u = (t - s.lift_off) / (s.duration - s.lift_off);
+  const double profile = u - std::sin(2.0 * std::numbers::pi * u) / (2.0 * std::numbers::pi);
+  const Eigen::Vector3d expected = s.start + (s.target - s.start) * profile;
+  EXPECT_EQ(s.position(t).head<2>(), expected.head<2>());
+}
+
+}  // namespace
+}  // namespace pedilab
