@@ -3,6 +3,8 @@
 // plans the interval, a stepping layer may move the interval's foot placement (the command's
 // target of an L/R step) from the measured state. It is shared by every planner: the drive applies
 // it whichever planner plans, and the planner gets the moved command as if it had been commanded.
+// A layer that retargets_in_swing() is also asked at every control tick of the step in flight and
+// the drive moves the swing to its landing (core/driver/drive.hpp).
 //
 // The same pattern as the stabilisers' (core/stabiliser/stabiliser.hpp): a configured
 // SteppingLayer is immutable and may be shared between threads. A layer is stateless from one

@@ -18,6 +18,8 @@
 // every planner that turns (PlannerTraits::turns): the cost of turned soles and headings.
 // Tick/bcr/dcm-tracking/walk-long/replan-blend: the boundary loop with bumpless replans
 // (DriveSettings::replan_blend 0.2 s).
+// Tick/bcr/dcm-tracking/walk-long/capture-point-in-swing: the boundary loop with capture-point's
+// in_swing: the layer asked at every tick of every step and the swing retargeted in place.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -41,7 +43,7 @@ std::size_t ticks_wanted() {
   return text ? static_cast<std::size_t>(std::max(1L, std::atol(text))) : 100000;
 }
 
-enum class TickMode { Boundary, PlanAhead, ReplanEveryTick, Blended };
+enum class TickMode { Boundary, PlanAhead, ReplanEveryTick, Blended, SwingRetarget };
 
 void tick_walk(benchmark::State& state, const std::string& planner_name, const std::string& stabiliser_name,
                TickMode mode, const std::string& scenario) {
@@ -63,6 +65,11 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, const s
     settings.replan_every = 0.0;
   }
   if (mode == TickMode::Blended) settings.replan_blend = 0.2;
+  if (mode == TickMode::SwingRetarget) {  // the layer asked every tick of every step, the swing retargeted
+    stepping = default_registries().stepping.create("capture-point", stepping_settings_for(planner_settings_for(*model)),
+                                                    OptionValues({{"in_swing", 1.0}}));
+    settings.stepping = stepping.get();
+  }
   const std::size_t wanted = ticks_wanted();
   std::vector<double> ticks;
   double boundary_max = 0.0;
@@ -129,6 +136,10 @@ const bool registered = [] {
     if (name == "bcr") {  // the blend is the driver's, the same for every planner
       benchmark::RegisterBenchmark("Tick/bcr/dcm-tracking/walk-long/replan-blend", tick_walk, name, "dcm-tracking",
                                    TickMode::Blended, "walk-long")
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark("Tick/bcr/dcm-tracking/walk-long/capture-point-in-swing", tick_walk, name,
+                                   "dcm-tracking", TickMode::SwingRetarget, "walk-long")
           ->Iterations(1)
           ->Unit(benchmark::kMillisecond);
     }

@@ -9,4 +9,4 @@ pedilab_test(plan_tests
   swing_retarget_test.cpp
   velocity_steps_test.cpp
 )
-pedilab_bench_sources(plan_bench.cpp)
+pedilab_bench_sources(plan_bench.cpp swing_bench.cpp)

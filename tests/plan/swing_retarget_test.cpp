@@ -9,21 +9,10 @@
 #include <Eigen/Core>
 
 #include "core/planning/interval_plan.hpp"
+#include "tests/plan/right_swing.hpp"
 
 namespace pedilab {
 namespace {
-
-SwingMotion right_step() {
-  SwingMotion s;
-  s.active = true;
-  s.foot = StepFoot::Right;
-  s.start = {0.10, -0.047, 0.0};
-  s.target = {0.15, -0.047, 0.0};
-  s.lift_off = 0.1;
-  s.duration = 0.5;
-  s.height = 0.02;
-  return s;
-}
 
 // The horizontal acceleration by central differences of the velocity.
 Eigen::Vector2d acceleration(const SwingMotion& s, double t, double h = 1e-6) {
@@ -31,7 +20,7 @@ Eigen::Vector2d acceleration(const SwingMotion& s, double t, double h = 1e-6) {
 }
 
 TEST(SwingRetarget, IsContinuousToTheAccelerationWhereItIsRetargeted) {
-  const SwingMotion planned = right_step();
+  const SwingMotion planned = test::right_swing();
   SwingMotion moved = planned;
   const double t = 0.27;
   moved.retarget(t, {0.21, -0.09});
@@ -45,7 +34,7 @@ TEST(SwingRetarget, IsContinuousToTheAccelerationWhereItIsRetargeted) {
 }
 
 TEST(SwingRetarget, LandsAtRestOnTheNewTargetWithItsHeightAndYawAsPlanned) {
-  const SwingMotion planned = right_step();
+  const SwingMotion planned = test::right_swing();
   SwingMotion moved = planned;
   moved.retarget(0.3, {0.21, -0.09});
   EXPECT_LT((moved.position(0.5) - Eigen::Vector3d(0.21, -0.09, 0.0)).norm(), 1e-15);
@@ -60,7 +49,7 @@ TEST(SwingRetarget, LandsAtRestOnTheNewTargetWithItsHeightAndYawAsPlanned) {
 }
 
 TEST(SwingRetarget, RetargetsComposeFromThePathInForce) {
-  SwingMotion moved = right_step();
+  SwingMotion moved = test::right_swing();
   moved.retarget(0.2, {0.18, -0.06});
   const SwingMotion once = moved;
   moved.retarget(0.35, {0.16, -0.08});
@@ -68,11 +57,11 @@ TEST(SwingRetarget, RetargetsComposeFromThePathInForce) {
   EXPECT_LT((moved.velocity(0.35) - once.velocity(0.35)).norm(), 1e-13);
   EXPECT_LT((moved.position(0.5).head<2>() - Eigen::Vector2d(0.16, -0.08)).norm(), 1e-15);
   // Before the latest retarget: the planned profile to the first target (what was driven before 0.2 s).
-  EXPECT_EQ(moved.position(0.15), right_step().position(0.15));
+  EXPECT_EQ(moved.position(0.15), test::right_swing().position(0.15));
 }
 
 TEST(SwingRetarget, BeforeLiftOffOnlyTheTargetChanges) {
-  const SwingMotion planned = right_step();
+  const SwingMotion planned = test::right_swing();
   SwingMotion moved = planned;
   moved.retarget(0.05, {0.2, -0.05});
   EXPECT_FALSE(moved.retargeted);
@@ -83,7 +72,7 @@ TEST(SwingRetarget, BeforeLiftOffOnlyTheTargetChanges) {
 
 TEST(SwingRetarget, AnUntouchedSwingIsThePlannedProfile) {
   // Eq. (27)-(28) evaluated directly: the retarget's machinery leaves the planned swing to the bit.
-  const SwingMotion s = right_step();
+  const SwingMotion s = test::right_swing();
   const double t = 0.23;
   const double u = (t - s.lift_off) / (s.duration - s.lift_off);
   const double profile = u - std::sin(2.0 * std::numbers::pi * u) / (2.0 * std::numbers::pi);
