@@ -8,6 +8,7 @@
 
 #include "core/metrics/margin_profile.hpp"
 #include "experiments/output/csv_writer.hpp"
+#include "experiments/output/margin_json.hpp"
 #include "experiments/output/torque_peak_json.hpp"
 
 namespace pedilab {
@@ -150,7 +151,7 @@ void write_drive_intervals_csv(const std::filesystem::path& path, const DriveRes
 }
 
 nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
-  return {
+  nlohmann::json j = {
       {"fell", r.fell()},
       {"end", to_string(r.end)},
       {"end_time", r.end_time},
@@ -158,9 +159,6 @@ nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
       {"fall_cause", r.fall ? nlohmann::json(to_string(r.fall->cause)) : nlohmann::json(nullptr)},
       {"zmp_error_max", m.zmp_error_max},
       {"zmp_error_rms", m.zmp_error_rms},
-      {"zmp_margin_p5", m.zmp_margin.p5},
-      {"zmp_violation_time", m.zmp_margin.violation_time},
-      {"zmp_violation_integral", kMillimetreSecondsPerMetreSecond * m.zmp_margin.violation_integral},
       {"com_error_max", m.com_error_max},
       {"com_error_rms", m.com_error_rms},
       {"final_com_error", final_com_error(r)},
@@ -177,6 +175,8 @@ nlohmann::json drive_summary_json(const DriveResult& r, const DriveMetrics& m) {
       {"heading_error_end_deg", kDegreesPerRadian * m.heading_error_end},
       {"heading_error_max_deg", kDegreesPerRadian * m.heading_error_max},
   };
+  put_margin_json(j, m.zmp_margin);
+  return j;
 }
 
 nlohmann::json landings_json(const DriveResult& r, const LandingMetrics& l, double weight) {
@@ -247,8 +247,6 @@ nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r,
       {"duration", m.duration},
       {"zmp_error_max_time", m.zmp_error_max_time},
       {"zmp_undefined_time", m.zmp_undefined_time},
-      {"zmp_margin_min", m.zmp_margin.min},
-      {"zmp_margin_min_time", m.zmp_margin.min_time},
       {"com_error_max_time", m.com_error_max_time},
       {"foot_slip_max_time", m.foot_slip_max_time},
       {"torque_peaks", peaks},

@@ -3,6 +3,7 @@
 #include "core/metrics/margin_profile.hpp"
 #include "core/metrics/timing.hpp"
 #include "experiments/output/csv_writer.hpp"
+#include "experiments/output/margin_json.hpp"
 
 namespace pedilab {
 
@@ -99,11 +100,7 @@ nlohmann::json plan_metrics_json(const PlanMetrics& m, const PlanRun& run) {
   j["com_goal_gap_max"] = m.com_goal_gap_max;
   j["intervals"] = run.plans.size();
   j["duration"] = m.duration;
-  j["lipm_zmp_margin_min"] = m.zmp_margin.min;
-  j["lipm_zmp_margin_min_time"] = m.zmp_margin.min_time;
-  j["lipm_zmp_margin_p5"] = m.zmp_margin.p5;
-  j["lipm_zmp_violation_time"] = m.zmp_margin.violation_time;
-  j["lipm_zmp_violation_integral"] = kMillimetreSecondsPerMetreSecond * m.zmp_margin.violation_integral;
+  put_margin_json(j, m.zmp_margin, "lipm_");
   j["swing_touchdown_speed_max"] = m.swing_touchdown_speed_max;
   j["lift_off_fallbacks"] = m.lift_off_fallbacks;
   j["unsolved_intervals"] = m.unsolved_intervals;

@@ -9,6 +9,7 @@
 #include "core/metrics/margin_profile.hpp"
 #include "core/planning/trajectory_sampling.hpp"
 #include "experiments/output/csv_writer.hpp"
+#include "experiments/output/margin_json.hpp"
 #include "experiments/output/torque_peak_json.hpp"
 #include "reports/whole_body/whole_body_plots.hpp"
 
@@ -57,21 +58,13 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
   for (const JointTorquePeak& p : m.torque_peaks) peaks[p.joint] = torque_peak_json(p);
   nlohmann::json failures = nlohmann::json::array();
   for (std::size_t i = 0; i < m.ik_failures.size() && i < 10; ++i) failures.push_back(m.ik_failures[i].message);
-  // A run without a single defined ZMP has no margin; JSON has no infinity.
-  const bool any_zmp = std::isfinite(m.zmp_margin.min);
-  const auto margin = [&](double v) { return any_zmp ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {
+  nlohmann::json j = {
       {"robot", model.settings().file.string()},
       {"samples", m.samples},
       {"duration", m.duration},
       {"zmp_error_max", m.zmp_error_max},
       {"zmp_error_max_time", m.zmp_error_max_time},
       {"zmp_error_rms", m.zmp_error_rms},
-      {"zmp_margin_min", margin(m.zmp_margin.min)},
-      {"zmp_margin_min_time", m.zmp_margin.min_time},
-      {"zmp_margin_p5", margin(m.zmp_margin.p5)},
-      {"zmp_violation_time", m.zmp_margin.violation_time},
-      {"zmp_violation_integral", kMillimetreSecondsPerMetreSecond * m.zmp_margin.violation_integral},
       {"zmp_seam_jump_max", m.zmp_seam_jump_max},
       {"sample_period", kWholeBodySamplePeriod},
       {"fz_min", m.fz_min},
@@ -90,6 +83,8 @@ nlohmann::json whole_body_metrics_json(const RobotModel& model, const WholeBodyR
               {"trunk_yield_max_deg", m.ik_trunk_yield_max * 180.0 / std::numbers::pi},
               {"trunk_yielded_samples", m.ik_trunk_yielded_samples}}},
   };
+  put_margin_json(j, m.zmp_margin);  // a run without a single defined ZMP has no margin: null
+  return j;
 }
 
 WholeBodyCheck check_whole_body(std::shared_ptr<const RobotModel> model, std::span<const IntervalPlan> plans,

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/metrics/margin_figures.hpp"
-#include "core/metrics/timing.hpp"
+#include "core/metrics/margin_profile.hpp"
 
 namespace pedilab {
 
