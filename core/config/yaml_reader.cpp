@@ -55,7 +55,7 @@ void YamlReader::fail(const YAML::Node& at, const std::string& key, const std::s
 }
 
 void YamlReader::expect_map(const YAML::Node& node, const std::string& path,
-                            std::initializer_list<std::string_view> allowed) const {
+                            std::span<const std::string_view> allowed) const {
   if (!node.IsMap()) fail(node, path, fmt::format("must be a map, got {}", shown(node)));
   std::set<std::string> seen;
   for (const auto& item : node) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -33,8 +34,11 @@ class YamlReader {
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& reason) const;
 
   // The node must be a map whose keys are all in `allowed` (each at most once).
+  void expect_map(const YAML::Node& node, const std::string& path, std::span<const std::string_view> allowed) const;
   void expect_map(const YAML::Node& node, const std::string& path,
-                  std::initializer_list<std::string_view> allowed) const;
+                  std::initializer_list<std::string_view> allowed) const {
+    expect_map(node, path, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
   // node[key] if present; `path` is the map's own path.
   std::optional<YAML::Node> optional(const YAML::Node& map, const std::string& path,
                                      const std::string& key) const;

@@ -1,8 +1,10 @@
 #include "experiments/run/experiment_spec.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -12,6 +14,7 @@
 #include "core/planning/registry.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/render/render_request.hpp"
+#include "experiments/run/figure_kinds.hpp"
 #include "experiments/run/replan_every.hpp"
 #include "experiments/run/study/optimiser_search.hpp"
 #include "experiments/run/study/sobol.hpp"
@@ -356,11 +359,6 @@ bool skipped_with_stage(const YamlReader& r, const std::string& path, const std:
   return reason != nullptr;
 }
 
-// The stage whose machinery a figure draws from: the whole-body check's figures need it built.
-const char* figure_stage(const std::string& key) {
-  return key == "fig7" || key == "fig10" || key == "fig14" || key == "fig15" ? "whole-body" : "lipm";
-}
-
 void read_report(const YamlReader& r, const YAML::Node& report, const Registries& registries,
                  const UnbuiltNames& unbuilt, ExperimentSpec& spec) {
   r.expect_map(report, "report", {"strips"});
@@ -505,12 +503,15 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   }
 
   if (auto figures = r.optional(root, "", "figures")) {
-    r.expect_map(*figures, "figures", {"fig6", "fig7", "fig10", "fig12", "fig14", "fig15", "fig16"});
+    std::array<std::string_view, kFigureKinds.size()> figure_keys;
+    std::transform(kFigureKinds.begin(), kFigureKinds.end(), figure_keys.begin(), [](const FigureKind& f) { return f.key; });
+    r.expect_map(*figures, "figures", figure_keys);
     for (const auto& item : *figures) {
       const std::string key = item.first.Scalar();
       const std::string p = child_path("figures", key);
-      const char* sweep_key = key == "fig10" ? "T" : key == "fig16" ? "beta" : nullptr;
-      if (sweep_key) {
+      const FigureKind& kind = *figure_kind(key);  // expect_map refused any other key
+      const std::string sweep_key(kind.sweep_key);
+      if (!sweep_key.empty()) {
         r.expect_map(item.second, p, {"planner", "scenario", sweep_key});
       } else {
         r.expect_map(item.second, p, {"planner", "scenario"});
@@ -524,8 +525,8 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
         continue;
       }
       read_case(r, item.second, p, registries, spec, c.planner, c.scenario);
-      if (sweep_key) c.sweep = read_sweep(r, r.required(item.second, p, sweep_key), child_path(p, sweep_key));
-      if (!skipped_with_stage(r, p, figure_stage(key), unbuilt_stages, spec)) spec.figures[key] = c;
+      if (!sweep_key.empty()) c.sweep = read_sweep(r, r.required(item.second, p, sweep_key), child_path(p, sweep_key));
+      if (!skipped_with_stage(r, p, std::string(kind.stage), unbuilt_stages, spec)) spec.figures[key] = c;
     }
   }
 

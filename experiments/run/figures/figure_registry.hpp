@@ -2,7 +2,8 @@
 // The paper's figures an experiment file can ask for (fig6, fig7, fig10, fig12, fig14, fig15, fig16), each made
 // by one function for its chosen case. Every maker plans its case itself through the same shared
 // parts (planner registry, stages' checks), writes its data and PNGs under
-// <out>/figures/<name>/ and returns the report section body.
+// <out>/figures/<name>/ and returns the report section body. What a file may ask of each (its
+// sweep key, its stage) is experiments/run/figure_kinds.hpp, under the same names.
 
 #include <filesystem>
 #include <functional>
