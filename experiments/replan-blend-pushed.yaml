@@ -1,4 +1,4 @@
-# Bumpless replans (README "Bumpless replans"): stepping.yaml's pushed, model-error trials (the same
+# Bumpless replans (docs/stabilisers.md "Bumpless replans"): stepping.yaml's pushed, model-error trials (the same
 # seed: trial i is the same push and robot) of bcr online with dcm-tracking and the commanded
 # footsteps, the IK target passing to each replanned plan over 0.2 s instead of at once. Compare
 # with stepping.yaml's `none` rows, trial by trial.

@@ -1,4 +1,4 @@
-# Bumpless replans (README "Bumpless replans"): robustness-unpushed.yaml's online trials (the same
+# Bumpless replans (docs/stabilisers.md "Bumpless replans"): robustness-unpushed.yaml's online trials (the same
 # seed: trial i is the same robot, sensors and tilted floor) with a feedback stabiliser, the IK
 # target passing to each replanned plan over 0.2 s instead of at once. Compare with
 # robustness-unpushed.yaml's online rows, trial by trial.

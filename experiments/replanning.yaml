@@ -1,4 +1,4 @@
-# Replanning at control rate against replanning at the boundaries (README "Replanning within
+# Replanning at control rate against replanning at the boundaries (docs/replanning.md "Replanning within
 # intervals"): the paper's planner (bcr) with the commanded footsteps, with capture-point and with
 # step-timing stepping, and Herdt's MPC (footsteps as QP variables), online with the default stabiliser, on
 # stepping.yaml's push and model-error distribution (paired trials) and by push capacity in 8

@@ -3,7 +3,7 @@
 # the floor tilted by up to 2 degrees about any horizontal axis. The issue's goal: 0 falls with
 # dcm-tracking. Paired trials (trial i is the same robot and floor for every stabiliser), then the
 # push capacity per direction of the unperturbed robot, set against the ankle-strategy bound in the
-# README ("Stabilisers").
+# docs/stabilisers.md ("Stabilisers").
 name: robustness-unpushed
 description: unpushed trials under model errors, sensor noise and a tilted floor, open loop and with each stabiliser; push capacity per direction
 planners: [bcr, preview]

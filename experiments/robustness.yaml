@@ -3,7 +3,7 @@
 # same randomised pushes and model errors (paired trials: trial i is the same disturbance for every
 # planner and stabiliser). 96 trials per planner x stabiliser x scenario x mode bound every fall
 # rate's Wilson 95 % interval to at most +-10 %; the push capacity (largest survived impulse, by
-# bisection) per direction follows. Full run: see the README for its measured time on 2 cores
+# bisection) per direction follows. Full run: see docs/results.md for its measured time on 2 cores
 # (twice the trials of the open-loop-only run, which took 11.3 min).
 name: robustness
 description: fall rates under random pushes and model errors, and push capacity, for every planner, open loop and stabilised
@@ -23,7 +23,7 @@ robustness:
   # model from the joint encoders and the trunk IMU. Fed the perturbed simulator's true COM instead,
   # the planner starts each interval from a COM that the IK (nominal model) does not realise, and
   # the difference builds up seam by seam: with mass errors alone 6 of 24 unpushed online trials
-  # stopped (IK) against 0 of 24 with this estimator (README, "Robustness").
+  # stopped (IK) against 0 of 24 with this estimator (docs/results.md, "Which planner keeps the robot up?").
   estimator: kinematic
   push:
     impulse: [0.0, 5.0]

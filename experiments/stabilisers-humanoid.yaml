@@ -1,5 +1,5 @@
 # The same for the life-size humanoid (models/mujoco-humanoid, 20 N m ankles) on its own shipped
-# scenario: README "Stabilisers".
+# scenario: docs/stabilisers.md "Stabilisers".
 name: stabilisers-humanoid
 description: every non-cross-check planner driven on the life-size humanoid, open loop and with each stabiliser
 robot: ../models/mujoco-humanoid/robot.yaml

@@ -1,4 +1,4 @@
-# The stepping layers against each other (README "Stepping"): bcr replanned online with the
+# The stepping layers against each other (docs/stepping.md "Stepping"): bcr replanned online with the
 # default stabiliser, the commanded footsteps against capture-point (at the boundary, and with the step
 # in flight retargeted every tick: capture-point-swing) and step-timing, on robustness.yaml's push and
 # model-error distribution (paired trials) and by push capacity in 8 directions.

@@ -1,4 +1,4 @@
-# The control loop's real-time evidence (README "Real time"): every registered planner driven
+# The control loop's real-time evidence (docs/real-time.md "Real time"): every registered planner driven
 # online on the 10.2 s walk, each 1 ms tick timed without the simulator, planning at the boundary
 # and planning ahead. Timing columns only (tick.*): run it on a quiet machine.
 name: tick-latency

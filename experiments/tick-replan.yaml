@@ -1,4 +1,4 @@
-# Replanning at control rate (README "Replanning within intervals"): every non-cross-check planner
+# Replanning at control rate (docs/replanning.md "Replanning within intervals"): every non-cross-check planner
 # driven online on the 10.2 s walk with the default stabiliser and capture-point stepping, each
 # 1 ms tick timed without the simulator, replanning at the boundaries only against replanning the
 # rest of the interval at every tick. Timing columns (tick.*): run it on a quiet machine.

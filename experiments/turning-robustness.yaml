@@ -1,7 +1,7 @@
 # The 90 degree turn under chance: bcr through scenarios/turn-walk.yaml, unpushed, under the model
 # errors, sensor noise and tilted floor of robustness-unpushed.yaml, 24 seeded trials per cell,
 # played back and online, open loop and with dcm-tracking (paired: the same draws in every cell).
-# README "Turning" states the fall rates with their intervals and the time on 2 cores.
+# docs/turning.md "Turning" states the fall rates with their intervals and the time on 2 cores.
 name: turning-robustness
 description: the 90 degree turn unpushed under model errors, sensor noise and a tilted floor, open loop and with dcm-tracking
 planners: [bcr]

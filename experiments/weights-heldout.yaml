@@ -4,7 +4,7 @@
 # evaluated on the two held-out motions (start-stop, walk-long), never seen during the search.
 # Objective: the inverse-dynamics ZMP's integrated support violation [mm s] + 10 x the COM goal
 # gap [m] + 10 per fall on the simulated robot, averaged over the scenarios of each set.
-# The README states the outcome against the research goal and the measured time of this run.
+# docs/results.md states the outcome against the research goal and the measured time of this run.
 name: weights-heldout
 description: "bcr's weights of both axes tuned on three motions, reported on two held out"
 planners: [bcr]

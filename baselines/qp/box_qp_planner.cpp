@@ -17,7 +17,7 @@ OptionsSchema<BoxQpOptions> box_qp_options_schema() {
   // The ends are where the shipped scenarios stop solving (tests/conformance/option_range_test.cpp):
   // from a 30 mm margin (UT-mu2's 69 mm wide sole keeps 9 mm, the humanoid's 114 mm one 54 mm) and
   // with a lift deadline at 0.25 T or earlier, no ZMP ends meet the boxes, the deadline and the
-  // capture point together in any of them (README, "The planners").
+  // capture point together in any of them (docs/planners.md, "The planners").
   s.real("margin", &BoxQpOptions::margin, {.lower = 0.0, .upper = 0.025, .unit = "m", .doc = "kept from every sole edge"});
   s.real("lift_deadline_share", &BoxQpOptions::lift_deadline_share,
          {.lower = 0.3, .upper = 1.0, .doc = "L/R steps: share of T by which the ZMP must be inside the support sole"});

@@ -32,7 +32,7 @@
 // the goal's leaves the goal only its stable part to give up: the walks solve with goal gaps of
 // millimetres, and where boxes, deadline and capture point cannot all hold (even in the landed
 // support) the interval is reported infeasible, as a push the support sole cannot brake in time
-// is (README, "The planners", for which margins each shipped scenario solves).
+// is (docs/planners.md, "The planners", for which margins each shipped scenario solves).
 // Why not xZ0 in the kicking sole (its desired value (25)), nor fixed inscribed boxes: the paper's
 // solutions start the ZMP between the feet or already under the support foot, and the ends are
 // sensitive (the unstable mode grows e^{wT} ~ 60x): boxing xZ0 into the kicking sole made the

@@ -42,7 +42,7 @@ struct StepTimingOptions {
   // Of the stance sole's half-length and half-width: the room the ZMP has to absorb the offset
   // before the step must (see the top of this file). All of it: the ankles first, as the
   // stabiliser's desired ZMP may use the whole sole; 0.5 moved more steps and lost more of
-  // stepping.yaml's side-step pushes (README "Stepping").
+  // stepping.yaml's side-step pushes (docs/stepping.md "Stepping").
   double ankle_share = 1.0;
 };
 

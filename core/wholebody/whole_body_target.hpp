@@ -57,7 +57,7 @@ WholeBodyTarget plan_target(const IntervalPlan& plan, double local_t, double t, 
 StepFoot interval_pivot(const IntervalPlan& plan, StepFoot previous);
 
 // The whole-body check's sampling period [s]: the inverse-dynamics violation integral of the
-// shipped scenarios moves by less than 10 % when it is halved (README, "Metrics").
+// shipped scenarios moves by less than 10 % when it is halved (docs/metrics.md, "Metrics").
 inline constexpr double kWholeBodySamplePeriod = 0.0025;
 // A lift-off closer than this to an end of its interval does not split it [s].
 inline constexpr double kShortestStretch = 0.002;

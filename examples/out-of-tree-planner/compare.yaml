@@ -1,4 +1,4 @@
-# The example plugin's planner beside the paper's. Build the plugin first (README, "Adding a
+# The example plugin's planner beside the paper's. Build the plugin first (docs/extending.md, "Adding a
 # planner"), into build/ beside this file:
 #   cmake -S examples/out-of-tree-planner -B examples/out-of-tree-planner/build -DCMAKE_PREFIX_PATH=<prefix>
 #   cmake --build examples/out-of-tree-planner/build

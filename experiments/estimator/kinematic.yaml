@@ -1,4 +1,4 @@
-# The estimator check behind experiments/robustness.yaml (README, "Which planner keeps the robot
+# The estimator check behind experiments/robustness.yaml (docs/results.md, "Which planner keeps the robot
 # up?"): bcr on the forward walk, no push, link-mass errors alone, replanned online from the COM
 # the kinematic estimator gives. With the simulator's true COM 6 of 24 trials stopped (IK), with the
 # kinematic estimator (encoders + IMU through the nominal model) none did.

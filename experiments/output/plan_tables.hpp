@@ -23,7 +23,7 @@ void write_trajectory_csv(const std::filesystem::path& path, std::span<const Tim
 Table intervals_table(const PlanRun& run);
 void write_intervals_csv(const std::filesystem::path& path, const PlanRun& run);
 
-// The PlanMetrics (README "Metrics"), SI units but the violation integral in mm s.
+// The PlanMetrics (docs/metrics.md "Metrics"), SI units but the violation integral in mm s.
 nlohmann::json plan_metrics_json(const PlanMetrics& metrics, const PlanRun& run);
 
 }  // namespace pedilab

@@ -1,4 +1,4 @@
-# The study throughput figure in the README: 1000 Sobol evaluations of bcr's weights (both axes)
+# The study throughput figure in docs/commands.md: 1000 Sobol evaluations of bcr's weights (both axes)
 # over four training motions at the whole-body stage (IK and inverse dynamics of every sample),
 # 4000 points; the best and the paper's weights then on the held-out walk-long.
 name: study-1000-whole-body

@@ -1,5 +1,5 @@
 # The 10^4-point weight sweep of weights-10k.yaml with the whole-body stage too (IK and inverse
-# dynamics of every point): the runner's whole-body throughput figure in the README.
+# dynamics of every point): the runner's whole-body throughput figure in docs/commands.md.
 name: weights-10k-whole-body
 description: 10^4 Latin-hypercube samples of the lateral weights, bcr on the forward walk, lipm and whole-body stages
 planners: [bcr]

@@ -1,4 +1,4 @@
-# A 10^4-point weight sweep at the lipm stage (the runner's throughput figure in the README):
+# A 10^4-point weight sweep at the lipm stage (the runner's throughput figure in docs/commands.md):
 # bcr on the forward walk, the lateral weights by Latin hypercube, no figures.
 name: weights-10k
 description: 10^4 Latin-hypercube samples of the lateral weights, bcr on the forward walk, lipm stage only

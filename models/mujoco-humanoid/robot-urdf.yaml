@@ -2,7 +2,7 @@
 # robot.yaml with only what the model cannot say. pedilab converts the URDF to MJCF in memory (a free
 # joint on the trunk, a level floor, the soles below, a torque motor per joint limited by its
 # <limit effort>, the MJCF servos' forcerange); the driver derives the motors' gains from the model
-# and takes pedilab's defaults for the contact and the physics step (README, "URDF").
+# and takes pedilab's defaults for the contact and the physics step (docs/robots.md, "URDF").
 # The links are at the MJCF bodies' frames, so everything below is robot.yaml's.
 
 model: humanoid.urdf

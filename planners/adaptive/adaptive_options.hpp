@@ -21,7 +21,7 @@ struct AdaptiveOptions {
   // Decades the ZMP-end weights (q1, q2) are scaled down and up against the goal weights (q3, q4),
   // on each side of the command's weights. 1.5: its family keeps the step variation's outward kick
   // inside the support region (with 1 the best candidate leaves it 0.26 mm outside), and it was
-  // the best of 1, 1.5 and 2 on the held-out motions (README, "Adaptive weights").
+  // the best of 1, 1.5 and 2 on the held-out motions (docs/results.md, "Adaptive per-step weights").
   double span_decades = 1.5;
   // Log-spaced candidates on each side of the command's weights, per axis (2 n + 1 in all). On the
   // shipped motions 1 to 3 chose the same pairs (mostly the accuracy end); 2 keeps a midpoint for

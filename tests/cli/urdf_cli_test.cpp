@@ -1,6 +1,6 @@
 // The same robot from its URDF and its MJCF through the real executable: `plan --whole-body`
 // gives the same joint trajectories and inverse dynamics (to rounding), `drive` the same walk to
-// within the simulation's own sensitivity to rounding-level model changes (README, "URDF").
+// within the simulation's own sensitivity to rounding-level model changes (docs/robots.md, "URDF").
 #include <gtest/gtest.h>
 
 #include <unistd.h>

@@ -155,7 +155,7 @@ TEST(ConformanceChecks, FailOnBrokenPlans) {
   PlanRun unsolved = run;
   unsolved.plans[1].diagnostics.status = SolveStatus::IterationLimit;
   EXPECT_THAT(check_finite_and_solved(unsolved, test::robot_planner_settings().sole), ::testing::SizeIs(1u));
-  // bcr's relaxed ZMP leaves the sole by 1.3 mm on the step variation's outward kick (README).
+  // bcr's relaxed ZMP leaves the sole by 1.3 mm on the step variation's outward kick (docs/results.md).
   const Scenario kick = test::shipped_scenario("step-variation");
   const PlanRun kicked = run_plan("bcr", *planner, *workspace, kick);
   EXPECT_THAT(check_zmp_in_support(ZmpConstraintTrait{}, kicked, test::robot_planner_settings().sole),

@@ -219,7 +219,7 @@ TEST(AttitudeEstimator, WithAGyroAndAccelerometerOfRealisticNoiseAndBias) {
 // accelerometer's lever arm takes the rocking out (rocking_reading above). Without it (measured on
 // these walks) the estimate started 5.9 deg (roll) and 2.9 deg (pitch) off, the COM estimate 26
 // and 17 mm; in the unpushed tilted-floor trials the online walks started from a COM estimate up
-// to 37 mm off (README "Stabilisers").
+// to 37 mm off (docs/stabilisers.md "Stabilisers").
 TEST(AttitudeEstimator, OnATiltedFloorTheSettlingRockingIsNotTakenForGravity) {
   const auto model = test::shipped_robot();
   const test::PlannedScenario walk = test::planned("walk-forward");

@@ -41,7 +41,7 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-// A lateral push of 1.5 N s at t = 1.0 s stops the open-loop online walk by the IK (README
+// A lateral push of 1.5 N s at t = 1.0 s stops the open-loop online walk by the IK (docs/commands.md
 // "pedilab drive"): the outputs are written, the exit status is 1 with one line saying why.
 TEST_F(DriveCli, ARunStoppedByTheIkFailsWithItsOutputsWritten) {
   const fs::path out = dir_ / "stopped";

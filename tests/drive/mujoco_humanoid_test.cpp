@@ -111,7 +111,7 @@ TEST(MujocoHumanoid, PlansAndPassesTheWholeBodyCheck) {
   EXPECT_LT(m.zmp_error_rms, 0.035) << "[m]";
   // Against each joint's own limit (its servo's forcerange), the plan asks more of the ankles than
   // they have: the right ankle pitch 77.6 N m of its 20 (3.88) at that instant, the right knee 1.52,
-  // the right hip roll 1.22, the left ankle pitch 1.17, the right ankle roll 1.08 (README, "A
+  // the right hip roll 1.22, the left ankle pitch 1.17, the right ankle roll 1.08 (docs/robots.md, "A
   // second robot").
   EXPECT_EQ(m.torque_ratio_max_joint, "right_ankle_y");
   EXPECT_EQ(m.torque_ratio_max_limit, 20.0);
@@ -170,7 +170,7 @@ TEST(MujocoHumanoid, TheUrdfWithDerivedGainsWalksItsScenarioOnline) {
   EXPECT_LT(m.foot_slip_max, 0.02) << "[m]";
   EXPECT_LE(m.torque_ratio_max, 1.0 + 1e-12) << "the motors saturate at their <limit effort>";
   // Playback, for the record: it falls (3.21 s), as the MJCF's does (3.12 s), the support ankle pitch at
-  // its 20 N m (README, "A second robot").
+  // its 20 N m (docs/robots.md, "A second robot").
   const DriveResult& playback = sim.drive.playback(p.run.plans, DriveSettings{});
   const DriveMetrics pm = measure_drive(*model, playback, sim.robot.contact_threshold());
   std::cout << fmt::format("humanoid URDF walk-forward / bcr playback, derived gains: {} at {:.3f} s; COM error max {:.1f} "

@@ -2,7 +2,7 @@
 // corner of the landing rectangle and 10 % beyond it in double support, the COM at the walks'
 // height (0.29 m) and at 30 % or 50 % of the way from the support foot to the landing; and the IK
 // does bound the reach (a landing twice as far ahead is not reached), so the check can fail. The
-// reach the IK measured (README, "The planners"): 0.176 m ahead, 0.121 m behind, 0.243 m of
+// reach the IK measured (docs/planners.md, "The planners"): 0.176 m ahead, 0.121 m behind, 0.243 m of
 // lateral distance with the COM at 30 %; the inner edge is the no-crossing bound of the soles
 // (their width plus the clearance), which the IK alone does not know (it lets the feet overlap).
 // On the humanoid the inner edge is its robot.yaml's narrowest stance plus the clearance: its hips

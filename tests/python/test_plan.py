@@ -90,7 +90,7 @@ def test_the_plan_is_physical(walk):
     assert np.array_equal(result.com_velocity[0], [0.0, 0.0, 0.0])  # the walk starts at rest
     assert result.metrics["lipm_zmp_margin_min"] >= 0.0 and result.metrics["lipm_zmp_violation_time"] == 0.0
     assert result.metrics["whole_body"]["ik"]["ok"]
-    assert 4.0 < np.abs(result.torques).max() < 4.8  # the README's 4.65 N m peak, within the rating
+    assert 4.0 < np.abs(result.torques).max() < 4.8  # docs/results.md's 4.65 N m peak, within the rating
 
 
 def test_arrays_are_not_copies(walk):

@@ -1,7 +1,7 @@
 // Stabilised drives on the simulated UT-mu2: `none` is the open-loop drive to the bit (against the
 // drive with no stabiliser at all and against a drive stored from before stabilisers existed);
 // every registered stabiliser drives the forward walk to its end; dcm-tracking at least halves
-// the COM and ZMP tracking errors of walk-long (README "Stabilisers"); a warm closed-loop drive
+// the COM and ZMP tracking errors of walk-long (docs/stabilisers.md "Stabilisers"); a warm closed-loop drive
 // allocates nothing.
 #include <gtest/gtest.h>
 
@@ -82,7 +82,7 @@ std::string case_name(const ::testing::TestParamInfo<std::string>& c) { return t
 INSTANTIATE_TEST_SUITE_P(Registered, EveryStabiliser,
                          ::testing::ValuesIn(default_registries().stabilisers.names()), case_name);
 
-// README "Stabilisers": on walk-long with bcr played back, dcm-tracking against none.
+// docs/stabilisers.md "Stabilisers": on walk-long with bcr played back, dcm-tracking against none.
 TEST(StabilisedDrive, DcmTrackingAtLeastHalvesTheTrackingErrorsOfTheLongWalk) {
   test::PlannedScenario walk = test::planned("walk-long");
   SimulatedDrive sim(test::shipped_robot());

@@ -4,7 +4,7 @@
 // commanded and realised placements; with in_swing it moves the step in flight and the foot lands
 // where the swing went; a warm online drive with capture-point allocates nothing.
 // There is no pushed test of capture-point surviving where none falls: over 140 pushes on
-// walk-forward and walk-long it changed no outcome but one, for the worse (README "Stepping":
+// walk-forward and walk-long it changed no outcome but one, for the worse (docs/stepping.md "Stepping":
 // the failures are IK stops at the boundary's start posture and falls before the moved step lands).
 #include <gtest/gtest.h>
 
@@ -123,7 +123,7 @@ TEST(SteppingDrive, InSwingRetargetsTheStepInFlightAndTheFootLandsThere) {
   settings.stepping = cp.get();
   // 2 N s forward as the left foot lifts: beyond what the stance sole's ZMP absorbs (1.5 N s
   // leaves the step within 3 mm of its command). The walk stops after the moved step has landed,
-  // in the stop that follows (IK, README "Stepping"): the test is of the move, not of recovery.
+  // in the stop that follows (IK, docs/stepping.md "Stepping"): the test is of the move, not of recovery.
   settings.pushes.push_back({1.0, 0.1, {20.0, 0.0}});
   settings.replan_blend = 0.2;  // without, the IK stops 20 ms after the moved step lands
   const DriveResult& r = online(sim, walk, settings);
