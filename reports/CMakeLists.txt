@@ -5,7 +5,6 @@ add_library(pedilab_reports
   gnuplot.cpp
   plan/plan_plots.cpp
   report/document.cpp
-  report/column_units.cpp
   report/headline_table.cpp
   report/report_writer.cpp
   report/results_table.cpp

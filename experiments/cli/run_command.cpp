@@ -31,7 +31,7 @@
 #include "experiments/run/study/study_run.hpp"
 #include "experiments/run/tick_report.hpp"
 #include "experiments/run/version.hpp"
-#include "reports/report/column_units.hpp"
+#include "reports/report/column_spec.hpp"
 #include "reports/report/summary_figure.hpp"
 
 namespace pedilab {
@@ -92,11 +92,9 @@ void discard_journals(const std::filesystem::path& out) {
 }
 
 // columns.json beside results.csv: the versions, and each column's unit and meaning.
-nlohmann::json columns_json(const std::vector<std::string>& header) {
+nlohmann::json columns_json(const std::vector<ColumnSpec>& specs) {
   nlohmann::json columns = nlohmann::json::array();
-  for (const std::string& name : header) {
-    columns.push_back({{"name", name}, {"unit", column_unit(name)}, {"meaning", column_meaning(name)}});
-  }
+  for (const ColumnSpec& c : specs) columns.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
   return {{"file", "results.csv"},
           {"schema_version", kResultsSchemaVersion},
           {"pedilab_version", pedilab_version()},
@@ -247,11 +245,13 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     // results.csv: every point of this experiment, in point order.
     ResultsTable results;
     results.header = header;
+    const std::vector<ColumnSpec> specs = context.column_specs();
+    for (const ColumnSpec& c : specs) results.units.push_back(c.unit);
     std::map<int, const std::vector<std::string>*> ordered;
     for (const auto& p : points) ordered[p.index] = &journal->done().at(p.key);
     for (const auto& [index, cells] : ordered) results.rows.push_back(*cells);
     write_file_atomically(o.out / "results.csv", results.to_csv());
-    write_file_atomically(o.out / "columns.json", columns_json(header).dump(2) + "\n");
+    write_file_atomically(o.out / "columns.json", columns_json(specs).dump(2) + "\n");
 
     ReportInput report;
     report.title = "pedilab experiment: " + spec.name;

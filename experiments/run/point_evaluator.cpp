@@ -9,12 +9,45 @@
 
 namespace pedilab {
 
-const std::vector<std::string>& point_columns() {
-  static const std::vector<std::string> columns{
-      "point", "planner", "family", "planner_options", "stabiliser", "stabiliser_options", "stepping",
-      "stepping_options", "replan_every", "scenario", "variation",
-      "T", "beta", "lift", "com_height", "alpha_x", "alpha_y", "qx1", "qx2", "qx3", "qx4", "qy1", "qy2", "qy3", "qy4"};
+const std::vector<ColumnSpec>& point_column_specs() {
+  static const std::vector<ColumnSpec> columns = [] {
+    std::vector<ColumnSpec> c{
+        {"point", "", "index of the point in the experiment (row order)"},
+        {"planner", "", "planner variant (the experiment's name for it)"},
+        {"family", "", "family of the registered planner"},
+        {"planner_options", "", "the variant's option overrides"},
+        {"stabiliser", "", "balance stabiliser variant the driving stages ran (the experiment's name; empty: not driven)"},
+        {"stabiliser_options", "", "the stabiliser's options as changed from its registered defaults"},
+        {"stepping", "", "stepping layer variant the online drives ran (the experiment's name; inactive in playback; "
+                         "empty: not driven)"},
+        {"stepping_options", "", "the stepping layer's options as changed from its registered defaults"},
+        {"replan_every", "", "the online drives' replanning within intervals: boundary (at the interval boundaries "
+                             "only) or the period [s] (0: every control tick); empty: not driven"},
+        {"scenario", "", "scenario name"},
+        {"variation", "", "label of the variation applied to the scenario"},
+        {"T", "s", "interval (step) duration T"},
+        {"beta", "", "ZMP motion parameter beta"},
+        {"lift", "m", "swing foot lift height"},
+        {"com_height", "m", "COM height"},
+        {"alpha_x", "", "ZMP position parameter alpha, x"},
+        {"alpha_y", "", "ZMP position parameter alpha, y"}};
+    for (const char axis : {'x', 'y'}) {
+      for (const char k : {'1', '2', '3', '4'}) {
+        c.push_back({std::string("q") + axis + k, "", std::string("relaxation weight q") + k + ", " + axis + " axis"});
+      }
+    }
+    return c;
+  }();
   return columns;
+}
+
+const std::vector<std::string>& point_columns() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const ColumnSpec& c : point_column_specs()) n.push_back(c.name);
+    return n;
+  }();
+  return names;
 }
 
 void EvaluationContext::add_stabilisers(const RobotSettings& robot, const std::shared_ptr<const RobotModel>& model) {
@@ -92,9 +125,15 @@ const Planner& EvaluationContext::variant_planner(const std::string& name) const
 }
 
 std::vector<std::string> EvaluationContext::header() const {
-  std::vector<std::string> h = point_columns();
-  for (const auto& stage : stages) h.insert(h.end(), stage->columns().begin(), stage->columns().end());
+  std::vector<std::string> h;
+  for (const ColumnSpec& c : column_specs()) h.push_back(c.name);
   return h;
+}
+
+std::vector<ColumnSpec> EvaluationContext::column_specs() const {
+  std::vector<ColumnSpec> specs = point_column_specs();
+  for (const auto& stage : stages) specs.insert(specs.end(), stage->column_specs().begin(), stage->column_specs().end());
+  return specs;
 }
 
 PointEvaluator::PointEvaluator(const EvaluationContext& context) : context_(context) {

@@ -67,6 +67,8 @@ struct EvaluationContext {
 
   // results.csv's columns: the point's identity and parameters, then every stage's columns.
   std::vector<std::string> header() const;
+  // The header's columns with their units and meanings (columns.json).
+  std::vector<ColumnSpec> column_specs() const;
 };
 
 class PointEvaluator {
@@ -85,7 +87,9 @@ class PointEvaluator {
   std::vector<std::unique_ptr<StageWorkspace>> stage_workspaces_;
 };
 
-// The identity columns that precede the stages' columns.
-const std::vector<std::string>& point_columns();
+// The identity columns that precede the stages' columns: the point's planner, layers, scenario
+// and factors.
+const std::vector<ColumnSpec>& point_column_specs();
+const std::vector<std::string>& point_columns();  // their names
 
 }  // namespace pedilab

@@ -1,9 +1,9 @@
 #pragma once
 // A stage of an experiment point: lipm (the plan and its LIPM-level checks), whole-body (IK and
-// the inverse-dynamics check), drive (the simulated robot). Each stage owns a fixed list of
-// result columns; stages are built by name from the stage registry. Columns whose name ends in
-// `_us`, and the tick stage's `tick.*`, are timings (the only values allowed to differ between
-// identical runs).
+// the inverse-dynamics check), drive (the simulated robot). Each stage declares its result
+// columns once, as rows (experiments/run/column_table.hpp); stages are built by name from the
+// stage registry. Columns whose name ends in `_us`, and the tick stage's `tick.*`, are timings
+// (the only values allowed to differ between identical runs).
 
 #include <memory>
 #include <span>
@@ -14,6 +14,7 @@
 #include "core/planning/foreign_workspace.hpp"
 #include "core/planning/planner.hpp"
 #include "core/planning/registry.hpp"
+#include "reports/report/column_spec.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -70,7 +71,9 @@ class StageWorkspace {
 class Stage {
  public:
   virtual ~Stage() = default;
-  virtual const std::vector<std::string>& columns() const = 0;
+  // Its columns, in the order of the cells run() writes.
+  const std::vector<std::string>& columns() const { return names_; }
+  const std::vector<ColumnSpec>& column_specs() const { return specs_; }
   // A workspace for this stage (one per thread), stamped with its owner.
   std::unique_ptr<StageWorkspace> make_workspace() const {
     std::unique_ptr<StageWorkspace> workspace = new_workspace();
@@ -82,6 +85,12 @@ class Stage {
   virtual void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const = 0;
 
  protected:
+  // Once, in the constructor.
+  void declare_columns(std::vector<ColumnSpec> specs) {
+    specs_ = std::move(specs);
+    names_.clear();
+    for (const ColumnSpec& c : specs_) names_.push_back(c.name);
+  }
   virtual std::unique_ptr<StageWorkspace> new_workspace() const { return std::make_unique<StageWorkspace>(); }
   // The workspace as the W this stage's new_workspace made: the downcast checked for its owner.
   template <class W>
@@ -91,6 +100,10 @@ class Stage {
     }
     return static_cast<W&>(workspace);
   }
+
+ private:
+  std::vector<ColumnSpec> specs_;
+  std::vector<std::string> names_;
 };
 
 using StageRegistry = Registry<Stage, StageSettings>;

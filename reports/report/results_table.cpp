@@ -14,6 +14,12 @@ std::optional<std::size_t> ResultsTable::column(const std::string& name) const {
   return std::nullopt;
 }
 
+std::string ResultsTable::label(const std::string& name) const {
+  const std::optional<std::size_t> i = column(name);
+  const std::string unit = i && *i < units.size() ? units[*i] : std::string();
+  return unit.empty() ? name : name + " [" + unit + "]";
+}
+
 std::optional<double> ResultsTable::number(std::size_t row, const std::string& name) const {
   const auto c = column(name);
   if (!c || *c >= rows[row].size() || rows[row][*c].empty()) return std::nullopt;

@@ -11,11 +11,15 @@ namespace pedilab {
 struct ResultsTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  // Each header column's unit as its writer declared it (ColumnSpec); empty when read from CSV.
+  std::vector<std::string> units;
 
   std::optional<std::size_t> column(const std::string& name) const;
   // The cell as a number, if the column exists and the cell holds one.
   std::optional<double> number(std::size_t row, const std::string& name) const;
   const std::string& text(std::size_t row, const std::string& name) const;
+  // "name [unit]" with the declared unit; the name alone without one.
+  std::string label(const std::string& name) const;
 
   // RFC 4180 (core/csv/csv.hpp): cells holding commas, quotes or line breaks are quoted.
   std::string to_csv() const;

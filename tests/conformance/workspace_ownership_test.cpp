@@ -49,16 +49,13 @@ class CountingStage final : public Stage {
   struct Counter final : StageWorkspace {
     int runs = 0;
   };
-  const std::vector<std::string>& columns() const override { return columns_; }
+  CountingStage() { declare_columns({{"runs", "count", "times run"}}); }
   void run(PointState&, StageWorkspace& workspace, std::span<Cell> cells) const override {
     cells[0] = static_cast<double>(++own<Counter>(workspace).runs);
   }
 
  protected:
   std::unique_ptr<StageWorkspace> new_workspace() const override { return std::make_unique<Counter>(); }
-
- private:
-  std::vector<std::string> columns_{"runs"};
 };
 
 TEST(WorkspaceOwnership, AStageRefusesAnotherStagesWorkspace) {

@@ -14,7 +14,6 @@
 #include "experiments/run/default_stages.hpp"
 #include "experiments/run/experiment_spec.hpp"
 #include "experiments/run/report_columns.hpp"
-#include "reports/report/column_units.hpp"
 #include "reports/report/headline_table.hpp"
 #include "reports/report/report_writer.hpp"
 #include "reports/report/significant.hpp"
@@ -145,17 +144,6 @@ TEST(SummaryPoints, ARunStoppedByTheIkCountsLikeAFall) {
   ASSERT_EQ(points.size(), 2u);
   EXPECT_TRUE(points[0].fell) << "stopped online (ik_failed) without falling";
   EXPECT_FALSE(points[1].fell);
-}
-
-TEST(ColumnUnits, ReadTheUnitOffTheName) {
-  EXPECT_EQ(column_label("wb.zmp_violation_integral"), "wb.zmp_violation_integral [mm s]");
-  EXPECT_EQ(column_unit("lipm.y.com_goal_gap_max"), "m");
-  EXPECT_EQ(column_unit("lipm.plan_time_median_us"), "us");
-  EXPECT_EQ(column_unit("wb.zmp_violation_time"), "s");
-  EXPECT_EQ(column_unit("drive_online.heading_error_max"), "deg");
-  EXPECT_EQ(column_unit("lipm.x.velocity_goal_gap_max"), "m/s");
-  EXPECT_EQ(column_unit("drive.fell"), "count");
-  EXPECT_EQ(column_label("planner"), "planner");
 }
 
 TEST(RenderReport, LeadsWithTheSummaryHeadlineAgreementAndVariantsThenFiguresThenFullTables) {

@@ -10,29 +10,79 @@
 
 namespace pedilab {
 
+struct DriveStage::Measurement {
+  const DriveResult* result = nullptr;
+  DriveMetrics metrics;
+};
+
 namespace {
+
+using Measurement = DriveStage::Measurement;
 
 struct DriveWorkspace final : StageWorkspace {
   explicit DriveWorkspace(std::shared_ptr<const RobotModel> model) : sim(std::move(model)) {}
   SimulatedDrive sim;
 };
 
+ColumnTable<Measurement> drive_columns(const std::string& prefix) {
+  using M = Measurement;
+  ColumnTable<M> t(prefix);
+  t.add("status", "", "how the run ended (or error: ... if the simulation diverged)",
+        [](const M& m) -> Cell { return std::string(to_string(m.result->end)); });
+  t.add("fell", "count", "1 if the robot fell", [](const M& m) -> Cell { return m.result->fell() ? 1.0 : 0.0; });
+  t.add("fall_time", "s", "when it fell (empty: it did not)",
+        [](const M& m) -> Cell { return m.result->fall ? Cell(m.result->fall->time) : Cell(); });
+  t.add("fall_cause", "", "what counted as the fall", [](const M& m) -> Cell {
+    return m.result->fall ? Cell(std::string(to_string(m.result->fall->cause))) : Cell();
+  });
+  t.add("end_time", "s", "when the run ended", [](const M& m) -> Cell { return m.result->end_time; });
+  t.add("zmp_error_max", "m", "largest distance of the measured ZMP (centre of pressure) from the planned one",
+        [](const M& m) -> Cell { return m.metrics.zmp_error_max; });
+  t.add("zmp_error_rms", "m", "RMS of that distance", [](const M& m) -> Cell { return m.metrics.zmp_error_rms; });
+  add_margin_columns(t, "the measured ZMP", [](const M& m) -> const MarginFigures& { return m.metrics.zmp_margin; });
+  t.add("com_error_max", "m", "largest distance of the measured COM from the planned one (3-D)",
+        [](const M& m) -> Cell { return m.metrics.com_error_max; });
+  t.add("com_error_rms", "m", "RMS of that distance", [](const M& m) -> Cell { return m.metrics.com_error_rms; });
+  t.add("foot_slip_max", "m", "a loaded sole's largest horizontal drift",
+        [](const M& m) -> Cell { return m.metrics.foot_slip_max; });
+  t.add("torque_ratio_max", "1", "largest applied |tau| / the joint's own limit",
+        [](const M& m) -> Cell { return m.metrics.torque_ratio_max; });
+  t.add("landing_time_error_max", "s", "the touchdown timing error largest in magnitude, signed (negative: early); "
+        "empty if no foot landed", [](const M& m) -> Cell {
+          return m.metrics.landings.landed > 0 ? Cell(m.metrics.landings.timing_error_max) : Cell();
+        });
+  t.add("impact_total_force_max", "m g", "the floor's largest vertical force within 50 ms after a touchdown, in "
+        "multiples of the weight", [](const M& m) -> Cell {
+          return m.metrics.landings.landed > 0 ? Cell(m.metrics.landings.peak_total_force_max) : Cell();
+        });
+  t.add("capture_margin_min", "m", "least signed distance of the measured DCM to the hull of the soles loaded",
+        [](const M& m) -> Cell { return m.metrics.balance.capture_margin_min; });
+  t.add("capture_margin_p5", "m", "5th percentile of that capture margin",
+        [](const M& m) -> Cell { return m.metrics.balance.capture_margin_p5; });
+  t.add("cop_edge_time", "s", "time the measured CoP spends within 2 mm of the edge of the soles touching",
+        [](const M& m) -> Cell { return m.metrics.balance.cop_edge_time; });
+  t.add("heading_error_max", "deg", "largest difference between the trunk's measured heading and the plan's",
+        [](const M& m) -> Cell { return kDegreesPerRadian * m.metrics.heading_error_max; });
+  t.add("wall_us", "us", "wall time of the drive", [](const M& m) -> Cell { return m.result->timing.total * 1e6; });
+  t.add("simulation_us", "us", "of it, the simulator's steps",
+        [](const M& m) -> Cell { return m.result->timing.simulation * 1e6; });
+  t.add("ik_us", "us", "of it, the IK", [](const M& m) -> Cell { return m.result->timing.ik * 1e6; });
+  t.add("unfinished", "count", "1 unless the whole motion was driven and the robot stands (a fall or a stop)",
+        [](const M& m) -> Cell { return m.result->finished_standing() ? 0.0 : 1.0; });
+  return t;
+}
+
 }  // namespace
 
 DriveStage::DriveStage(const StageSettings& settings, DriveMode mode)
-    : model_(settings.robot ? settings.robot : RobotModel::load(default_robot_settings_path())), mode_(mode) {
-  const std::string prefix = mode == DriveMode::Playback ? "drive." : "drive_online.";
-  for (const char* c : {"status", "fell", "fall_time", "fall_cause", "end_time", "zmp_error_max", "zmp_error_rms"}) {
-    columns_.push_back(prefix + c);
-  }
-  append_margin_columns(columns_, prefix);
-  for (const char* c : {"com_error_max", "com_error_rms", "foot_slip_max", "torque_ratio_max",
-                        "landing_time_error_max", "impact_total_force_max", "capture_margin_min",
-                        "capture_margin_p5", "cop_edge_time", "heading_error_max", "wall_us", "simulation_us", "ik_us",
-                        "unfinished"}) {
-    columns_.push_back(prefix + c);
-  }
+    : model_(settings.robot ? settings.robot : RobotModel::load(default_robot_settings_path())),
+      mode_(mode),
+      table_(std::make_unique<const ColumnTable<Measurement>>(
+          drive_columns(mode == DriveMode::Playback ? "drive." : "drive_online."))) {
+  declare_columns(table_->specs());
 }
+
+DriveStage::~DriveStage() = default;
 
 std::unique_ptr<StageWorkspace> DriveStage::new_workspace() const { return std::make_unique<DriveWorkspace>(model_); }
 
@@ -41,46 +91,22 @@ void DriveStage::run(PointState& point, StageWorkspace& workspace, std::span<Cel
   DriveSettings settings;
   settings.stabiliser = point.stabiliser;
   settings.stepping = point.stepping;  // online only: the drive never moves a playback plan's footsteps
-  const DriveResult* result = nullptr;
+  Measurement m;
   try {
     if (mode_ == DriveMode::Playback) {
-      result = &sim.drive.playback(point.run.plans, settings);
+      m.result = &sim.drive.playback(point.run.plans, settings);
     } else {  // each interval replanned from the measured state by the point's own planner
       settings.replan_every = point.replan_every;
-      result = &sim.drive.online(*point.planner, *point.planner_workspace, point.scenario.initial, point.scenario.steps,
-                                 settings);
+      m.result = &sim.drive.online(*point.planner, *point.planner_workspace, point.scenario.initial,
+                                   point.scenario.steps, settings);
     }
   } catch (const SimulationDiverged& e) {
-    cells[0] = std::string("error: ") + e.what();
-    cells[cells.size() - 1] = 1.0;
+    cells[table_->index("status")] = std::string("error: ") + e.what();
+    cells[table_->index("unfinished")] = 1.0;
     return;
   }
-  const DriveResult& r = *result;
-  const DriveMetrics m = measure_drive(*model_, r, sim.robot.contact_threshold());
-  std::size_t i = 0;
-  auto put = [&](Cell c) { cells[i++] = std::move(c); };
-  put(std::string(to_string(r.end)));
-  put(r.fell() ? 1.0 : 0.0);
-  put(r.fall ? Cell(r.fall->time) : Cell());
-  put(r.fall ? Cell(std::string(to_string(r.fall->cause))) : Cell());
-  put(r.end_time);
-  put(m.zmp_error_max);
-  put(m.zmp_error_rms);
-  for (double v : margin_cells(m.zmp_margin)) put(v);
-  put(m.com_error_max);
-  put(m.com_error_rms);
-  put(m.foot_slip_max);
-  put(m.torque_ratio_max);
-  put(m.landings.landed > 0 ? Cell(m.landings.timing_error_max) : Cell());
-  put(m.landings.landed > 0 ? Cell(m.landings.peak_total_force_max) : Cell());
-  put(m.balance.capture_margin_min);
-  put(m.balance.capture_margin_p5);
-  put(m.balance.cop_edge_time);
-  put(kDegreesPerRadian * m.heading_error_max);
-  put(r.timing.total * 1e6);
-  put(r.timing.simulation * 1e6);
-  put(r.timing.ik * 1e6);
-  put(r.finished_standing() ? 0.0 : 1.0);
+  m.metrics = measure_drive(*model_, *m.result, sim.robot.contact_threshold());
+  table_->fill(m, cells);
 }
 
 }  // namespace pedilab

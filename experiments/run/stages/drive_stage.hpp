@@ -4,17 +4,17 @@
 // interval replanned at its boundary from the measured state by the point's planner; with the
 // experiment's robot (StageSettings; the default robot.yaml if none is given), the point's
 // stabiliser (PointState::stabiliser) and otherwise the default drive settings. Columns (prefix
-// drive. and drive_online.): status (the run's end, or "error: ..." if the simulation diverged),
-// fell (1 / 0), fall_time, fall_cause, end_time, the measured-vs-planned ZMP and COM errors, the
-// measured ZMP's margin to the planned support region and its violation (time, integral in mm s),
-// foot slip, peak |tau| / the joint's limit, and wall times (_us).
-// Deterministic apart from the _us columns; the robot model is shared, each thread's workspace
-// holds its own simulation.
+// drive. and drive_online.): how the run ended, the measured-vs-planned ZMP and COM errors, the
+// measured ZMP's margin to the planned support region, balance against the soles loaded, foot
+// slip, torques, landings, heading and wall times (_us); its rows in drive_stage.cpp declare every
+// column. Deterministic apart from the _us columns; the robot model is shared, each thread's
+// workspace holds its own simulation.
 
 #include <memory>
 
 #include "core/robot/robot_model.hpp"
 #include "experiments/drive/drive_mode.hpp"
+#include "experiments/run/column_table.hpp"
 #include "experiments/run/stage.hpp"
 
 namespace pedilab {
@@ -23,8 +23,10 @@ class DriveStage final : public Stage {
  public:
   // Without settings.robot, loads the default robot; throws ConfigError if it cannot.
   DriveStage(const StageSettings& settings, DriveMode mode);
-  const std::vector<std::string>& columns() const override { return columns_; }
+  ~DriveStage() override;
   void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
+
+  struct Measurement;  // what one drive measured: the rows' source
 
  protected:
   std::unique_ptr<StageWorkspace> new_workspace() const override;
@@ -32,7 +34,7 @@ class DriveStage final : public Stage {
  private:
   std::shared_ptr<const RobotModel> model_;
   DriveMode mode_;
-  std::vector<std::string> columns_;
+  std::unique_ptr<const ColumnTable<Measurement>> table_;
 };
 
 }  // namespace pedilab

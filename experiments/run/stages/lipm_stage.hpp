@@ -3,8 +3,12 @@
 // mass-concentrated model (core/metrics/plan_metrics.hpp): goal, capture-point and ZMP-end gaps
 // on the trajectories and of the relaxed boundary values, seam jumps, jerk, the planned ZMP's
 // margin to the support region and its violation (exact on the closed forms; the integral in
-// mm s), touchdown speed, solver status and plan time. README "Metrics" defines every column.
+// mm s), touchdown speed, solver status and plan time. Its rows in lipm_stage.cpp declare every
+// column; docs/metrics.md "Metrics" says how each is computed.
 
+#include <memory>
+
+#include "experiments/run/column_table.hpp"
 #include "experiments/run/stage.hpp"
 
 namespace pedilab {
@@ -12,12 +16,14 @@ namespace pedilab {
 class LipmStage final : public Stage {
  public:
   explicit LipmStage(const StageSettings& settings);
-  const std::vector<std::string>& columns() const override { return columns_; }
+  ~LipmStage() override;
   void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
+
+  struct Measurement;  // what one point's plan measured: the rows' source
 
  private:
   StageSettings settings_;
-  std::vector<std::string> columns_;
+  std::unique_ptr<const ColumnTable<Measurement>> table_;
 };
 
 }  // namespace pedilab

@@ -1,28 +1,28 @@
 #pragma once
-// The ZMP margin figures' columns, named and converted once for every stage that measures a margin
-// (lipm, wb, drive, drive_online): PREFIX + zmp_margin_min [m], zmp_margin_p5 [m],
-// zmp_violation_time [s], zmp_violation_integral [mm s] (README "Metrics").
+// The ZMP margin figures' columns, declared once for every stage that measures a margin (lipm,
+// wb, drive, drive_online): PREFIX + zmp_margin_min [m], zmp_margin_p5 [m], zmp_violation_time
+// [s], zmp_violation_integral [mm s] (docs/metrics.md "Metrics").
 
-#include <array>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include "core/metrics/margin_figures.hpp"
 #include "core/metrics/margin_profile.hpp"
+#include "experiments/run/column_table.hpp"
 
 namespace pedilab {
 
-inline constexpr std::array<std::string_view, 4> kMarginColumns = {"zmp_margin_min", "zmp_margin_p5",
-                                                                   "zmp_violation_time", "zmp_violation_integral"};
-
-inline void append_margin_columns(std::vector<std::string>& columns, std::string_view prefix) {
-  for (std::string_view c : kMarginColumns) columns.push_back(std::string(prefix).append(c));
-}
-
-// The cells of those columns, in their order and units.
-inline std::array<double, 4> margin_cells(const MarginFigures& m) {
-  return {m.min, m.p5, m.violation_time, kMillimetreSecondsPerMetreSecond * m.violation_integral};
+// `of_what` names the ZMP measured ("the planned LIPM ZMP", ...); `margin` reads its figures from
+// the stage's source.
+template <class Source, class MarginOf>
+void add_margin_columns(ColumnTable<Source>& table, const std::string& of_what, MarginOf margin) {
+  table.add("zmp_margin_min", "m", "least signed distance of " + of_what + " to the support region (positive inside)",
+            [margin](const Source& s) -> Cell { return margin(s).min; });
+  table.add("zmp_margin_p5", "m", "time-weighted 5th percentile of that margin",
+            [margin](const Source& s) -> Cell { return margin(s).p5; });
+  table.add("zmp_violation_time", "s", "time " + of_what + " spends outside the support region",
+            [margin](const Source& s) -> Cell { return margin(s).violation_time; });
+  table.add("zmp_violation_integral", "mm s", "integral of the distance outside the support region over time",
+            [margin](const Source& s) -> Cell { return kMillimetreSecondsPerMetreSecond * margin(s).violation_integral; });
 }
 
 }  // namespace pedilab

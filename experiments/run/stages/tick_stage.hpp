@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "core/robot/robot_model.hpp"
+#include "experiments/run/column_table.hpp"
 #include "experiments/run/stage.hpp"
 
 namespace pedilab {
@@ -23,15 +24,17 @@ class TickStage final : public Stage {
  public:
   // Without settings.robot, loads the default robot; throws ConfigError if it cannot.
   explicit TickStage(const StageSettings& settings);
-  const std::vector<std::string>& columns() const override { return columns_; }
+  ~TickStage() override;
   void run(PointState& point, StageWorkspace& workspace, std::span<Cell> cells) const override;
+
+  struct Measurement;  // what the two drives measured: the rows' source
 
  protected:
   std::unique_ptr<StageWorkspace> new_workspace() const override;
 
  private:
   std::shared_ptr<const RobotModel> model_;
-  std::vector<std::string> columns_;
+  std::unique_ptr<const ColumnTable<Measurement>> table_;
 };
 
 }  // namespace pedilab

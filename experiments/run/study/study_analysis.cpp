@@ -9,7 +9,6 @@
 #include "experiments/output/output_folder.hpp"
 #include "experiments/run/study/study_points.hpp"
 #include "reports/gnuplot.hpp"
-#include "reports/report/column_units.hpp"
 
 namespace pedilab {
 
@@ -83,7 +82,8 @@ void write_csvs(const StudySpec& study, const StudyRun& run, const ResultsTable&
 
 // Main effects: the training objective against each variable, the paper's value and the best
 // candidate's marked; log axes where the variable is sampled log-uniformly.
-void plot_main_effects(const StudySpec& study, const StudyRun& run, const std::filesystem::path& folder) {
+void plot_main_effects(const StudySpec& study, const StudyRun& run, const ResultsTable& results,
+                       const std::filesystem::path& folder) {
   const auto names = study.dimension_names();
   std::vector<bool> log_scale;
   for (const StudyVariable& v : study.variables) {
@@ -96,7 +96,7 @@ void plot_main_effects(const StudySpec& study, const StudyRun& run, const std::f
   std::string gp = gnuplot_preamble("main_effects.png", static_cast<int>(360 * cols + 80), static_cast<int>(300 * rows + 60));
   gp += "set logscale y\nset key off\nset datafile missing ''\n";
   std::vector<std::string> terms;
-  for (const auto& [column, weight] : study.objective) terms.push_back(fmt::format("{} x {}", weight, column_label(column)));
+  for (const auto& [column, weight] : study.objective) terms.push_back(fmt::format("{} x {}", weight, results.label(column)));
   gp += fmt::format("set multiplot layout {},{} title 'training objective = {} against each weight (red: best, "
                     "black dashed line: the paper''s weight)'\n", rows, cols, fmt::join(terms, " + "));
   for (std::size_t i = 0; i < n; ++i) {
@@ -115,7 +115,8 @@ void plot_main_effects(const StudySpec& study, const StudyRun& run, const std::f
 
 // The Pareto front: every candidate on the training scenarios, the front, and where the final
 // candidates land on the test scenarios; the paper's weights and the best marked.
-void plot_pareto(const StudySpec& study, const StudyRun& run, const std::filesystem::path& folder) {
+void plot_pareto(const StudySpec& study, const StudyRun& run, const ResultsTable& results,
+                 const std::filesystem::path& folder) {
   std::string finals_csv = fmt::format("role,train_a,train_b,test_a,test_b\n");
   for (const auto& [role, id] : finals(run)) {
     const StudyScore& train = run.train.at(id);
@@ -128,7 +129,8 @@ void plot_pareto(const StudySpec& study, const StudyRun& run, const std::filesys
   std::string gp = gnuplot_preamble("pareto.png", 1100, 750);
   gp += fmt::format("set logscale xy\nset datafile missing ''\nset xlabel '{} (mean over scenarios)'\n"
                     "set ylabel '{} (mean over scenarios)'\nset title 'Pareto front: training candidates and the "
-                    "final candidates on the test scenarios'\n", column_label(study.pareto[0]), column_label(study.pareto[1]));
+                    "final candidates on the test scenarios'\n", results.label(study.pareto[0]),
+                    results.label(study.pareto[1]));
   gp += fmt::format(
       "plot '../../study.csv' using '{0}':'{1}' with points pt 7 ps 0.4 lc rgb '#bbbbbb' title 'candidates (train)', "
       "'../../study.csv' using (column('on_front') > 0 ? column('{0}') : 1/0):'{1}' with points pt 7 ps 0.8 "
@@ -148,8 +150,8 @@ FigureSection analyse_study(const StudySpec& study, const StudyRun& run, const R
   const auto folder = report_folder / "figures" / "study";
   std::filesystem::create_directories(folder);
   write_csvs(study, run, results, report_folder);
-  plot_main_effects(study, run, folder);
-  plot_pareto(study, run, folder);
+  plot_main_effects(study, run, results, folder);
+  plot_pareto(study, run, results, folder);
 
   FigureSection s;
   s.title = fmt::format("Tuning study ({} on {}, {})", study.planner, fmt::join(study.train, ", "), to_string(study.method));
