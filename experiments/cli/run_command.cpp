@@ -107,102 +107,124 @@ int local_ranks() {
   return v ? std::max(1, std::atoi(v)) : 1;
 }
 
-}  // namespace
+// Phase 1, load: everything read and checked before any work (the spec, the robot, the planners,
+// stages, stabilisers and stepping layers, the points). Filled in place: the context points at
+// the spec.
+struct LoadedExperiment {
+  ExperimentSpec spec;
+  LoadedRobot robot;
+  StageSettings settings;
+  std::vector<ExperimentPoint> points;
+  EvaluationContext context;
+  std::vector<std::string> header;
+};
 
-// Exceptions escape to run_guarded (exit_status.hpp): refused input exits 2 (rank 0 alone says
-// so), a failed run 1 (naming the rank under MPI).
-int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostream& out, std::ostream& err) {
-  const bool root = mpi.rank() == 0;
-  check_output_folder(o.out);  // before any work
-  ExperimentSpec spec =
-      load_experiment(o.experiment, default_registries(), default_stages().names(), default_stages().unavailable());
+void load_spec_and_robot(const RunOptions& o, bool root, std::ostream& err, LoadedExperiment& x) {
+  x.spec = load_experiment(o.experiment, default_registries(), default_stages().names(), default_stages().unavailable());
   if (root) {
-    for (const std::string& line : spec.skipped) err << "pedilab run: " << line << "\n";
+    for (const std::string& line : x.spec.skipped) err << "pedilab run: " << line << "\n";
   }
-  for (const auto& [name, figure] : spec.figures) {
+  for (const auto& [name, figure] : x.spec.figures) {
     if (!figure_makers().count(name)) {
       throw ConfigError(fmt::format("{}:{}: figures.{}: this build cannot draw it", o.experiment.string(),
-                                    line_mentioning(spec.text, name + ":"), name));
+                                    line_mentioning(x.spec.text, name + ":"), name));
     }
   }
-  if (!spec.strips.empty() && root) check_strips_renderable();  // without GL, exit 1 before any work
-  LoadedRobot robot;
+  if (!x.spec.strips.empty() && root) check_strips_renderable();  // without GL, exit 1 before any work
   try {
-    robot = load_robot(spec.robot.empty() ? default_robot_settings_path() : spec.robot, o.package_path);
+    x.robot = load_robot(x.spec.robot.empty() ? default_robot_settings_path() : x.spec.robot, o.package_path);
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("robot: {}", e.what()));
   }
   if (root) {
-    for (const std::string& note : robot.notes) err << "pedilab run: note: " << note << "\n";
+    for (const std::string& note : x.robot.notes) err << "pedilab run: note: " << note << "\n";
   }
-  StageSettings settings;
-  settings.dt = spec.dt;
-  settings.robot = robot.model;
-  settings.planner = robot.planner;
-  std::vector<ExperimentPoint> points = expand_points(spec);
-  EvaluationContext context;
+}
+
+// The study's objective and Pareto columns against the header: a study whose columns only an
+// unbuilt stage gives goes as that stage went; one naming a column no stage has is refused.
+int check_study_columns(const RunOptions& o, bool root, std::ostream& err, LoadedExperiment& x) {
+  if (!x.spec.study) return kExitOk;
+  const auto missing = missing_study_columns(*x.spec.study, x.header);
+  if (missing.empty()) return kExitOk;
+  if (!x.spec.unbuilt_stages.empty()) {
+    if (root) {
+      err << fmt::format("pedilab run: {}: study: skipped with the stages {}: no column '{}' without them\n",
+                         o.experiment.string(), fmt::join(x.spec.unbuilt_stages, ", "), missing.front());
+    }
+    x.spec.study.reset();
+    x.points = expand_points(x.spec);  // without the study's
+    return kExitOk;
+  }
+  if (root) {
+    err << fmt::format("pedilab run: {}:{}: study: no result column '{}' with these stages (known: {})\n",
+                       o.experiment.string(), line_mentioning(x.spec.text, missing.front()), missing.front(),
+                       fmt::join(x.header, ", "));
+  }
+  return kExitBadInput;
+}
+
+int load_phase(const RunOptions& o, bool root, std::ostream& err, LoadedExperiment& x) {
+  load_spec_and_robot(o, root, err, x);
+  x.settings.dt = x.spec.dt;
+  x.settings.robot = x.robot.model;
+  x.settings.planner = x.robot.planner;
+  x.points = expand_points(x.spec);
   try {
-    context = make_context(spec, settings, points);
+    x.context = make_context(x.spec, x.settings, x.points);
   } catch (const std::invalid_argument& e) {  // a combination of options a planner refuses
     throw ConfigError(fmt::format("{}: planners: {}", o.experiment.string(), e.what()));
   }
-  if (spec.drives() || spec.robustness) {  // ConfigError: exit 2
-    context.add_stabilisers(robot.settings, settings.robot);
-    context.add_stepping();
+  if (x.spec.drives() || x.spec.robustness) {  // ConfigError: exit 2
+    x.context.add_stabilisers(x.robot.settings, x.settings.robot);
+    x.context.add_stepping();
   }
-  const std::vector<std::string> header = context.header();
-  if (spec.study) {
-    const auto missing = missing_study_columns(*spec.study, header);
-    if (!missing.empty() && !spec.unbuilt_stages.empty()) {
-      // Its columns would come from a stage this build lacks: the study goes as that stage went.
-      if (root) {
-        err << fmt::format("pedilab run: {}: study: skipped with the stages {}: no column '{}' without them\n",
-                           o.experiment.string(), fmt::join(spec.unbuilt_stages, ", "), missing.front());
-      }
-      spec.study.reset();
-      points = expand_points(spec);  // without the study's
-    } else if (!missing.empty()) {
-      if (root) {
-        err << fmt::format("pedilab run: {}:{}: study: no result column '{}' with these stages (known: {})\n",
-                           o.experiment.string(), line_mentioning(spec.text, missing.front()), missing.front(),
-                           fmt::join(header, ", "));
-      }
-      return kExitBadInput;
-    }
-  }
+  x.header = x.context.header();
+  return check_study_columns(o, root, err, x);
+}
 
-  // Rank 0 owns the output folder and the journal; the others learn what is left to do.
-  std::unique_ptr<Journal> journal;
-  std::vector<ExperimentPoint> pending;
-  std::optional<std::string> failure;
-  // Every input the rows depend on: the experiment, its scenarios, the robot, its model and the
-  // files the model reads (meshes, included MJCF), and the pedilab computing them. A rerun whose
-  // inputs changed reuses no row (JournalMismatch).
+// Phase 2, journal: every input the rows depend on (the experiment, its scenarios, the robot, its
+// model and the files the model reads, the plugins, the stabilisers and stepping layers as made,
+// and the pedilab computing them), so that a rerun whose inputs changed reuses no row
+// (JournalMismatch); rank 0 owns the output folder and the journal, the others learn what is left.
+std::vector<JournalInput> journal_inputs(const LoadedExperiment& x) {
   std::vector<JournalInput> inputs;
-  inputs.push_back({"experiment", std::filesystem::absolute(spec.file).lexically_normal().string(),
-                    fingerprint_of(spec.text)});
-  for (const auto& file : spec.scenario_files) inputs.push_back(file_input("scenario", file));
-  inputs.push_back(file_input("robot", robot.settings.file));
-  if (!robot.settings.base.empty()) inputs.push_back(file_input("robot base", robot.settings.base));
-  inputs.push_back(file_input("model", robot.settings.model));
-  for (const auto& file : robot.model_files) inputs.push_back(file_input("model file", file));
+  inputs.push_back({"experiment", std::filesystem::absolute(x.spec.file).lexically_normal().string(),
+                    fingerprint_of(x.spec.text)});
+  for (const auto& file : x.spec.scenario_files) inputs.push_back(file_input("scenario", file));
+  inputs.push_back(file_input("robot", x.robot.settings.file));
+  if (!x.robot.settings.base.empty()) inputs.push_back(file_input("robot base", x.robot.settings.base));
+  inputs.push_back(file_input("model", x.robot.settings.model));
+  for (const auto& file : x.robot.model_files) inputs.push_back(file_input("model file", file));
   for (const auto& plugin : loaded_plugins()) inputs.push_back(file_input("plugin", plugin));
-  // The stabilisers as made: their resolved options and the settings read off the robot.
-  if (!context.stabilisers.empty()) {
-    inputs.push_back({"stabilisers", "stabiliser settings", fingerprint_of(context.describe_stabilisers())});
+  if (!x.context.stabilisers.empty()) {  // their resolved options and the settings read off the robot
+    inputs.push_back({"stabilisers", "stabiliser settings", fingerprint_of(x.context.describe_stabilisers())});
   }
-  // The stepping layers as made: their resolved options and the robot's settings they use.
-  if (!context.stepping.empty()) {
-    inputs.push_back({"stepping", "stepping settings", fingerprint_of(context.describe_stepping())});
+  if (!x.context.stepping.empty()) {  // their resolved options and the robot's settings they use
+    inputs.push_back({"stepping", "stepping settings", fingerprint_of(x.context.describe_stepping())});
   }
   inputs.push_back(program_input());
+  return inputs;
+}
+
+struct OpenJournal {
+  std::vector<JournalInput> inputs;
+  std::unique_ptr<Journal> journal;  // rank 0's
+  std::vector<ExperimentPoint> pending;
+};
+
+int journal_phase(const RunOptions& o, const MpiSession& mpi, std::ostream& err, const LoadedExperiment& x,
+                  OpenJournal& j) {
+  const bool root = mpi.rank() == 0;
+  j.inputs = journal_inputs(x);
+  std::optional<std::string> failure;
   if (root) {
     try {
       create_output_folder(o.out);
       if (o.restart) discard_journals(o.out);
-      journal = std::make_unique<Journal>(o.out / "journal.csv", inputs, header);
-      for (const auto& p : points) {
-        if (!journal->done().count(p.key)) pending.push_back(p);
+      j.journal = std::make_unique<Journal>(o.out / "journal.csv", j.inputs, x.header);
+      for (const auto& p : x.points) {
+        if (!j.journal->done().count(p.key)) j.pending.push_back(p);
       }
     } catch (const std::exception& e) {  // the folder or its journal is refused
       failure = e.what();
@@ -212,88 +234,114 @@ int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostr
     if (root) err << "pedilab run: " << *failure << '\n';
     return kExitBadInput;
   }
-  pending = decode_indices(mpi.broadcast(encode_indices(pending)), points);
-  const int threads = thread_count(o.threads >= 0 ? o.threads : spec.threads == 0 ? 0 : spec.threads);
-  const int threads_per_rank = o.threads >= 0 || spec.threads > 0 ? threads : std::max(1, threads / local_ranks());
-  if (root && pending.size() < points.size()) {
-    err << fmt::format("pedilab run: resuming: {} of {} points already done\n", points.size() - pending.size(),
-                       points.size());
+  j.pending = decode_indices(mpi.broadcast(encode_indices(j.pending)), x.points);
+  if (root && j.pending.size() < x.points.size()) {
+    err << fmt::format("pedilab run: resuming: {} of {} points already done\n", x.points.size() - j.pending.size(),
+                       x.points.size());
   }
+  return kExitOk;
+}
+
+// Phase 3, execute: the pending points on every thread of every rank, then the robustness trials.
+std::optional<RobustnessTables> execute_phase(const RunOptions& o, const MpiSession& mpi, const LoadedExperiment& x,
+                                              const OpenJournal& j, int threads_per_rank) {
   std::unique_ptr<Progress> progress;
-  if (root) progress = std::make_unique<Progress>("pedilab run", static_cast<long>(pending.size()));
-  run_points(context, pending, threads_per_rank, mpi, journal.get(), progress.get());
+  if (mpi.rank() == 0) progress = std::make_unique<Progress>("pedilab run", static_cast<long>(j.pending.size()));
+  run_points(x.context, j.pending, threads_per_rank, mpi, j.journal.get(), progress.get());
   if (progress) progress->finish();
-  std::optional<RobustnessTables> robustness;
-  if (spec.robustness) {
-    try {
-      robustness = run_robustness(spec, context, settings.robot, o.out, threads_per_rank, mpi,
-                                  spec.text + describe_inputs(inputs));
-    } catch (const JournalMismatch&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw std::runtime_error(fmt::format("robustness: {}", e.what()));
-    }
+  if (!x.spec.robustness) return std::nullopt;
+  try {
+    return run_robustness(x.spec, x.context, x.settings.robot, o.out, threads_per_rank, mpi,
+                          x.spec.text + describe_inputs(j.inputs));
+  } catch (const JournalMismatch&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("robustness: {}", e.what()));
   }
+}
+
+// Phase 4, report (rank 0): results.csv (every point, in point order) and columns.json.
+ResultsTable write_results(const RunOptions& o, const LoadedExperiment& x, const Journal& journal) {
+  ResultsTable results;
+  results.header = x.header;
+  const std::vector<ColumnSpec> specs = x.context.column_specs();
+  for (const ColumnSpec& c : specs) results.units.push_back(c.unit);
+  std::map<int, const std::vector<std::string>*> ordered;
+  for (const auto& p : x.points) ordered[p.index] = &journal.done().at(p.key);
+  for (const auto& [index, cells] : ordered) results.rows.push_back(*cells);
+  write_file_atomically(o.out / "results.csv", results.to_csv());
+  write_file_atomically(o.out / "columns.json", columns_json(specs).dump(2) + "\n");
+  return results;
+}
+
+// The report: the comparison over the experiment's grid (the study's points have their own
+// section), the figures, strips, tick latency, robustness and study sections.
+void write_report(const RunOptions& o, const MpiSession& mpi, const LoadedExperiment& x, const ResultsTable& results,
+                  const std::optional<RobustnessTables>& robustness, const std::optional<StudyRun>& study,
+                  int threads_per_rank, std::ostream& out) {
+  ReportInput report;
+  report.title = "pedilab experiment: " + x.spec.name;
+  report.description = x.spec.description;
+  report.results.header = results.header;
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    if (results.text(r, "variation").rfind("study", 0) != 0) report.results.rows.push_back(results.rows[r]);
+  }
+  report.summary = summary_figure(o.out, report.results);
+  report.headline = headline_columns();
+  report.comparison = comparison_columns();
+  FigureContext figure_context{&x.spec, &x.context, x.settings.planner, x.settings.robot, o.out};
+  report.agreement = cross_check_agreement(figure_context);
+  for (const auto& [name, figure] : x.spec.figures) {
+    FigureSection section = figure_makers().at(name)(figure, figure_context);
+    report.figures.push_back({section.title, std::move(section.body)});
+  }
+  if (!x.spec.strips.empty()) {
+    FigureSection section = make_strips(x.spec.strips, figure_context);
+    report.figures.push_back({section.title, std::move(section.body)});
+  }
+  if (std::optional<FigureSection> ticks = tick_latency_section(report.results, o.out)) {
+    report.sections.push_back({ticks->title, std::move(ticks->body)});
+  }
+  if (robustness) {
+    FigureSection section = report_robustness(*x.spec.robustness, *robustness, o.out);
+    report.sections.push_back({section.title, std::move(section.body)});
+  }
+  if (study) {
+    FigureSection section = analyse_study(*x.spec.study, *study, results, o.out);
+    report.sections.push_back({section.title, std::move(section.body)});
+  }
+  report.environment = describe_environment(mpi.size(), threads_per_rank);
+  report.experiment_file_name = o.experiment.filename().string();
+  report.experiment_text = x.spec.text;
+  const RenderedReport rendered = render_report(o.out, report);
+  write_file_atomically(o.out / "report.md", rendered.markdown);
+  write_file_atomically(o.out / "report.html", rendered.html);
+  out << fmt::format("pedilab run: {} points of {} -> {}\n", results.rows.size(), x.spec.name,
+                     (o.out / "report.html").string());
+}
+
+}  // namespace
+
+// Exceptions escape to run_guarded (exit_status.hpp): refused input exits 2 (rank 0 alone says
+// so), a failed run 1 (naming the rank under MPI).
+int run_experiment_command(const RunOptions& o, const MpiSession& mpi, std::ostream& out, std::ostream& err) {
+  const bool root = mpi.rank() == 0;
+  check_output_folder(o.out);  // before any work
+  LoadedExperiment x;
+  if (const int status = load_phase(o, root, err, x); status != kExitOk) return status;
+  OpenJournal journal;
+  if (const int status = journal_phase(o, mpi, err, x, journal); status != kExitOk) return status;
+  const int threads = thread_count(o.threads >= 0 ? o.threads : x.spec.threads == 0 ? 0 : x.spec.threads);
+  const int threads_per_rank = o.threads >= 0 || x.spec.threads > 0 ? threads : std::max(1, threads / local_ranks());
+  const std::optional<RobustnessTables> robustness = execute_phase(o, mpi, x, journal, threads_per_rank);
   if (!root) return kExitOk;
-
-  {
-    std::optional<StudyRun> study;
-    if (spec.study) {
-      study = run_study(spec, context, *journal, threads_per_rank, points);
-      err << fmt::format("pedilab run: study: {} candidates, {}\n", study->search_evaluations, study->search_status);
-    }
-    // results.csv: every point of this experiment, in point order.
-    ResultsTable results;
-    results.header = header;
-    const std::vector<ColumnSpec> specs = context.column_specs();
-    for (const ColumnSpec& c : specs) results.units.push_back(c.unit);
-    std::map<int, const std::vector<std::string>*> ordered;
-    for (const auto& p : points) ordered[p.index] = &journal->done().at(p.key);
-    for (const auto& [index, cells] : ordered) results.rows.push_back(*cells);
-    write_file_atomically(o.out / "results.csv", results.to_csv());
-    write_file_atomically(o.out / "columns.json", columns_json(specs).dump(2) + "\n");
-
-    ReportInput report;
-    report.title = "pedilab experiment: " + spec.name;
-    report.description = spec.description;
-    // The comparison is over the experiment's grid; the study's points have their own section.
-    report.results.header = results.header;
-    for (std::size_t r = 0; r < results.rows.size(); ++r) {
-      if (results.text(r, "variation").rfind("study", 0) != 0) report.results.rows.push_back(results.rows[r]);
-    }
-    report.summary = summary_figure(o.out, report.results);
-    report.headline = headline_columns();
-    report.comparison = comparison_columns();
-    FigureContext figure_context{&spec, &context, settings.planner, settings.robot, o.out};
-    report.agreement = cross_check_agreement(figure_context);
-    for (const auto& [name, figure] : spec.figures) {
-      FigureSection section = figure_makers().at(name)(figure, figure_context);
-      report.figures.push_back({section.title, std::move(section.body)});
-    }
-    if (!spec.strips.empty()) {
-      FigureSection section = make_strips(spec.strips, figure_context);
-      report.figures.push_back({section.title, std::move(section.body)});
-    }
-    if (std::optional<FigureSection> ticks = tick_latency_section(report.results, o.out)) {
-      report.sections.push_back({ticks->title, std::move(ticks->body)});
-    }
-    if (robustness) {
-      FigureSection section = report_robustness(*spec.robustness, *robustness, o.out);
-      report.sections.push_back({section.title, std::move(section.body)});
-    }
-    if (spec.study) {
-      FigureSection section = analyse_study(*spec.study, *study, results, o.out);
-      report.sections.push_back({section.title, std::move(section.body)});
-    }
-    report.environment = describe_environment(mpi.size(), threads_per_rank);
-    report.experiment_file_name = o.experiment.filename().string();
-    report.experiment_text = spec.text;
-    const RenderedReport rendered = render_report(o.out, report);
-    write_file_atomically(o.out / "report.md", rendered.markdown);
-    write_file_atomically(o.out / "report.html", rendered.html);
-    out << fmt::format("pedilab run: {} points of {} -> {}\n", results.rows.size(), spec.name,
-                       (o.out / "report.html").string());
+  std::optional<StudyRun> study;
+  if (x.spec.study) {
+    study = run_study(x.spec, x.context, *journal.journal, threads_per_rank, x.points);
+    err << fmt::format("pedilab run: study: {} candidates, {}\n", study->search_evaluations, study->search_status);
   }
+  const ResultsTable results = write_results(o, x, *journal.journal);
+  write_report(o, mpi, x, results, robustness, study, threads_per_rank, out);
   return kExitOk;
 }
 
