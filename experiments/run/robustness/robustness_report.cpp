@@ -138,12 +138,11 @@ void write_fall_rate_figure(const std::filesystem::path& figures, std::pair<doub
   run_gnuplot(figures, "fall_rate", gp);
 }
 
-FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTables& tables,
-                                const std::filesystem::path& folder) {
-  const ResultsTable& t = tables.trials;
-  write_file_atomically(folder / "robustness.csv", t.to_csv());
-  // Every planner x stabiliser x stepping layer, in the spec's order; labelled by the planner alone
-  // when there is one stabiliser and one stepping layer.
+namespace {
+
+// Every planner x stabiliser x stepping layer x replan rate, in the spec's order; labelled by the
+// planner alone when it is the only factor with more than one level.
+std::vector<Combination> combinations_of(const RobustnessSpec& spec) {
   std::vector<Combination> combinations;
   for (const std::string& planner : spec.planners) {
     for (const std::string& stabiliser : spec.stabilisers) {
@@ -158,62 +157,89 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
       }
     }
   }
-  // combination -> case -> outcomes.
-  std::map<std::string, std::map<std::string, Outcomes>> by;
-  std::vector<std::string> case_order;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const std::string c = case_of(t, r);
-    if (std::find(case_order.begin(), case_order.end(), c) == case_order.end()) case_order.push_back(c);
-    Outcomes& o = by[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"), t.text(r, "stepping"),
-                                     t.text(r, "replan_every"))][c];
-    const auto trial = static_cast<std::size_t>(*t.number(r, "trial"));
-    if (o.failed.size() <= trial) o.failed.resize(trial + 1), o.impulse.resize(trial + 1);
-    o.failed[trial] = trial_failed(t, r);
-    o.impulse[trial] = *t.number(r, "impulse");
-    o.falls += o.failed[trial];
-    o.fell += t.text(r, "fell") == "1";
-    o.other += o.failed[trial] && t.text(r, "fell") != "1";
-  }
-  const auto outcomes = [&](const Combination& k, const std::string& c) -> const Outcomes& {
-    return by[combination_key(k.planner, k.stabiliser, k.stepping, k.replan)][c];
-  };
-  const auto scenario_of = [](const std::string& c) { return c.substr(0, c.find(" (")); };
-  const auto mode_of = [](const std::string& c) { return c.substr(c.find('(') + 1, c.size() - c.find('(') - 2); };
+  return combinations;
+}
 
+// The trials' outcomes by combination and case ("scenario (mode)"), the cases in the trials' order.
+class TrialOutcomes {
+ public:
+  explicit TrialOutcomes(const ResultsTable& t) {
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const std::string c = case_of(t, r);
+      if (std::find(cases_.begin(), cases_.end(), c) == cases_.end()) cases_.push_back(c);
+      Outcomes& o = by_[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"), t.text(r, "stepping"),
+                                        t.text(r, "replan_every"))][c];
+      const auto trial = static_cast<std::size_t>(*t.number(r, "trial"));
+      if (o.failed.size() <= trial) o.failed.resize(trial + 1), o.impulse.resize(trial + 1);
+      o.failed[trial] = trial_failed(t, r);
+      o.impulse[trial] = *t.number(r, "impulse");
+      o.falls += o.failed[trial];
+      o.fell += t.text(r, "fell") == "1";
+      o.other += o.failed[trial] && t.text(r, "fell") != "1";
+    }
+  }
+  // Empty where the combination has no such trials (a replan rate in playback).
+  const Outcomes& operator()(const Combination& k, const std::string& c) const {
+    static const Outcomes none;
+    const auto by_combination = by_.find(combination_key(k.planner, k.stabiliser, k.stepping, k.replan));
+    if (by_combination == by_.end()) return none;
+    const auto by_case = by_combination->second.find(c);
+    return by_case == by_combination->second.end() ? none : by_case->second;
+  }
+  const std::vector<std::string>& cases() const { return cases_; }
+
+ private:
+  std::map<std::string, std::map<std::string, Outcomes>> by_;
+  std::vector<std::string> cases_;
+};
+
+std::string scenario_of(const std::string& c) { return c.substr(0, c.find(" (")); }
+std::string mode_of(const std::string& c) { return c.substr(c.find('(') + 1, c.size() - c.find('(') - 2); }
+
+// robustness_summary.csv, and the report's rows: the fall rate of each combination and case.
+std::vector<std::vector<std::string>> write_fall_rates(const std::filesystem::path& folder,
+                                                       const std::vector<Combination>& combinations,
+                                                       const TrialOutcomes& outcomes) {
   std::string summary =
       "planner,stabiliser,stepping,replan_every,scenario,mode,trials,falls,fall_rate,ci_low,ci_high,fell,other_failures\n";
   std::vector<std::vector<std::string>> table;
   for (const Combination& k : combinations) {
-    for (const std::string& c : case_order) {
+    for (const std::string& c : outcomes.cases()) {
       const Outcomes& o = outcomes(k, c);
       const int n = static_cast<int>(o.failed.size());
       if (n == 0) continue;  // a replan rate in playback: no such trials
       const auto [lo, hi] = wilson_interval(o.falls, n);
-      summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k.planner, k.stabiliser, k.stepping, k.replan, scenario_of(c),
-                             mode_of(c), n, o.falls, static_cast<double>(o.falls) / n, lo, hi, o.fell, o.other);
+      summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k.planner, k.stabiliser, k.stepping, k.replan,
+                             scenario_of(c), mode_of(c), n, o.falls, static_cast<double>(o.falls) / n, lo, hi, o.fell,
+                             o.other);
       table.push_back({k.planner, k.driving(), c, std::to_string(n), std::to_string(o.falls),
                        fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100.0 * o.falls / n, 100.0 * lo, 100.0 * hi),
                        std::to_string(o.other)});
     }
   }
   write_file_atomically(folder / "robustness_summary.csv", summary);
+  return table;
+}
 
-  // Pairs on the same trials that differ in one factor: two planners with the same stabiliser and
-  // stepping layer, one planner with two stabilisers (the same stepping layer) or with two
-  // stepping layers (the same stabiliser).
+// paired.csv: pairs on the same trials that differ in one factor (two planners with the same
+// stabiliser, stepping layer and replan rate; one planner with two of either); returns the report's
+// rows of the pairs under one planner.
+std::vector<std::vector<std::string>> write_paired(const std::filesystem::path& folder,
+                                                   const std::vector<Combination>& combinations,
+                                                   const TrialOutcomes& outcomes) {
   std::string paired =
       "scenario,mode,planner_a,stabiliser_a,stepping_a,replan_every_a,planner_b,stabiliser_b,stepping_b,replan_every_b,"
       "trials,a_only_fell,b_only_fell,mcnemar_p\n";
-  std::vector<std::vector<std::string>> stabiliser_pairs;  // the report's table of stabilisers against each other
-  for (const std::string& c : case_order) {
+  std::vector<std::vector<std::string>> same_planner_pairs;
+  for (const std::string& c : outcomes.cases()) {
     for (std::size_t i = 0; i < combinations.size(); ++i) {
       for (std::size_t j = i + 1; j < combinations.size(); ++j) {
         const Combination& ka = combinations[i];
         const Combination& kb = combinations[j];
         const bool same_planner = ka.planner == kb.planner;
-        const int differences = !same_planner + (ka.stabiliser != kb.stabiliser) + (ka.stepping != kb.stepping) +
-                                (ka.replan != kb.replan);
-        if (differences != 1) continue;
+        if (!same_planner + (ka.stabiliser != kb.stabiliser) + (ka.stepping != kb.stepping) + (ka.replan != kb.replan) != 1) {
+          continue;
+        }
         const Outcomes& a = outcomes(ka, c);
         const Outcomes& b = outcomes(kb, c);
         if (a.failed.empty() || b.failed.empty()) continue;  // a replan rate in playback
@@ -228,24 +254,20 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
                               ka.stabiliser, ka.stepping, ka.replan, kb.planner, kb.stabiliser, kb.stepping, kb.replan, n,
                               a_only, b_only, p);
         if (same_planner) {
-          stabiliser_pairs.push_back({ka.planner, c, ka.driving() + " / " + kb.driving(), std::to_string(n),
-                                      fmt::format("{} / {}", a.falls, b.falls), std::to_string(a_only),
-                                      std::to_string(b_only), format_significant(p, 3)});
+          same_planner_pairs.push_back({ka.planner, c, ka.driving() + " / " + kb.driving(), std::to_string(n),
+                                        fmt::format("{} / {}", a.falls, b.falls), std::to_string(a_only),
+                                        std::to_string(b_only), format_significant(p, 3)});
         }
       }
     }
   }
   write_file_atomically(folder / "paired.csv", paired);
+  return same_planner_pairs;
+}
 
-  const auto figures = folder / "figures" / "robustness";
-  std::filesystem::create_directories(figures);
-  // No plot where every push has the same impulse (unpushed trials: one bin, the table's row).
-  const bool impulse_spread = spec.push.impulse.second > spec.push.impulse.first;
-  if (impulse_spread) write_fall_rate_figure(figures, spec.push.impulse, combinations, case_order, outcomes);
-
-  FigureSection s;
-  s.title = "Robustness: fall rates over randomised pushes and model errors";
-  s.body.paragraph(fmt::format(
+// The section's first paragraph: what the trials were.
+std::string describe_trials(const RobustnessSpec& spec) {
+  return fmt::format(
       "{} trials per planner, stabiliser, stepping layer, scenario and mode (seed {}); the same disturbances in trial "
       "i for every planner, stabiliser and stepping layer (paired trials; a stepping layer acts online only). {}One "
       "push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
@@ -267,17 +289,87 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
       spec.replan_blend > 0.0
           ? fmt::format(" Online replans are bumpless: the IK target passes to each replanned plan over {} s.",
                         spec.replan_blend)
-          : std::string()));
+          : std::string());
+}
+
+// figures/robustness/capacity.png: per case, each combination's capacity against the direction.
+void write_capacity_figure(const std::filesystem::path& figures, const ResultsTable& cap,
+                           const std::vector<Combination>& combinations, const std::vector<std::string>& case_order) {
+  std::string polar = gnuplot_preamble("capacity.png", 1100, static_cast<int>(520 * ((case_order.size() + 1) / 2) + 60));
+  polar += fmt::format("set multiplot layout {},2 title 'push capacity [N s] per direction (largest impulse "
+                       "survived, nominal robot)'\nset polar\nset angles degrees\nset size square\nunset xtics\n"
+                       "unset ytics\nset grid polar 45\nset border 0\n", (case_order.size() + 1) / 2);
+  for (const std::string& c : case_order) {
+    std::string plot = fmt::format("set title '{}'\nplot ", c);
+    for (std::size_t p = 0; p < combinations.size(); ++p) {
+      const Combination& k = combinations[p];
+      std::string data = "direction,impulse\n";
+      std::string first;
+      for (std::size_t r = 0; r < cap.rows.size(); ++r) {
+        if (!k.is(cap, r) || case_of(cap, r) != c) continue;
+        const auto impulse = cap.number(r, "impulse_max");
+        if (!impulse) continue;
+        const std::string line = fmt::format("{},{}\n", *cap.number(r, "direction_deg"), *impulse);
+        if (first.empty()) first = line;
+        data += line;
+      }
+      data += first;  // close the curve
+      const std::string file = fmt::format("capacity_{}_{}.csv", p, &c - &case_order.front());
+      std::ofstream(figures / file) << data;
+      plot += fmt::format("{}'{}' using 'direction':'impulse' with linespoints lw 1.5 title '{}'", p ? ", " : "", file,
+                          k.label);
+    }
+    polar += plot + "\n";
+  }
+  polar += "unset multiplot\n";
+  run_gnuplot(figures, "capacity", polar);
+}
+
+// capacity.csv, its figure and its part of the section.
+void add_capacity(const RobustnessSpec& spec, const ResultsTable& cap, const std::vector<Combination>& combinations,
+                  const std::vector<std::string>& case_order, const std::filesystem::path& folder, FigureSection& s) {
+  write_file_atomically(folder / "capacity.csv", cap.to_csv());
+  write_capacity_figure(folder / "figures" / "robustness", cap, combinations, case_order);
+  s.body.paragraph(fmt::format("Push capacity: the largest impulse (over {} s, at {} of the duration) the nominal "
+                               "robot survives, by bisection to {} N s, in {} directions (capacity.csv).",
+                               spec.push.duration, spec.capacity->time_share, spec.capacity->tolerance,
+                               spec.capacity->directions));
+  s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "capacity min [N s]", "capacity mean [N s]",
+                "directions measured"},
+               capacity_rows(cap, combinations, case_order));
+  s.body.image("figures/robustness/capacity.png", "push capacity per direction");
+}
+
+}  // namespace
+
+FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTables& tables,
+                                const std::filesystem::path& folder) {
+  write_file_atomically(folder / "robustness.csv", tables.trials.to_csv());
+  const std::vector<Combination> combinations = combinations_of(spec);
+  const TrialOutcomes outcomes(tables.trials);
+  const std::vector<std::string>& case_order = outcomes.cases();
+  const auto fall_rates = write_fall_rates(folder, combinations, outcomes);
+  const auto same_planner_pairs = write_paired(folder, combinations, outcomes);
+
+  const auto figures = folder / "figures" / "robustness";
+  std::filesystem::create_directories(figures);
+  // No plot where every push has the same impulse (unpushed trials: one bin, the table's row).
+  const bool impulse_spread = spec.push.impulse.second > spec.push.impulse.first;
+  if (impulse_spread) write_fall_rate_figure(figures, spec.push.impulse, combinations, case_order, outcomes);
+
+  FigureSection s;
+  s.title = "Robustness: fall rates over randomised pushes and model errors";
+  s.body.paragraph(describe_trials(spec));
   s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "trials", "falls", "fall rate [95 % interval]",
                 "plan/IK failures"},
-               table);
-  if (!stabiliser_pairs.empty()) {
+               fall_rates);
+  if (!same_planner_pairs.empty()) {
     s.body.paragraph("Stabilisers against each other (or stepping layers against each other) under the same planner, "
                      "on the same trials: the falls of each, "
                      "the trials only the first (or only the second) fell in, and the exact two-sided McNemar p-value.");
     s.body.table({"planner", "scenario (mode)", "stabilisers (+ stepping) a / b", "trials", "falls a / b", "only a fell",
                   "only b fell", "McNemar p"},
-                 stabiliser_pairs);
+                 same_planner_pairs);
   }
   if (impulse_spread) {
     s.body.image("figures/robustness/fall_rate.png", "fall rate against the push impulse");
@@ -286,47 +378,7 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
         "Every push has the same impulse, {} N s: the fall rates are the table's, with no plot against the impulse.",
         spec.push.impulse.first));
   }
-
-  if (tables.capacity) {
-    const ResultsTable& cap = *tables.capacity;
-    write_file_atomically(folder / "capacity.csv", cap.to_csv());
-    std::string polar = gnuplot_preamble("capacity.png", 1100, static_cast<int>(520 * ((case_order.size() + 1) / 2) + 60));
-    polar += fmt::format("set multiplot layout {},2 title 'push capacity [N s] per direction (largest impulse "
-                         "survived, nominal robot)'\nset polar\nset angles degrees\nset size square\nunset xtics\n"
-                         "unset ytics\nset grid polar 45\nset border 0\n", (case_order.size() + 1) / 2);
-    for (const std::string& c : case_order) {
-      std::string plot = fmt::format("set title '{}'\nplot ", c);
-      for (std::size_t p = 0; p < combinations.size(); ++p) {
-        const Combination& k = combinations[p];
-        std::string data = "direction,impulse\n";
-        std::string first;
-        for (std::size_t r = 0; r < cap.rows.size(); ++r) {
-          if (!k.is(cap, r) || case_of(cap, r) != c) continue;
-          const auto impulse = cap.number(r, "impulse_max");
-          if (!impulse) continue;
-          const std::string line = fmt::format("{},{}\n", *cap.number(r, "direction_deg"), *impulse);
-          if (first.empty()) first = line;
-          data += line;
-        }
-        data += first;  // close the curve
-        const std::string file = fmt::format("capacity_{}_{}.csv", p, &c - &case_order.front());
-        std::ofstream(figures / file) << data;
-        plot += fmt::format("{}'{}' using 'direction':'impulse' with linespoints lw 1.5 title '{}'", p ? ", " : "", file,
-                            k.label);
-      }
-      polar += plot + "\n";
-    }
-    polar += "unset multiplot\n";
-    run_gnuplot(figures, "capacity", polar);
-    s.body.paragraph(fmt::format("Push capacity: the largest impulse (over {} s, at {} of the duration) the nominal "
-                                 "robot survives, by bisection to {} N s, in {} directions (capacity.csv).",
-                                 spec.push.duration, spec.capacity->time_share, spec.capacity->tolerance,
-                                 spec.capacity->directions));
-    s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "capacity min [N s]", "capacity mean [N s]",
-                  "directions measured"},
-                 capacity_rows(cap, combinations, case_order));
-    s.body.image("figures/robustness/capacity.png", "push capacity per direction");
-  }
+  if (tables.capacity) add_capacity(spec, *tables.capacity, combinations, case_order, folder, s);
   return s;
 }
 
