@@ -39,7 +39,8 @@ add_library(pedilab_experiments
   run/robustness/robustness_report.cpp
   run/robustness/robustness_spec.cpp
   run/robustness/trial_draw.cpp
-  run/study_spec.cpp
+  run/study/study_spec.cpp
+  run/study/study_spec_reader.cpp
   run/point_pool.cpp
   run/stages/lipm_stage.cpp
   run/tick_report.cpp

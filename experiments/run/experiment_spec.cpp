@@ -16,8 +16,7 @@
 #include "experiments/render/render_request.hpp"
 #include "experiments/run/figure_kinds.hpp"
 #include "experiments/run/replan_every.hpp"
-#include "experiments/run/study/optimiser_search.hpp"
-#include "experiments/run/study/sobol.hpp"
+#include "experiments/run/study/study_spec_reader.hpp"
 
 namespace pedilab {
 
@@ -315,11 +314,8 @@ std::vector<double> read_sweep(const YamlReader& r, const YAML::Node& node, cons
   return values;
 }
 
-StudySpec read_study(const YamlReader& r, const YAML::Node& node, ExperimentSpec& spec,
-                     const Registries& registries);
+}  // namespace
 
-// A figure's or the study's planner: one of the experiment's variants, or a registered planner
-// (then run with its defaults, as an extra planner of the experiment).
 void require_planner(const YamlReader& r, const YAML::Node& at, const std::string& path, const std::string& name,
                      const Registries& registries, ExperimentSpec& spec) {
   if (spec.variant_named(name)) return;
@@ -328,6 +324,8 @@ void require_planner(const YamlReader& r, const YAML::Node& at, const std::strin
   }
   spec.extra_planners.push_back({name, name, {}});
 }
+
+namespace {
 
 // A chosen case's planner (one of the experiment's, or a registered one) and scenario (one of
 // the experiment's, by name).
@@ -386,43 +384,23 @@ void read_report(const YamlReader& r, const YAML::Node& report, const Registries
   }
 }
 
-}  // namespace
-
-ExperimentSpec load_experiment(const std::filesystem::path& path, const Registries& registries,
-                               const std::vector<std::string>& stage_names, const UnbuiltNames& unbuilt_stages) {
-  const YamlReader r = YamlReader::from_file(path);
-  const YAML::Node& root = r.root();
-  ExperimentSpec spec;
-  spec.file = path;
-  {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    spec.text = ss.str();
-  }
-  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "stabilisers", "stepping", "replan_every", "dt", "robot",
-                          "threads",
-                          "plugins", "variations", "figures", "study", "robustness", "report"});
-  spec.name = r.string(r.required(root, "", "name"), "name");
-  if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
-
-  if (auto plugins = r.optional(root, "", "plugins")) {
-    const auto files = r.strings(*plugins, "plugins");
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      spec.plugins.push_back(path.parent_path() / files[i]);
-      if (!std::filesystem::exists(spec.plugins.back())) {
-        r.fail((*plugins)[i], index_path("plugins", i), fmt::format("no such file {}", spec.plugins.back().string()));
-      }
-      load_plugin(spec.plugins.back());  // into default_registries(), before the planners are read
+void read_plugins(const YamlReader& r, const YAML::Node& plugins, const std::filesystem::path& folder,
+                  ExperimentSpec& spec) {
+  const auto files = r.strings(plugins, "plugins");
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    spec.plugins.push_back(folder / files[i]);
+    if (!std::filesystem::exists(spec.plugins.back())) {
+      r.fail(plugins[i], index_path("plugins", i), fmt::format("no such file {}", spec.plugins.back().string()));
     }
+    load_plugin(spec.plugins.back());  // into default_registries(), before the planners are read
   }
-  spec.planners = read_planners(r, r.required(root, "", "planners"), registries, spec);
-  if (spec.planners.empty()) r.fail(root["planners"], "planners", "none of the planners is in this build");
+}
 
-  const YAML::Node scenarios = r.required(root, "", "scenarios");
+void read_scenarios(const YamlReader& r, const YAML::Node& scenarios, const std::filesystem::path& folder,
+                    ExperimentSpec& spec) {
   const auto scenario_paths = r.strings(scenarios, "scenarios");
   for (std::size_t i = 0; i < scenario_paths.size(); ++i) {
-    const auto file = path.parent_path() / scenario_paths[i];
+    const auto file = folder / scenario_paths[i];
     if (!std::filesystem::exists(file)) {
       r.fail(scenarios[i], index_path("scenarios", i), fmt::format("no such file {}", file.string()));
     }
@@ -435,8 +413,11 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
       }
     }
   }
+}
 
-  const YAML::Node stages = r.required(root, "", "stages");
+// The stages named, those this build lacks skipped with a line each; lipm always first.
+void read_stages(const YamlReader& r, const YAML::Node& stages, const std::vector<std::string>& stage_names,
+                 const UnbuiltNames& unbuilt_stages, ExperimentSpec& spec) {
   const std::vector<std::string> named_stages = r.strings(stages, "stages");
   for (std::size_t i = 0; i < named_stages.size(); ++i) {
     const std::string& stage = named_stages[i];
@@ -457,79 +438,135 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   if (std::find(spec.stages.begin(), spec.stages.end(), "lipm") == spec.stages.end()) {
     spec.stages.insert(spec.stages.begin(), "lipm");  // every other stage checks the plan
   }
+}
 
-  const auto stabilisers = r.optional(root, "", "stabilisers");
-  spec.stabilisers = stabilisers ? read_stabilisers(r, *stabilisers, registries)
-                                 : std::vector<StabiliserVariant>{{"none", "none", {}}};
-  const auto stepping = r.optional(root, "", "stepping");
-  spec.stepping = stepping ? read_stepping(r, *stepping, registries) : std::vector<SteppingVariant>{{"none", "none", {}}};
-  const auto replan_every = r.optional(root, "", "replan_every");
-  if (replan_every) spec.replan_every = read_replan_rates(r, *replan_every, "replan_every");
-
+// dt, robot, threads.
+void read_run_settings(const YamlReader& r, const YAML::Node& root, const std::filesystem::path& folder,
+                       ExperimentSpec& spec) {
   if (auto dt = r.optional(root, "", "dt")) spec.dt = r.positive(*dt, "dt");
   if (auto robot = r.optional(root, "", "robot")) {
-    spec.robot = path.parent_path() / r.string(*robot, "robot");
+    spec.robot = folder / r.string(*robot, "robot");
     if (!std::filesystem::exists(spec.robot)) r.fail(*robot, "robot", fmt::format("no such file {}", spec.robot.string()));
   }
   if (auto threads = r.optional(root, "", "threads")) {
     spec.threads = r.integer(*threads, "threads");
     if (spec.threads < 0) r.fail(*threads, "threads", "must be >= 0 (0: all cores)");
   }
+}
 
-  if (auto variations = r.optional(root, "", "variations")) {
-    if (!variations->IsMap()) r.fail(*variations, "variations", "must map keys to lists of values");
-    for (const auto& item : *variations) {
-      const std::string key = item.first.Scalar();
-      const std::string p = child_path("variations", key);
-      for (const VariationAxis& earlier : spec.variations) {
-        if (earlier.key == key) r.fail(item.first, p, "given twice");
-      }
-      static const std::vector<std::string> interval_keys{"T", "beta", "lift", "com_height", "alpha", "weights.x",
-                                                          "weights.y"};
-      if (std::find(interval_keys.begin(), interval_keys.end(), key) != interval_keys.end()) {
-        spec.variations.push_back(read_variation(r, item.second, key, p));
-      } else if (key.find('.') != std::string::npos) {
-        const std::string variant = key.substr(0, key.find('.'));
-        if (std::count(spec.unbuilt_variants.begin(), spec.unbuilt_variants.end(), variant)) {
-          spec.skipped.push_back(fmt::format("{}: {}: skipped with its planner '{}'", r.file(), p, variant));
-          continue;
-        }
-        spec.variations.push_back(read_option_variation(r, item.second, key, p, spec, registries));
-      } else {
-        r.fail(item.first, p,
-               "unknown key (allowed: T, beta, lift, com_height, alpha, weights.x, weights.y, or VARIANT.OPTION)");
-      }
+void read_variations(const YamlReader& r, const YAML::Node& variations, const Registries& registries,
+                     ExperimentSpec& spec) {
+  if (!variations.IsMap()) r.fail(variations, "variations", "must map keys to lists of values");
+  static const std::vector<std::string> interval_keys{"T", "beta", "lift", "com_height", "alpha", "weights.x",
+                                                      "weights.y"};
+  for (const auto& item : variations) {
+    const std::string key = item.first.Scalar();
+    const std::string p = child_path("variations", key);
+    for (const VariationAxis& earlier : spec.variations) {
+      if (earlier.key == key) r.fail(item.first, p, "given twice");
     }
-  }
-
-  if (auto figures = r.optional(root, "", "figures")) {
-    std::array<std::string_view, kFigureKinds.size()> figure_keys;
-    std::transform(kFigureKinds.begin(), kFigureKinds.end(), figure_keys.begin(), [](const FigureKind& f) { return f.key; });
-    r.expect_map(*figures, "figures", figure_keys);
-    for (const auto& item : *figures) {
-      const std::string key = item.first.Scalar();
-      const std::string p = child_path("figures", key);
-      const FigureKind& kind = *figure_kind(key);  // expect_map refused any other key
-      const std::string sweep_key(kind.sweep_key);
-      if (!sweep_key.empty()) {
-        r.expect_map(item.second, p, {"planner", "scenario", sweep_key});
-      } else {
-        r.expect_map(item.second, p, {"planner", "scenario"});
-      }
-      FigureCase c;
-      const YAML::Node named = item.second["planner"];
-      if (named && named.IsScalar() &&
-          (registries.planners.unavailable_reason(named.Scalar()) ||
-           std::count(spec.unbuilt_variants.begin(), spec.unbuilt_variants.end(), named.Scalar()))) {
-        spec.skipped.push_back(fmt::format("{}: {}: skipped with its planner '{}'", r.file(), p, named.Scalar()));
+    if (std::find(interval_keys.begin(), interval_keys.end(), key) != interval_keys.end()) {
+      spec.variations.push_back(read_variation(r, item.second, key, p));
+    } else if (key.find('.') != std::string::npos) {
+      const std::string variant = key.substr(0, key.find('.'));
+      if (std::count(spec.unbuilt_variants.begin(), spec.unbuilt_variants.end(), variant)) {
+        spec.skipped.push_back(fmt::format("{}: {}: skipped with its planner '{}'", r.file(), p, variant));
         continue;
       }
-      read_case(r, item.second, p, registries, spec, c.planner, c.scenario);
-      if (!sweep_key.empty()) c.sweep = read_sweep(r, r.required(item.second, p, sweep_key), child_path(p, sweep_key));
-      if (!skipped_with_stage(r, p, std::string(kind.stage), unbuilt_stages, spec)) spec.figures[key] = c;
+      spec.variations.push_back(read_option_variation(r, item.second, key, p, spec, registries));
+    } else {
+      r.fail(item.first, p, "unknown key (allowed: T, beta, lift, com_height, alpha, weights.x, weights.y, or VARIANT.OPTION)");
     }
   }
+}
 
+// The paper's figures (kFigureKinds): each a planner, a scenario and, for a sweep, its values; a
+// figure whose planner or stage this build lacks is skipped with a line.
+void read_figures(const YamlReader& r, const YAML::Node& figures, const Registries& registries,
+                  const UnbuiltNames& unbuilt_stages, ExperimentSpec& spec) {
+  std::array<std::string_view, kFigureKinds.size()> figure_keys;
+  std::transform(kFigureKinds.begin(), kFigureKinds.end(), figure_keys.begin(), [](const FigureKind& f) { return f.key; });
+  r.expect_map(figures, "figures", figure_keys);
+  for (const auto& item : figures) {
+    const std::string key = item.first.Scalar();
+    const std::string p = child_path("figures", key);
+    const FigureKind& kind = *figure_kind(key);  // expect_map refused any other key
+    const std::string sweep_key(kind.sweep_key);
+    if (!sweep_key.empty()) {
+      r.expect_map(item.second, p, {"planner", "scenario", sweep_key});
+    } else {
+      r.expect_map(item.second, p, {"planner", "scenario"});
+    }
+    FigureCase c;
+    const YAML::Node named = item.second["planner"];
+    if (named && named.IsScalar() &&
+        (registries.planners.unavailable_reason(named.Scalar()) ||
+         std::count(spec.unbuilt_variants.begin(), spec.unbuilt_variants.end(), named.Scalar()))) {
+      spec.skipped.push_back(fmt::format("{}: {}: skipped with its planner '{}'", r.file(), p, named.Scalar()));
+      continue;
+    }
+    read_case(r, item.second, p, registries, spec, c.planner, c.scenario);
+    if (!sweep_key.empty()) c.sweep = read_sweep(r, r.required(item.second, p, sweep_key), child_path(p, sweep_key));
+    if (!skipped_with_stage(r, p, std::string(kind.stage), unbuilt_stages, spec)) spec.figures[key] = c;
+  }
+}
+
+// The driving factors (replan_every, stepping, stabilisers) mean nothing unless something drives
+// the robot: refused then, or skipped with the driving stages this build lacks.
+void require_driving(const YamlReader& r, const YAML::Node& root, const UnbuiltNames& unbuilt_stages,
+                     ExperimentSpec& spec) {
+  if (auto replan_every = r.optional(root, "", "replan_every"); replan_every && !spec.drives()) {
+    if (!skipped_with_stage(r, "replan_every", "drive", unbuilt_stages, spec)) {
+      r.fail(*replan_every, "replan_every", "no stage drives the robot online (drive-online, tick)");
+    }
+  }
+  for (const char* key : {"stepping", "stabilisers"}) {
+    const auto node = r.optional(root, "", key);
+    if (!node || spec.drives() || spec.robustness) continue;
+    if (!skipped_with_stage(r, key, "drive", unbuilt_stages, spec)) {
+      r.fail(*node, key, "no stage drives the robot (drive, drive-online, tick) and there are no robustness trials");
+    }
+  }
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+ExperimentSpec load_experiment(const std::filesystem::path& path, const Registries& registries,
+                               const std::vector<std::string>& stage_names, const UnbuiltNames& unbuilt_stages) {
+  const YamlReader r = YamlReader::from_file(path);
+  const YAML::Node& root = r.root();
+  const std::filesystem::path folder = path.parent_path();
+  ExperimentSpec spec;
+  spec.file = path;
+  spec.text = file_text(path);
+  r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "stabilisers", "stepping",
+                          "replan_every", "dt", "robot", "threads", "plugins", "variations", "figures", "study",
+                          "robustness", "report"});
+  spec.name = r.string(r.required(root, "", "name"), "name");
+  if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
+  if (auto plugins = r.optional(root, "", "plugins")) read_plugins(r, *plugins, folder, spec);
+  spec.planners = read_planners(r, r.required(root, "", "planners"), registries, spec);
+  if (spec.planners.empty()) r.fail(root["planners"], "planners", "none of the planners is in this build");
+  read_scenarios(r, r.required(root, "", "scenarios"), folder, spec);
+  read_stages(r, r.required(root, "", "stages"), stage_names, unbuilt_stages, spec);
+  const auto stabilisers = r.optional(root, "", "stabilisers");
+  spec.stabilisers = stabilisers ? read_stabilisers(r, *stabilisers, registries)
+                                 : std::vector<StabiliserVariant>{{"none", "none", {}}};
+  const auto stepping = r.optional(root, "", "stepping");
+  spec.stepping = stepping ? read_stepping(r, *stepping, registries) : std::vector<SteppingVariant>{{"none", "none", {}}};
+  if (auto replan_every = r.optional(root, "", "replan_every")) {
+    spec.replan_every = read_replan_rates(r, *replan_every, "replan_every");
+  }
+  read_run_settings(r, root, folder, spec);
+  if (auto variations = r.optional(root, "", "variations")) read_variations(r, *variations, registries, spec);
+  if (auto figures = r.optional(root, "", "figures")) read_figures(r, *figures, registries, unbuilt_stages, spec);
   if (auto report = r.optional(root, "", "report")) read_report(r, *report, registries, unbuilt_stages, spec);
   if (auto study = r.optional(root, "", "study")) spec.study = read_study(r, *study, spec, registries);
   if (auto robustness = r.optional(root, "", "robustness")) {
@@ -537,235 +574,8 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     RobustnessSpec trials = read_robustness(r, *robustness, spec, registries);
     if (!skipped_with_stage(r, "robustness", "drive", unbuilt_stages, spec)) spec.robustness = std::move(trials);
   }
-  if (replan_every && !spec.drives()) {
-    if (!skipped_with_stage(r, "replan_every", "drive", unbuilt_stages, spec)) {
-      r.fail(*replan_every, "replan_every", "no stage drives the robot online (drive-online, tick)");
-    }
-  }
-  if (stepping && !spec.drives() && !spec.robustness) {
-    if (!skipped_with_stage(r, "stepping", "drive", unbuilt_stages, spec)) {
-      r.fail(*stepping, "stepping", "no stage drives the robot (drive, drive-online, tick) and there are no robustness trials");
-    }
-  }
-  if (stabilisers && !spec.drives() && !spec.robustness) {
-    // Nothing here drives the robot: the stabilisers have nothing to stabilise.
-    if (!skipped_with_stage(r, "stabilisers", "drive", unbuilt_stages, spec)) {
-      r.fail(*stabilisers, "stabilisers",
-             "no stage drives the robot (drive, drive-online, tick) and there are no robustness trials");
-    }
-  }
+  require_driving(r, root, unbuilt_stages, spec);
   return spec;
 }
-
-namespace {
-
-bool is_scenario(const ExperimentSpec& spec, const std::string& name) {
-  return std::any_of(spec.scenarios.begin(), spec.scenarios.end(), [&](const Scenario& sc) { return sc.name == name; });
-}
-
-std::vector<std::string> read_scenario_names(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                                             const ExperimentSpec& spec) {
-  std::vector<std::string> names = r.strings(node, path);
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (!is_scenario(spec, names[i])) {
-      r.fail(node[i], index_path(path, i), fmt::format("'{}' is not one of the experiment's scenarios", names[i]));
-    }
-    if (std::count(names.begin(), names.end(), names[i]) > 1) r.fail(node[i], index_path(path, i), "given twice");
-  }
-  return names;
-}
-
-std::pair<double, double> read_bounds(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                                      bool positive) {
-  const auto v = r.numbers(node, path, 2);
-  if (!(v[1] > v[0])) r.fail(node, path, fmt::format("must be [lower, upper] with lower < upper, got [{}, {}]", v[0], v[1]));
-  if (positive && !(v[0] > 0.0)) r.fail(node, path, "a log-scale variable needs bounds > 0");
-  return {v[0], v[1]};
-}
-
-// One entry of `variables:`: weights.x/y, an interval setting, or an option of the planner.
-StudyVariable read_study_variable(const YamlReader& r, const YAML::Node& node, const std::string& key,
-                                  const std::string& path, const OptionDescriptors& options) {
-  StudyVariable v;
-  v.key = key;
-  static const std::pair<const char*, std::optional<double> IntervalOverrides::*> settings[] = {
-      {"T", &IntervalOverrides::T}, {"beta", &IntervalOverrides::beta}, {"lift", &IntervalOverrides::lift},
-      {"com_height", &IntervalOverrides::com_height}};
-  const OptionDescriptor* option = options.find(key);
-  if (key == "weights.x" || key == "weights.y") {
-    v.target = VariableTarget::Weights;
-    v.axis = key == "weights.x" ? 0 : 1;
-    v.reference = {10.0, 0.1, 1.0, 20.0};  // the paper's "applicable to most motions"
-  } else if (option) {
-    v.target = VariableTarget::PlannerOption;
-    v.integer = option->kind == OptionKind::Integer;
-    v.scale = option->range.log_scale ? VariableScale::Log : VariableScale::Linear;
-    v.reference = {option->default_value};
-    if (option->kind == OptionKind::Flag) r.fail(node, path, "a flag cannot be a study variable");
-  } else {
-    for (const auto& [name, member] : settings) {
-      if (key == name) {
-        v.target = VariableTarget::IntervalSetting;
-        v.setting = member;
-        v.scale = VariableScale::Linear;
-      }
-    }
-    if (!v.setting) {
-      r.fail(node, path, fmt::format("unknown variable (weights.x, weights.y, T, beta, lift, com_height{}{})",
-                                     options.all().empty() ? "" : ", or an option: ", fmt::join(options.keys(), ", ")));
-    }
-  }
-  r.expect_map(node, path, {"bounds", "scale"});
-  if (auto scale = r.optional(node, path, "scale")) {
-    const std::string text = r.string(*scale, child_path(path, "scale"));
-    if (text != "log" && text != "linear") r.fail(*scale, child_path(path, "scale"), "must be log or linear");
-    v.scale = text == "log" ? VariableScale::Log : VariableScale::Linear;
-  }
-  const bool log = v.scale == VariableScale::Log;
-  const YAML::Node bounds = r.required(node, path, "bounds");
-  const std::string bp = child_path(path, "bounds");
-  if (v.target == VariableTarget::Weights) {
-    if (!bounds.IsSequence() || bounds.size() != 4) r.fail(bounds, bp, "must be four [lower, upper] pairs, for q1..q4");
-    for (std::size_t i = 0; i < 4; ++i) v.bounds.push_back(read_bounds(r, bounds[i], index_path(bp, i), true));
-  } else {
-    v.bounds.push_back(read_bounds(r, bounds, bp, log));
-    if (option) {
-      for (double b : {v.bounds[0].first, v.bounds[0].second}) {
-        const std::string problem = option_value_problem(*option, v.integer ? std::round(b) : b);
-        if (!problem.empty()) r.fail(bounds, bp, problem);
-      }
-    } else if (!(v.bounds[0].first > 0.0) && v.key != "lift") {
-      r.fail(bounds, bp, "must be > 0");
-    }
-  }
-  return v;
-}
-
-StudySpec read_study(const YamlReader& r, const YAML::Node& node, ExperimentSpec& spec,
-                     const Registries& registries) {
-  const std::string p = "study";
-  r.expect_map(node, p, {"planner", "train", "test", "variables", "scenario", "axis", "bounds", "method", "count",
-                         "evaluations", "seed", "objective", "pareto", "failure_penalty"});
-  StudySpec s;
-  s.planner = r.string(r.required(node, p, "planner"), "study.planner");
-  require_planner(r, node, "study.planner", s.planner, registries, spec);
-  const OptionDescriptors& options = registries.planners.at(spec.variant_named(s.planner)->planner).options;
-
-  const auto train = r.optional(node, p, "train");
-  const auto scenario = r.optional(node, p, "scenario");
-  if (train && scenario) r.fail(*scenario, "study.scenario", "give train or scenario, not both");
-  if (!train && !scenario) r.fail(node, "study.train", "missing (the scenarios the study tunes on)");
-  if (train) {
-    s.train = read_scenario_names(r, *train, "study.train", spec);
-  } else {
-    const std::string name = r.string(*scenario, "study.scenario");
-    if (!is_scenario(spec, name)) {
-      r.fail(*scenario, "study.scenario", fmt::format("'{}' is not one of the experiment's scenarios", name));
-    }
-    s.train = {name};
-  }
-  if (auto test = r.optional(node, p, "test")) {
-    s.test = read_scenario_names(r, *test, "study.test", spec);
-    for (std::size_t i = 0; i < s.test.size(); ++i) {
-      if (std::count(s.train.begin(), s.train.end(), s.test[i])) {
-        r.fail((*test)[i], index_path("study.test", i), fmt::format("'{}' is also a training scenario", s.test[i]));
-      }
-    }
-  }
-
-  const auto variables = r.optional(node, p, "variables");
-  const auto axis = r.optional(node, p, "axis");
-  const auto bounds = r.optional(node, p, "bounds");
-  if (variables && (axis || bounds)) r.fail(*variables, "study.variables", "give variables, or axis and bounds, not both");
-  if (variables) {
-    if (!variables->IsMap() || variables->size() == 0) r.fail(*variables, "study.variables", "must map variables to bounds");
-    for (const auto& item : *variables) {
-      const std::string key = item.first.Scalar();
-      const std::string vp = child_path("study.variables", key);
-      for (const StudyVariable& earlier : s.variables) {
-        if (earlier.key == key) r.fail(item.first, vp, "given twice");
-      }
-      s.variables.push_back(read_study_variable(r, item.second, key, vp, options));
-    }
-  } else {
-    if (!axis) r.fail(node, "study.variables", "missing (what the study varies)");
-    const std::string a = r.string(*axis, "study.axis");
-    if (a != "x" && a != "y") r.fail(*axis, "study.axis", "must be x or y");
-    if (!bounds) r.fail(node, "study.bounds", "missing (with axis: the bounds of q1..q4)");
-    r.expect_map(*bounds, "study.bounds", {"q1", "q2", "q3", "q4"});
-    StudyVariable v;
-    v.key = "weights." + a;
-    v.target = VariableTarget::Weights;
-    v.axis = a == "x" ? 0 : 1;
-    v.reference = {10.0, 0.1, 1.0, 20.0};
-    for (int i = 1; i <= 4; ++i) {
-      const std::string key = fmt::format("q{}", i);
-      v.bounds.push_back(read_bounds(r, r.required(*bounds, "study.bounds", key), child_path("study.bounds", key), true));
-    }
-    s.variables.push_back(v);
-  }
-
-  const YAML::Node method = r.required(node, p, "method");
-  const std::string m = r.string(method, "study.method");
-  bool known = false;
-  for (StudyMethod candidate : {StudyMethod::Grid, StudyMethod::Random, StudyMethod::LatinHypercube, StudyMethod::Sobol,
-                                StudyMethod::Bobyqa, StudyMethod::Sbplx, StudyMethod::Crs2, StudyMethod::Isres,
-                                StudyMethod::DirectL, StudyMethod::Esch, StudyMethod::Mlsl}) {
-    if (m == to_string(candidate)) {
-      s.method = candidate;
-      known = true;
-    }
-  }
-  if (!known) r.fail(method, "study.method", "must be grid, random, lhs, sobol, bobyqa, sbplx, crs2, isres, direct-l, esch or mlsl");
-  if (!is_sampler(s.method) && !optimisers_available()) {
-    r.fail(method, "study.method",
-           fmt::format("'{}' is an NLopt optimiser, and this build has none (PEDILAB_WITH_NLOPT=OFF): use grid, random, "
-                       "lhs or sobol", m));
-  }
-  const auto count = r.optional(node, p, "count");
-  const auto evaluations = r.optional(node, p, "evaluations");
-  if (s.method == StudyMethod::Grid) {
-    if (!count) r.fail(node, "study.count", "missing (a grid takes count values per dimension)");
-    s.count = r.integer(*count, "study.count");
-    if (s.count < 2) r.fail(*count, "study.count", "must be >= 2");
-    if (std::pow(static_cast<double>(s.count), static_cast<double>(s.dimensions())) > 1e5) {
-      r.fail(*count, "study.count", fmt::format("{}^{} grid points: at most 100000", s.count, s.dimensions()));
-    }
-  } else {
-    if (count && evaluations) r.fail(*count, "study.count", "give evaluations (or count), not both");
-    if (!count && !evaluations) r.fail(node, "study.evaluations", "missing (the number of candidates to evaluate)");
-    const YAML::Node n = evaluations ? *evaluations : *count;
-    const std::string np = evaluations ? "study.evaluations" : "study.count";
-    s.evaluations = r.integer(n, np);
-    const int least = is_sampler(s.method) ? 1 : 10;
-    if (s.evaluations < least) r.fail(n, np, fmt::format("must be >= {}", least));
-  }
-  if (s.method == StudyMethod::Sobol && s.dimensions() > static_cast<std::size_t>(kMaxSobolDimensions)) {
-    r.fail(method, "study.method", fmt::format("sobol handles at most {} dimensions", kMaxSobolDimensions));
-  }
-  if (auto seed = r.optional(node, p, "seed")) {
-    const int v = r.integer(*seed, "study.seed");
-    if (v < 0) r.fail(*seed, "study.seed", "must be >= 0");
-    s.seed = static_cast<unsigned>(v);
-  }
-  const YAML::Node objective = r.required(node, p, "objective");
-  if (!objective.IsMap() || objective.size() == 0) {
-    r.fail(objective, "study.objective", "must map result columns to weights");
-  }
-  for (const auto& item : objective) {
-    const std::string column = item.first.Scalar();
-    s.objective.emplace_back(column, r.number(item.second, child_path("study.objective", column)));
-  }
-  const YAML::Node pareto = r.required(node, p, "pareto");
-  const auto columns = r.strings(pareto, "study.pareto");
-  if (columns.size() != 2) r.fail(pareto, "study.pareto", "must name two result columns");
-  s.pareto = {columns[0], columns[1]};
-  if (auto penalty = r.optional(node, p, "failure_penalty")) {
-    s.failure_penalty = r.non_negative(*penalty, "study.failure_penalty");
-  }
-  return s;
-}
-
-}  // namespace
 
 }  // namespace pedilab

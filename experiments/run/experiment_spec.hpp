@@ -42,7 +42,7 @@
 //     strips:
 //       - {planner: bcr, scenario: walk-forward, source: drive, every: 0.2, size: 480x360}
 //                                             # source: whole-body (default) or drive; every [s]
-//   study: {...}                              # optional, see study_spec.hpp
+//   study: {...}                              # optional, see study/study_spec.hpp
 //   robustness: {...}                         # optional, see robustness/robustness_spec.hpp
 //
 // Errors are ConfigError `file:line: key: reason`.
@@ -56,7 +56,7 @@
 
 #include "core/planning/options.hpp"
 #include "experiments/run/robustness/robustness_spec.hpp"
-#include "experiments/run/study_spec.hpp"
+#include "experiments/run/study/study_spec.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab {
@@ -182,6 +182,12 @@ bool is_driving_stage(const std::string& stage);
 
 // Names this build knows but lacks, each with why (as StageRegistry::unavailable() lists them).
 using UnbuiltNames = std::vector<std::pair<std::string, std::string>>;
+
+// For the spec readers (study, robustness): a figure's or the study's planner is one of the
+// experiment's variants, or a registered planner, then run with its defaults as an extra planner
+// of the experiment; anything else fails at `at`.
+void require_planner(const YamlReader& r, const YAML::Node& at, const std::string& path, const std::string& name,
+                     const Registries& registries, ExperimentSpec& spec);
 
 // `stage_names` are the stages the runner runs (validated here so that a typo fails early).
 // `unbuilt_stages` are those it knows but lacks: a file naming one skips it, and whatever else is

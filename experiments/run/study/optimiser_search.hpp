@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/run/study_spec.hpp"
+#include "experiments/run/study/study_spec.hpp"
 
 namespace pedilab {
 

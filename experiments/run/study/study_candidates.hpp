@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "experiments/run/points.hpp"
-#include "experiments/run/study_spec.hpp"
+#include "experiments/run/study/study_spec.hpp"
 
 namespace pedilab {
 

@@ -1,4 +1,4 @@
-#include "experiments/run/study_spec.hpp"
+#include "experiments/run/study/study_spec.hpp"
 
 #include <fmt/format.h>
 
