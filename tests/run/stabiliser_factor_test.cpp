@@ -104,6 +104,11 @@ TEST_F(StabiliserFactor, BadSectionsAreRefusedAtTheirLine) {
        ":5: stabilisers: no stage drives the robot (drive, drive-online, tick) and there are no robustness trials"},
       {"stages: [lipm]\nstabilisers: [none]\nrobustness:\n  trials: 2\n  modes: [online]\n  stabilisers: [dcm-tracking]\n",
        ":9: robustness.stabilisers[0]: 'dcm-tracking' is not one of the experiment's stabilisers (none)"},
+      // Every factor of the trials is a subset of the experiment's, each name once.
+      {"stages: [lipm]\nrobustness:\n  trials: 2\n  modes: [online]\n  planners: [bcr, bcr]\n",
+       ":8: robustness.planners[1]: given twice"},
+      {"stages: [lipm]\nrobustness:\n  trials: 2\n  modes: [online]\n  scenarios: [walk]\n",
+       ":8: robustness.scenarios[0]: 'walk' is not one of the experiment's scenarios (walk-forward)"},
   };
   for (const auto& [body, message] : cases) {
     const fs::path file = write("bad", head + body);
