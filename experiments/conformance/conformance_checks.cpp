@@ -148,6 +148,8 @@ CheckFailures check_bad_commands_refused(const Planner& planner, const Scenario&
   return failures;
 }
 
+// Longer than 60 lines: one check per landing property, each a few lines, read in the order the
+// contract states them.
 CheckFailures check_landings(const PlannerTraits& traits, const Planner& planner, const PlanRun& run) {
   // Everything downstream (whole-body targets, the drive, the metrics) reads the plan's feet: they
   // must be the command's, or where a planner that chooses them may put them.

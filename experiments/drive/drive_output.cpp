@@ -216,6 +216,7 @@ nlohmann::json sensing_json(const SensingMetrics& s) {
           {"tilt_error_max_deg", s.tilt_error_max * 180.0 / std::numbers::pi}};
 }
 
+// Longer than 60 lines: one JSON document, a key per line in the order metrics.json shows them.
 nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r, const DriveMetrics& m) {
   nlohmann::json peaks = nlohmann::json::object();
   for (const DriveTorquePeak& p : m.torque_peaks) peaks[p.joint] = torque_peak_json(p);

@@ -22,6 +22,44 @@ const DriveResult& drive_in(DriveMode mode, SimulatedDrive& sim, ScenarioPlan& p
                           planned.scenario.steps, settings);
 }
 
+// metrics.json: the drive's metrics, what was driven (scenario, planner, mode, layers and their
+// options, estimator, replanning, pushes) and the settings it was driven with.
+nlohmann::json drive_document(const ScenarioPlan& planned, const std::string& name, DriveMode mode,
+                              const DrivenScenario& out, const DriveSettings& settings) {
+  const DriveResult& r = *out.result;
+  const ConfiguredPlanner& configured = planned.configured;
+  nlohmann::json json = drive_metrics_json(*planned.robot, r, out.metrics);
+  json["scenario"] = planned.scenario.name;
+  json["planner"] = name;
+  json["planner_options"] = options_json(configured.entry->options, configured.options);
+  json["mode"] = to_string(mode);
+  json["stabiliser"] = out.stabiliser.entry->name;
+  json["stabiliser_options"] = options_json(out.stabiliser.entry->options, out.stabiliser.options);
+  json["stepping"] = out.stepping.entry->name;
+  json["stepping_options"] = options_json(out.stepping.entry->options, out.stepping.options);
+  json["stepping_applies"] = out.stepping_applies;
+  json["stepping_active"] = r.stepping_active;
+  json["pedilab_version"] = pedilab_version();
+  json["pedilab_commit"] = pedilab_commit();
+  json["schema_version"] = kMetricsSchemaVersion;
+  json["estimator"] = to_string(r.estimator);
+  json["replan_every"] = replan_every_label(settings.replan_every);
+  json["replan_blend"] = settings.replan_blend;
+  if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
+  nlohmann::json pushes = nlohmann::json::array();
+  for (const Push& p : settings.pushes) {
+    pushes.push_back({{"start", p.start}, {"duration", p.duration}, {"force", {p.force.x(), p.force.y()}}});
+  }
+  json["pushes"] = pushes;
+  json["settle_time"] = settings.settle_time;
+  json["hold_time"] = settings.hold_time;
+  json["fall_criteria"] = {{"max_tilt_deg", settings.fall.max_tilt * 180.0 / std::numbers::pi},
+                           {"min_com_height_share", settings.fall.min_com_height_share},
+                           {"off_sole_contact", settings.fall.off_sole_contact}};
+  json["driver"] = driver_settings_json(out.sim->robot);
+  return json;
+}
+
 }  // namespace
 
 DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, DriveMode mode,
@@ -58,39 +96,8 @@ DrivenScenario drive_scenario(ScenarioPlan& planned, const std::string& name, Dr
     comparison[to_string(m)] = drive_summary_json(*out.result, out.metrics);
     comparison[to_string(m)]["stepping_active"] = out.result->stepping_active;
   }
-  const DriveResult& r = *out.result;
-  const ConfiguredPlanner& configured = planned.configured;
-  nlohmann::json& json = out.document;
-  json = drive_metrics_json(model, r, out.metrics);
-  json["scenario"] = planned.scenario.name;
-  json["planner"] = name;
-  json["planner_options"] = options_json(configured.entry->options, configured.options);
-  json["mode"] = to_string(mode);
-  json["stabiliser"] = out.stabiliser.entry->name;
-  json["stabiliser_options"] = options_json(out.stabiliser.entry->options, out.stabiliser.options);
-  json["stepping"] = out.stepping.entry->name;
-  json["stepping_options"] = options_json(out.stepping.entry->options, out.stepping.options);
-  json["stepping_applies"] = out.stepping_applies;
-  json["stepping_active"] = r.stepping_active;
-  json["pedilab_version"] = pedilab_version();
-  json["pedilab_commit"] = pedilab_commit();
-  json["schema_version"] = kMetricsSchemaVersion;
-  json["estimator"] = to_string(r.estimator);
-  json["replan_every"] = replan_every_label(settings.replan_every);
-  json["replan_blend"] = settings.replan_blend;
-  if (r.estimator == ComEstimatorKind::Kinematic) json["estimator_velocity_cutoff_hz"] = settings.estimator.velocity_cutoff;
-  nlohmann::json pushes = nlohmann::json::array();
-  for (const Push& p : settings.pushes) {
-    pushes.push_back({{"start", p.start}, {"duration", p.duration}, {"force", {p.force.x(), p.force.y()}}});
-  }
-  json["pushes"] = pushes;
-  json["settle_time"] = settings.settle_time;
-  json["hold_time"] = settings.hold_time;
-  json["fall_criteria"] = {{"max_tilt_deg", settings.fall.max_tilt * 180.0 / std::numbers::pi},
-                           {"min_com_height_share", settings.fall.min_com_height_share},
-                           {"off_sole_contact", settings.fall.off_sole_contact}};
-  json["driver"] = driver_settings_json(out.sim->robot);
-  json["comparison"] = comparison;
+  out.document = drive_document(planned, name, mode, out, settings);
+  out.document["comparison"] = comparison;
   return out;
 }
 

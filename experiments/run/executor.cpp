@@ -95,6 +95,8 @@ void run_points(const EvaluationContext& context, const std::vector<ExperimentPo
   run_jobs(keys, [&] { return std::make_unique<PointWorker>(context, pending); }, threads, mpi, journal, progress);
 }
 
+// Longer than 60 lines: the worker threads and the rank-0 collection loop share the queue, the
+// stop flag and the error; kept in one function so that their hand-over is read in one place.
 void run_jobs(const std::vector<std::string>& keys, const WorkerFactory& make_worker, int threads,
               const MpiSession& mpi, Journal* journal, Progress* progress) {
   std::vector<std::size_t> mine;

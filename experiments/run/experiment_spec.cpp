@@ -103,36 +103,52 @@ VariationAxis read_variation(const YamlReader& r, const YAML::Node& node, const 
   return axis;
 }
 
-std::string known_planners(const Registries& registries) {
-  return fmt::format("{}", fmt::join(registries.planners.names(), ", "));
-}
-
-PlannerVariant read_variant(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                            const Registries& registries) {
-  PlannerVariant v;
+// An item of a variant list (planners, stabilisers, stepping): a registered name, or {name,
+// KEY: registered name, options}; `key` is "planner", "stabiliser" or "stepping", `kind` words the
+// messages ("planner", "stepping layer", ...). Returns (name, registered name, options).
+template <class Registry>
+std::tuple<std::string, std::string, OptionValues> read_variant_item(const YamlReader& r, const YAML::Node& node,
+                                                                     const std::string& path, const Registry& registry,
+                                                                     const char* key, const char* kind) {
+  const auto unknown = [&](const std::string& name) {
+    return fmt::format("unknown {} '{}' (known: {})", kind, name, fmt::join(registry.names(), ", "));
+  };
   if (node.IsScalar()) {
-    v.name = v.planner = r.string(node, path);
-    if (!registries.planners.find(v.planner)) {
-      r.fail(node, path, fmt::format("unknown planner '{}' (known: {})", v.planner, known_planners(registries)));
-    }
-    return v;
+    const std::string name = r.string(node, path);
+    if (!registry.find(name)) r.fail(node, path, unknown(name));
+    return {name, name, {}};
   }
-  r.expect_map(node, path, {"name", "planner", "options"});
-  v.name = r.string(r.required(node, path, "name"), child_path(path, "name"));
-  const YAML::Node planner = r.required(node, path, "planner");
-  v.planner = r.string(planner, child_path(path, "planner"));
-  const auto* entry = registries.planners.find(v.planner);
-  if (!entry) {
-    r.fail(planner, child_path(path, "planner"),
-           fmt::format("unknown planner '{}' (known: {})", v.planner, known_planners(registries)));
-  }
-  if (v.name.empty() || v.name.find_first_of(" ,|.") != std::string::npos) {
+  r.expect_map(node, path, {"name", key, "options"});
+  const std::string name = r.string(r.required(node, path, "name"), child_path(path, "name"));
+  const YAML::Node registered_node = r.required(node, path, key);
+  const std::string registered = r.string(registered_node, child_path(path, key));
+  const auto* entry = registry.find(registered);
+  if (!entry) r.fail(registered_node, child_path(path, key), unknown(registered));
+  if (name.empty() || name.find_first_of(" ,|.") != std::string::npos) {
     r.fail(node, child_path(path, "name"), "must be a non-empty name without spaces, commas, '|' or '.'");
   }
-  if (auto options = r.optional(node, path, "options")) {
-    v.options = read_option_values(r, *options, child_path(path, "options"), entry->options);
+  OptionValues options;
+  if (auto given = r.optional(node, path, "options")) {
+    options = read_option_values(r, *given, child_path(path, "options"), entry->options);
   }
-  return v;
+  return {name, registered, options};
+}
+
+// A variant list's items, each named once; `read_item(node, path)` reads one (nullopt: skipped).
+template <class Variant, class ReadItem>
+std::vector<Variant> read_variant_list(const YamlReader& r, const YAML::Node& node, const std::string& key,
+                                       const std::string& must_be, ReadItem read_item) {
+  if (!node.IsSequence() || node.size() == 0) r.fail(node, key, "must be " + must_be);
+  std::vector<Variant> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    std::optional<Variant> v = read_item(node[i], index_path(key, i));
+    if (!v) continue;
+    for (const Variant& earlier : out) {
+      if (earlier.name == v->name) r.fail(node[i], index_path(key, i), fmt::format("'{}' is named twice", v->name));
+    }
+    out.push_back(std::move(*v));
+  }
+  return out;
 }
 
 // The registered planner a `planners` item names, if this build lacks it: the reason.
@@ -144,128 +160,45 @@ const std::string* unbuilt_planner(const YAML::Node& item, const Registries& reg
 
 std::vector<PlannerVariant> read_planners(const YamlReader& r, const YAML::Node& node, const Registries& registries,
                                           ExperimentSpec& spec) {
-  std::vector<PlannerVariant> out;
   if (node.IsScalar() && node.Scalar() == "all") {
+    std::vector<PlannerVariant> out;
     for (const auto& name : registries.planners.names()) out.push_back({name, name, {}});
     return out;
   }
-  if (!node.IsSequence() || node.size() == 0) {
-    r.fail(node, "planners", "must be 'all' or a non-empty list of planners and variants");
-  }
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    if (const std::string* reason = unbuilt_planner(node[i], registries)) {
-      const YAML::Node name = node[i].IsMap() ? node[i]["name"] : node[i];
-      spec.unbuilt_variants.push_back(name && name.IsScalar() ? name.Scalar() : "");
-      spec.skipped.push_back(fmt::format("{}: {}: '{}' skipped: {}", r.file(), index_path("planners", i),
-                                         spec.unbuilt_variants.back(), *reason));
-      continue;
-    }
-    PlannerVariant v = read_variant(r, node[i], index_path("planners", i), registries);
-    for (const PlannerVariant& earlier : out) {
-      if (earlier.name == v.name) r.fail(node[i], index_path("planners", i), fmt::format("'{}' is named twice", v.name));
-    }
-    out.push_back(std::move(v));
-  }
-  return out;
-}
-
-std::string known_stabilisers(const Registries& registries) {
-  return fmt::format("{}", fmt::join(registries.stabilisers.names(), ", "));
-}
-
-// A `stabilisers` item: a registered stabiliser's name, or {name, stabiliser, options}.
-StabiliserVariant read_stabiliser_variant(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                                          const Registries& registries) {
-  StabiliserVariant v;
-  if (node.IsScalar()) {
-    v.name = v.stabiliser = r.string(node, path);
-    if (!registries.stabilisers.find(v.stabiliser)) {
-      r.fail(node, path, fmt::format("unknown stabiliser '{}' (known: {})", v.stabiliser, known_stabilisers(registries)));
-    }
-    return v;
-  }
-  r.expect_map(node, path, {"name", "stabiliser", "options"});
-  v.name = r.string(r.required(node, path, "name"), child_path(path, "name"));
-  const YAML::Node stabiliser = r.required(node, path, "stabiliser");
-  v.stabiliser = r.string(stabiliser, child_path(path, "stabiliser"));
-  const auto* entry = registries.stabilisers.find(v.stabiliser);
-  if (!entry) {
-    r.fail(stabiliser, child_path(path, "stabiliser"),
-           fmt::format("unknown stabiliser '{}' (known: {})", v.stabiliser, known_stabilisers(registries)));
-  }
-  if (v.name.empty() || v.name.find_first_of(" ,|.") != std::string::npos) {
-    r.fail(node, child_path(path, "name"), "must be a non-empty name without spaces, commas, '|' or '.'");
-  }
-  if (auto options = r.optional(node, path, "options")) {
-    v.options = read_option_values(r, *options, child_path(path, "options"), entry->options);
-  }
-  return v;
+  return read_variant_list<PlannerVariant>(
+      r, node, "planners", "'all' or a non-empty list of planners and variants",
+      [&](const YAML::Node& item, const std::string& path) -> std::optional<PlannerVariant> {
+        if (const std::string* reason = unbuilt_planner(item, registries)) {
+          const YAML::Node name = item.IsMap() ? item["name"] : item;
+          spec.unbuilt_variants.push_back(name && name.IsScalar() ? name.Scalar() : "");
+          spec.skipped.push_back(fmt::format("{}: {}: '{}' skipped: {}", r.file(), path, spec.unbuilt_variants.back(), *reason));
+          return std::nullopt;
+        }
+        auto [name, planner, options] = read_variant_item(r, item, path, registries.planners, "planner", "planner");
+        return PlannerVariant{name, planner, options};
+      });
 }
 
 std::vector<StabiliserVariant> read_stabilisers(const YamlReader& r, const YAML::Node& node,
                                                 const Registries& registries) {
-  if (!node.IsSequence() || node.size() == 0) {
-    r.fail(node, "stabilisers", "must be a non-empty list of stabilisers and variants");
-  }
-  std::vector<StabiliserVariant> out;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    StabiliserVariant v = read_stabiliser_variant(r, node[i], index_path("stabilisers", i), registries);
-    for (const StabiliserVariant& earlier : out) {
-      if (earlier.name == v.name) {
-        r.fail(node[i], index_path("stabilisers", i), fmt::format("'{}' is named twice", v.name));
-      }
-    }
-    out.push_back(std::move(v));
-  }
-  return out;
-}
-
-std::string known_stepping(const Registries& registries) {
-  return fmt::format("{}", fmt::join(registries.stepping.names(), ", "));
-}
-
-// A `stepping` item: a registered stepping layer's name, or {name, stepping, options}.
-SteppingVariant read_stepping_variant(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                                      const Registries& registries) {
-  SteppingVariant v;
-  if (node.IsScalar()) {
-    v.name = v.stepping = r.string(node, path);
-    if (!registries.stepping.find(v.stepping)) {
-      r.fail(node, path, fmt::format("unknown stepping layer '{}' (known: {})", v.stepping, known_stepping(registries)));
-    }
-    return v;
-  }
-  r.expect_map(node, path, {"name", "stepping", "options"});
-  v.name = r.string(r.required(node, path, "name"), child_path(path, "name"));
-  const YAML::Node stepping = r.required(node, path, "stepping");
-  v.stepping = r.string(stepping, child_path(path, "stepping"));
-  const auto* entry = registries.stepping.find(v.stepping);
-  if (!entry) {
-    r.fail(stepping, child_path(path, "stepping"),
-           fmt::format("unknown stepping layer '{}' (known: {})", v.stepping, known_stepping(registries)));
-  }
-  if (v.name.empty() || v.name.find_first_of(" ,|.") != std::string::npos) {
-    r.fail(node, child_path(path, "name"), "must be a non-empty name without spaces, commas, '|' or '.'");
-  }
-  // `none` names the commanded footsteps in every row and journal key: never another layer.
-  if (v.name == "none" && v.stepping != "none") r.fail(node, child_path(path, "name"), "'none' is the registered none");
-  if (auto options = r.optional(node, path, "options")) {
-    v.options = read_option_values(r, *options, child_path(path, "options"), entry->options);
-  }
-  return v;
+  return read_variant_list<StabiliserVariant>(
+      r, node, "stabilisers", "a non-empty list of stabilisers and variants",
+      [&](const YAML::Node& item, const std::string& path) -> std::optional<StabiliserVariant> {
+        auto [name, stabiliser, options] =
+            read_variant_item(r, item, path, registries.stabilisers, "stabiliser", "stabiliser");
+        return StabiliserVariant{name, stabiliser, options};
+      });
 }
 
 std::vector<SteppingVariant> read_stepping(const YamlReader& r, const YAML::Node& node, const Registries& registries) {
-  if (!node.IsSequence() || node.size() == 0) r.fail(node, "stepping", "must be a non-empty list of stepping layers and variants");
-  std::vector<SteppingVariant> out;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    SteppingVariant v = read_stepping_variant(r, node[i], index_path("stepping", i), registries);
-    for (const SteppingVariant& earlier : out) {
-      if (earlier.name == v.name) r.fail(node[i], index_path("stepping", i), fmt::format("'{}' is named twice", v.name));
-    }
-    out.push_back(std::move(v));
-  }
-  return out;
+  return read_variant_list<SteppingVariant>(
+      r, node, "stepping", "a non-empty list of stepping layers and variants",
+      [&](const YAML::Node& item, const std::string& path) -> std::optional<SteppingVariant> {
+        auto [name, stepping, options] = read_variant_item(r, item, path, registries.stepping, "stepping", "stepping layer");
+        // `none` names the commanded footsteps in every row and journal key: never another layer.
+        if (name == "none" && stepping != "none") r.fail(item, child_path(path, "name"), "'none' is the registered none");
+        return SteppingVariant{name, stepping, options};
+      });
 }
 
 // `VARIANT.OPTION: [values]`: an option of one of the experiment's planner variants.
