@@ -4,6 +4,7 @@
 
 #include "core/config/option_reader.hpp"
 #include "core/config/yaml_reader.hpp"
+#include "experiments/registry/choice_options.hpp"
 
 namespace pedilab {
 
@@ -64,19 +65,7 @@ ResolvedStabiliser resolve_stabiliser(const StabiliserChoice& choice, const Robo
   }
   OptionValues overrides;
   if (robot.stabiliser && robot.stabiliser->kind == out.entry->name) overrides = robot_options(robot, *out.entry);
-  for (const std::string& assignment : choice.assignments) {
-    try {
-      apply_option_assignment(assignment, out.entry->options, overrides);
-    } catch (const OptionError& e) {
-      throw ConfigError(fmt::format("--stabiliser-option: {}", e.what()));
-    }
-  }
-  for (const auto& [key, value] : choice.values.entries()) overrides.set(key, value);
-  try {
-    out.options = out.entry->options.resolve(overrides);
-  } catch (const OptionError& e) {
-    throw ConfigError(fmt::format("stabiliser options: {}", e.what()));
-  }
+  out.options = resolve_choice_options(out.entry->options, overrides, choice.assignments, choice.values, "stabiliser");
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include "core/config/option_reader.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/stepping/stepping_settings_for.hpp"
+#include "experiments/registry/choice_options.hpp"
 
 namespace pedilab {
 
@@ -16,20 +17,7 @@ ResolvedStepping resolve_stepping(const SteppingChoice& choice, const Registries
     throw ConfigError(fmt::format("--stepping: unknown stepping layer '{}' (known: {})", name,
                                   fmt::join(registries.stepping.names(), ", ")));
   }
-  OptionValues overrides;
-  for (const std::string& assignment : choice.assignments) {
-    try {
-      apply_option_assignment(assignment, out.entry->options, overrides);
-    } catch (const OptionError& e) {
-      throw ConfigError(fmt::format("--stepping-option: {}", e.what()));
-    }
-  }
-  for (const auto& [key, value] : choice.values.entries()) overrides.set(key, value);
-  try {
-    out.options = out.entry->options.resolve(overrides);
-  } catch (const OptionError& e) {
-    throw ConfigError(fmt::format("stepping options: {}", e.what()));
-  }
+  out.options = resolve_choice_options(out.entry->options, {}, choice.assignments, choice.values, "stepping");
   return out;
 }
 
