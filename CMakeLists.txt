@@ -24,7 +24,7 @@ option(PEDILAB_WITH_IPOPT "Ipopt baselines (ipopt cross-check, nlp-ipopt)" ON)
 option(PEDILAB_WITH_NLOPT "NLopt baselines (nlopt cross-check, nlp-nlopt)" ON)
 option(PEDILAB_WITH_CERES "Ceres baselines (ceres cross-check, nls-ceres)" ON)
 option(PEDILAB_WITH_MPI "MPI for `mpirun -np N pedilab run` (without it a run is one process)" ON)
-# The robot layer (core/robot, core/wholebody, core/driver, reports/render): without it pedilab
+# The robot layer (core/robot, core/whole_body, core/driver, reports/render): without it pedilab
 # plans, solves and runs LIPM-level experiments; `drive`, `plan --whole-body` and the robot stages
 # are refused or skipped with a message.
 option(PEDILAB_WITH_MUJOCO "MuJoCo robot layer (model, whole-body IK, inverse dynamics, driver, rendering)" ON)

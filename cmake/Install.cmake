@@ -23,7 +23,7 @@ install(TARGETS ${pedilab_libraries} pedilab_options EXPORT pedilabTargets
 # render options every build parses).
 set(robot_layer_folders "^$")
 if(NOT PEDILAB_WITH_MUJOCO)
-  set(robot_layer_folders "/(core/(robot|wholebody|driver)|reports/(whole_body|drive|render)|experiments/(whole_body|drive))(/|$)")
+  set(robot_layer_folders "/(core/(robot|whole_body|driver)|reports/(whole_body|drive|render)|experiments/(whole_body|drive))(/|$)")
   install(FILES reports/render/render_size.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pedilab/reports/render)
 endif()
 foreach(folder core planners baselines reports experiments)

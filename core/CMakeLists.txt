@@ -39,6 +39,6 @@ if(PEDILAB_WITH_MUJOCO)
   # MuJoCo's types appear in the robot model's interface.
   target_link_libraries(pedilab_robot PUBLIC pedilab_config mujoco::mujoco PRIVATE pedilab_options)
   add_subdirectory(robot)
-  add_subdirectory(wholebody)
+  add_subdirectory(whole_body)
   add_subdirectory(driver)
 endif()

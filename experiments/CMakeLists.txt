@@ -54,7 +54,7 @@ add_library(pedilab_experiments
   $<IF:$<BOOL:${PEDILAB_WITH_MPI}>,run/mpi_session.cpp,run/mpi_session_single.cpp>
   robot/default_robot.cpp
   $<IF:$<BOOL:${PEDILAB_WITH_MUJOCO}>,robot/robot_layer.cpp,robot/robot_layer_unavailable.cpp>
-  render/render_request.cpp
+  render_request/render_request.cpp
   scenario/scenario.cpp
   scenario/velocity_steps.cpp
 )

@@ -13,7 +13,7 @@ add_executable(pedilab-ztk2mjcf tools/ztk2mjcf.cpp)
 target_link_libraries(pedilab-ztk2mjcf PRIVATE pedilab_ztk pedilab_options)
 
 # The committed models and the converter arguments that make each one. The regeneration test
-# (tests/wholebody) runs the same arguments and compares byte for byte.
+# (tests/whole_body) runs the same arguments and compares byte for byte.
 set(PEDILAB_UT_MU2_DIR ${CMAKE_CURRENT_SOURCE_DIR}/ut-mu2)
 set(PEDILAB_UT_MU2_CONVERTER_ARGS
   ${PEDILAB_UT_MU2_DIR}/magnum.ztk --model-name ut-mu2 --rated-torque 4.8

@@ -1,6 +1,6 @@
 // pedilab.check_planner: the conformance checks (experiments/conformance) on any registered
 // planner, a Python one included, over the shipped scenarios or the given ones.
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "experiments/conformance/conformance_checks.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"

@@ -91,7 +91,7 @@ struct RobotSettings {
   std::vector<std::string> held_joints;                        // kept at the nominal posture by IK
   // [rad] (robot.yaml `trunk_yield_deg`): how far the IK may turn the trunk away from its target
   // where the legs cannot otherwise reach the COM and feet targets (a joint at its limit); 0: the
-  // trunk is held like every other task (core/wholebody/whole_body_ik.hpp).
+  // trunk is held like every other task (core/whole_body/whole_body_ik.hpp).
   double trunk_yield = 0.0;
   // [m] (robot.yaml `narrowest_stance`): the smallest lateral distance of the sole centres the
   // robot walks on; a planner or stepping layer that chooses landings keeps to it (mpc-herdt,

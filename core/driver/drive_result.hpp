@@ -15,7 +15,7 @@
 #include "core/driver/fall_detector.hpp"
 #include "core/planning/interval_plan.hpp"
 #include "core/stepping/stepping_layer.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 namespace pedilab {
 
@@ -130,7 +130,7 @@ struct DriveResult {
   std::vector<double> tick_seconds;
   int plan_ahead_late = 0;     // boundaries whose plan-ahead result was not ready
   bool closed_loop = false;    // a feedback stabiliser ran between the plan and the IK
-  // The robot's trunk yield (core/wholebody/whole_body_ik.hpp): the largest deviation of the
+  // The robot's trunk yield (core/whole_body/whole_body_ik.hpp): the largest deviation of the
   // trunk's orientation target the IK took [rad], and in how many solves.
   double ik_trunk_yield_max = 0.0;
   long ik_trunk_yielded_solves = 0;

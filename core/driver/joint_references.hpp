@@ -7,12 +7,12 @@
 #include <Eigen/Core>
 
 #include "core/planning/interval_plan.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 namespace pedilab {
 
-// plan_target and interval_pivot (core/wholebody/whole_body_target.hpp) give the targets.
+// plan_target and interval_pivot (core/whole_body/whole_body_target.hpp) give the targets.
 
 class JointReferences {
  public:

@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "core/wholebody/whole_body_ik.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 namespace pedilab {
 

@@ -3,7 +3,7 @@ target_sources(pedilab_robot PRIVATE
   mesh_file.cpp
   model_files.cpp
   package_path.cpp
-  planner_settings.cpp
+  model_planner_settings.cpp
   robot_data.cpp
   robot_model.cpp
   robot_sensors.cpp

@@ -29,7 +29,7 @@ struct SteppingSettings {
   double gravity = 9.80665;    // [m/s^2]
   double ground_height = 0.0;  // [m]
   SoleGeometry sole;           // the sole rectangle about its centre (both feet)
-  // The longer leg's reach, hip to sole centre, legs straight (core/robot/planner_settings.hpp) [m].
+  // The longer leg's reach, hip to sole centre, legs straight (core/robot/model_planner_settings.hpp) [m].
   double leg_reach = 0.0;
   // [m] The robot's narrowest stance (PlannerSettings::narrowest_stance); 0: the sole's width.
   double narrowest_stance = 0.0;

@@ -17,7 +17,7 @@
 #include "experiments/plan/scenario_plan.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/run/replan_every.hpp"
-#include "experiments/render/open_renderer.hpp"
+#include "experiments/render_request/open_renderer.hpp"
 #include "reports/drive/drive_plots.hpp"
 #include "reports/render/drive_video.hpp"
 #include "reports/render/snapshot_strip.hpp"

@@ -24,7 +24,7 @@
 #include "experiments/registry/stabiliser_options.hpp"
 #include "experiments/registry/stepping_options.hpp"
 #include "experiments/plan/planner_choice.hpp"
-#include "experiments/render/render_request.hpp"
+#include "experiments/render_request/render_request.hpp"
 
 namespace pedilab {
 

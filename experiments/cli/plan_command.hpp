@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "experiments/plan/planner_choice.hpp"
-#include "experiments/render/render_request.hpp"
+#include "experiments/render_request/render_request.hpp"
 
 namespace pedilab {
 

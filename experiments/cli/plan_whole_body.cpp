@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/robot/robot_model.hpp"
-#include "experiments/render/open_renderer.hpp"
+#include "experiments/render_request/open_renderer.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
 #include "reports/render/snapshot_strip.hpp"
 

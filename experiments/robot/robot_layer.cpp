@@ -3,7 +3,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "experiments/drive/stabiliser_choice.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/registry/stabiliser_options.hpp"

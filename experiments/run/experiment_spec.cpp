@@ -13,7 +13,7 @@
 #include "core/config/yaml_reader.hpp"
 #include "core/planning/registry.hpp"
 #include "experiments/registry/default_registries.hpp"
-#include "experiments/render/render_request.hpp"
+#include "experiments/render_request/render_request.hpp"
 #include "experiments/run/figure_kinds.hpp"
 #include "experiments/run/replan_every.hpp"
 #include "experiments/run/study/study_spec_reader.hpp"

@@ -20,7 +20,7 @@
 
 #include "core/planning/interval_plan.hpp"
 #include "core/robot/robot_model.hpp"
-#include "core/wholebody/whole_body_pipeline.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
 #include "experiments/robot/default_robot.hpp"  // default_robot_settings_path(), for the Python module's includers
 
 namespace pedilab {

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/zmp_figure.hpp"
 

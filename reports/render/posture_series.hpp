@@ -7,7 +7,7 @@
 
 #include "core/driver/drive_result.hpp"
 #include "core/robot/robot_model.hpp"
-#include "core/wholebody/joint_trajectory.hpp"
+#include "core/whole_body/joint_trajectory.hpp"
 
 namespace pedilab {
 

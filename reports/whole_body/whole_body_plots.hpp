@@ -8,8 +8,8 @@
 #include <string>
 
 #include "core/robot/robot_model.hpp"
-#include "core/wholebody/whole_body_pipeline.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 namespace pedilab {
 

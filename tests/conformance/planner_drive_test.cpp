@@ -13,7 +13,7 @@
 
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/joint_servos.hpp"

@@ -17,7 +17,7 @@
 
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 #include "tests/support/cli_runner.hpp"
 

@@ -28,7 +28,7 @@
 #include "core/driver/drive_metrics.hpp"
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/tick_statistics.hpp"
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "core/stepping/stepping_settings_for.hpp"
 #include "experiments/drive/stabiliser_choice.hpp"
 #include "experiments/registry/default_registries.hpp"

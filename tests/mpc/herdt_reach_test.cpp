@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 
 #include "baselines/mpc/herdt_planner.hpp"
-#include "core/robot/planner_settings.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
+#include "core/robot/model_planner_settings.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
 #include "tests/support/shipped_robot.hpp"
 
 namespace pedilab {

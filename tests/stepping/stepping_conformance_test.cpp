@@ -17,7 +17,7 @@
 namespace pedilab {
 namespace {
 
-// UT-mu2's: a 96 x 69 mm sole, the leg 0.311 m from hip to sole (core/robot/planner_settings.hpp).
+// UT-mu2's: a 96 x 69 mm sole, the leg 0.311 m from hip to sole (core/robot/model_planner_settings.hpp).
 SteppingSettings settings() {
   SteppingSettings s;
   s.sole = {0.096172, 0.069172};

@@ -12,7 +12,7 @@
 
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/stabiliser_settings_for.hpp"
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "core/stepping/stepping_settings_for.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/drive/allocation_check.hpp"

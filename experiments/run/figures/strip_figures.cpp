@@ -5,8 +5,8 @@
 
 #include "core/driver/simulated_drive.hpp"
 #include "core/planning/trajectory_sampling.hpp"
-#include "core/wholebody/whole_body_pipeline.hpp"
-#include "experiments/render/render_request.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
+#include "experiments/render_request/render_request.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
 #include "experiments/run/points.hpp"
 #include "experiments/run/point_evaluator.hpp"

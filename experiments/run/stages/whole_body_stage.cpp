@@ -3,8 +3,8 @@
 #include <chrono>
 
 #include "core/metrics/margin_profile.hpp"
-#include "core/wholebody/whole_body_pipeline.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 #include "experiments/run/stages/margin_columns.hpp"
 
 namespace pedilab {

@@ -1,6 +1,6 @@
 #pragma once
 // The whole-body stage: IK of the planned motion on the robot model and the inverse-dynamics check
-// (core/wholebody), sampled stretch by stretch every kWholeBodySamplePeriod (both limits at each
+// (core/whole_body), sampled stretch by stretch every kWholeBodySamplePeriod (both limits at each
 // seam and lift-off): ZMP error against the plan, margin to the support region and its violation
 // (time and integral, in mm s), the ZMP's jump at seams, fz, peak torques against each joint's
 // limit, IK failures. Its rows in whole_body_stage.cpp declare every column; docs/metrics.md

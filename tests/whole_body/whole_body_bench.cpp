@@ -3,10 +3,10 @@
 //   WholeBody/id_sample one inverse-dynamics sample (wrench, ZMP, shared foot wrenches, torques)
 #include <benchmark/benchmark.h>
 
-#include "core/wholebody/inverse_dynamics.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
-#include "core/wholebody/whole_body_pipeline.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "core/whole_body/inverse_dynamics.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

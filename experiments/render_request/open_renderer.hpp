@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "experiments/render/render_request.hpp"
+#include "experiments/render_request/render_request.hpp"
 #include "reports/render/robot_renderer.hpp"
 
 namespace pedilab {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/wholebody/joint_trajectory.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "core/whole_body/joint_trajectory.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

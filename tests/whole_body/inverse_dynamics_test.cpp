@@ -10,10 +10,10 @@
 #include <Eigen/Geometry>
 
 #include "core/robot/robot_data.hpp"
-#include "core/wholebody/inverse_dynamics.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
-#include "core/wholebody/whole_body_pipeline.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "core/whole_body/inverse_dynamics.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "core/planning/plan_sequence.hpp"
 #include "core/robot/robot_model.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "tests/support/shipped_robot.hpp"

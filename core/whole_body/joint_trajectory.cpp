@@ -1,5 +1,5 @@
 // Finite-difference velocities and accelerations of a joint trajectory (quaternion-aware), by stretch.
-#include "core/wholebody/joint_trajectory.hpp"
+#include "core/whole_body/joint_trajectory.hpp"
 
 #include <cmath>
 #include <stdexcept>

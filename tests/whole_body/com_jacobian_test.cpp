@@ -5,7 +5,7 @@
 #include <random>
 
 #include "core/robot/robot_data.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

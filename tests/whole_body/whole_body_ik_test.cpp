@@ -9,8 +9,8 @@
 #include <Eigen/Geometry>
 
 #include "core/robot/robot_data.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

@@ -11,8 +11,8 @@
 #include "core/metrics/margin_figures.hpp"
 #include "core/robot/robot_model.hpp"
 #include "core/robot/torque_peak.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 namespace pedilab {
 

@@ -1,4 +1,4 @@
-#include "experiments/render/render_request.hpp"
+#include "experiments/render_request/render_request.hpp"
 
 #include <unistd.h>
 

@@ -11,11 +11,11 @@
 
 #include <fmt/format.h>
 
-#include "core/wholebody/whole_body_metrics.hpp"
+#include "core/whole_body/whole_body_metrics.hpp"
 #include "experiments/output/plan_tables.hpp"
 #include "experiments/robot/default_robot.hpp"
 #include "experiments/whole_body/whole_body_output.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

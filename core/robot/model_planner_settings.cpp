@@ -1,4 +1,4 @@
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 
 #include <algorithm>
 #include <memory>

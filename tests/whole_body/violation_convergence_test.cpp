@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "core/wholebody/whole_body_pipeline.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
 #include "tests/support/scenarios.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

@@ -1,4 +1,4 @@
-// The leg's reach the robot layer puts into the planner settings (core/robot/planner_settings.hpp):
+// The leg's reach the robot layer puts into the planner settings (core/robot/model_planner_settings.hpp):
 // the hip-to-sole distance of the straight leg, for MuJoCo's humanoid from its MJCF numbers by
 // hand, for UT-mu2 the longest the leg gets over its knee's range; the planner settings carry it.
 #include <gtest/gtest.h>
@@ -6,10 +6,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "core/robot/robot_data.hpp"
 #include "core/robot/robot_model.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

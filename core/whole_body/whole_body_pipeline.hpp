@@ -10,11 +10,11 @@
 #include <span>
 
 #include "core/robot/robot_model.hpp"
-#include "core/wholebody/inverse_dynamics.hpp"
-#include "core/wholebody/joint_trajectory.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
-#include "core/wholebody/whole_body_metrics.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/inverse_dynamics.hpp"
+#include "core/whole_body/joint_trajectory.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_metrics.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 namespace pedilab {
 

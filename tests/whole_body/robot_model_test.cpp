@@ -9,11 +9,11 @@
 #include <numbers>
 
 #include "core/config/robot_settings.hpp"
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "core/robot/robot_data.hpp"
 #include "core/robot/robot_model.hpp"
 #include "tests/support/cli_runner.hpp"
-#include "tests/wholebody/walk_scenarios.hpp"
+#include "tests/whole_body/walk_scenarios.hpp"
 
 namespace pedilab {
 namespace {

@@ -1,6 +1,6 @@
 # Whole-body tests (robot model, COM Jacobian, IK, inverse dynamics, outputs, torque limits, the
 # URDF route on UT-mu2 and on MuJoCo's humanoid).
-pedilab_test(wholebody_tests
+pedilab_test(whole_body_tests
   com_jacobian_test.cpp
   humanoid_urdf_test.cpp
   inverse_dynamics_test.cpp
@@ -17,6 +17,6 @@ pedilab_test(wholebody_tests
   whole_body_output_test.cpp
 )
 # The humanoid URDF's regeneration test runs the tool models/CMakeLists.txt regenerates it with.
-target_compile_definitions(wholebody_tests PRIVATE PEDILAB_MJCF2URDF="$<TARGET_FILE:pedilab-mjcf2urdf>")
-add_dependencies(wholebody_tests pedilab-mjcf2urdf)
+target_compile_definitions(whole_body_tests PRIVATE PEDILAB_MJCF2URDF="$<TARGET_FILE:pedilab-mjcf2urdf>")
+add_dependencies(whole_body_tests pedilab-mjcf2urdf)
 pedilab_bench_sources(robot_load_bench.cpp whole_body_bench.cpp)

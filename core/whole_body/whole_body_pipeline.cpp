@@ -1,5 +1,5 @@
 // IK over the series, then differentiation by stretch, then inverse dynamics per sample, then metrics.
-#include "core/wholebody/whole_body_pipeline.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-# wholebody: IK including the COM, the inverse-dynamics checker and the pipeline running both.
+# whole_body: IK including the COM, the inverse-dynamics checker and the pipeline running both.
 target_sources(pedilab_robot PRIVATE
   inverse_dynamics.cpp
   joint_trajectory.cpp

@@ -1,5 +1,5 @@
 // Inverse dynamics of one sample: RNE, the external wrench, the ZMP and the feet's shares.
-#include "core/wholebody/inverse_dynamics.hpp"
+#include "core/whole_body/inverse_dynamics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Run metrics from the inverse-dynamics series: ZMP error, margin and violation, fz, torque peaks.
-#include "core/wholebody/whole_body_metrics.hpp"
+#include "core/whole_body/whole_body_metrics.hpp"
 
 #include <cmath>
 #include <limits>

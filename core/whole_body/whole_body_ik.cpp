@@ -1,5 +1,5 @@
 // Damped least-squares whole-body IK: residuals, the stacked Jacobian, the step and joint limits.
-#include "core/wholebody/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
 
 #include <algorithm>
 #include <cmath>

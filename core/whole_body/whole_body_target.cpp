@@ -1,5 +1,5 @@
 // Whole-body targets from planned intervals, stretch by stretch, and their support regions.
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 #include <algorithm>
 #include <array>

@@ -29,7 +29,7 @@
 
 #include "core/robot/robot_data.hpp"
 #include "core/robot/robot_model.hpp"
-#include "core/wholebody/whole_body_target.hpp"
+#include "core/whole_body/whole_body_target.hpp"
 
 namespace pedilab {
 

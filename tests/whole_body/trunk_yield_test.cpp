@@ -1,4 +1,4 @@
-// The IK's trunk yield (core/wholebody/whole_body_ik.hpp) on MuJoCo's humanoid, whose hips adduct
+// The IK's trunk yield (core/whole_body/whole_body_ik.hpp) on MuJoCo's humanoid, whose hips adduct
 // only 5 deg: a COM far over the stance sole is out of reach with the trunk upright; with the
 // robot's yield the legs meet the COM and feet exactly (re-checked by fresh forward kinematics),
 // the stance hip sits at its limit, the trunk turns by less than the yield and the solve says so;
@@ -14,7 +14,7 @@
 #include "core/config/yaml_reader.hpp"
 #include "core/config/robot_settings.hpp"
 #include "core/robot/robot_data.hpp"
-#include "core/wholebody/whole_body_ik.hpp"
+#include "core/whole_body/whole_body_ik.hpp"
 
 namespace pedilab {
 namespace {

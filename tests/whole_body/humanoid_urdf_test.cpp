@@ -16,10 +16,10 @@
 
 #include <fmt/format.h>
 
-#include "core/robot/planner_settings.hpp"
+#include "core/robot/model_planner_settings.hpp"
 #include "core/robot/robot_data.hpp"
 #include "core/robot/robot_model.hpp"
-#include "core/wholebody/whole_body_pipeline.hpp"
+#include "core/whole_body/whole_body_pipeline.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/support/cli_runner.hpp"
