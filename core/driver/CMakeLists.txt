@@ -6,6 +6,7 @@ target_sources(pedilab_robot PRIVATE
   contact_detector.cpp
   drive.cpp
   drive_metrics.cpp
+  drivable_check.cpp
   drive_settings.cpp
   driver_defaults.cpp
   fall_detector.cpp

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/config/yaml_reader.hpp"
+#include "core/driver/drivable_check.hpp"
 
 namespace pedilab {
 
@@ -121,13 +122,8 @@ void MujocoRobot::configure_contacts() {
     m_->pair_solref[mjNREF * p] = driver.contact_time_constant;
     m_->pair_solref[mjNREF * p + 1] = driver.contact_damping_ratio;
   }
-  if (floor < 0) {
-    throw ConfigError(fmt::format("{}: no floor: the robot driver needs a plane geom on the world body", mjcf()));
-  }
-  const mjtNum* q = m_->geom_quat + 4 * floor;
-  if (std::abs(q[1]) > 1e-12 || std::abs(q[2]) > 1e-12) {
-    throw ConfigError(fmt::format("{}: the floor plane '{}' is not level", mjcf(), mj_id2name(m_, mjOBJ_GEOM, floor)));
-  }
+  std::string floor_problem;  // the plane found above, if level (checked at load: drivable_check.hpp)
+  if (level_floor_plane(m_, mjcf(), floor_problem) != floor || floor < 0) throw ConfigError(floor_problem);
   floor_geom_ = floor;
   ground_height_ = m_->geom_pos[3 * floor + 2];
   contact_threshold_ = settings_.contact_threshold_share * model_->total_mass() * model_->gravity();
@@ -139,20 +135,13 @@ void MujocoRobot::configure_servos() {
   robot_servos_.clear();
   for (const RobotJoint& joint : joints) {
     JointServo servo = read_joint_servo(m_, joint, mjcf);
-    const char* actuator = mj_id2name(m_, mjOBJ_ACTUATOR, servo.actuator);
     const MotorGains* gains = settings_.gains_of(joint.name);
+    if (const std::string problem = servo_gains_problem(m_, joint, servo, gains, mjcf); !problem.empty()) {
+      throw std::invalid_argument(problem);
+    }
     if (servo.kind == ServoKind::TorqueMotor) {
-      if (!gains) {
-        throw std::invalid_argument(fmt::format("driver setting motor_gains: none for joint '{}', driven by the torque "
-                                                "motor '{}' of {}",
-                                                joint.name, actuator ? actuator : "?", mjcf));
-      }
       servo.kp = gains->gains.kp;
       servo.kd = gains->gains.kd;
-    } else if (gains) {
-      throw std::invalid_argument(fmt::format("driver setting motor_gains: joint '{}' is driven by the position servo '{}' "
-                                              "of {}, which runs on the model's gains",
-                                              joint.name, actuator ? actuator : "?", mjcf));
     }
     robot_servos_.push_back(servo);
   }

@@ -3,6 +3,7 @@
 #include "core/robot/robot_model.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -108,39 +109,49 @@ std::span<const int> RobotModel::leg_joints(StepFoot foot) const {
 void RobotModel::check_and_index() {
   const mjModel* m = model_;
   const std::string mjcf = settings_.model.filename().string();
+  RobotProblems problems;
   const auto body_named = [&](const std::string& name, const std::string& key) {
     const int id = mj_name2id(m, mjOBJ_BODY, name.c_str());
-    if (id < 0) throw ConfigError(fmt::format("{}: no body '{}' in {}", settings_.where(key), name, mjcf));
+    if (id < 0) problems.add(fmt::format("{}: no body '{}' in {}", settings_.where(key), name, mjcf));
     return id;
   };
 
   trunk_body_ = body_named(settings_.trunk, "trunk");
-  if (m->body_parentid[trunk_body_] != 0 || m->body_jntnum[trunk_body_] != 1 ||
-      m->jnt_type[m->body_jntadr[trunk_body_]] != mjJNT_FREE) {
-    throw ConfigError(fmt::format("{}: body '{}' of {} must be a child of the world with a single free joint",
-                                         settings_.where("trunk"), settings_.trunk, mjcf));
+  if (trunk_body_ >= 0 && (m->body_parentid[trunk_body_] != 0 || m->body_jntnum[trunk_body_] != 1 ||
+                           m->jnt_type[m->body_jntadr[trunk_body_]] != mjJNT_FREE)) {
+    problems.add(fmt::format("{}: body '{}' of {} must be a child of the world with a single free joint",
+                             settings_.where("trunk"), settings_.trunk, mjcf));
   }
+  problems.refuse_if_any();  // everything below hangs from the trunk
   base_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk_body_]];
   base_dof_ = m->jnt_dofadr[m->body_jntadr[trunk_body_]];
 
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_rootid[b] != trunk_body_) {
-      throw ConfigError(fmt::format("{}: body '{}' is not part of the robot under '{}'", mjcf,
-                                           mj_id2name(m, mjOBJ_BODY, b), settings_.trunk));
+      problems.add(fmt::format("{}: body '{}' is not part of the robot under '{}'", mjcf, mj_id2name(m, mjOBJ_BODY, b),
+                               settings_.trunk));
     }
     total_mass_ += m->body_mass[b];
   }
+  index_joints(problems);
+  check_named_joints(problems);
+  index_feet(body_named, problems);
+  problems.refuse_if_any();
+}
 
+void RobotModel::index_joints(RobotProblems& problems) {
+  const mjModel* m = model_;
+  const std::string mjcf = settings_.model.filename().string();
   for (int j = 0; j < m->njnt; ++j) {
     if (j == m->body_jntadr[trunk_body_]) continue;
     const char* name = mj_id2name(m, mjOBJ_JOINT, j);
     if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-      throw ConfigError(fmt::format("{}: joint '{}': only hinge and slide joints are supported below the trunk",
-                                           mjcf, name ? name : "(unnamed)"));
+      problems.add(fmt::format("{}: joint '{}': only hinge and slide joints are supported below the trunk", mjcf,
+                               name ? name : "(unnamed)"));
     }
-    if (!name || !*name) throw ConfigError(fmt::format("{}: joint {} has no name", mjcf, j));
+    if (!name || !*name) problems.add(fmt::format("{}: joint {} has no name", mjcf, j));
     RobotJoint joint;
-    joint.name = name;
+    joint.name = name ? name : "";
     joint.id = j;
     joint.qpos = m->jnt_qposadr[j];
     joint.dof = m->jnt_dofadr[j];
@@ -151,22 +162,30 @@ void RobotModel::check_and_index() {
     } else if (settings_.rated_torque) {
       joint.torque_limit = {-*settings_.rated_torque, *settings_.rated_torque, "rated_torque"};
     } else {
-      throw ConfigError(fmt::format("{}: missing: joint '{}' of {} has no torque limit of its own (one actuator with a "
-                                    "forcerange, or a <motor> with a ctrlrange) for the torque ratios",
-                                    settings_.where("rated_torque"), joint.name, mjcf));
+      problems.add(fmt::format("{}: missing: joint '{}' of {} has no torque limit of its own (one actuator with a "
+                               "forcerange, or a <motor> with a ctrlrange) for the torque ratios",
+                               settings_.where("rated_torque"), joint.name, mjcf));
     }
     joints_.push_back(std::move(joint));
   }
+}
 
-  nominal_ = Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
+// robot.yaml's joints by name: the nominal posture (within each joint's range), the held joints,
+// the per-joint servo gains.
+void RobotModel::check_named_joints(RobotProblems& problems) {
+  const std::string mjcf = settings_.model.filename().string();
+  nominal_ = Eigen::Map<const Eigen::VectorXd>(model_->qpos0, model_->nq);
   for (const auto& [name, angle] : settings_.nominal_posture) {
     const std::string key = "nominal_posture_deg." + name;
     const int i = joint_index(name);
-    if (i < 0) throw ConfigError(fmt::format("{}: no joint '{}' in {}", settings_.where(key), name, mjcf));
+    if (i < 0) {
+      problems.add(fmt::format("{}: no joint '{}' in {}", settings_.where(key), name, mjcf));
+      continue;
+    }
     RobotJoint& joint = joints_[static_cast<std::size_t>(i)];
     if (joint.limited && !joint.range.contains(angle)) {
-      throw ConfigError(fmt::format("{}: {:.6g} rad is outside the joint range [{:.6g}, {:.6g}]",
-                                           settings_.where(key), angle, joint.range.lower, joint.range.upper));
+      problems.add(fmt::format("{}: {:.6g} rad is outside the joint range [{:.6g}, {:.6g}]", settings_.where(key), angle,
+                               joint.range.lower, joint.range.upper));
     }
     joint.nominal = angle;
     nominal_(joint.qpos) = angle;
@@ -174,22 +193,31 @@ void RobotModel::check_and_index() {
   for (const std::string& name : settings_.held_joints) {
     const int i = joint_index(name);
     if (i < 0) {
-      throw ConfigError(fmt::format("{}: no joint '{}' in {}", settings_.where("held_joints." + name), name, mjcf));
+      problems.add(fmt::format("{}: no joint '{}' in {}", settings_.where("held_joints." + name), name, mjcf));
+      continue;
     }
     joints_[static_cast<std::size_t>(i)].held = true;
   }
   for (const auto& [name, gains] : settings_.driver.joint_servos) {
     if (joint_index(name) < 0) {
-      throw ConfigError(
-          fmt::format("{}: no joint '{}' in {}", settings_.where("driver.joint_servos." + name), name, mjcf));
+      problems.add(fmt::format("{}: no joint '{}' in {}", settings_.where("driver.joint_servos." + name), name, mjcf));
     }
   }
+}
 
+// Each foot's body and the leg's joints from the trunk to it; the soles alike.
+void RobotModel::index_feet(const std::function<int(const std::string&, const std::string&)>& body_named,
+                            RobotProblems& problems) {
+  const mjModel* m = model_;
   for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
     const std::string side = foot == StepFoot::Left ? "left" : "right";
     const std::string key = "feet." + side + ".body";
     const int body = body_named(settings_.foot(foot).body, key);
-    if (body == trunk_body_) throw ConfigError(fmt::format("{}: the foot cannot be the trunk", settings_.where(key)));
+    if (body < 0) continue;
+    if (body == trunk_body_) {
+      problems.add(fmt::format("{}: the foot cannot be the trunk", settings_.where(key)));
+      continue;
+    }
     std::vector<int>& leg = foot == StepFoot::Left ? left_leg_ : right_leg_;
     for (int b = body; b != trunk_body_; b = m->body_parentid[b]) {
       for (int k = m->body_jntnum[b] - 1; k >= 0; --k) {
@@ -203,9 +231,9 @@ void RobotModel::check_and_index() {
   const SoleGeometry l = settings_.left.sole.geometry();
   const SoleGeometry r = settings_.right.sole.geometry();
   if (std::abs(l.length - r.length) > 1e-9 || std::abs(l.width - r.width) > 1e-9) {
-    throw ConfigError(fmt::format("{}: the right sole ({} x {} m) differs from the left ({} x {} m); support "
-                                         "regions assume one sole size",
-                                         settings_.where("feet.right.body"), r.length, r.width, l.length, l.width));
+    problems.add(fmt::format("{}: the right sole ({} x {} m) differs from the left ({} x {} m); support regions "
+                             "assume one sole size",
+                             settings_.where("feet.right.body"), r.length, r.width, l.length, l.width));
   }
 }
 

@@ -3,6 +3,7 @@
 // load. Shared read-only between threads; each thread computes in its own RobotData.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -17,6 +18,7 @@
 #include "core/planning/state.hpp"
 #include "core/config/robot_settings.hpp"
 #include "core/robot/urdf_model.hpp"
+#include "core/config/robot_problems.hpp"
 #include "core/robot/robot_sensors.hpp"
 
 namespace pedilab {
@@ -103,7 +105,11 @@ class RobotModel {
   const Eigen::VectorXd& nominal_configuration() const { return nominal_; }
 
  private:
+  // Checks the model against its settings, every problem at once (RobotRefused), and indexes it.
   void check_and_index();
+  void index_joints(RobotProblems& problems);
+  void check_named_joints(RobotProblems& problems);
+  void index_feet(const std::function<int(const std::string&, const std::string&)>& body_named, RobotProblems& problems);
 
   RobotSettings settings_;
   std::optional<UrdfConversionOptions> urdf_;

@@ -4,6 +4,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "core/config/robot_problems.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/output_folder.hpp"
@@ -29,6 +30,10 @@ std::string one_line(std::string text) {
 ExitReport report_current_exception() {
   try {
     throw;
+  } catch (const RobotRefused& e) {  // one line per problem
+    std::string lines;
+    for (const std::string& p : e.problems()) lines += (lines.empty() ? "" : "\n") + one_line(p);
+    return {kExitBadInput, lines};
   } catch (const ConfigError& e) {
     return {kExitBadInput, one_line(e.what())};
   } catch (const OutputFolderRefused& e) {
@@ -50,7 +55,13 @@ int run_guarded(const std::string& prefix, std::ostream& err, const std::functio
     return command();
   } catch (...) {
     const ExitReport r = report_current_exception();
-    if (r.status != kExitBadInput || report_refusals) err << prefix << ": " << r.message << std::endl;
+    if (r.status != kExitBadInput || report_refusals) {
+      std::size_t from = 0;  // each line of the message prefixed (a refused robot's problems)
+      for (std::size_t to; (to = r.message.find('\n', from)) != std::string::npos; from = to + 1) {
+        err << prefix << ": " << r.message.substr(from, to - from) << '\n';
+      }
+      err << prefix << ": " << r.message.substr(from) << std::endl;
+    }
     return r.status;
   }
 }

@@ -17,7 +17,8 @@ namespace pedilab {
 // The exit status of an exception (rethrown from std::current_exception()) and its message.
 struct ExitReport {
   int status;
-  std::string message;  // one line: embedded line breaks are folded into "; "
+  // One line (embedded line breaks folded into "; "); a refused robot's, one line per problem.
+  std::string message;
 };
 ExitReport report_current_exception();
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/config/robot_problems.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/robot/default_robot.hpp"
@@ -23,6 +24,8 @@ ScenarioPlan plan_scenario(Scenario scenario, const std::string& source, const s
     p.robot = std::move(robot.model);
     p.settings = robot.planner;
     p.robot_notes = std::move(robot.notes);
+  } catch (const RobotRefused& e) {  // every problem, each on its line
+    throw e.prefixed("--robot: ");
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("--robot: {}", e.what()));
   }

@@ -3,7 +3,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/driver/drivable_check.hpp"
 #include "core/robot/model_planner_settings.hpp"
+#include "core/config/robot_problems.hpp"
 #include "experiments/drive/stabiliser_choice.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/registry/stabiliser_options.hpp"
@@ -21,7 +23,10 @@ const char* mujoco_version() { return mj_versionString(); }
 
 LoadedRobot load_robot(const std::filesystem::path& robot_yaml, const std::vector<std::filesystem::path>& package_path) {
   LoadedRobot robot;
-  robot.model = RobotModel::load(robot_yaml, package_path);
+  robot.model = RobotModel::load(robot_yaml, package_path);  // RobotRefused: every problem of the model
+  RobotProblems problems;
+  check_drivable(*robot.model, problems);  // every problem of driving it, before any work
+  problems.refuse_if_any();
   robot.settings = robot.model->settings();
   check_robot_stabiliser(robot.settings, default_registries());
   robot.planner = planner_settings_for(*robot.model);

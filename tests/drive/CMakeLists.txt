@@ -13,6 +13,7 @@ pedilab_test(drive_tests
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   drive_cli_test.cpp
   drive_metrics_test.cpp
+  drivable_check_test.cpp
   drive_test.cpp
   driver_defaults_test.cpp
   floor_test.cpp

@@ -55,6 +55,34 @@ TEST_F(DriveCli, ARunStoppedByTheIkFailsWithItsOutputsWritten) {
   EXPECT_TRUE(fs::is_regular_file(out / "sim.csv"));
 }
 
+// A robot with several problems is refused before any work with all of them, one stderr line
+// each, every line naming the command, the file, its line and key.
+TEST_F(DriveCli, ARefusedRobotGetsALinePerProblem) {
+  const fs::path models = fs::path(PEDILAB_SOURCE_DIR) / "models" / "ut-mu2";
+  std::string yaml = test::read_file(models / "robot.yaml");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  replace("model: ut-mu2.xml", "model: " + (models / "ut-mu2.xml").string());
+  replace("left_knee_flexion: 45", "left_knee_flexoin: 45");
+  replace("held_joints: [left_shoulder_flexion", "held_joints: [left_shoulder_flexoin");
+  const fs::path robot = dir_ / "robot.yaml";
+  std::ofstream(robot) << yaml;
+  const fs::path out = dir_ / "never";
+  const auto r = test::run_pedilab({"drive", scenario("walk-forward"), "--robot", robot.string(), "--out", out.string()}, "");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  std::vector<std::string> lines;
+  std::stringstream err(r.err);
+  for (std::string line; std::getline(err, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 2u) << r.err;
+  for (const std::string& line : lines) EXPECT_EQ(line.rfind("pedilab drive: --robot: " + robot.string() + ":", 0), 0u) << line;
+  EXPECT_NE(r.err.find("nominal_posture_deg.left_knee_flexoin: no joint 'left_knee_flexoin'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("held_joints.left_shoulder_flexoin: no joint 'left_shoulder_flexoin'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(DriveCli, WritesSimulationMetricsComparisonAndPlots) {
   const fs::path out = dir_ / "online";
   const auto r = test::run_pedilab({"drive", scenario("walk-forward"), "--planner", "bcr", "--mode", "online",

@@ -163,8 +163,8 @@ TEST_F(ModelContact, SolesThatDisagreeOrSlipFreelyAreRefusedUnlessRobotYamlSettl
                         file));
 }
 
-// The new refusals through the real executable: exit 2, one line naming the file and the key, nothing
-// written.
+// The new refusals through the real executable: exit 2, one line naming the flag, the file and the
+// key (the robot is checked as --robot loads it), nothing written.
 TEST_F(ModelContact, TheRefusalsAreOneLineNamingFileAndKeyWithExitStatus2) {
   const auto refused = [&](const std::string& what, const std::string& line) {
     const fs::path out = dir_ / "out";
@@ -172,7 +172,7 @@ TEST_F(ModelContact, TheRefusalsAreOneLineNamingFileAndKeyWithExitStatus2) {
                                       write().string(), "--no-plots", "--out", out.string()},
                                      "");
     EXPECT_EQ(r.exit_code, 2) << what << ": " << r.err;
-    EXPECT_EQ(r.err, "pedilab drive: " + line + "\n") << what;
+    EXPECT_EQ(r.err, "pedilab drive: --robot: " + line + "\n") << what;
     EXPECT_FALSE(fs::exists(out)) << what;
   };
   const std::string file = (dir_ / "robot.yaml").string();
@@ -206,7 +206,7 @@ TEST_F(ModelContact, TheRefusalsAreOneLineNamingFileAndKeyWithExitStatus2) {
   SetUp();
   replace_actuator("left_knee_flexion", R"(<motor name="k" joint="left_knee_flexion"/>)");
   yaml_ = std::regex_replace(yaml_, std::regex("\nrated_torque:[^\n]*"), "");
-  refused("no limit", fmt::format("--robot: {}:0: rated_torque: missing: joint 'left_knee_flexion' of ut-mu2.xml has no torque "
+  refused("no limit", fmt::format("{}:0: rated_torque: missing: joint 'left_knee_flexion' of ut-mu2.xml has no torque "
                                   "limit of its own (one actuator with a forcerange, or a <motor> with a ctrlrange) "
                                   "for the torque ratios",
                                   file));

@@ -1,6 +1,7 @@
 // The UT-mu2 model through the robot-model interface: the physical figures (mass, COM
 // heights), the file's joints and limits, sole boxes matching robot.yaml, actuators at the rated
 // torque, no self-collision at rest, and robot.yaml refusals naming file, line and key.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -254,6 +255,31 @@ TEST(RobotSettings, RefusalsNameFileLineAndKey) {
                                          file, line_of(bad, "narrowest_stance")));
 
   EXPECT_NE(load_error("model: [").find(file + ":"), std::string::npos) << "YAML syntax errors name the file";
+}
+
+// A robot is refused with every problem at once, one line each naming the file, the key and the
+// reason (RobotRefused), not stopped at the first: here a nominal posture's joint and a held joint
+// misspelt, and another joint's nominal angle outside its range.
+TEST(RobotModel, RefusesARobotWithEveryProblemAtOnce) {
+  std::string bad = replaced(shipped_yaml(), "right_knee_flexion: 45", "right_knee_flexion: -45");
+  bad = replaced(bad, "left_knee_flexion: 45", "left_knee_flexoin: 45");
+  bad = replaced(bad, "held_joints: [left_shoulder_flexion", "held_joints: [left_shoulder_flexoin");
+  const fs::path file = write_yaml("robot.yaml", bad);
+  try {
+    RobotModel::load(file);
+    FAIL() << "accepted";
+  } catch (const RobotRefused& e) {
+    const auto line = [&](const std::string& what) { return file.string() + ":" + std::to_string(line_of(bad, what)); };
+    EXPECT_THAT(e.problems(),
+                ::testing::UnorderedElementsAre(
+                    ::testing::StartsWith(line("-45") + ": nominal_posture_deg.right_knee_flexion: -0.785398 rad is "
+                                                        "outside the joint range"),
+                    line("left_knee_flexoin") + ": nominal_posture_deg.left_knee_flexoin: no joint 'left_knee_flexoin' "
+                                                "in ut-mu2.xml",
+                    ::testing::HasSubstr("held_joints.left_shoulder_flexoin: no joint 'left_shoulder_flexoin'")));
+    const std::string message = e.what();  // one line per problem
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 2) << message;
+  }
 }
 
 // The planners' narrowest stance: robot.yaml's where it gives one (the humanoid), else the soles'
