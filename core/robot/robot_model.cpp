@@ -3,8 +3,8 @@
 #include "core/robot/robot_model.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -221,7 +221,8 @@ void RobotModel::index_feet(const std::function<int(const std::string&, const st
     std::vector<int>& leg = foot == StepFoot::Left ? left_leg_ : right_leg_;
     for (int b = body; b != trunk_body_; b = m->body_parentid[b]) {
       for (int k = m->body_jntnum[b] - 1; k >= 0; --k) {
-        leg.push_back(joint_index(mj_id2name(m, mjOBJ_JOINT, m->body_jntadr[b] + k)));
+        const char* joint = mj_id2name(m, mjOBJ_JOINT, m->body_jntadr[b] + k);  // unnamed: refused above
+        leg.push_back(joint ? joint_index(joint) : -1);
       }
     }
     std::reverse(leg.begin(), leg.end());
