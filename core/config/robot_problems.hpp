@@ -33,6 +33,13 @@ class RobotRefused : public ConfigError {
   std::vector<std::string> problems_;
 };
 
+// Rethrows `e` with `prefix` (the flag or key that named the robot) before its message, or before
+// each line of a refused robot's.
+[[noreturn]] inline void rethrow_prefixed(const ConfigError& e, const std::string& prefix) {
+  if (const auto* refused = dynamic_cast<const RobotRefused*>(&e)) throw refused->prefixed(prefix);
+  throw ConfigError(prefix + e.what());
+}
+
 class RobotProblems {
  public:
   void add(std::string problem) { problems_.push_back(std::move(problem)); }

@@ -74,7 +74,6 @@ void MujocoRobot::configure_contacts() {
 
   // The floor: the world body's plane, level. Its geoms and both soles get the foot friction.
   const int condim = driver.torsional_friction > 0.0 ? 4 : 3;
-  int floor = -1;
   geom_role_.assign(static_cast<std::size_t>(m_->ngeom), kBodyGeom);
   for (int g = 0; g < m_->ngeom; ++g) {
     const int body = m_->geom_bodyid[g];
@@ -94,7 +93,6 @@ void MujocoRobot::configure_contacts() {
     GeomRole role = kBodyGeom;
     if (body == 0) {
       role = kFloorGeom;
-      if (floor < 0 && m_->geom_type[g] == mjGEOM_PLANE) floor = g;
     } else if (body == model_->foot_body(StepFoot::Left)) {
       role = kLeftSoleGeom;
     } else if (body == model_->foot_body(StepFoot::Right)) {
@@ -122,8 +120,9 @@ void MujocoRobot::configure_contacts() {
     m_->pair_solref[mjNREF * p] = driver.contact_time_constant;
     m_->pair_solref[mjNREF * p + 1] = driver.contact_damping_ratio;
   }
-  std::string floor_problem;  // the plane found above, if level (checked at load: drivable_check.hpp)
-  if (level_floor_plane(m_, mjcf(), floor_problem) != floor || floor < 0) throw ConfigError(floor_problem);
+  std::string floor_problem;  // checked at load too (drivable_check.hpp)
+  const int floor = level_floor_plane(m_, mjcf(), floor_problem);
+  if (floor < 0) throw ConfigError(floor_problem);
   floor_geom_ = floor;
   ground_height_ = m_->geom_pos[3 * floor + 2];
   contact_threshold_ = settings_.contact_threshold_share * model_->total_mass() * model_->gravity();

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <optional>
 
@@ -106,17 +105,19 @@ std::span<const int> RobotModel::leg_joints(StepFoot foot) const {
   return foot == StepFoot::Left ? std::span<const int>(left_leg_) : std::span<const int>(right_leg_);
 }
 
+int RobotModel::find_body(const std::string& name, const std::string& key, RobotProblems& problems) const {
+  const int id = mj_name2id(model_, mjOBJ_BODY, name.c_str());
+  if (id < 0) {
+    problems.add(fmt::format("{}: no body '{}' in {}", settings_.where(key), name, settings_.model.filename().string()));
+  }
+  return id;
+}
+
 void RobotModel::check_and_index() {
   const mjModel* m = model_;
   const std::string mjcf = settings_.model.filename().string();
   RobotProblems problems;
-  const auto body_named = [&](const std::string& name, const std::string& key) {
-    const int id = mj_name2id(m, mjOBJ_BODY, name.c_str());
-    if (id < 0) problems.add(fmt::format("{}: no body '{}' in {}", settings_.where(key), name, mjcf));
-    return id;
-  };
-
-  trunk_body_ = body_named(settings_.trunk, "trunk");
+  trunk_body_ = find_body(settings_.trunk, "trunk", problems);
   if (trunk_body_ >= 0 && (m->body_parentid[trunk_body_] != 0 || m->body_jntnum[trunk_body_] != 1 ||
                            m->jnt_type[m->body_jntadr[trunk_body_]] != mjJNT_FREE)) {
     problems.add(fmt::format("{}: body '{}' of {} must be a child of the world with a single free joint",
@@ -135,7 +136,7 @@ void RobotModel::check_and_index() {
   }
   index_joints(problems);
   check_named_joints(problems);
-  index_feet(body_named, problems);
+  index_feet(problems);
   problems.refuse_if_any();
 }
 
@@ -206,13 +207,12 @@ void RobotModel::check_named_joints(RobotProblems& problems) {
 }
 
 // Each foot's body and the leg's joints from the trunk to it; the soles alike.
-void RobotModel::index_feet(const std::function<int(const std::string&, const std::string&)>& body_named,
-                            RobotProblems& problems) {
+void RobotModel::index_feet(RobotProblems& problems) {
   const mjModel* m = model_;
   for (StepFoot foot : {StepFoot::Left, StepFoot::Right}) {
     const std::string side = foot == StepFoot::Left ? "left" : "right";
     const std::string key = "feet." + side + ".body";
-    const int body = body_named(settings_.foot(foot).body, key);
+    const int body = find_body(settings_.foot(foot).body, key, problems);
     if (body < 0) continue;
     if (body == trunk_body_) {
       problems.add(fmt::format("{}: the foot cannot be the trunk", settings_.where(key)));

@@ -3,7 +3,6 @@
 // load. Shared read-only between threads; each thread computes in its own RobotData.
 
 #include <filesystem>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -109,7 +108,9 @@ class RobotModel {
   void check_and_index();
   void index_joints(RobotProblems& problems);
   void check_named_joints(RobotProblems& problems);
-  void index_feet(const std::function<int(const std::string&, const std::string&)>& body_named, RobotProblems& problems);
+  void index_feet(RobotProblems& problems);
+  // The body named `name` (robot.yaml's `key`), or -1 with the problem added.
+  int find_body(const std::string& name, const std::string& key, RobotProblems& problems) const;
 
   RobotSettings settings_;
   std::optional<UrdfConversionOptions> urdf_;

@@ -32,6 +32,14 @@ void add_render_options(CLI::App* command, pedilab::RenderOptions& o, bool video
   command->add_option("--render-size", o.size, "size of a frame or panel, WxH [px]")->capture_default_str();
 }
 
+// The planner and its options, the same for plan and drive.
+void add_planner_options(CLI::App* command, pedilab::PlannerChoice& planner) {
+  command->add_option("--planner", planner.name, "planner (see pedilab list)")->capture_default_str();
+  command->add_option("--planner-options", planner.options_file, "the planner's options (YAML map)");
+  command->add_option("--option", planner.assignments, "KEY=VALUE: one planner option; repeatable")
+      ->allow_extra_args(false);
+}
+
 // What the command line asked for: the command chosen and its options.
 struct CommandLine {
   CLI::App* solve = nullptr;
@@ -50,10 +58,7 @@ struct CommandLine {
 CLI::App* add_plan_command(CLI::App& app, pedilab::PlanOptions& o) {
   auto* command = app.add_subcommand("plan", "plan a scenario; write trajectory, intervals, metrics, plots");
   command->add_option("scenario", o.scenario, "scenario file (YAML)")->required();
-  command->add_option("--planner", o.planner.name, "planner (see pedilab list)")->capture_default_str();
-  command->add_option("--planner-options", o.planner.options_file, "the planner's options (YAML map)");
-  command->add_option("--option", o.planner.assignments, "KEY=VALUE: one planner option; repeatable")
-      ->allow_extra_args(false);
+  add_planner_options(command, o.planner);
   command->add_option("--out", o.out, "output folder (replaced atomically)")->required();
   command->add_option("--dt", o.dt, "sampling period of trajectory.csv [s]")->capture_default_str();
   command->add_flag("!--no-plots", o.plots, "skip the gnuplot figures");
@@ -76,10 +81,7 @@ CLI::App* add_run_command(CLI::App& app, pedilab::RunOptions& o) {
 CLI::App* add_drive_command(CLI::App& app, pedilab::DriveOptions& o) {
   auto* command = app.add_subcommand("drive", "drive a scenario on the simulated robot (MuJoCo): sim.csv, metrics, plots");
   command->add_option("scenario", o.scenario, "scenario file (YAML)")->required();
-  command->add_option("--planner", o.planner.name, "planner (see pedilab list)")->capture_default_str();
-  command->add_option("--planner-options", o.planner.options_file, "the planner's options (YAML map)");
-  command->add_option("--option", o.planner.assignments, "KEY=VALUE: one planner option; repeatable")
-      ->allow_extra_args(false);
+  add_planner_options(command, o.planner);
   command->add_option("--stabiliser", o.stabiliser.name,
                     "balance stabiliser (see pedilab list; default: the robot's, robot.yaml stabiliser.kind, else none; "
                     "none: open loop)");

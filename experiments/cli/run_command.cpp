@@ -134,10 +134,8 @@ void load_spec_and_robot(const RunOptions& o, bool root, std::ostream& err, Load
   if (!x.spec.strips.empty() && root) check_strips_renderable();  // without GL, exit 1 before any work
   try {
     x.robot = load_robot(x.spec.robot.empty() ? default_robot_settings_path() : x.spec.robot, o.package_path);
-  } catch (const RobotRefused& e) {  // every problem, each on its line
-    throw e.prefixed("robot: ");
-  } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("robot: {}", e.what()));
+  } catch (const ConfigError& e) {  // a refused robot keeps its line per problem
+    rethrow_prefixed(e, "robot: ");
   }
   if (root) {
     for (const std::string& note : x.robot.notes) err << "pedilab run: note: " << note << "\n";

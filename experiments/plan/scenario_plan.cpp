@@ -24,10 +24,8 @@ ScenarioPlan plan_scenario(Scenario scenario, const std::string& source, const s
     p.robot = std::move(robot.model);
     p.settings = robot.planner;
     p.robot_notes = std::move(robot.notes);
-  } catch (const RobotRefused& e) {  // every problem, each on its line
-    throw e.prefixed("--robot: ");
-  } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("--robot: {}", e.what()));
+  } catch (const ConfigError& e) {  // a refused robot keeps its line per problem
+    rethrow_prefixed(e, "--robot: ");
   }
   p.configured = configure_planner(choice, p.settings, default_registries());
   p.workspace = p.configured.planner->make_workspace();
