@@ -33,6 +33,7 @@ include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/Python.cmake)
+include(cmake/EntryList.cmake)
 
 # The CLI and the benchmark land at the top of the build tree (build/pedilab, build/pedilab-bench).
 set(PEDILAB_TOP_BINARY_DIR ${PROJECT_BINARY_DIR})

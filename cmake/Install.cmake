@@ -4,7 +4,7 @@
 include(CMakePackageConfigHelpers)
 
 set(pedilab_libraries pedilab_planning pedilab_config pedilab_planners pedilab_baselines
-  pedilab_ipopt pedilab_nlopt pedilab_ceres pedilab_reports pedilab_experiments)
+  pedilab_ipopt pedilab_nlopt pedilab_ceres pedilab_registry pedilab_reports pedilab_experiments)
 if(PEDILAB_WITH_MUJOCO)  # the robot layer and what is built on it
   list(APPEND pedilab_libraries pedilab_robot pedilab_robot_reports pedilab_render)
 endif()

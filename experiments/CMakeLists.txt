@@ -1,7 +1,9 @@
-# pedilab_experiments: the registries' assembly, the experiment runner and the command-line front
-# end. The top of the dependency direction: it links every layer and backend of this build. What
+# pedilab_experiments: the experiment runner and the command-line front end. The top of the
+# dependency direction: it links every layer and backend of this build. What
 # it builds on the robot layer is added below only with PEDILAB_WITH_MUJOCO (robot/robot_layer.hpp
 # is the seam; robot/robot_layer_unavailable.cpp stands in without it).
+add_subdirectory(registry)  # pedilab_registry: the registries' assembly
+
 add_library(pedilab_experiments
   cli/exit_status.cpp
   cli/list_command.cpp
@@ -17,9 +19,6 @@ add_library(pedilab_experiments
   plan/scenario_plan.cpp
   plan/planner_choice.cpp
   cli/run_command.cpp
-  registry/default_registries.cpp
-  registry/stabiliser_options.cpp
-  registry/stepping_options.cpp
   run/cross_check_agreement.cpp
   run/default_stages.cpp
   run/environment.cpp
@@ -27,7 +26,7 @@ add_library(pedilab_experiments
   run/experiment_spec.cpp
   run/replan_every.cpp
   run/figures/figure_registry.cpp
-  run/figures/lipm_figures.cpp
+  run/figures/lipm/planned_motion.cpp
   run/journal.cpp
   run/version.cpp
   run/point_evaluator.cpp
@@ -43,7 +42,6 @@ add_library(pedilab_experiments
   run/study/study_spec_reader.cpp
   run/point_pool.cpp
   run/stages/lipm_stage.cpp
-  run/tick_report.cpp
   run/study/study_analysis.cpp
   run/study/study_objective.cpp
   run/study/sobol.cpp
@@ -59,14 +57,13 @@ add_library(pedilab_experiments
   scenario/velocity_steps.cpp
 )
 target_link_libraries(pedilab_experiments
-  PUBLIC pedilab_config pedilab_planners pedilab_baselines pedilab_ipopt pedilab_nlopt pedilab_ceres
-         pedilab_reports nlohmann_json::nlohmann_json
+  PUBLIC pedilab_registry pedilab_reports nlohmann_json::nlohmann_json
   PRIVATE pedilab_options)
 if(PEDILAB_WITH_MUJOCO)
   target_sources(pedilab_experiments PRIVATE
     cli/plan_whole_body.cpp
     run/figures/strip_figures.cpp
-    run/figures/whole_body_figures.cpp
+    run/figures/whole_body/checked_case.cpp
     run/robustness/robustness_run.cpp
     run/robustness/trial_conditions.cpp
     run/robustness/trial_runner.cpp
@@ -77,6 +74,20 @@ if(PEDILAB_WITH_MUJOCO)
   add_subdirectory(whole_body)
   add_subdirectory(drive)
 endif()
+# The figures, one file each (run/figures/figure_registry.hpp): those of a stage this build leaves
+# out are still listed by name, so an experiment file asking for one is told it was skipped.
+file(GLOB lipm_figures CONFIGURE_DEPENDS run/figures/lipm/*_figure.cpp)
+file(GLOB whole_body_figures CONFIGURE_DEPENDS run/figures/whole_body/*_figure.cpp)
+if(PEDILAB_WITH_MUJOCO)
+  set(built_figures ${lipm_figures} ${whole_body_figures})
+  set(unbuilt_figures "")
+else()
+  set(built_figures ${lipm_figures})
+  set(unbuilt_figures ${whole_body_figures})
+endif()
+pedilab_entry_list(pedilab_experiments OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/figure_sources.cpp
+  HEADER experiments/run/figures/figure_registry.hpp TYPE FigureEntry FUNCTION figure_sources
+  BUILT ${built_figures} UNBUILT ${unbuilt_figures})
 if(PEDILAB_WITH_NLOPT)
   target_link_libraries(pedilab_experiments PRIVATE NLopt::nlopt)  # the study's optimisers
 endif()

@@ -7,7 +7,7 @@ namespace pedilab {
 
 void register_paper_solvers(Registries& registries) {
   PlannerTraits traits;
-  traits.family = PlannerFamily::Paper;
+  traits.family = "paper";
   traits.reference = "Sugihara & Nakamura 2009, the closed-form relaxed solution (21)-(22)";
   traits.allocation_free_when_warm = true;
   registries.solvers.add({"bcr", "the paper's closed-form relaxed solution (21)-(22), no iteration", traits, {},
@@ -18,7 +18,7 @@ void register_paper_solvers(Registries& registries) {
 
 void register_paper_planners(Registries& registries) {
   PlannerTraits adaptive;
-  adaptive.family = PlannerFamily::Adaptive;
+  adaptive.family = "adaptive";
   adaptive.reference = "Sugihara & Nakamura 2009's relaxed solution with weights chosen per interval (pedilab)";
   adaptive.allocation_free_when_warm = true;
   adaptive.iterations = "candidate weight pairs whose support margin was predicted";

@@ -6,6 +6,7 @@ add_library(pedilab_reports
   plan/plan_plots.cpp
   report/document.cpp
   report/headline_table.cpp
+  report/report_sections.cpp
   report/report_writer.cpp
   report/results_table.cpp
   report/row_groups.cpp
@@ -15,6 +16,11 @@ add_library(pedilab_reports
   zmp_figure.cpp
 )
 target_link_libraries(pedilab_reports PUBLIC pedilab_planning PRIVATE pedilab_options)
+# The report's sections from the results, one file each (report/report_sections.hpp).
+file(GLOB report_sections CONFIGURE_DEPENDS sections/*_section.cpp)
+pedilab_entry_list(pedilab_reports OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/report_section_sources.cpp
+  HEADER reports/report/report_sections.hpp TYPE ReportSectionEntry FUNCTION report_section_sources
+  BUILT ${report_sections})
 target_compile_definitions(pedilab_reports PRIVATE PEDILAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 if(PEDILAB_WITH_MUJOCO)
   add_library(pedilab_robot_reports)

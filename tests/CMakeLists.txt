@@ -14,7 +14,8 @@ target_compile_definitions(pedilab_test_support INTERFACE
 option(PEDILAB_TEST_PER_CASE "Register every GoogleTest case as its own CTest test" ON)
 
 # pedilab_test(name [LAYER library] source...): a test executable linking the layer it tests (the
-# whole framework, pedilab_experiments, by default).
+# whole framework, pedilab_experiments, by default; pedilab_registry for those that need the
+# registered planners, stabilisers and stepping layers but not the runner).
 function(pedilab_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "LAYER" "")
   if(NOT arg_LAYER)

@@ -8,7 +8,7 @@ namespace pedilab {
 
 PlannerTraits cross_check_traits(double agreement, bool allocation_free, std::string iterations) {
   PlannerTraits t;
-  t.family = PlannerFamily::CrossCheck;
+  t.family = kCrossCheckFamily;
   t.reference = "Sugihara & Nakamura 2009, the relaxed QP (16)-(20) solved generically";
   t.agreement_with_bcr = agreement;
   t.allocation_free_when_warm = allocation_free;
@@ -18,7 +18,7 @@ PlannerTraits cross_check_traits(double agreement, bool allocation_free, std::st
 
 PlannerTraits spline_nlp_traits(std::string solver, std::string iterations) {
   PlannerTraits t;
-  t.family = PlannerFamily::SplineNlp;
+  t.family = "spline-nlp";
   t.reference = "spline-ZMP optimisation with the exact LIPM COM (as in Nishiwaki & Kagami 2002), support polygon "
                 "shrunk by a margin at samples, the paper's goal terms, ZMP centring and smoothness; " +
                 std::move(solver);

@@ -8,20 +8,11 @@
 
 namespace pedilab {
 
-// The planner's method, for grouping in the report and in the tuning studies.
-enum class PlannerFamily {
-  Paper,          // the paper's relaxed solver (bcr) and planners built on it
-  CrossCheck,     // the paper's problem solved by a generic solver: must agree with bcr
-  ConstrainedQp,  // the paper's problem with hard support-region inequalities
-  SplineNlp,      // spline-ZMP optimisation (Ipopt, NLopt, Ceres, dense QP)
-  Preview,        // Kajita's ZMP preview control
-  Mpc,            // linear MPC of the LIPM (Wieber 2006; Herdt et al. 2010, footsteps in the QP)
-  Dcm,            // divergent component of motion (Englsberger et al. 2015)
-  Adaptive,       // the paper's solver with weights chosen per interval
-  External,       // registered by a plugin or from Python
-};
-
-const char* to_string(PlannerFamily family);  // "paper", "cross-check", ...
+// The planner's method, for grouping in the report and in the tuning studies: a name its
+// registration gives (the built-in families: paper, cross-check, constrained-qp, spline-nlp,
+// preview, mpc, dcm, adaptive). Two names mean something to the framework:
+inline constexpr const char* kCrossCheckFamily = "cross-check";  // bcr's problem by a generic solver: must agree with bcr
+inline constexpr const char* kExternalFamily = "external";      // registered by a plugin or from Python, unless it says
 
 // The LIPM ZMP is held inside the support region as a hard constraint.
 struct ZmpConstraintTrait {
@@ -33,7 +24,7 @@ struct ZmpConstraintTrait {
 };
 
 struct PlannerTraits {
-  PlannerFamily family = PlannerFamily::External;
+  std::string family = kExternalFamily;  // lower-case words joined by '-'
   // The publication the planner follows and, in a few words, where it differs.
   std::string reference;
   std::optional<ZmpConstraintTrait> zmp_constraint;

@@ -14,7 +14,7 @@ namespace pedilab {
 namespace {
 
 nlohmann::json traits_json(const PlannerTraits& t) {
-  nlohmann::json j{{"family", to_string(t.family)}, {"reference", t.reference},
+  nlohmann::json j{{"family", t.family}, {"reference", t.reference},
                    {"allocation_free_when_warm", t.allocation_free_when_warm}, {"iterations", t.iterations},
                    {"chooses_footsteps", t.chooses_footsteps}, {"turns", t.turns}};
   if (t.zmp_constraint) {
@@ -33,7 +33,7 @@ nlohmann::json traits_json(const SteppingTraits& t) {
 
 // The word `pedilab list` prints beside an entry's name: a planner's family, a stabiliser's loop,
 // what a stepping layer moves.
-std::string kind_of(const PlannerTraits& t) { return std::string(to_string(t.family)); }
+std::string kind_of(const PlannerTraits& t) { return std::string(t.family); }
 std::string kind_of(const StabiliserTraits& t) { return t.feedback ? "feedback" : "open loop"; }
 std::string kind_of(const SteppingTraits& t) {
   return !t.feedback ? "commanded" : t.moves_timing ? "place + time" : "place";

@@ -30,7 +30,6 @@
 #include "experiments/run/study/study_analysis.hpp"
 #include "experiments/run/study/study_objective.hpp"
 #include "experiments/run/study/study_run.hpp"
-#include "experiments/run/tick_report.hpp"
 #include "experiments/run/version.hpp"
 #include "reports/report/column_spec.hpp"
 #include "reports/report/summary_figure.hpp"
@@ -124,12 +123,6 @@ void load_spec_and_robot(const RunOptions& o, bool root, std::ostream& err, Load
   x.spec = load_experiment(o.experiment, default_registries(), default_stages().names(), default_stages().unavailable());
   if (root) {
     for (const std::string& line : x.spec.skipped) err << "pedilab run: " << line << "\n";
-  }
-  for (const auto& [name, figure] : x.spec.figures) {
-    if (!figure_makers().count(name)) {
-      throw ConfigError(fmt::format("{}:{}: figures.{}: this build cannot draw it", o.experiment.string(),
-                                    line_mentioning(x.spec.text, name + ":"), name));
-    }
   }
   if (!x.spec.strips.empty() && root) check_strips_renderable();  // without GL, exit 1 before any work
   try {
@@ -276,7 +269,8 @@ ResultsTable write_results(const RunOptions& o, const LoadedExperiment& x, const
 }
 
 // The report: the comparison over the experiment's grid (the study's points have their own
-// section), the figures, strips, tick latency, robustness and study sections.
+// section), the figures, strips, robustness and study sections (the results' own sections,
+// tick latency among them, are the report writer's: reports/report/report_sections.hpp).
 void write_report(const RunOptions& o, const MpiSession& mpi, const LoadedExperiment& x, const ResultsTable& results,
                   const std::optional<RobustnessTables>& robustness, const std::optional<StudyRun>& study,
                   int threads_per_rank, std::ostream& out) {
@@ -293,23 +287,16 @@ void write_report(const RunOptions& o, const MpiSession& mpi, const LoadedExperi
   FigureContext figure_context{&x.spec, &x.context, x.settings.planner, x.settings.robot, o.out};
   report.agreement = cross_check_agreement(figure_context);
   for (const auto& [name, figure] : x.spec.figures) {
-    FigureSection section = figure_makers().at(name)(figure, figure_context);
-    report.figures.push_back({section.title, std::move(section.body)});
+    report.figures.push_back(figure_entry(name)->make(figure, figure_context));  // the reader checked it is built
   }
   if (!x.spec.strips.empty()) {
-    FigureSection section = make_strips(x.spec.strips, figure_context);
-    report.figures.push_back({section.title, std::move(section.body)});
-  }
-  if (std::optional<FigureSection> ticks = tick_latency_section(report.results, o.out)) {
-    report.sections.push_back({ticks->title, std::move(ticks->body)});
+    report.figures.push_back(make_strips(x.spec.strips, figure_context));
   }
   if (robustness) {
-    FigureSection section = report_robustness(*x.spec.robustness, *robustness, o.out);
-    report.sections.push_back({section.title, std::move(section.body)});
+    report.sections.push_back(report_robustness(*x.spec.robustness, *robustness, o.out));
   }
   if (study) {
-    FigureSection section = analyse_study(*x.spec.study, *study, results, o.out);
-    report.sections.push_back({section.title, std::move(section.body)});
+    report.sections.push_back(analyse_study(*x.spec.study, *study, results, o.out));
   }
   report.environment = describe_environment(mpi.size(), threads_per_rank);
   report.experiment_file_name = o.experiment.filename().string();

@@ -9,6 +9,7 @@
 #include "core/planning/plugin.hpp"
 #include "core/stabiliser/register_stabilisers.hpp"
 #include "core/stepping/register_stepping.hpp"
+#include "experiments/registry/backend_registrations.hpp"
 #include "planners/register.hpp"
 #include "planners/stepwise/stepwise_planner.hpp"
 
@@ -20,15 +21,11 @@ Registries build() {
   Registries r;
   register_paper_solvers(r);
   register_baseline_solvers(r);
-  register_ipopt_solvers(r);
-  register_nlopt_solvers(r);
-  register_ceres_solvers(r);
+  register_backend_solvers(r);
   register_stepwise_planners(r);
   register_paper_planners(r);
   register_baseline_planners(r);
-  register_ipopt_planners(r);
-  register_nlopt_planners(r);
-  register_ceres_planners(r);
+  register_backend_planners(r);
   register_stabilisers(r);
   register_stepping_layers(r);
   return r;

@@ -59,11 +59,4 @@ void add_robot_stages(StageRegistry& r) {
         [](const StageSettings& s) -> std::unique_ptr<const Stage> { return std::make_unique<TickStage>(s); });
 }
 
-void add_robot_figures(std::map<std::string, FigureMaker>& makers) {
-  makers.emplace("fig7", make_fig7);
-  makers.emplace("fig10", make_fig10);
-  makers.emplace("fig14", make_fig14);
-  makers.emplace("fig15", make_fig15);
-}
-
 }  // namespace pedilab

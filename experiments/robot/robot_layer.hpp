@@ -55,8 +55,5 @@ std::unique_ptr<const Stabiliser> build_stabiliser(const ResolvedStabiliser& res
 
 // The whole-body, drive, drive-online and tick stages; without the layer, their names as unavailable.
 void add_robot_stages(StageRegistry& stages);
-// The figures of the whole-body check (fig7, fig10, fig14, fig15); none without the layer (the
-// experiment loader skips them with the whole-body stage).
-void add_robot_figures(std::map<std::string, FigureMaker>& makers);
 
 }  // namespace pedilab

@@ -47,8 +47,6 @@ void add_robot_stages(StageRegistry& stages) {
   for (const char* name : {"whole-body", "drive", "drive-online", "tick"}) stages.add_unavailable(name, kReason);
 }
 
-void add_robot_figures(std::map<std::string, FigureMaker>&) {}
-
 int run_drive_command(const DriveOptions&, std::ostream&, std::ostream&) { throw ConfigError(not_built()); }
 
 // load_experiment skipped what reaches these, and `pedilab plan` refused --whole-body.

@@ -59,7 +59,7 @@ Document cross_check_agreement(const FigureContext& context) {
   std::vector<std::vector<std::string>> rows;
   for (const PlannerVariant& v : context.spec->planners) {
     const PlannerTraits& traits = registries.planners.at(v.planner).traits;
-    if (traits.family != PlannerFamily::CrossCheck) continue;
+    if (traits.family != kCrossCheckFamily) continue;
     BoundaryAgreement agreement;
     for (std::size_t i = 0; i < context.spec->scenarios.size(); ++i) {
       accumulate_agreement(bcr_runs[i], plan_case(context, v.name, context.spec->scenarios[i]), agreement);

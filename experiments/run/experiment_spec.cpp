@@ -14,7 +14,7 @@
 #include "core/planning/registry.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/render_request/render_request.hpp"
-#include "experiments/run/figure_kinds.hpp"
+#include "experiments/run/figures/figure_registry.hpp"
 #include "experiments/run/replan_every.hpp"
 #include "experiments/run/study/study_spec_reader.hpp"
 
@@ -413,20 +413,25 @@ void read_variations(const YamlReader& r, const YAML::Node& variations, const Re
   }
 }
 
-// The paper's figures (kFigureKinds): each a planner, a scenario and, for a sweep, its values; a
+// The figures (figure_entries()): each a planner, a scenario and, for a sweep, its values; a
 // figure whose planner or stage this build lacks is skipped with a line.
 void read_figures(const YamlReader& r, const YAML::Node& figures, const Registries& registries,
                   const UnbuiltNames& unbuilt_stages, ExperimentSpec& spec) {
-  std::array<std::string_view, kFigureKinds.size()> figure_keys;
-  std::transform(kFigureKinds.begin(), kFigureKinds.end(), figure_keys.begin(), [](const FigureKind& f) { return f.key; });
+  std::vector<std::string_view> figure_keys;
+  for (const FigureEntry& f : figure_entries()) figure_keys.push_back(f.key);
   r.expect_map(figures, "figures", figure_keys);
   for (const auto& item : figures) {
     const std::string key = item.first.Scalar();
     const std::string p = child_path("figures", key);
-    const FigureKind& kind = *figure_kind(key);  // expect_map refused any other key
-    const std::string sweep_key(kind.sweep_key);
-    if (!sweep_key.empty()) {
-      r.expect_map(item.second, p, {"planner", "scenario", sweep_key});
+    const FigureEntry& figure = *figure_entry(key);  // expect_map refused any other key
+    if (!figure.make) {  // its stage is not built, nor its file: its keys are not known either
+      if (!skipped_with_stage(r, p, figure.stage, unbuilt_stages, spec)) {
+        r.fail(item.first, p, fmt::format("this build cannot draw it (its stage '{}' is not built)", figure.stage));
+      }
+      continue;
+    }
+    if (!figure.sweep_key.empty()) {
+      r.expect_map(item.second, p, {"planner", "scenario", figure.sweep_key});
     } else {
       r.expect_map(item.second, p, {"planner", "scenario"});
     }
@@ -439,8 +444,10 @@ void read_figures(const YamlReader& r, const YAML::Node& figures, const Registri
       continue;
     }
     read_case(r, item.second, p, registries, spec, c.planner, c.scenario);
-    if (!sweep_key.empty()) c.sweep = read_sweep(r, r.required(item.second, p, sweep_key), child_path(p, sweep_key));
-    if (!skipped_with_stage(r, p, std::string(kind.stage), unbuilt_stages, spec)) spec.figures[key] = c;
+    if (!figure.sweep_key.empty()) {
+      c.sweep = read_sweep(r, r.required(item.second, p, figure.sweep_key), child_path(p, figure.sweep_key));
+    }
+    if (!skipped_with_stage(r, p, figure.stage, unbuilt_stages, spec)) spec.figures[key] = c;
   }
 }
 

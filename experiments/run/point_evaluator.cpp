@@ -180,7 +180,7 @@ std::vector<std::string> PointEvaluator::evaluate(const ExperimentPoint& point) 
   state.replan_every = point.replan_every;
   const auto stepping = context_.stepping.find(point.stepping);
   const std::string stepping_options = stepping == context_.stepping.end() ? "" : stepping->second.changes;
-  std::vector<Cell> cells{static_cast<double>(point.index), point.planner, std::string(to_string(entry.traits.family)),
+  std::vector<Cell> cells{static_cast<double>(point.index), point.planner, entry.traits.family,
                           options, point.stabiliser, stabiliser_options, point.stepping, stepping_options,
                           point.stabiliser.empty() ? std::string() : replan_every_label(point.replan_every),
                           state.scenario.name, point.label, d.T,

@@ -28,7 +28,7 @@ double badness(double v, Better better) {
 }  // namespace
 
 std::vector<std::pair<std::string, std::vector<std::size_t>>> headline_variants(const ResultsTable& results) {
-  const std::string cross_check = to_string(PlannerFamily::CrossCheck);
+  const std::string cross_check = kCrossCheckFamily;
   const RowGrouping grouping(results);
   std::vector<std::pair<std::string, std::vector<std::size_t>>> out;
   for (std::size_t r = 0; r < results.rows.size(); ++r) {

@@ -145,6 +145,12 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
   }
   doc.heading(2, "Comparison: full tables");
   add_comparison_tables(doc, in.results, in.comparison);
+  for (const ReportSectionEntry& entry : report_section_entries()) {
+    if (std::optional<ReportSection> section = entry.make({in.results, folder})) {
+      doc.heading(2, section->title);
+      Document::append(doc, section->body);
+    }
+  }
   for (const ReportSection& section : in.sections) {
     doc.heading(2, section.title);
     Document::append(doc, section.body);

@@ -9,19 +9,16 @@
 #include <vector>
 
 #include "reports/report/document.hpp"
+#include "reports/report/report_sections.hpp"
 #include "reports/report/results_table.hpp"
 #include "reports/report/table_column.hpp"
 
 namespace pedilab {
 
-struct ReportSection {
-  std::string title;
-  Document body;  // images relative to the report folder
-};
-
 // The report leads with the answer: the summary figure, the headline table, the cross-checks'
 // agreement with bcr and the list of variants; then the paper's figures, the full tables, the
-// other sections (robustness, study) and what reproducing the run takes.
+// sections made from the results (report_sections.hpp), those of the other jobs (robustness,
+// study) and what reproducing the run takes.
 struct ReportInput {
   std::string title;
   std::string description;
@@ -31,7 +28,7 @@ struct ReportInput {
   Document agreement;                    // the cross-check solvers against bcr (empty: none ran)
   std::vector<ReportSection> figures;    // the paper's figures, in the paper's order
   std::vector<TableColumn> comparison;   // the columns of the full tables (present ones only)
-  std::vector<ReportSection> sections;   // after the full tables: robustness, study
+  std::vector<ReportSection> sections;   // after the results' sections: robustness, study
   std::vector<std::pair<std::string, std::string>> environment;
   std::string experiment_file_name;
   std::string experiment_text;

@@ -141,7 +141,7 @@ std::string summary_plot(const std::vector<SummaryPoint>& points, const std::vec
   static const int open[] = {4, 6, 8, 10, 12, 14};
   static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                   "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  const std::string cross_check = to_string(PlannerFamily::CrossCheck);
+  const std::string cross_check = kCrossCheckFamily;
   std::vector<std::string> plots;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const bool is_cross_check = points[i].family == cross_check;

@@ -20,7 +20,7 @@
 namespace pedilab::test {
 
 inline std::vector<std::string> spline_planners() {
-  return planners_where([](const PlannerTraits& t) { return t.family == PlannerFamily::SplineNlp; });
+  return planners_where([](const PlannerTraits& t) { return t.family == "spline-nlp"; });
 }
 
 inline SplineZmpOptions spline_options(const std::string& planner, const OptionValues& overrides = {}) {

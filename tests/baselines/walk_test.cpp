@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <ostream>
+#include <regex>
 
 #include "core/planning/plan_sequence.hpp"
 #include "experiments/registry/default_registries.hpp"
@@ -85,13 +86,14 @@ TEST(Registry, EveryEntryDeclaresWhatItIsAndWhatItFollows) {
     EXPECT_FALSE(e.description.empty());
     EXPECT_FALSE(e.traits.reference.empty());
     EXPECT_NE(r.planners.find(e.name), nullptr) << "no stepwise planner for the solver";
-    EXPECT_EQ(e.traits.family == PlannerFamily::CrossCheck, e.traits.agreement_with_bcr.has_value());
+    EXPECT_EQ(e.traits.family == kCrossCheckFamily, e.traits.agreement_with_bcr.has_value());
   }
   for (const auto& e : r.planners.entries()) {
     SCOPED_TRACE(e.name);
     EXPECT_FALSE(e.description.empty());
     EXPECT_FALSE(e.traits.reference.empty());
-    EXPECT_NE(e.traits.family, PlannerFamily::External) << "built-in planners name their family";
+    EXPECT_NE(e.traits.family, kExternalFamily) << "built-in planners name their family";
+    EXPECT_TRUE(std::regex_match(e.traits.family, std::regex("[a-z]+(-[a-z]+)*"))) << e.traits.family;
     if (e.traits.zmp_constraint && !e.traits.zmp_constraint->margin_option.empty()) {
       EXPECT_NE(e.options.find(e.traits.zmp_constraint->margin_option), nullptr) << "margin option not an option";
     }

@@ -36,7 +36,7 @@ TEST(Plugin, TheExamplePlannerRegistersAndPlansTheWalk) {
   const std::vector<std::string> added = load_plugin(RAMP_ZMP_PLUGIN);
   ASSERT_EQ(added, std::vector<std::string>{"ramp-zmp"});
   const auto& entry = default_registries().planners.at("ramp-zmp");
-  EXPECT_EQ(entry.traits.family, PlannerFamily::External);
+  EXPECT_EQ(entry.traits.family, kExternalFamily);
   EXPECT_TRUE(load_plugin(RAMP_ZMP_PLUGIN).empty()) << "loading the same file again adds nothing";
   ASSERT_EQ(loaded_plugins().size(), 1u);
   EXPECT_EQ(loaded_plugins().front(), fs::canonical(RAMP_ZMP_PLUGIN));

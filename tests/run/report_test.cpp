@@ -11,6 +11,7 @@
 
 #include "core/config/yaml_reader.hpp"
 #include "experiments/registry/default_registries.hpp"
+#include "experiments/robot/robot_layer.hpp"
 #include "experiments/run/default_stages.hpp"
 #include "experiments/run/experiment_spec.hpp"
 #include "experiments/run/report_columns.hpp"
@@ -190,6 +191,7 @@ class FigureKeys : public ::testing::Test {
 };
 
 TEST_F(FigureKeys, Fig12AndFig15ParseAndTakeTheirPlaceInThePapersOrder) {
+  if (const char* why = robot_layer_unbuilt_reason()) GTEST_SKIP() << "fig15 (whole-body): " << why;
   const ExperimentSpec spec = load_experiment(write("  fig16: {planner: bcr, scenario: walk-forward, beta: [1.0]}\n"
                                                     "  fig15: {planner: bcr, scenario: step-variation}\n"
                                                     "  fig6: {planner: bcr, scenario: walk-forward}\n"
@@ -203,6 +205,7 @@ TEST_F(FigureKeys, Fig12AndFig15ParseAndTakeTheirPlaceInThePapersOrder) {
   EXPECT_TRUE(spec.figures.at("fig15").sweep.empty());
 }
 
+// Without the robot layer fig15 is refused whatever its keys (its stage is not built).
 TEST_F(FigureKeys, Fig15TakesNoSweepAndUnknownFiguresAreRefused) {
   EXPECT_THROW(load_experiment(write("  fig15: {planner: bcr, scenario: step-variation, T: [0.6]}\n"),
                                default_registries(), default_stages().names()),

@@ -35,7 +35,7 @@ TEST(TuningFiles, EveryFamilySpendsTheSameBudgetOnItsOwnOptions) {
   ASSERT_GE(files.size(), 7u) << "one file per family: paper, adaptive, constrained QP, spline, preview, MPC, DCM";
   const ExperimentSpec first = load_shipped(files.front());
   ASSERT_TRUE(first.study) << files.front();
-  std::set<PlannerFamily> families;
+  std::set<std::string> families;
   for (const auto& file : files) {
     SCOPED_TRACE(file.filename().string());
     const ExperimentSpec spec = load_shipped(file);

@@ -114,7 +114,7 @@ void read_factors(const YamlReader& r, const YAML::Node& node, const ExperimentS
     s.planners = *named;
   } else {
     for (const PlannerVariant& v : spec.planners) {
-      if (registries.planners.at(v.planner).traits.family != PlannerFamily::CrossCheck) s.planners.push_back(v.name);
+      if (registries.planners.at(v.planner).traits.family != kCrossCheckFamily) s.planners.push_back(v.name);
     }
   }
   const auto stabilisers = names_of(spec.stabilisers, [](const StabiliserVariant& v) { return v.name; });

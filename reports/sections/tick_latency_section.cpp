@@ -1,11 +1,13 @@
-#include "experiments/run/tick_report.hpp"
-
+// The tick stage's section: per planner variant the control tick's latency distribution (p50,
+// p99, p99.9, max on a log scale, the 1 ms deadline drawn), the deadline misses planning at the
+// boundary and ahead, and what planning ahead costs in tracking. None without tick columns.
 #include <algorithm>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "reports/gnuplot.hpp"
+#include "reports/report/report_sections.hpp"
 #include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
 
@@ -46,18 +48,17 @@ std::vector<VariantTicks> variant_ticks(const ResultsTable& results) {
   return out;
 }
 
-}  // namespace
-
-std::optional<FigureSection> tick_latency_section(const ResultsTable& results, const std::filesystem::path& folder) {
+std::optional<ReportSection> tick_latency(const SectionInput& in) {
+  const ResultsTable& results = in.results;
   if (!results.column("tick.p50_us")) return std::nullopt;
   const std::vector<VariantTicks> variants = variant_ticks(results);
-  FigureSection s;
+  ReportSection s;
   s.title = "Control tick latency (1 ms deadline)";
   if (variants.empty()) {
     s.body.paragraph("The tick stage ran, but no drive produced tick times (every one diverged).");
     return s;
   }
-  const auto figure = folder / "figures" / "tick";
+  const auto figure = in.folder / "figures" / "tick";
   std::filesystem::create_directories(figure);
   std::string gp = gnuplot_preamble("tick_quantiles.png", 1200, 700);
   gp += "$ticks << EOD\n";
@@ -101,5 +102,9 @@ std::optional<FigureSection> tick_latency_section(const ResultsTable& results, c
   s.body.image("figures/tick/tick_quantiles.png", "tick time quantiles per planner, log scale, the 1 ms deadline dashed");
   return s;
 }
+
+}  // namespace
+
+ReportSectionEntry tick_latency_section() { return {"tick_latency", 20, tick_latency}; }
 
 }  // namespace pedilab

@@ -1,58 +1,17 @@
-// The figures on the mass-concentrated model: Fig. 6 and Fig. 12 (the planned COM, ZMP and feet
-// against t and on the xy-plane) and Fig. 16 (the COM-ZMP trajectory as beta sweeps across 1).
+// Fig. 16: the COM-ZMP trajectory as beta sweeps across 1 (the beta = 1 form between its neighbours).
 #include <fstream>
 
 #include <fmt/format.h>
 
 #include "core/planning/trajectory_sampling.hpp"
-#include "experiments/output/plan_tables.hpp"
 #include "experiments/run/figures/figure_registry.hpp"
 #include "reports/gnuplot.hpp"
-#include "reports/plan/plan_plots.hpp"
 
 namespace pedilab {
 
 namespace {
 
-// Plans the case, writes trajectory.csv and intervals.csv under figures/<key>/ and plots them.
-void plot_planned_motion(const FigureCase& c, const FigureContext& context, const std::string& key,
-                         const PlanFigureNames& names) {
-  const Scenario& scenario = context.spec->scenario_named(c.scenario);
-  const auto folder = context.report_folder / "figures" / key;
-  std::filesystem::create_directories(folder);
-  const PlanRun run = plan_case(context, c.planner, scenario);
-  std::vector<TimedSample> samples;
-  sample_plans(run.plans, context.spec->dt, context.settings.sole, samples);
-  write_trajectory_csv(folder / "trajectory.csv", samples);
-  write_intervals_csv(folder / "intervals.csv", run);
-  plot_plan_figures(folder, run.plans, context.settings.sole, scenario.name + " / " + c.planner, names);
-}
-
-}  // namespace
-
-FigureSection make_fig6(const FigureCase& c, const FigureContext& context) {
-  plot_planned_motion(c, context, "fig6", {});
-  FigureSection s;
-  s.title = fmt::format("Fig. 6: the planned motion ({} on {})", c.planner, c.scenario);
-  s.body.paragraph("COM, ZMP and both feet against time per axis, the desired COM goals marked; and the "
-                   "xy-plane with the footprints (sole rectangles).");
-  s.body.image("figures/fig6/plots/fig6_time.png", "COM, ZMP and feet against time (cf. Fig. 6)");
-  s.body.image("figures/fig6/plots/fig12c_xy.png", "xy-plane (cf. Fig. 12c)");
-  return s;
-}
-
-FigureSection make_fig12(const FigureCase& c, const FigureContext& context) {
-  plot_planned_motion(c, context, "fig12", {"fig12ab_time", "Fig. 12a-b", "fig12c_xy", "Fig. 12c"});
-  FigureSection s;
-  s.title = fmt::format("Fig. 12: the COM and ZMP loci with varied steps ({} on {})", c.planner, c.scenario);
-  s.body.paragraph("The paper's step-variation walk: the COM and ZMP (and both feet) in x and y against time, the "
-                   "desired COM goals marked, and their loci on the xy-plane with the footprints.");
-  s.body.image("figures/fig12/plots/fig12ab_time.png", "x and y against t (cf. Fig. 12a and 12b)");
-  s.body.image("figures/fig12/plots/fig12c_xy.png", "COM and ZMP loci on the xy-plane (cf. Fig. 12c)");
-  return s;
-}
-
-FigureSection make_fig16(const FigureCase& c, const FigureContext& context) {
+FigureSection draw_fig16(const FigureCase& c, const FigureContext& context) {
   const Scenario& base = context.spec->scenario_named(c.scenario);
   const auto folder = context.report_folder / "figures" / "fig16";
   std::filesystem::create_directories(folder);
@@ -101,5 +60,9 @@ FigureSection make_fig16(const FigureCase& c, const FigureContext& context) {
   s.body.image("figures/fig16/fig16_beta.png", "COM and ZMP for beta from the sweep (cf. Fig. 16)");
   return s;
 }
+
+}  // namespace
+
+FigureEntry fig16_figure() { return {"fig16", "beta", "lipm", draw_fig16}; }
 
 }  // namespace pedilab
