@@ -34,15 +34,14 @@ add_library(pedilab_experiments
   run/progress.cpp
   run/report_columns.cpp
   run/stage.cpp
-  run/robustness/fall_statistics.cpp
-  run/robustness/robustness_report.cpp
+  run/robustness/describe_robustness.cpp
   run/robustness/robustness_spec.cpp
   run/robustness/trial_draw.cpp
   run/study/study_spec.cpp
   run/study/study_spec_reader.cpp
   run/point_pool.cpp
   run/stages/lipm_stage.cpp
-  run/study/study_analysis.cpp
+  run/study/describe_study.cpp
   run/study/study_objective.cpp
   run/study/sobol.cpp
   run/study/study_candidates.cpp

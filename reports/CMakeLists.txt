@@ -5,6 +5,7 @@ add_library(pedilab_reports
   gnuplot.cpp
   plan/plan_plots.cpp
   report/document.cpp
+  report/fall_statistics.cpp
   report/headline_table.cpp
   report/report_sections.cpp
   report/report_writer.cpp

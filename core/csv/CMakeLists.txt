@@ -1,1 +1,1 @@
-target_sources(pedilab_planning PRIVATE csv.cpp)
+target_sources(pedilab_planning PRIVATE atomic_file.cpp csv.cpp)

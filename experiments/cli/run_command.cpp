@@ -25,9 +25,9 @@
 #include "experiments/run/figures/figure_registry.hpp"
 #include "experiments/run/journal.hpp"
 #include "experiments/run/report_columns.hpp"
-#include "experiments/run/robustness/robustness_report.hpp"
+#include "experiments/run/robustness/describe_robustness.hpp"
 #include "experiments/run/robustness/robustness_run.hpp"
-#include "experiments/run/study/study_analysis.hpp"
+#include "experiments/run/study/describe_study.hpp"
 #include "experiments/run/study/study_objective.hpp"
 #include "experiments/run/study/study_run.hpp"
 #include "experiments/run/version.hpp"
@@ -269,8 +269,8 @@ ResultsTable write_results(const RunOptions& o, const LoadedExperiment& x, const
 }
 
 // The report: the comparison over the experiment's grid (the study's points have their own
-// section), the figures, strips, robustness and study sections (the results' own sections,
-// tick latency among them, are the report writer's: reports/report/report_sections.hpp).
+// section), the figures, strips, and what the robustness trials and the study found for their
+// sections (the sections are the report writer's: reports/report/report_sections.hpp).
 void write_report(const RunOptions& o, const MpiSession& mpi, const LoadedExperiment& x, const ResultsTable& results,
                   const std::optional<RobustnessTables>& robustness, const std::optional<StudyRun>& study,
                   int threads_per_rank, std::ostream& out) {
@@ -293,10 +293,10 @@ void write_report(const RunOptions& o, const MpiSession& mpi, const LoadedExperi
     report.figures.push_back(make_strips(x.spec.strips, figure_context));
   }
   if (robustness) {
-    report.sections.push_back(report_robustness(*x.spec.robustness, *robustness, o.out));
+    report.robustness = RobustnessResults{robustness_design(*x.spec.robustness), *robustness};
   }
   if (study) {
-    report.sections.push_back(analyse_study(*x.spec.study, *study, results, o.out));
+    report.study = study_outcome(*x.spec.study, *study, results);
   }
   report.environment = describe_environment(mpi.size(), threads_per_rank);
   report.experiment_file_name = o.experiment.filename().string();

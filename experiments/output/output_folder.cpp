@@ -1,8 +1,5 @@
 #include "experiments/output/output_folder.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <fstream>
 #include <stdexcept>
 
@@ -12,19 +9,6 @@ namespace pedilab {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string unique_suffix() {
-  static std::atomic<unsigned> counter{0};
-  return fmt::format("{}-{}", ::getpid(), counter.fetch_add(1));
-}
-
-fs::path sibling(const fs::path& target, const std::string& tag) {
-  const fs::path absolute = fs::absolute(target);
-  return absolute.parent_path() / fmt::format(".{}.{}-{}", absolute.filename().string(), tag, unique_suffix());
-}
-
-}  // namespace
 
 void check_output_folder(const fs::path& target) {
   std::error_code ec;
@@ -58,7 +42,7 @@ StagedOutputFolder::StagedOutputFolder(fs::path target) : target_(fs::absolute(s
   if (target_.filename().empty()) target_ = target_.parent_path();
   check_output_folder(target_);
   create_output_folder(target_.parent_path());
-  staging_ = sibling(target_, "staging");
+  staging_ = unique_sibling(target_, "staging");
   fs::create_directories(staging_);
 }
 
@@ -71,7 +55,7 @@ StagedOutputFolder::~StagedOutputFolder() {
 
 void StagedOutputFolder::commit() {
   if (fs::exists(target_)) {
-    const fs::path old = sibling(target_, "replaced");
+    const fs::path old = unique_sibling(target_, "replaced");
     fs::rename(target_, old);
     fs::rename(staging_, target_);
     fs::remove_all(old);
@@ -79,21 +63,6 @@ void StagedOutputFolder::commit() {
     fs::rename(staging_, target_);
   }
   committed_ = true;
-}
-
-void write_file_atomically(const fs::path& path, const std::string& content) {
-  const fs::path tmp = sibling(path, "partial");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
-    }
-  }
-  fs::rename(tmp, path);
 }
 
 }  // namespace pedilab

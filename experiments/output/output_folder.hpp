@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/csv/atomic_file.hpp"  // write_file_atomically, for the files written into a folder
+
 namespace pedilab {
 
 // An output folder that cannot be made where it was asked for (it is a file, or lies under one,
@@ -38,8 +40,5 @@ class StagedOutputFolder {
   std::filesystem::path staging_;
   bool committed_ = false;
 };
-
-// Writes a file via a temporary sibling and rename (readers never see it half-written).
-void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace pedilab

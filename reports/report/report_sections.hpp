@@ -1,8 +1,9 @@
 #pragma once
-// The report's sections made from the results alone, one file each: reports/sections/<name>_section.cpp
+// The report's sections after the full tables, one file each: reports/sections/<name>_section.cpp
 // defines `ReportSectionEntry <name>_section()`, and the build lists every such file
-// (cmake/EntryList.cmake), so adding a section is adding its file. The report writer walks them
-// after the full tables, by rank, then name; a section with nothing to show returns none.
+// (cmake/EntryList.cmake), so adding a section is adding its file. The report writer walks them by
+// rank, then name; a section with nothing to show returns none. A section reads the results
+// (results.csv's rows) and, where the run had them, the robustness trials and the tuning study.
 
 #include <filesystem>
 #include <functional>
@@ -12,6 +13,8 @@
 
 #include "reports/report/document.hpp"
 #include "reports/report/results_table.hpp"
+#include "reports/robustness/robustness_results.hpp"
+#include "reports/study/study_outcome.hpp"
 
 namespace pedilab {
 
@@ -23,6 +26,8 @@ struct ReportSection {
 struct SectionInput {
   const ResultsTable& results;  // the comparison's rows (a study's candidates have their own section)
   std::filesystem::path folder;  // the report folder: a section's plots go under folder/figures/<name>
+  const RobustnessResults* robustness = nullptr;  // the robustness trials, if the run had them
+  const StudyOutcome* study = nullptr;            // the tuning study, if the run had one
 };
 
 struct ReportSectionEntry {

@@ -145,15 +145,13 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
   }
   doc.heading(2, "Comparison: full tables");
   add_comparison_tables(doc, in.results, in.comparison);
+  const SectionInput input{in.results, folder, in.robustness ? &*in.robustness : nullptr,
+                           in.study ? &*in.study : nullptr};
   for (const ReportSectionEntry& entry : report_section_entries()) {
-    if (std::optional<ReportSection> section = entry.make({in.results, folder})) {
+    if (std::optional<ReportSection> section = entry.make(input)) {
       doc.heading(2, section->title);
       Document::append(doc, section->body);
     }
-  }
-  for (const ReportSection& section : in.sections) {
-    doc.heading(2, section.title);
-    Document::append(doc, section.body);
   }
   doc.heading(2, "Reproducing this run");
   std::vector<std::vector<std::string>> env;

@@ -4,6 +4,7 @@
 // reader needs to reproduce the run (machine, commit, dependency versions, the experiment file).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,8 +18,8 @@ namespace pedilab {
 
 // The report leads with the answer: the summary figure, the headline table, the cross-checks'
 // agreement with bcr and the list of variants; then the paper's figures, the full tables, the
-// sections made from the results (report_sections.hpp), those of the other jobs (robustness,
-// study) and what reproducing the run takes.
+// sections (report_sections.hpp: tick latency, driven margin, robustness, study) and what
+// reproducing the run takes.
 struct ReportInput {
   std::string title;
   std::string description;
@@ -28,7 +29,8 @@ struct ReportInput {
   Document agreement;                    // the cross-check solvers against bcr (empty: none ran)
   std::vector<ReportSection> figures;    // the paper's figures, in the paper's order
   std::vector<TableColumn> comparison;   // the columns of the full tables (present ones only)
-  std::vector<ReportSection> sections;   // after the results' sections: robustness, study
+  std::optional<RobustnessResults> robustness;  // for the robustness section
+  std::optional<StudyOutcome> study;            // for the study's section
   std::vector<std::pair<std::string, std::string>> environment;
   std::string experiment_file_name;
   std::string experiment_text;

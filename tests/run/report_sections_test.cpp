@@ -1,5 +1,5 @@
-// The report's sections from the results are listed from their files (reports/sections/), in rank
-// order, and the report writer shows each that has something to show after the full tables. The
+// The report's sections are listed from their files (reports/sections/), in rank order, and the
+// report writer shows each that has something to show after the full tables. The
 // driven ZMP margin section: per planner and driven stage, the falls and the least and median of
 // the points' least margins, from results.csv's columns alone.
 #include <gtest/gtest.h>
@@ -41,10 +41,10 @@ fs::path scratch_folder() {
 TEST(ReportSections, AreListedFromTheirFilesByRank) {
   std::vector<std::string> names;
   for (const ReportSectionEntry& e : report_section_entries()) names.push_back(e.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"driven_margin", "tick_latency"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"driven_margin", "tick_latency", "robustness", "study"}));
 }
 
-TEST(ReportSections, ShowNothingWithoutTheirColumns) {
+TEST(ReportSections, ShowNothingWithoutTheirInputs) {
   ResultsTable plan_only;
   plan_only.header = {"planner", "scenario", "lipm.zmp_margin_min"};
   plan_only.rows = {{"bcr", "a", "0.01"}};

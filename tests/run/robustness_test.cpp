@@ -10,7 +10,7 @@
 
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/run/experiment_spec.hpp"
-#include "experiments/run/robustness/fall_statistics.hpp"
+#include "reports/report/fall_statistics.hpp"
 #include "experiments/run/robustness/trial_draw.hpp"
 #include "reports/report/results_table.hpp"
 #include "tests/support/cli_runner.hpp"

@@ -10,14 +10,9 @@
 #include "experiments/run/experiment_spec.hpp"
 #include "experiments/run/mpi_session.hpp"
 #include "experiments/run/point_evaluator.hpp"
-#include "reports/report/results_table.hpp"
+#include "reports/robustness/robustness_results.hpp"  // RobustnessTables
 
 namespace pedilab {
-
-struct RobustnessTables {
-  ResultsTable trials;                  // robustness.csv
-  std::optional<ResultsTable> capacity;  // capacity.csv
-};
 
 // Every rank calls it; the tables are filled on rank 0 only. Throws on I/O errors and on a
 // journal of another experiment.

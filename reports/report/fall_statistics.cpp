@@ -1,4 +1,4 @@
-#include "experiments/run/robustness/fall_statistics.hpp"
+#include "reports/report/fall_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,17 +1,17 @@
-#include "experiments/run/replan_every.hpp"
-#include "experiments/run/robustness/robustness_report.hpp"
-
+// The robustness section: robustness.csv, robustness_summary.csv, paired.csv, capacity.csv, the
+// tables, the fall rate against the impulse and the capacity per direction; none without trials.
 #include <algorithm>
 #include <fstream>
 #include <limits>
 #include <map>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
-#include "experiments/output/output_folder.hpp"
-#include "experiments/run/robustness/fall_statistics.hpp"
+#include "core/csv/atomic_file.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/report/fall_statistics.hpp"
+#include "reports/report/report_sections.hpp"
+#include "reports/robustness/robustness_results.hpp"
 #include "reports/report/significant.hpp"
 
 namespace pedilab {
@@ -19,6 +19,10 @@ namespace pedilab {
 namespace {
 
 constexpr int kImpulseBins = 6;
+
+// A trial counts as a fall when the robot did not end it standing: it fell, or the plan or the IK
+// failed so that it could not walk on ("end" other than "completed").
+bool trial_failed(const ResultsTable& trials, std::size_t row) { return trials.text(row, "end") != "completed"; }
 
 struct Outcomes {
   std::vector<bool> failed;          // by trial index
@@ -79,24 +83,6 @@ std::vector<std::vector<std::string>> capacity_rows(const ResultsTable& cap, con
   return rows;
 }
 
-}  // namespace
-
-namespace {
-
-// What the replan rates mean, for the section's description (empty at the boundaries only).
-std::string replan_sentence(const std::vector<std::optional<double>>& rates) {
-  if (rates.size() == 1 && !rates.front()) return "";
-  std::vector<std::string> labels;
-  for (const auto& rate : rates) labels.push_back(replan_every_label(rate));
-  return fmt::format("Online trials replan within each interval at each of the rates {} (s; 0: every control tick; "
-                     "boundary: at the interval boundaries only), paired like the other factors. ",
-                     fmt::join(labels, ", "));
-}
-
-}  // namespace
-
-bool trial_failed(const ResultsTable& trials, std::size_t row) { return trials.text(row, "end") != "completed"; }
-
 // figures/robustness/fall_rate.png: the fall rate against the push impulse in equal bins over the
 // drawn range [impulse.first, impulse.second] (a range, not a point), per combination and case, with
 // Wilson intervals.
@@ -138,20 +124,18 @@ void write_fall_rate_figure(const std::filesystem::path& figures, std::pair<doub
   run_gnuplot(figures, "fall_rate", gp);
 }
 
-namespace {
-
-// Every planner x stabiliser x stepping layer x replan rate, in the spec's order; labelled by the
+// Every planner x stabiliser x stepping layer x replan rate, in the design's order; labelled by the
 // planner alone when it is the only factor with more than one level.
-std::vector<Combination> combinations_of(const RobustnessSpec& spec) {
+std::vector<Combination> combinations_of(const RobustnessDesign& design) {
   std::vector<Combination> combinations;
-  for (const std::string& planner : spec.planners) {
-    for (const std::string& stabiliser : spec.stabilisers) {
-      for (const std::string& stepping : spec.stepping) {
-        for (const std::optional<double>& rate : spec.replan_every) {
-          Combination k{planner, stabiliser, stepping, replan_every_label(rate), planner};
-          if (spec.stabilisers.size() > 1) k.label += " / " + stabiliser;
-          if (spec.stepping.size() > 1) k.label += " / " + stepping;
-          if (spec.replan_every.size() > 1) k.label += " / replan " + k.replan;
+  for (const std::string& planner : design.planners) {
+    for (const std::string& stabiliser : design.stabilisers) {
+      for (const std::string& stepping : design.stepping) {
+        for (const std::string& rate : design.replan_rates) {
+          Combination k{planner, stabiliser, stepping, rate, planner};
+          if (design.stabilisers.size() > 1) k.label += " / " + stabiliser;
+          if (design.stepping.size() > 1) k.label += " / " + stepping;
+          if (design.replan_rates.size() > 1) k.label += " / replan " + k.replan;
           combinations.push_back(k);
         }
       }
@@ -265,33 +249,6 @@ std::vector<std::vector<std::string>> write_paired(const std::filesystem::path& 
   return same_planner_pairs;
 }
 
-// The section's first paragraph: what the trials were.
-std::string describe_trials(const RobustnessSpec& spec) {
-  return fmt::format(
-      "{} trials per planner, stabiliser, stepping layer, scenario and mode (seed {}); the same disturbances in trial "
-      "i for every planner, stabiliser and stepping layer (paired trials; a stepping layer acts online only). {}One "
-      "push per trial on the trunk: impulse U[{}, {}] N s over {} s, "
-      "direction U[{}, {}] deg, at U[{}, {}] of the scenario's duration. Model errors: link masses x U[1 -/+ {}], "
-      "trunk COM offset up to {} mm, friction {}, servo gains x U[1 -/+ {}], reference latency U[{}, {}] ms, COM "
-      "noise {} mm (online). COM measured by the {} estimator.{} A trial counts as a fall when the robot does not end "
-      "it standing (a fall, or a plan or IK failure). robustness.csv has every trial, paired.csv the exact McNemar test on the same trials of "
-      "every pair of planners with the same stabiliser and stepping layer and of every pair of stabilisers (or "
-      "stepping layers) under the same planner.",
-      spec.trials, spec.seed,
-      replan_sentence(spec.replan_every),
-      spec.push.impulse.first, spec.push.impulse.second, spec.push.duration,
-      spec.push.direction_deg.first, spec.push.direction_deg.second, spec.push.time_share.first,
-      spec.push.time_share.second, spec.perturb.mass_scale, 1e3 * spec.perturb.trunk_com_offset,
-      spec.perturb.friction ? fmt::format("U[{}, {}]", spec.perturb.friction->first, spec.perturb.friction->second)
-                            : std::string("the robot's"),
-      spec.perturb.servo_gain_scale, 1e3 * spec.perturb.latency.first, 1e3 * spec.perturb.latency.second,
-      1e3 * spec.perturb.com_noise, spec.estimator,
-      spec.replan_blend > 0.0
-          ? fmt::format(" Online replans are bumpless: the IK target passes to each replanned plan over {} s.",
-                        spec.replan_blend)
-          : std::string());
-}
-
 // figures/robustness/capacity.png: per case, each combination's capacity against the direction.
 void write_capacity_figure(const std::filesystem::path& figures, const ResultsTable& cap,
                            const std::vector<Combination>& combinations, const std::vector<std::string>& case_order) {
@@ -326,26 +283,24 @@ void write_capacity_figure(const std::filesystem::path& figures, const ResultsTa
 }
 
 // capacity.csv, its figure and its part of the section.
-void add_capacity(const RobustnessSpec& spec, const ResultsTable& cap, const std::vector<Combination>& combinations,
-                  const std::vector<std::string>& case_order, const std::filesystem::path& folder, FigureSection& s) {
+void add_capacity(const RobustnessDesign& design, const ResultsTable& cap, const std::vector<Combination>& combinations,
+                  const std::vector<std::string>& case_order, const std::filesystem::path& folder, ReportSection& s) {
   write_file_atomically(folder / "capacity.csv", cap.to_csv());
   write_capacity_figure(folder / "figures" / "robustness", cap, combinations, case_order);
-  s.body.paragraph(fmt::format("Push capacity: the largest impulse (over {} s, at {} of the duration) the nominal "
-                               "robot survives, by bisection to {} N s, in {} directions (capacity.csv).",
-                               spec.push.duration, spec.capacity->time_share, spec.capacity->tolerance,
-                               spec.capacity->directions));
+  s.body.paragraph(design.capacity_description);
   s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "capacity min [N s]", "capacity mean [N s]",
                 "directions measured"},
                capacity_rows(cap, combinations, case_order));
   s.body.image("figures/robustness/capacity.png", "push capacity per direction");
 }
 
-}  // namespace
-
-FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTables& tables,
-                                const std::filesystem::path& folder) {
+std::optional<ReportSection> robustness_trials(const SectionInput& in) {
+  if (!in.robustness) return std::nullopt;
+  const RobustnessDesign& design = in.robustness->design;
+  const RobustnessTables& tables = in.robustness->tables;
+  const std::filesystem::path& folder = in.folder;
   write_file_atomically(folder / "robustness.csv", tables.trials.to_csv());
-  const std::vector<Combination> combinations = combinations_of(spec);
+  const std::vector<Combination> combinations = combinations_of(design);
   const TrialOutcomes outcomes(tables.trials);
   const std::vector<std::string>& case_order = outcomes.cases();
   const auto fall_rates = write_fall_rates(folder, combinations, outcomes);
@@ -354,12 +309,12 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   const auto figures = folder / "figures" / "robustness";
   std::filesystem::create_directories(figures);
   // No plot where every push has the same impulse (unpushed trials: one bin, the table's row).
-  const bool impulse_spread = spec.push.impulse.second > spec.push.impulse.first;
-  if (impulse_spread) write_fall_rate_figure(figures, spec.push.impulse, combinations, case_order, outcomes);
+  const bool impulse_spread = design.impulse.second > design.impulse.first;
+  if (impulse_spread) write_fall_rate_figure(figures, design.impulse, combinations, case_order, outcomes);
 
-  FigureSection s;
+  ReportSection s;
   s.title = "Robustness: fall rates over randomised pushes and model errors";
-  s.body.paragraph(describe_trials(spec));
+  s.body.paragraph(design.trials_description);
   s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "trials", "falls", "fall rate [95 % interval]",
                 "plan/IK failures"},
                fall_rates);
@@ -376,10 +331,14 @@ FigureSection report_robustness(const RobustnessSpec& spec, const RobustnessTabl
   } else {
     s.body.paragraph(fmt::format(
         "Every push has the same impulse, {} N s: the fall rates are the table's, with no plot against the impulse.",
-        spec.push.impulse.first));
+        design.impulse.first));
   }
-  if (tables.capacity) add_capacity(spec, *tables.capacity, combinations, case_order, folder, s);
+  if (tables.capacity) add_capacity(design, *tables.capacity, combinations, case_order, folder, s);
   return s;
 }
+
+}  // namespace
+
+ReportSectionEntry robustness_section() { return {"robustness", 30, robustness_trials}; }
 
 }  // namespace pedilab
