@@ -6,6 +6,7 @@ add_library(pedilab_reports
   plan/plan_plots.cpp
   report/document.cpp
   report/fall_statistics.cpp
+  report/logistic_fit.cpp
   report/headline_table.cpp
   report/report_sections.cpp
   report/report_writer.cpp
@@ -14,6 +15,7 @@ add_library(pedilab_reports
   report/significant.cpp
   report/summary_figure.cpp
   report/table_column.cpp
+  robustness/trial_capacity.cpp
   zmp_figure.cpp
 )
 target_link_libraries(pedilab_reports PUBLIC pedilab_planning PRIVATE pedilab_options)

@@ -1,6 +1,7 @@
 // The robustness section: robustness.csv, robustness_summary.csv, paired.csv, capacity.csv, the
 // tables, the fall rate against the impulse and the capacity per direction; none without trials.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -12,6 +13,7 @@
 #include "reports/report/fall_statistics.hpp"
 #include "reports/report/report_sections.hpp"
 #include "reports/robustness/robustness_results.hpp"
+#include "reports/robustness/trial_capacity.hpp"
 #include "reports/report/significant.hpp"
 
 namespace pedilab {
@@ -26,7 +28,7 @@ bool trial_failed(const ResultsTable& trials, std::size_t row) { return trials.t
 
 struct Outcomes {
   std::vector<bool> failed;          // by trial index
-  std::vector<double> impulse;
+  std::vector<double> impulse, direction_deg;
   int falls = 0, fell = 0, other = 0;
 };
 
@@ -154,7 +156,12 @@ class TrialOutcomes {
       Outcomes& o = by_[combination_key(t.text(r, "planner"), t.text(r, "stabiliser"), t.text(r, "stepping"),
                                         t.text(r, "replan_every"))][c];
       const auto trial = static_cast<std::size_t>(*t.number(r, "trial"));
-      if (o.failed.size() <= trial) o.failed.resize(trial + 1), o.impulse.resize(trial + 1);
+      if (o.failed.size() <= trial) {
+        o.failed.resize(trial + 1);
+        o.impulse.resize(trial + 1);
+        o.direction_deg.resize(trial + 1);
+      }
+      o.direction_deg[trial] = *t.number(r, "direction_deg");
       o.failed[trial] = trial_failed(t, r);
       o.impulse[trial] = *t.number(r, "impulse");
       o.falls += o.failed[trial];
@@ -294,6 +301,62 @@ void add_capacity(const RobustnessDesign& design, const ResultsTable& cap, const
   s.body.image("figures/robustness/capacity.png", "push capacity per direction");
 }
 
+// "1.52 [1.31, 1.78]", marked where the estimate lies outside the drawn impulses.
+std::string shown_impulse(const HalfFallImpulse& j, std::pair<double, double> drawn) {
+  const auto shown = [](double v) { return std::isinf(v) ? std::string("not reached") : format_significant(v, 3); };
+  const bool extrapolated = j.j50 < drawn.first || j.j50 > drawn.second;
+  return fmt::format("{} [{}, {}]{}", shown(j.j50), shown(j.low), shown(j.high), extrapolated ? " (extrapolated)" : "");
+}
+
+// trial_capacity.csv and the table: the impulse that fells the robot half the time, per
+// combination and case, from the trials' outcomes (reports/robustness/trial_capacity.hpp).
+void add_trial_capacity(const RobustnessDesign& design, const std::vector<Combination>& combinations,
+                        const TrialOutcomes& outcomes, const std::filesystem::path& folder, ReportSection& s) {
+  std::string csv =
+      "planner,stabiliser,stepping,replan_every,scenario,mode,direction_deg,j50,ci_low,ci_high,unavailable\n";
+  std::vector<std::vector<std::string>> rows;
+  const auto line = [](const std::string& key, const std::string& direction, const HalfFallImpulse& j) {
+    return fmt::format("{},{},{},{},{},\n", key, direction, j.j50, j.low, j.high);
+  };
+  for (const Combination& k : combinations) {
+    for (const std::string& c : outcomes.cases()) {
+      const Outcomes& o = outcomes(k, c);
+      if (o.failed.empty()) continue;  // a replan rate in playback
+      const TrialCapacity cap = trial_capacity(o.impulse, o.direction_deg, o.failed);
+      const std::string key = fmt::format("{},{},{},{},{},{}", k.planner, k.stabiliser, k.stepping, k.replan,
+                                          scenario_of(c), mode_of(c));
+      if (!cap.unavailable.empty()) {
+        csv += fmt::format("{},any,,,,\"{}\"\n", key, cap.unavailable);
+        rows.push_back({k.planner, k.driving(), c, "n/a: " + cap.unavailable, ""});
+        continue;
+      }
+      csv += line(key, "any", cap.any_direction);
+      std::string least = "n/a: fewer than " + std::to_string(kTrialsPerDirectionModel) + " trials";
+      if (cap.by_direction) {
+        const DirectionalCapacity& d = *cap.by_direction;
+        for (std::size_t i = 0; i < d.direction_deg.size(); ++i) {
+          csv += line(key, fmt::format("{:g}", d.direction_deg[i]), d.impulse[i]);
+        }
+        least = fmt::format("{} at {:g} deg", shown_impulse(d.least, design.impulse), d.least_direction_deg);
+      }
+      rows.push_back({k.planner, k.driving(), c, shown_impulse(cap.any_direction, design.impulse), least});
+    }
+  }
+  write_file_atomically(folder / "trial_capacity.csv", csv);
+  s.body.paragraph(fmt::format(
+      "Push capacity from the trials: per planner, stabiliser and case, the impulse that fells the robot (it does not "
+      "end standing) in half the trials, from a logistic model of the fall against the impulse fitted by Firth's "
+      "penalised likelihood over every trial with its model errors: in any direction (the directions as drawn), and "
+      "with {} trials or more per direction (one harmonic of the push direction; its least over 8 directions). 95 % "
+      "percentile intervals from 200 bootstrap resamples of the trials, the same resamples for every combination. "
+      "Outside the drawn impulses ({} to {} N s) an estimate is an extrapolation. trial_capacity.csv has every "
+      "direction.",
+      kTrialsPerDirectionModel, design.impulse.first, design.impulse.second));
+  s.body.table({"planner", "stabiliser (+ stepping)", "scenario (mode)", "50 % fall impulse, any direction [N s, 95 %]",
+                "least over the directions [N s, 95 %]"},
+               rows);
+}
+
 std::optional<ReportSection> robustness_trials(const SectionInput& in) {
   if (!in.robustness) return std::nullopt;
   const RobustnessDesign& design = in.robustness->design;
@@ -333,6 +396,7 @@ std::optional<ReportSection> robustness_trials(const SectionInput& in) {
         "Every push has the same impulse, {} N s: the fall rates are the table's, with no plot against the impulse.",
         design.impulse.first));
   }
+  if (impulse_spread) add_trial_capacity(design, combinations, outcomes, folder, s);
   if (tables.capacity) add_capacity(design, *tables.capacity, combinations, case_order, folder, s);
   return s;
 }

@@ -10,9 +10,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <string_view>
 #include <vector>
-#include <string>
 
 #include "experiments/run/experiment_spec.hpp"
 #include "experiments/run/point_evaluator.hpp"
