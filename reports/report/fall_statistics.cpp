@@ -36,4 +36,18 @@ double mcnemar_exact_p(int a_only, int b_only) {
   return std::min(1.0, 2.0 * tail);
 }
 
+std::vector<double> holm_adjusted(const std::vector<double>& p) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<double> adjusted(p.size());
+  double running = 0.0;  // the adjusted values never decrease along the sorted order
+  for (std::size_t rank = 0; rank < order.size(); ++rank) {
+    const double scaled = static_cast<double>(order.size() - rank) * p[order[rank]];
+    running = std::max(running, std::min(1.0, scaled));
+    adjusted[order[rank]] = running;
+  }
+  return adjusted;
+}
+
 }  // namespace pedilab

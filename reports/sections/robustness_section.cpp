@@ -213,22 +213,30 @@ std::vector<std::vector<std::string>> write_fall_rates(const std::filesystem::pa
 }
 
 // paired.csv: pairs on the same trials that differ in one factor (two planners with the same
-// stabiliser, stepping layer and replan rate; one planner with two of either); returns the report's
-// rows of the pairs under one planner.
+// stabiliser, stepping layer and replan rate; one planner with two of either), each case's pairs
+// one family for Holm's correction; returns the report's rows of the pairs under one planner.
 std::vector<std::vector<std::string>> write_paired(const std::filesystem::path& folder,
                                                    const std::vector<Combination>& combinations,
                                                    const TrialOutcomes& outcomes) {
   std::string paired =
       "scenario,mode,planner_a,stabiliser_a,stepping_a,replan_every_a,planner_b,stabiliser_b,stepping_b,replan_every_b,"
-      "trials,a_only_fell,b_only_fell,mcnemar_p\n";
+      "trials,a_only_fell,b_only_fell,mcnemar_p,mcnemar_p_holm\n";
   std::vector<std::vector<std::string>> same_planner_pairs;
+  struct Pair {
+    const Combination* a;
+    const Combination* b;
+    std::size_t trials;
+    int a_only, b_only, a_falls, b_falls;
+    double p;
+  };
   for (const std::string& c : outcomes.cases()) {
+    std::vector<Pair> pairs;
     for (std::size_t i = 0; i < combinations.size(); ++i) {
       for (std::size_t j = i + 1; j < combinations.size(); ++j) {
         const Combination& ka = combinations[i];
         const Combination& kb = combinations[j];
-        const bool same_planner = ka.planner == kb.planner;
-        if (!same_planner + (ka.stabiliser != kb.stabiliser) + (ka.stepping != kb.stepping) + (ka.replan != kb.replan) != 1) {
+        if ((ka.planner != kb.planner) + (ka.stabiliser != kb.stabiliser) + (ka.stepping != kb.stepping) +
+                (ka.replan != kb.replan) != 1) {
           continue;
         }
         const Outcomes& a = outcomes(ka, c);
@@ -240,15 +248,24 @@ std::vector<std::vector<std::string>> write_paired(const std::filesystem::path& 
           a_only += a.failed[k] && !b.failed[k];
           b_only += b.failed[k] && !a.failed[k];
         }
-        const double p = mcnemar_exact_p(a_only, b_only);
-        paired += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", scenario_of(c), mode_of(c), ka.planner,
-                              ka.stabiliser, ka.stepping, ka.replan, kb.planner, kb.stabiliser, kb.stepping, kb.replan, n,
-                              a_only, b_only, p);
-        if (same_planner) {
-          same_planner_pairs.push_back({ka.planner, c, ka.driving() + " / " + kb.driving(), std::to_string(n),
-                                        fmt::format("{} / {}", a.falls, b.falls), std::to_string(a_only),
-                                        std::to_string(b_only), format_significant(p, 3)});
-        }
+        pairs.push_back({&ka, &kb, n, a_only, b_only, a.falls, b.falls, mcnemar_exact_p(a_only, b_only)});
+      }
+    }
+    std::vector<double> p;
+    for (const Pair& q : pairs) p.push_back(q.p);
+    const std::vector<double> holm = holm_adjusted(p);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const Pair& q = pairs[i];
+      const Combination& ka = *q.a;
+      const Combination& kb = *q.b;
+      paired += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", scenario_of(c), mode_of(c), ka.planner,
+                            ka.stabiliser, ka.stepping, ka.replan, kb.planner, kb.stabiliser, kb.stepping, kb.replan,
+                            q.trials, q.a_only, q.b_only, q.p, holm[i]);
+      if (ka.planner == kb.planner) {
+        same_planner_pairs.push_back({ka.planner, c, ka.driving() + " / " + kb.driving(), std::to_string(q.trials),
+                                      fmt::format("{} / {}", q.a_falls, q.b_falls), std::to_string(q.a_only),
+                                      std::to_string(q.b_only), format_significant(q.p, 3),
+                                      format_significant(holm[i], 3)});
       }
     }
   }
@@ -384,9 +401,11 @@ std::optional<ReportSection> robustness_trials(const SectionInput& in) {
   if (!same_planner_pairs.empty()) {
     s.body.paragraph("Stabilisers against each other (or stepping layers against each other) under the same planner, "
                      "on the same trials: the falls of each, "
-                     "the trials only the first (or only the second) fell in, and the exact two-sided McNemar p-value.");
+                     "the trials only the first (or only the second) fell in, the exact two-sided McNemar p-value and "
+                     "that p-value Holm-adjusted over every pair of the case (planners' pairs included, paired.csv): a "
+                     "difference is supported at 5 % where the adjusted value is below 0.05.");
     s.body.table({"planner", "scenario (mode)", "stabilisers (+ stepping) a / b", "trials", "falls a / b", "only a fell",
-                  "only b fell", "McNemar p"},
+                  "only b fell", "McNemar p", "Holm-adjusted p"},
                  same_planner_pairs);
   }
   if (impulse_spread) {

@@ -39,6 +39,20 @@ TEST(FallStatistics, WilsonIntervalMatchesHandComputedCases) {
   EXPECT_EQ(wilson_interval(0, 0), (std::pair<double, double>{0.0, 1.0}));
 }
 
+// Holm 1979 by hand: sorted 0.005, 0.01, 0.03, 0.04 times 4, 3, 2, 1 is 0.02, 0.03, 0.06, 0.04,
+// made non-decreasing: 0.02, 0.03, 0.06, 0.06; back in the input's order.
+TEST(FallStatistics, HolmAdjustsInStepDownOrderAndCapsAtOne) {
+  const std::vector<double> adjusted = holm_adjusted({0.01, 0.04, 0.03, 0.005});
+  ASSERT_EQ(adjusted.size(), 4u);
+  EXPECT_DOUBLE_EQ(adjusted[0], 0.03);
+  EXPECT_DOUBLE_EQ(adjusted[1], 0.06);
+  EXPECT_DOUBLE_EQ(adjusted[2], 0.06);
+  EXPECT_DOUBLE_EQ(adjusted[3], 0.02);
+  EXPECT_EQ(holm_adjusted({0.5, 0.6}), (std::vector<double>{1.0, 1.0}));
+  EXPECT_EQ(holm_adjusted({0.2}), (std::vector<double>{0.2}));  // one test: unadjusted
+  EXPECT_TRUE(holm_adjusted({}).empty());
+}
+
 TEST(FallStatistics, ExactMcNemarMatchesTheBinomialTail) {
   EXPECT_DOUBLE_EQ(mcnemar_exact_p(1, 6), 2.0 * (1 + 7) / 128.0);  // 2 P(X <= 1), X ~ B(7, 1/2)
   EXPECT_DOUBLE_EQ(mcnemar_exact_p(6, 1), 2.0 * (1 + 7) / 128.0);
