@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -43,6 +44,18 @@ std::string gnuplot_preamble(const std::string& output_png, int width, int heigh
       "set key outside right top\n"
       "set datafile separator ','\n",
       width, height, output_png);
+}
+
+double sweep_fraction(std::size_t i, std::size_t n) {
+  return n > 1 ? static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
+}
+
+std::string with_axis(std::string plots, const std::string& axis) {
+  static constexpr std::string_view kPlaceholder = "{AXIS}";
+  for (std::size_t at; (at = plots.find(kPlaceholder)) != std::string::npos;) {
+    plots.replace(at, kPlaceholder.size(), axis);
+  }
+  return plots;
 }
 
 std::string gnuplot_quoted(const std::string& text) {

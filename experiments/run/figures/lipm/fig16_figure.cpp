@@ -36,9 +36,8 @@ FigureSection draw_fig16(const FigureCase& c, const FigureContext& context) {
                     fmt::format("{:.2f}", 1e3 * first[1].planned.zmp_end),
                     fmt::format("{:.2f}", 1e3 * first[1].planned.com_end),
                     fmt::format("{:.1f}", 1e3 * first[1].planned.velocity_end)});
-    const double hue = c.sweep.size() > 1 ? static_cast<double>(i) / static_cast<double>(c.sweep.size() - 1) : 0.0;
     plots += fmt::format("{}'{}' using 't':'{{AXIS}}' with lines lw 1.5 lc palette frac {} title 'beta = {}'",
-                         plots.empty() ? "" : ", \\\n     ", name, hue, c.sweep[i]);
+                         plots.empty() ? "" : ", \\\n     ", name, sweep_fraction(i, c.sweep.size()), c.sweep[i]);
   }
   std::string script = gnuplot_preamble("fig16_beta.png", 1200, 900);
   script += "set key autotitle columnhead\nset palette defined (0 '#1f77b4', 0.5 '#2ca02c', 1 '#d62728')\n"
@@ -46,8 +45,7 @@ FigureSection draw_fig16(const FigureCase& c, const FigureContext& context) {
   script += fmt::format("set multiplot layout 2,2 title '{} / {}: first {} s as beta varies (cf. Fig. 16)'\n",
                         c.scenario, c.planner, kWindow);
   for (const char* quantity : {"com_x", "zmp_x", "com_y", "zmp_y"}) {
-    std::string p = plots;
-    for (std::size_t at; (at = p.find("{AXIS}")) != std::string::npos;) p.replace(at, 6, quantity);
+    const std::string p = with_axis(plots, quantity);
     script += fmt::format("set title '{0}'\nset xlabel 't [s]'\nset ylabel '{0} [m]'\nplot {1}\n", quantity, p);
   }
   script += "unset multiplot\n";

@@ -42,9 +42,8 @@ FigureSection draw_fig10(const FigureCase& c, const FigureContext& context) {
                     format_significant(m.zmp_margin.violation_time), format_significant(1e3 * m.zmp_error_max),
                     format_significant(1e3 * m.zmp_error_rms), format_significant(1e3 * m.zmp_margin.min),
                     checked.result.ik_ok() ? "yes" : "no"});
-    const double hue = c.sweep.size() > 1 ? static_cast<double>(i) / static_cast<double>(c.sweep.size() - 1) : 0.0;
     plots += fmt::format("{}'{}' using 's':'{{AXIS}}' with lines lw 1.2 lc palette frac {} title 'T = {}'",
-                         plots.empty() ? "" : ", \\\n     ", name, hue, c.sweep[i]);
+                         plots.empty() ? "" : ", \\\n     ", name, sweep_fraction(i, c.sweep.size()), c.sweep[i]);
   }
   std::string script = gnuplot_preamble("fig10_T.png", 1200, 900);
   script += "set key autotitle columnhead\nset palette defined (0 '#1f77b4', 1 '#d62728')\nunset colorbox\n"
@@ -52,8 +51,7 @@ FigureSection draw_fig10(const FigureCase& c, const FigureContext& context) {
   script += fmt::format("set multiplot layout 2,1 title '{} / {}: inverse-dynamics ZMP minus planned ZMP (cf. Fig. 10)'\n",
                         c.scenario, c.planner);
   for (const char* axis : {"dx", "dy"}) {
-    std::string p = plots;
-    for (std::size_t at; (at = p.find("{AXIS}")) != std::string::npos;) p.replace(at, 6, axis);
+    const std::string p = with_axis(plots, axis);
     script += fmt::format("set title '{0}-axis'\nset xlabel 't / 4T [1]'\nset ylabel 'ID ZMP - planned ZMP, {0} [m]'\n"
                           "plot {1}\n", axis[1], p);
   }
