@@ -94,7 +94,7 @@ void write_fall_rate_figure(const std::filesystem::path& figures, std::pair<doub
                             const OutcomesOf& outcomes) {
   const auto [lo_i, hi_i] = impulse;
   std::string gp = gnuplot_preamble("fall_rate.png", 1200, static_cast<int>(330 * case_order.size() + 80));
-  gp += fmt::format("set multiplot layout {},1 title 'fall rate against the push impulse (bins; bars: Wilson 95 %% "
+  gp += fmt::format("set multiplot layout {},1 title 'fall rate against the push impulse (bins; bars: Wilson 95 % "
                     "intervals)'\nset yrange [-0.05:1.05]\nset xlabel 'push impulse [N s]'\nset ylabel 'fall rate'\n",
                     case_order.size());
   for (const std::string& c : case_order) {
