@@ -36,10 +36,13 @@ add_library(pedilab_experiments
   run/stage.cpp
   run/robustness/describe_robustness.cpp
   run/robustness/robustness_spec.cpp
-  run/robustness/trial_draw.cpp
+  run/trials/ensemble_spec.cpp
+  run/trials/trial_distribution.cpp
+  run/trials/trial_draw.cpp
   run/study/study_spec.cpp
   run/study/study_spec_reader.cpp
   run/point_pool.cpp
+  run/stages/ensemble_columns.cpp
   run/stages/lipm_stage.cpp
   run/study/describe_study.cpp
   run/study/study_objective.cpp
@@ -53,6 +56,7 @@ add_library(pedilab_experiments
   $<IF:$<BOOL:${PEDILAB_WITH_MUJOCO}>,robot/robot_layer.cpp,robot/robot_layer_unavailable.cpp>
   render_request/render_request.cpp
   scenario/scenario.cpp
+  scenario/generated_motions.cpp
   scenario/velocity_steps.cpp
 )
 target_link_libraries(pedilab_experiments
@@ -64,7 +68,7 @@ if(PEDILAB_WITH_MUJOCO)
     run/figures/strip_figures.cpp
     run/figures/whole_body/checked_case.cpp
     run/robustness/robustness_run.cpp
-    run/robustness/trial_conditions.cpp
+    run/trials/trial_conditions.cpp
     run/robustness/trial_runner.cpp
     run/stages/tick_stage.cpp
     run/stages/whole_body_stage.cpp

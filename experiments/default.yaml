@@ -43,6 +43,16 @@ stages: [lipm, whole-body, drive, drive-online]
 # Every drive twice: open loop (joint servos tracking the plan: the paper's experiment) and with the
 # DCM-tracking balance stabiliser between the plan and the whole-body IK.
 stabilisers: [none, dcm-tracking]
+# Every drive as a small ensemble of paired trials (trial i the same disturbance for every planner
+# and stabiliser): enough to show the intervals, not to decide between close planners
+# (experiments/comparison.yaml runs 48). Light pushes at any time and direction, the model and
+# sensor errors of a real robot.
+ensemble:
+  trials: 3
+  seed: 1
+  push: {impulse: [0.0, 1.5], duration: 0.1, direction_deg: [0, 360], time: [0.3, 0.8]}
+  perturb: {mass_scale: 0.05, servo_gain_scale: 0.1, latency: [0.0, 0.002], ft_noise: {force: 1.0, torque: 0.02},
+            imu_noise: {gyro: 0.002, accelerometer: 0.02}}
 dt: 0.005
 figures:
   fig6: {planner: bcr, scenario: walk-forward}
@@ -60,5 +70,7 @@ study:
   bounds: {q1: [1, 100], q2: [0.01, 1], q3: [0.1, 10], q4: [1, 100]}
   count: 64
   seed: 1
-  objective: {wb.zmp_violation_integral: 1.0, lipm.y.com_goal_gap_max: 10.0}
-  pareto: [wb.zmp_violation_integral, lipm.y.com_goal_gap_max]
+  # What the robot did (the share of trials that did not end standing online, the task error in m)
+  # beside the inverse-dynamics check; the paper's COM goal gap is a diagnostic, not an objective.
+  objective: {drive_online.fall_rate: 1.0, drive_online.touchdown_error_mean: 10.0, wb.zmp_violation_integral: 0.1}
+  pareto: [wb.zmp_violation_integral, drive_online.touchdown_error_mean]

@@ -5,8 +5,12 @@ add_library(pedilab_reports
   gnuplot.cpp
   plan/plan_plots.cpp
   report/document.cpp
+  report/driven_summary_figure.cpp
+  report/driven_table.cpp
+  report/driven_outcome.cpp
   report/fall_statistics.cpp
   report/logistic_fit.cpp
+  report/mean_interval.cpp
   report/headline_table.cpp
   report/report_sections.cpp
   report/report_writer.cpp

@@ -109,6 +109,26 @@ double YamlReader::non_negative(const YAML::Node& node, const std::string& path)
   return value;
 }
 
+double YamlReader::within(const YAML::Node& node, const std::string& path, double least, double most) const {
+  const double value = number(node, path);
+  if (value < least || value > most) fail(node, path, fmt::format("must lie within [{}, {}], got {}", least, most, value));
+  return value;
+}
+
+std::pair<double, double> YamlReader::range(const YAML::Node& node, const std::string& path, double least,
+                                            double most) const {
+  std::pair<double, double> out;
+  if (node.IsScalar()) {
+    out.first = out.second = number(node, path);
+  } else {
+    const auto v = numbers(node, path, 2);
+    out = {v[0], v[1]};
+    if (!(out.first <= out.second)) fail(node, path, fmt::format("must be [lower, upper] with lower <= upper, got [{}, {}]", v[0], v[1]));
+  }
+  if (out.first < least || out.second > most) fail(node, path, fmt::format("must lie within [{}, {}]", least, most));
+  return out;
+}
+
 int YamlReader::integer(const YAML::Node& node, const std::string& path) const {
   const double value = number(node, path);
   if (value != std::floor(value) || std::abs(value) > 1e9) {

@@ -10,6 +10,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -47,6 +48,9 @@ class YamlReader {
   double number(const YAML::Node& node, const std::string& path) const;  // finite
   double positive(const YAML::Node& node, const std::string& path) const;
   double non_negative(const YAML::Node& node, const std::string& path) const;
+  double within(const YAML::Node& node, const std::string& path, double least, double most) const;  // [least, most]
+  // [lower, upper] with lower <= upper, or a number v for [v, v]; both within [least, most].
+  std::pair<double, double> range(const YAML::Node& node, const std::string& path, double least, double most) const;
   int integer(const YAML::Node& node, const std::string& path) const;
   std::string string(const YAML::Node& node, const std::string& path) const;
   bool boolean(const YAML::Node& node, const std::string& path) const;

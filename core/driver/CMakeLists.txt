@@ -16,6 +16,7 @@ target_sources(pedilab_robot PRIVATE
   joint_servo.cpp
   kinematic_com_estimator.cpp
   landing_metrics.cpp
+  task_metrics.cpp
   mujoco_robot.cpp
   mujoco_robot_floor.cpp
   mujoco_robot_perturbation.cpp

@@ -104,6 +104,7 @@ DriveMetrics measure_drive(const RobotModel& model, const DriveResult& result, d
   m.landings = measure_landings(result, model.total_mass() * model.gravity());
   m.sensing = measure_sensing(result, model.gravity());
   m.balance = measure_balance(model, result, contact_threshold);
+  m.task = measure_task(model, result, m.landings);
   return m;
 }
 

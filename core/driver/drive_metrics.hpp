@@ -10,6 +10,7 @@
 
 #include "core/metrics/margin_figures.hpp"
 #include "core/driver/balance_metrics.hpp"
+#include "core/driver/task_metrics.hpp"
 #include "core/driver/drive_result.hpp"
 #include "core/driver/landing_metrics.hpp"
 #include "core/driver/sensing_metrics.hpp"
@@ -59,6 +60,7 @@ struct DriveMetrics {
   LandingMetrics landings;                    // touchdowns against the plan, impacts, bounces
   SensingMetrics sensing;                     // sensed ZMP and the estimator against the truth
   BalanceMetrics balance;                     // CoP and DCM against the soles actually loaded
+  TaskMetrics task;                           // touchdowns and rest against the commanded motion
 };
 
 // `contact_threshold`: the driver's (RobotDriver::contact_threshold()).

@@ -13,6 +13,7 @@
 
 #include "core/config/robot_problems.hpp"
 #include "core/config/yaml_reader.hpp"
+#include "core/stepping/step_limits.hpp"
 #include "experiments/cli/exit_codes.hpp"
 #include "experiments/output/output_folder.hpp"
 #include "experiments/registry/default_registries.hpp"
@@ -158,11 +159,36 @@ int check_study_columns(const RunOptions& o, bool root, std::ostream& err, Loade
   return kExitBadInput;
 }
 
+// The generated motions' longest step against the robot's step reach (legs straight at the block's
+// COM height): a ConfigError naming the block; unchecked without a leg reach (no robot model).
+void check_generated_reach(const RunOptions& o, const LoadedExperiment& x) {
+  if (x.robot.planner.leg_reach <= 0.0) return;
+  for (const MotionGenerator& g : x.spec.motion_generators) {
+    const double longest = longest_generated_step(g), reach = step_reach(x.robot.planner.leg_reach, g.com_height);
+    if (longest > reach) {
+      throw ConfigError(fmt::format("{}:{}: {}: a step of up to {:.3f} m from the stance foot (step_length, step_width, "
+                                    "side_kick) is beyond the robot's step reach {:.3f} m (legs straight at com_height {} m)",
+                                    o.experiment.string(), g.line, g.key, longest, reach, g.com_height));
+    }
+  }
+}
+
+// The generated motions as files in the run folder (rank 0, after the folder is made).
+void write_generated_scenarios(const RunOptions& o, const ExperimentSpec& spec) {
+  if (spec.generated_scenarios.empty()) return;
+  std::filesystem::create_directories(o.out / "scenarios");
+  for (const GeneratedScenario& s : spec.generated_scenarios) {
+    write_file_atomically(o.out / "scenarios" / (s.name + ".yaml"), s.text);
+  }
+}
+
 int load_phase(const RunOptions& o, bool root, std::ostream& err, LoadedExperiment& x) {
   load_spec_and_robot(o, root, err, x);
+  check_generated_reach(o, x);
   x.settings.dt = x.spec.dt;
   x.settings.robot = x.robot.model;
   x.settings.planner = x.robot.planner;
+  x.settings.ensemble = x.spec.ensemble;
   x.points = expand_points(x.spec);
   try {
     x.context = make_context(x.spec, x.settings, x.points);
@@ -186,6 +212,9 @@ std::vector<JournalInput> journal_inputs(const LoadedExperiment& x) {
   inputs.push_back({"experiment", std::filesystem::absolute(x.spec.file).lexically_normal().string(),
                     fingerprint_of(x.spec.text)});
   for (const auto& file : x.spec.scenario_files) inputs.push_back(file_input("scenario", file));
+  for (const GeneratedScenario& s : x.spec.generated_scenarios) {
+    inputs.push_back({"scenario", "generated " + s.name, fingerprint_of(s.text)});
+  }
   inputs.push_back(file_input("robot", x.robot.settings.file));
   if (!x.robot.settings.base.empty()) inputs.push_back(file_input("robot base", x.robot.settings.base));
   inputs.push_back(file_input("model", x.robot.settings.model));
@@ -216,6 +245,7 @@ int journal_phase(const RunOptions& o, const MpiSession& mpi, std::ostream& err,
     try {
       create_output_folder(o.out);
       if (o.restart) discard_journals(o.out);
+      write_generated_scenarios(o, x.spec);
       j.journal = std::make_unique<Journal>(o.out / "journal.csv", j.inputs, x.header);
       for (const auto& p : x.points) {
         if (!j.journal->done().count(p.key)) j.pending.push_back(p);

@@ -202,6 +202,16 @@ nlohmann::json landings_json(const DriveResult& r, const LandingMetrics& l, doub
             {"lift_off_dwell_s", r.contact.lift_off_dwell}}}};
 }
 
+// The task error against the commanded motion (core/driver/task_metrics.hpp); null where not measured.
+nlohmann::json task_json(const TaskMetrics& t) {
+  const auto number = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
+  return {{"touchdowns", t.touchdowns},
+          {"touchdown_error_max", number(t.touchdown_error_max)},
+          {"touchdown_error_mean", number(t.touchdown_error_mean)},
+          {"rest_error", number(t.rest_error)},
+          {"time_to_rest", number(t.time_to_rest)}};
+}
+
 nlohmann::json sensing_json(const SensingMetrics& s) {
   return {{"zmp_sensed_difference_rms", s.zmp_difference_rms},
           {"zmp_sensed_difference_max", s.zmp_difference_max},
@@ -264,6 +274,7 @@ nlohmann::json drive_metrics_json(const RobotModel& model, const DriveResult& r,
         {"capture_margin_min_time", m.balance.capture_margin_min_time},
         {"capture_margin_p5", m.balance.capture_margin_p5},
         {"unsupported_time", m.balance.unsupported_time}}},
+      {"task", task_json(m.task)},
       {"intervals", intervals},
       {"replans",
        {{"made", r.replans},

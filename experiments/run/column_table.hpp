@@ -17,6 +17,11 @@
 
 namespace pedilab {
 
+// What a row's cells are, for the statistics of an ensemble of trials
+// (experiments/run/stages/ensemble_columns.hpp): a number (its mean and interval), a word (its
+// counts), or a trial's outcome (fell, stopped: the ensemble's fall rate stands for it).
+enum class CellKind { Number, Word, TrialOutcome };
+
 template <class Source>
 class ColumnTable {
  public:
@@ -25,15 +30,27 @@ class ColumnTable {
   // Every row's name starts with `prefix` ("lipm.", "drive_online.", ...).
   explicit ColumnTable(std::string prefix) : prefix_(std::move(prefix)) {}
 
-  ColumnTable& add(std::string name, std::string unit, std::string meaning, Getter get) {
-    rows_.push_back({{prefix_ + name, std::move(unit), std::move(meaning)}, std::move(get)});
+  ColumnTable& add(std::string name, std::string unit, std::string meaning, Getter get,
+                   CellKind kind = CellKind::Number) {
+    rows_.push_back({{prefix_ + name, std::move(unit), std::move(meaning)}, std::move(get), kind});
     return *this;
+  }
+  ColumnTable& add_word(std::string name, std::string meaning, Getter get) {
+    return add(std::move(name), "", std::move(meaning), std::move(get), CellKind::Word);
+  }
+  ColumnTable& add_outcome(std::string name, std::string unit, std::string meaning, Getter get) {
+    return add(std::move(name), std::move(unit), std::move(meaning), std::move(get), CellKind::TrialOutcome);
   }
 
   std::vector<ColumnSpec> specs() const {
     std::vector<ColumnSpec> specs;
     for (const Row& r : rows_) specs.push_back(r.spec);
     return specs;
+  }
+  std::vector<CellKind> kinds() const {
+    std::vector<CellKind> kinds;
+    for (const Row& r : rows_) kinds.push_back(r.kind);
+    return kinds;
   }
 
   // The position of the row named PREFIX + `name` among the cells (a failure's cell, written
@@ -54,6 +71,7 @@ class ColumnTable {
   struct Row {
     ColumnSpec spec;
     Getter get;
+    CellKind kind;
   };
   std::string prefix_;
   std::vector<Row> rows_;

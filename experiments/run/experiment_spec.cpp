@@ -329,20 +329,40 @@ void read_plugins(const YamlReader& r, const YAML::Node& plugins, const std::fil
   }
 }
 
+// A `{generate: {...}}` item: its scenarios, parsed as the files they will be written as.
+void read_generated(const YamlReader& r, const YAML::Node& item, const std::string& path, ExperimentSpec& spec) {
+  r.expect_map(item, path, {"generate"});
+  const MotionGenerator g = read_motion_generator(r, r.required(item, path, "generate"), path + ".generate");
+  for (GeneratedScenario& generated : generate_motions(g, static_cast<int>(spec.motion_generators.size()))) {
+    try {
+      spec.scenarios.push_back(parse_scenario(generated.text, "scenarios/" + generated.name + ".yaml"));
+    } catch (const ConfigError& e) {  // a range the scenario reader refuses (a turn, a width)
+      r.fail(item, path + ".generate", fmt::format("generated motion {} is refused: {}", generated.name, e.what()));
+    }
+    spec.generated_scenarios.push_back(std::move(generated));
+  }
+  spec.motion_generators.push_back(g);
+}
+
 void read_scenarios(const YamlReader& r, const YAML::Node& scenarios, const std::filesystem::path& folder,
                     ExperimentSpec& spec) {
-  const auto scenario_paths = r.strings(scenarios, "scenarios");
-  for (std::size_t i = 0; i < scenario_paths.size(); ++i) {
-    const auto file = folder / scenario_paths[i];
-    if (!std::filesystem::exists(file)) {
-      r.fail(scenarios[i], index_path("scenarios", i), fmt::format("no such file {}", file.string()));
+  if (!scenarios.IsSequence()) r.fail(scenarios, "scenarios", "must be a list of scenario files or {generate: {...}}");
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::string path = index_path("scenarios", i);
+    const std::size_t before = spec.scenarios.size();
+    if (scenarios[i].IsMap()) {
+      read_generated(r, scenarios[i], path, spec);
+    } else {
+      const auto file = folder / r.string(scenarios[i], path);
+      if (!std::filesystem::exists(file)) r.fail(scenarios[i], path, fmt::format("no such file {}", file.string()));
+      spec.scenarios.push_back(load_scenario(file));
+      spec.scenario_files.push_back(file);
     }
-    spec.scenarios.push_back(load_scenario(file));
-    spec.scenario_files.push_back(file);
-    for (std::size_t j = 0; j < i; ++j) {
-      if (spec.scenarios[j].name == spec.scenarios[i].name) {
-        r.fail(scenarios[i], index_path("scenarios", i),
-               fmt::format("two scenarios are named '{}'", spec.scenarios[i].name));
+    for (std::size_t k = before; k < spec.scenarios.size(); ++k) {
+      for (std::size_t j = 0; j < k; ++j) {
+        if (spec.scenarios[j].name == spec.scenarios[k].name) {
+          r.fail(scenarios[i], path, fmt::format("two scenarios are named '{}'", spec.scenarios[k].name));
+        }
       }
     }
   }
@@ -488,7 +508,7 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
   spec.text = file_text(path);
   r.expect_map(root, "", {"name", "description", "planners", "scenarios", "stages", "stabilisers", "stepping",
                           "replan_every", "dt", "robot", "threads", "plugins", "variations", "figures", "study",
-                          "robustness", "report"});
+                          "robustness", "ensemble", "report"});
   spec.name = r.string(r.required(root, "", "name"), "name");
   if (auto d = r.optional(root, "", "description")) spec.description = r.string(*d, "description");
   if (auto plugins = r.optional(root, "", "plugins")) read_plugins(r, *plugins, folder, spec);
@@ -513,6 +533,14 @@ ExperimentSpec load_experiment(const std::filesystem::path& path, const Registri
     // The trials drive the robot as the drive stages do.
     RobustnessSpec trials = read_robustness(r, *robustness, spec, registries);
     if (!skipped_with_stage(r, "robustness", "drive", unbuilt_stages, spec)) spec.robustness = std::move(trials);
+  }
+  if (auto ensemble = r.optional(root, "", "ensemble")) {
+    EnsembleSpec trials = read_ensemble(r, *ensemble);
+    if (!skipped_with_stage(r, "ensemble", "drive", unbuilt_stages, spec)) {
+      const auto has = [&](const char* stage) { return std::count(spec.stages.begin(), spec.stages.end(), stage) > 0; };
+      if (!has("drive") && !has("drive-online")) r.fail(*ensemble, "ensemble", "no drive stage (drive, drive-online) to run as trials");
+      spec.ensemble = std::move(trials);
+    }
   }
   require_driving(r, root, unbuilt_stages, spec);
   return spec;

@@ -8,7 +8,8 @@
 //   planners:                                 # or: all (every registered planner, defaults)
 //     - bcr                                   # a registered planner with its default options
 //     - {name: nlp-ipopt-m8, planner: nlp-ipopt, options: {support_margin: 0.008}}   # a variant
-//   scenarios: [scenarios/walk-forward.yaml]
+//   scenarios: [scenarios/walk-forward.yaml]   # files, and generated motions:
+//                                             # {generate: {...}}, see scenario/generated_motions.hpp
 //   stages: [lipm, whole-body, drive]         # lipm always runs first
 //   stabilisers:                              # optional (default: [none]); every drive stage's
 //     - none                                  # points run with each, a factor beside the planners
@@ -44,6 +45,8 @@
 //                                             # source: whole-body (default) or drive; every [s]
 //   study: {...}                              # optional, see study/study_spec.hpp
 //   robustness: {...}                         # optional, see robustness/robustness_spec.hpp
+//   ensemble: {...}                           # optional: each drive stage as paired trials, see
+//                                             # trials/ensemble_spec.hpp
 //
 // Errors are ConfigError `file:line: key: reason`.
 
@@ -56,7 +59,9 @@
 
 #include "core/planning/options.hpp"
 #include "experiments/run/robustness/robustness_spec.hpp"
+#include "experiments/run/trials/ensemble_spec.hpp"
 #include "experiments/run/study/study_spec.hpp"
+#include "experiments/scenario/generated_motions.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab {
@@ -135,7 +140,9 @@ struct ExperimentSpec {
   std::vector<std::filesystem::path> plugins;  // loaded before the planners are looked up (load_experiment)
   std::vector<PlannerVariant> planners;
   std::vector<Scenario> scenarios;
-  std::vector<std::filesystem::path> scenario_files;
+  std::vector<std::filesystem::path> scenario_files;       // the scenarios read from files
+  std::vector<GeneratedScenario> generated_scenarios;     // the generated ones, written into the run folder
+  std::vector<MotionGenerator> motion_generators;         // their blocks (the robot's reach checked at load)
   std::vector<std::string> stages;
   // The stabilisers every point of a driving stage (drive, drive-online, tick) runs with, each its
   // own point, and the robustness trials (or those of them robustness.stabilisers names); `none`
@@ -157,6 +164,7 @@ struct ExperimentSpec {
   std::vector<StripCase> strips;  // report.strips
   std::optional<StudySpec> study;
   std::optional<RobustnessSpec> robustness;
+  std::optional<EnsembleSpec> ensemble;  // the drive stages' trials
   // What was left out because this build lacks a backend (PEDILAB_WITH_<X>=OFF): the variants'
   // and the stages' names, and one line each for the variants, stages, variations, figures, strips
   // and robustness trials skipped.

@@ -19,6 +19,10 @@ const std::vector<TableColumn>& comparison_columns() {
       {"wb.zmp_violation_integral", "ID ZMP violation", Aggregate::Max, 1.0, "mm s"},
       {"wb.torque_ratio_max", "peak torque / joint limit", Aggregate::Max, 1.0, ""},
       {"drive.fell", "falls", Aggregate::Sum, 1.0, ""},
+      {"drive.fall_rate", "share of trials not standing (playback)", Aggregate::Mean, 1.0, ""},
+      {"drive_online.fall_rate", "share of trials not standing (online)", Aggregate::Mean, 1.0, ""},
+      {"drive.touchdown_error_mean", "touchdown error (playback)", Aggregate::Mean, 1e3, "mm"},
+      {"drive_online.touchdown_error_mean", "touchdown error (online)", Aggregate::Mean, 1e3, "mm"},
       {"drive.zmp_error_rms", "driven ZMP error RMS", Aggregate::Max, 1e3, "mm"},
       {"drive.zmp_violation_integral", "driven ZMP violation", Aggregate::Max, 1.0, "mm s"},
       {"drive.com_error_max", "driven COM error", Aggregate::Max, 1e3, "mm"},
@@ -34,11 +38,8 @@ const std::vector<TableColumn>& headline_columns() {
       {"lipm.plan_time_median_us", "plan time per interval", Aggregate::Mean, 1.0, "us", Better::Lower},
       {"wb.zmp_violation_integral", "ID ZMP violation", Aggregate::Mean, 1.0, "mm s", Better::Lower},
       {"lipm.zmp_violation_integral", "LIPM ZMP violation", Aggregate::Mean, 1.0, "mm s", Better::Lower},
-      {"lipm.com_goal_gap_max", "COM goal gap", Aggregate::Max, 1e3, "mm", Better::Lower},
       {"wb.zmp_error_rms", "ID ZMP error RMS", Aggregate::Mean, 1e3, "mm", Better::Lower},
       {"wb.torque_ratio_max", "peak torque / joint limit", Aggregate::Max, 1.0, "", Better::Lower},
-      {"drive.unfinished", "falls or stops (playback)", Aggregate::Sum, 1.0, "", Better::Lower},
-      {"drive_online.unfinished", "falls or stops (online)", Aggregate::Sum, 1.0, "", Better::Lower},
       {"lipm.unsolved_intervals", "unsolved intervals", Aggregate::Sum, 1.0, "", Better::Lower},
   };
   return columns;

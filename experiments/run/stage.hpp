@@ -16,6 +16,7 @@
 #include "core/planning/registry.hpp"
 #include "reports/report/column_spec.hpp"
 #include "experiments/plan/plan_runner.hpp"
+#include "experiments/run/trials/ensemble_spec.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab {
@@ -53,6 +54,7 @@ struct StageSettings {
   double dt = 0.005;
   PlannerSettings planner;
   std::shared_ptr<const RobotModel> robot;  // shared read-only by every thread; nullptr without the robot layer
+  std::optional<EnsembleSpec> ensemble;     // the drive stages' trials (ExperimentSpec::ensemble)
 };
 
 class Stage;

@@ -33,7 +33,12 @@ std::string version_text();
 // Metrics 5 (turning): the drive's metrics.json has trunk_yaw_end_deg, planned_heading_end_deg,
 // heading_error_end_deg, heading_error_max_deg; the plan's trajectory.csv lfoot_yaw, rfoot_yaw [rad].
 // Results 5: the columns drive.heading_error_max, drive_online.heading_error_max [deg].
-inline constexpr int kMetricsSchemaVersion = 5;  // metrics.json of plan and drive
-inline constexpr int kResultsSchemaVersion = 5;  // results.csv (+ columns.json)
+// Metrics 6: the drive's metrics.json has task (touchdowns, touchdown_error_max/_mean, rest_error,
+// time_to_rest). Results 6: the drive stages' task columns (S.touchdown_error_max/_mean,
+// S.rest_error, S.time_to_rest) and, with an ensemble, the ensemble's columns in place of the
+// drive stages' (S.trials, S.completed, S.fall_rate and its interval, S.standing_by_trial, means
+// with _ci_low/_ci_high; experiments/run/stages/ensemble_columns.hpp).
+inline constexpr int kMetricsSchemaVersion = 6;  // metrics.json of plan and drive
+inline constexpr int kResultsSchemaVersion = 6;  // results.csv (+ columns.json)
 
 }  // namespace pedilab

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "reports/report/driven_summary_figure.hpp"
+#include "reports/report/driven_table.hpp"
 #include "reports/report/headline_table.hpp"
 #include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
@@ -17,6 +19,32 @@ namespace {
 std::string summarise(const ResultsTable& t, const std::vector<std::size_t>& rows, const TableColumn& c) {
   const auto v = summarise_rows(t, rows, c);
   return v ? format_significant(*v, 4) : std::string("n/a");
+}
+
+// What the robot did, first: the driven table (driven_table.hpp), when a stage drove it.
+void add_driven_table(Document& doc, const ResultsTable& results, const std::filesystem::path& folder) {
+  const DrivenSummary summary = make_driven_summary(results);
+  if (summary.variants.empty()) return;
+  const HeadlineTable driven = driven_table(summary);
+  doc.heading(2, "The driven robot");
+  const bool ensemble = summary.ensemble;
+  doc.paragraph(
+      std::string("What the simulated robot did, per planner variant over all its points (the cross-check solvers "
+                  "left out). A drive that did not end standing fell, stopped (IK failure, unsolved plan) or "
+                  "diverged; its share is over every drive, with Wilson's 95 % interval. ") +
+      (ensemble ? "Every point drove the experiment's ensemble of trials (trial i the same disturbance for every "
+                  "variant); a mean is over the points of each point's mean over its trials that ended standing, "
+                  "its interval from the points' own (95 %, the trials' noise; the points taken as given). "
+                : "Each point drove once, undisturbed: one sample of a chaotic simulation, so no interval is shown "
+                  "for the means (an experiment's ensemble: block gives them). ") +
+      "A value is bold only where it is the best and paired tests, Holm-corrected over the column's comparisons "
+      "(p < 0.05), say it differs from every other row: exact McNemar on the same drives for the share, a paired t "
+      "test over the shared points for a mean. The plan-level comparison (a perfect robot) follows.");
+  doc.table(driven.header, driven.rows);
+  if (const auto image = plot_driven_summary(summary, folder)) {
+    doc.image(*image, ensemble ? "The driven robot per variant: each value with its 95 % interval (the table's)."
+                               : "The driven robot per variant (one drive per point: no interval for the means).");
+  }
 }
 
 }  // namespace
@@ -109,6 +137,7 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
   if (!in.description.empty()) doc.paragraph(in.description);
   doc.paragraph(fmt::format("{} points compared; every point (with the study's) is in results.csv beside this "
                             "report.", in.results.rows.size()));
+  add_driven_table(doc, in.results, folder);
   doc.heading(2, "Summary: plan time against the integrated ZMP violation");
   Document::append(doc, in.summary);
   doc.heading(2, "Headline comparison");
@@ -123,8 +152,10 @@ RenderedReport render_report(const std::filesystem::path& folder, const ReportIn
           ? fmt::format("One row per planner variant, over all its points (scenarios and variations), driven with the "
                         "stabiliser {}", stabilisers.front())
           : std::string("One row per planner variant, over all its points (scenarios and variations)");
-  doc.paragraph(rows + "; the cross-check solvers are in their own table below. Three significant digits, 0 below "
-                       "1e-9; the best value of each column in bold (none where all agree).");
+  doc.paragraph("The plans, as a perfect robot would follow them (LIPM and inverse-dynamics figures; what the driven "
+                "robot did is above). " + rows + "; the cross-check solvers are in their own table below. Three "
+                "significant digits, 0 below 1e-9; the best value of each column in bold (none where all agree): these "
+                "figures are computed, not sampled, apart from the plan time, a timing of this machine.");
   doc.table(headline.header, headline.rows);
   if (!in.agreement.empty()) {
     doc.heading(2, "Cross-check solvers: agreement with bcr");

@@ -9,6 +9,7 @@
 
 #include "core/planning/planner_traits.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/report/driven_outcome.hpp"
 #include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
 
@@ -18,14 +19,6 @@ namespace {
 
 // Values spanning more than this ratio get a log axis.
 constexpr double kDecadesForLog = 100.0;
-
-// Fell, or stopped before the end (IK failure, unsolved plan): did not finish a driven motion.
-bool fell(const ResultsTable& t, std::size_t r) {
-  for (const char* c : {"drive.fell", "drive_online.fell", "drive.unfinished", "drive_online.unfinished"}) {
-    if (const auto v = t.number(r, c); v && *v > 0.5) return true;
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -63,7 +56,7 @@ std::vector<SummaryPoint> summary_points(const ResultsTable& results) {
     }
     const std::string& stabiliser = results.text(r, "stabiliser");
     auto& with = it->point.fell_with;
-    if (fell(results, r) && std::find(with.begin(), with.end(), stabiliser) == with.end()) with.push_back(stabiliser);
+    if (any_not_standing(results, r) && std::find(with.begin(), with.end(), stabiliser) == with.end()) with.push_back(stabiliser);
     it->point.fell = !with.empty();
   }
   std::vector<SummaryPoint> out;
@@ -174,16 +167,15 @@ std::string falls_sentence(const ResultsTable& results, const std::vector<Summar
     fallers.push_back(rings_by_stabiliser ? fmt::format("{} with {}", p.planner, fmt::join(p.fell_with, " and "))
                                           : p.planner);
   }
-  const bool has_drive = results.column("drive.fell") || results.column("drive_online.fell");
-  if (!has_drive) return "No drive stage ran, so falls are not known.";
-  if (fallers.empty()) return "No variant fell or stopped early in a driven simulation (drive.unfinished, drive_online.unfinished).";
+  if (!any_drive_stage(results)) return "No drive stage ran, so falls are not known.";
+  if (fallers.empty()) return "No variant fell or stopped early in a driven simulation (in any trial).";
   if (rings_by_stabiliser) {
     return fmt::format("Ringed, one ring per stabiliser: fell or stopped early (IK failure, unsolved plan) in a driven "
-                       "simulation at some point with that stabiliser ({}). The plan time and the violation do not "
+                       "simulation (some trial) at some point with that stabiliser ({}). The plan time and the violation do not "
                        "depend on the stabiliser, so each variant has one marker.", fmt::join(fallers, "; "));
   }
-  return fmt::format("Ringed in red: fell or stopped early (IK failure, unsolved plan) in a driven simulation at "
-                     "some point ({}).", fmt::join(fallers, ", "));
+  return fmt::format("Ringed in red: fell or stopped early (IK failure, unsolved plan) in a driven simulation (some "
+                     "trial) at some point ({}).", fmt::join(fallers, ", "));
 }
 
 }  // namespace

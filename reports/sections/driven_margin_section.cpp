@@ -1,7 +1,8 @@
 // The driven ZMP margin per planner: for each stage that drove the robot (drive, drive_online) the
 // least signed distance of the measured centre of pressure to the planned support region on every
 // point (scenario, variation), drives that fell marked apart, and per planner the least and the
-// median of those minima. Made from results.csv's S.zmp_margin_min and S.fell alone; none when no
+// median of those minima. Made from results.csv's S.zmp_margin_min (an ensemble's: the mean over
+// the trials that ended standing) and the stage's outcome (driven_outcome.hpp) alone; none when no
 // stage drove.
 #include <algorithm>
 #include <vector>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "reports/gnuplot.hpp"
+#include "reports/report/driven_outcome.hpp"
 #include "reports/report/report_sections.hpp"
 #include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
@@ -16,8 +18,6 @@
 namespace pedilab {
 
 namespace {
-
-constexpr const char* kDrivenStages[] = {"drive", "drive_online"};
 
 struct PlannerMargins {
   std::string label;
@@ -33,7 +33,8 @@ std::vector<PlannerMargins> margins_of(const ResultsTable& results, const std::s
     const std::string label = grouping.label(results, r);
     auto it = std::find_if(out.begin(), out.end(), [&](const PlannerMargins& p) { return p.label == label; });
     if (it == out.end()) it = out.insert(out.end(), PlannerMargins{label, {}, {}});
-    (results.number(r, stage + ".fell").value_or(0.0) > 0.0 ? it->fell : it->stood).push_back(*margin);
+    const auto outcome = driven_outcome(results, r, stage);
+    (outcome && outcome->not_standing > 0 ? it->fell : it->stood).push_back(*margin);
   }
   return out;
 }
@@ -110,6 +111,10 @@ std::optional<ReportSection> driven_margin(const SectionInput& in) {
                    "region of the plan, at every point of the grid: its least signed distance (positive inside). It "
                    "counts a foot landing early or late against the plan's timing, so it measures the tracking of "
                    "the plan's contact schedule as well as balance.");
+  if (is_ensemble(in.results, stages.front().first)) {
+    s.body.paragraph("Each point drove an ensemble of trials: its value is the mean over the trials that ended "
+                     "standing, and it is marked as fallen when some trial did not end standing.");
+  }
   const auto folder = in.folder / "figures" / "driven_margin";
   std::filesystem::create_directories(folder);
   std::vector<std::string> headings{RowGrouping(in.results).heading()};

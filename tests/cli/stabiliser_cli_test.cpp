@@ -140,7 +140,7 @@ TEST_F(StabiliserCli, DriveUsesTheRobotsStabiliserUnlessOneIsNamed) {
       robot_with(dir_, "dcm-robot-drive", "stabiliser:\n  kind: dcm-tracking\n  options: {dcm_gain: 3}\n");
   const nlohmann::json by_robot = drive({"--robot", robot.path.string(), "--stabiliser-option", "dcm_integral_gain=0.5"});
   ASSERT_FALSE(by_robot.empty());
-  EXPECT_EQ(by_robot["schema_version"], 5);
+  EXPECT_EQ(by_robot["schema_version"], 6);  // metrics 6: the task error
   EXPECT_EQ(by_robot["stabiliser"], "dcm-tracking");
   EXPECT_EQ(by_robot["stabiliser_options"]["dcm_gain"], 3.0);
   EXPECT_EQ(by_robot["stabiliser_options"]["dcm_integral_gain"], 0.5);

@@ -7,6 +7,7 @@
 pedilab_test(drive_tests
   attitude_test.cpp
   balance_metrics_test.cpp
+  task_metrics_test.cpp
   com_estimator_test.cpp
   contact_test.cpp
   drive_allocation_test.cpp

@@ -8,7 +8,7 @@
 
 #include "core/driver/fall_detector.hpp"
 #include "core/driver/simulated_drive.hpp"
-#include "experiments/run/robustness/trial_conditions.hpp"
+#include "experiments/run/trials/trial_conditions.hpp"
 #include "tests/drive/drive_fixtures.hpp"
 
 namespace pedilab {

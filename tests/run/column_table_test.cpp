@@ -35,7 +35,7 @@ void expect_well_declared(const std::vector<ColumnSpec>& specs, const std::strin
 
 TEST(StageColumns, EveryStageDeclaresEachColumnOnceWithAUnitAndAMeaning) {
   const LoadedRobot robot = load_robot(test::robot_yaml());
-  const StageSettings settings{0.005, robot.planner, robot.model};
+  const StageSettings settings{0.005, robot.planner, robot.model, std::nullopt};
   std::set<std::string> unbuilt;
   for (const auto& [name, why] : default_stages().unavailable()) unbuilt.insert(name);
   std::set<std::string> all;

@@ -26,7 +26,7 @@ const ReportSectionEntry& entry_named(const std::string& name) {
 
 ResultsTable driven_results() {
   ResultsTable t;
-  t.header = {"planner", "stabiliser", "scenario", "drive.zmp_margin_min", "drive.fell"};
+  t.header = {"planner", "stabiliser", "scenario", "drive.zmp_margin_min", "drive.unfinished"};
   t.rows = {{"bcr", "none", "a", "-0.010", "0"}, {"bcr", "none", "b", "-0.030", "0"}, {"bcr", "none", "c", "0.002", "1"},
             {"dcm", "none", "a", "0.004", "0"}, {"dcm", "none", "b", "", ""}};  // dcm on b: diverged, unmeasured
   return t;

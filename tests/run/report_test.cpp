@@ -119,8 +119,8 @@ TEST(HeadlineTable, TheRunsColumnsFitTheLimit) {
 
 TEST(SummaryPoints, OnePerVariantWithMeansAndFallsFromEitherDrive) {
   ResultsTable t;
-  t.header = {"planner", "family", "lipm.plan_time_median_us", "wb.zmp_violation_integral", "drive.fell",
-              "drive_online.fell"};
+  t.header = {"planner", "family", "lipm.plan_time_median_us", "wb.zmp_violation_integral", "drive.unfinished",
+              "drive_online.unfinished"};
   t.rows = {{"bcr", "paper", "1", "0.5", "0", "0"},
             {"bcr", "paper", "3", "1.5", "0", "1"},
             {"mpc", "mpc", "20", "0", "0", "0"},
@@ -134,6 +134,18 @@ TEST(SummaryPoints, OnePerVariantWithMeansAndFallsFromEitherDrive) {
   EXPECT_FALSE(points[1].fell);
   EXPECT_TRUE(points[2].fell);  // playback
   EXPECT_EQ(summary_violation_column(t), "wb.zmp_violation_integral");
+}
+
+// An ensemble's point is ringed when some trial did not end standing (S.trials - S.completed).
+TEST(SummaryPoints, AnEnsemblesTrialThatDidNotEndStandingCountsLikeAFall) {
+  ResultsTable t;
+  t.header = {"planner", "family", "lipm.plan_time_median_us", "wb.zmp_violation_integral", "drive_online.trials",
+              "drive_online.completed"};
+  t.rows = {{"bcr", "paper", "1", "0", "8", "7"}, {"dcm", "dcm", "1", "0", "8", "8"}};
+  const auto points = summary_points(t);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_TRUE(points[0].fell);
+  EXPECT_FALSE(points[1].fell);
 }
 
 TEST(SummaryPoints, ARunStoppedByTheIkCountsLikeAFall) {

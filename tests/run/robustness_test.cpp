@@ -11,7 +11,7 @@
 #include "experiments/registry/default_registries.hpp"
 #include "experiments/run/experiment_spec.hpp"
 #include "reports/report/fall_statistics.hpp"
-#include "experiments/run/robustness/trial_draw.hpp"
+#include "experiments/run/trials/trial_draw.hpp"
 #include "reports/report/results_table.hpp"
 #include "tests/support/cli_runner.hpp"
 #include "tests/support/scenarios.hpp"

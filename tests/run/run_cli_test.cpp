@@ -208,8 +208,8 @@ TEST_F(RunCli, TheDefaultExperimentRunsWithoutTheRobotLayer) {
   const auto r = test::run_pedilab({"run", file.string(), "--out", out.string()}, "");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("stages[1]: 'whole-body' skipped: " + std::string(why)));
-  EXPECT_THAT(r.err, HasSubstr("study: skipped with the stages whole-body, drive, drive-online: no column "
-                               "'wb.zmp_violation_integral' without them"));
+  EXPECT_THAT(r.err, HasSubstr("study: skipped with the stages whole-body, drive, drive-online: no column '"));
+  EXPECT_THAT(r.err, HasSubstr("ensemble: skipped with the stage 'drive'"));
   EXPECT_TRUE(fs::exists(out / "report.html"));
   EXPECT_FALSE(fs::exists(out / "study.csv"));
   const ResultsTable t = ResultsTable::from_csv(test::read_file(out / "results.csv"));
@@ -282,7 +282,7 @@ TEST_F(RunCli, AChangedScenarioIsNeverReusedAndRestartRecomputes) {
   ASSERT_EQ(before.rows.size(), 1u);
   // columns.json beside results.csv: the versions and every column's unit.
   const nlohmann::json columns = nlohmann::json::parse(test::read_file(out / "columns.json"));
-  EXPECT_EQ(columns["schema_version"], 5);  // 2: the stabiliser columns, 3: the stepping columns, 4: replan_every, 5: heading_error_max
+  EXPECT_EQ(columns["schema_version"], 6);  // 2: the stabiliser columns, 3: the stepping columns, 4: replan_every, 5: heading_error_max, 6: the task error and ensembles
   EXPECT_TRUE(columns["pedilab_version"].is_string());
   EXPECT_TRUE(columns["pedilab_commit"].is_string());
   ASSERT_EQ(columns["columns"].size(), before.header.size());

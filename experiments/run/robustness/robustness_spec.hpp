@@ -13,35 +13,13 @@
 //     replan_every: [boundary, 0]          # optional: online trials also replan within intervals
 //                                          # every this many s (0: every tick; default [boundary])
 //     scenarios: [walk-forward]    # optional: the experiment's scenarios
-//     estimator: simulator         # optional: simulator (truth) or kinematic (encoders + IMU)
+//     estimator: ..., push: ..., perturb: ...  # the trials' distribution: trials/trial_distribution.hpp
 //     replan_blend: 0.2            # optional: online trials' bumpless replans [s] (DriveSettings)
-//     push:                        # one push per trial, on the trunk
-//       impulse: [0.0, 3.0]        # N s, uniform
-//       duration: 0.1              # s (force = impulse / duration)
-//       direction_deg: [0, 360]    # horizontal direction, uniform
-//       time: [0.5, 0.9]           # share of the scenario's duration, uniform
-//     perturb:                     # all optional; each drawn per trial
-//       mass_scale: 0.1            # every link mass x U[1 - 0.1, 1 + 0.1] (inertia scaled alike)
-//       trunk_com_offset: 0.005    # m, uniform in a horizontal disc
-//       friction: [0.6, 1.0]       # floor-sole friction, uniform
-//       servo_gain_scale: 0.2      # kp and kd x U[1 - 0.2, 1 + 0.2]
-//       latency: [0.0, 0.002]      # s, delay of the joint references
-//       com_noise: 0.001           # m, sd of the measured COM position given to online replanning
-//       sensor_latency: [0, 0.005] # s, delay of the ankle force/torque sensors and the IMU, uniform
-//       ft_noise: {force: 1.0, torque: 0.02}         # N, N m: sd per component and control period
-//       imu_noise: {gyro: 0.002, accelerometer: 0.02}  # rad/s, m/s^2: likewise
-//       imu_bias: {gyro: 0.0087, accelerometer: 0.05}  # rad/s, m/s^2: per axis U[-b, b], per trial
-//       floor_tilt_deg: [0, 2]     # the floor tilted by U[range] deg about a horizontal axis at U[0, 360) deg
-//       floor_step: [0.0, 0.005]   # m, a box of U[range] height under one foot's footholds (L or R, 1/2 each)
-// The sensor keys act on the sensed values only (the estimator, the contact state, the sensed ZMP),
-// never on the true centre of pressure the metrics use; the floor keys on the simulated world.
 //     capacity:                    # optional: the largest push the robot survives, by bisection
 //       directions: 8
 //       tolerance: 0.1             # N s
 //       time: 0.6                  # share of the duration
 //       max_impulse: 20            # N s, optional: the bracket's upper end
-//
-// A number where a range is allowed means a fixed value ([v, v]).
 
 #include <optional>
 #include <string>
@@ -49,38 +27,12 @@
 #include <vector>
 
 #include "core/config/yaml_reader.hpp"
+#include "experiments/run/trials/trial_distribution.hpp"
 
 namespace pedilab {
 
 struct ExperimentSpec;
 struct Registries;
-
-using UniformRange = std::pair<double, double>;  // lower <= upper
-
-struct PushDistribution {
-  UniformRange impulse{0.0, 0.0};        // [N s]
-  double duration = 0.1;                 // [s]
-  UniformRange direction_deg{0.0, 360.0};
-  UniformRange time_share{0.5, 0.9};     // of the scenario's duration
-};
-
-struct PerturbationDistribution {
-  double mass_scale = 0.0;               // half-width of the factor's range
-  double trunk_com_offset = 0.0;         // [m] disc radius
-  std::optional<UniformRange> friction;  // empty: the robot's own
-  double servo_gain_scale = 0.0;         // half-width
-  UniformRange latency{0.0, 0.0};        // [s]
-  double com_noise = 0.0;                // [m] sd
-  UniformRange sensor_latency{0.0, 0.0};  // [s]
-  double force_noise = 0.0;               // [N] sd
-  double torque_noise = 0.0;              // [N m] sd
-  double gyro_noise = 0.0;                // [rad/s] sd
-  double accelerometer_noise = 0.0;       // [m/s^2] sd
-  double gyro_bias = 0.0;                 // [rad/s] half-width per axis
-  double accelerometer_bias = 0.0;        // [m/s^2] half-width per axis
-  UniformRange floor_tilt_deg{0.0, 0.0};  // [deg]
-  UniformRange floor_step{0.0, 0.0};      // [m] height
-};
 
 struct CapacitySpec {
   int directions = 8;
@@ -89,21 +41,18 @@ struct CapacitySpec {
   double max_impulse = 20.0;  // [N s]
 };
 
-struct RobustnessSpec {
+// The trials' distribution (seed, estimator, push, perturb) and the factors they are run over.
+struct RobustnessSpec : TrialDistribution {
   int trials = 0;
-  unsigned seed = 0;
   std::vector<std::string> modes;      // "playback", "online"
   std::vector<std::string> planners;   // variant names
   std::vector<std::string> stabilisers;  // the experiment's stabiliser variants' names
   std::vector<std::string> stepping;     // the experiment's stepping variants' names
   std::vector<std::string> scenarios;  // scenario names
-  std::string estimator = "simulator";
   double replan_blend = 0.0;  // DriveSettings::replan_blend of every trial [s]
   // The online trials' replanning within intervals (DriveSettings::replan_every; empty: at the
   // boundaries only), a factor beside the stepping layers (playback trials: boundary only).
   std::vector<std::optional<double>> replan_every{std::nullopt};
-  PushDistribution push;
-  PerturbationDistribution perturb;
   std::optional<CapacitySpec> capacity;
 };
 

@@ -8,7 +8,7 @@
 
 #include "core/driver/drive_metrics.hpp"
 #include "experiments/run/replan_every.hpp"
-#include "experiments/run/robustness/trial_conditions.hpp"
+#include "experiments/run/trials/trial_conditions.hpp"
 #include "experiments/run/stage.hpp"
 
 namespace pedilab {
@@ -42,9 +42,7 @@ TrialRunner::TrialRunner(const EvaluationContext& context, std::shared_ptr<const
     : context_(context), model_(model), sim_(model) {}
 
 double TrialRunner::duration(const std::string& scenario) const {
-  double t = 0.0;
-  for (const StepCommand& c : context_.spec->scenario_named(scenario).steps) t += c.T;
-  return t;
+  return motion_duration(context_.spec->scenario_named(scenario));
 }
 
 PlannerWorkspace& TrialRunner::workspace(const std::string& planner) {
@@ -81,10 +79,10 @@ const DriveResult& TrialRunner::drive(const TrialCase& c, const std::vector<Push
 
 std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialDraw& draw) {
   const auto start = std::chrono::steady_clock::now();
-  const double push_time = draw.push_time_share * duration(c.scenario);
+  const Push push = trial_push(draw, context_.spec->scenario_named(c.scenario));
   std::vector<std::string> cells{c.planner,          c.stabiliser, c.stepping,      c.replan_label(), c.scenario,
                                  to_string(c.mode),  std::to_string(draw.trial), cell(draw.impulse),
-                                 cell(draw.direction_deg), cell(push_time), cell(draw.push_duration)};
+                                 cell(draw.direction_deg), cell(push.start), cell(push.duration)};
   double lo = 1e300, hi = 0.0, mass = 0.0, scaled = 0.0;
   for (std::size_t link = 0; link < draw.mass_scales.size(); ++link) {  // MJCF body link + 1
     const double scale = draw.mass_scales[link], body_mass = model_->mj()->body_mass[link + 1];
@@ -106,7 +104,7 @@ std::vector<std::string> TrialRunner::run_trial(const TrialCase& c, const TrialD
   cells.push_back(cell(draw.floor_step));
   cells.push_back(stepped ? to_string(draw.floor_step_foot) : "");
   cells.push_back(context_.spec->robustness->estimator);
-  const std::vector<Push> pushes{Push{push_time, draw.push_duration, draw.push_force()}};
+  const std::vector<Push> pushes{push};
   try {
     if (c.mode == DriveMode::Playback && !playback_plan(c).unsolved().empty()) {
       // A plan whose solver did not converge is never played back as if it were valid.

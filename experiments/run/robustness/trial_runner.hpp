@@ -13,7 +13,7 @@
 #include "experiments/drive/drive_mode.hpp"
 #include "experiments/plan/plan_runner.hpp"
 #include "experiments/run/point_evaluator.hpp"
-#include "experiments/run/robustness/trial_draw.hpp"
+#include "experiments/run/trials/trial_draw.hpp"
 
 namespace pedilab {
 

@@ -7,17 +7,25 @@
 // drive. and drive_online.): how the run ended, the measured-vs-planned ZMP and COM errors, the
 // measured ZMP's margin to the planned support region, balance against the soles loaded, foot
 // slip, torques, landings, heading and wall times (_us); its rows in drive_stage.cpp declare every
-// column. Deterministic apart from the _us columns; the robot model is shared, each thread's
-// workspace holds its own simulation.
+// column. With the experiment's ensemble (StageSettings::ensemble) a point's drive is that many
+// trials, trial i disturbed by the ensemble's draw i, and the columns their statistics
+// (ensemble_columns.hpp). Deterministic apart from the _us columns; the robot model is shared,
+// each thread's workspace holds its own simulation.
 
 #include <memory>
+#include <optional>
 
 #include "core/robot/robot_model.hpp"
 #include "experiments/drive/drive_mode.hpp"
 #include "experiments/run/column_table.hpp"
 #include "experiments/run/stage.hpp"
+#include "experiments/run/trials/ensemble_spec.hpp"
 
 namespace pedilab {
+
+class EnsembleColumns;
+class SimulatedDrive;
+struct TrialDraw;
 
 class DriveStage final : public Stage {
  public:
@@ -35,6 +43,11 @@ class DriveStage final : public Stage {
   std::shared_ptr<const RobotModel> model_;
   DriveMode mode_;
   std::unique_ptr<const ColumnTable<Measurement>> table_;
+  std::optional<EnsembleSpec> ensemble_;
+  std::unique_ptr<const EnsembleColumns> ensemble_columns_;  // with an ensemble
+
+  // One drive into `cells` (the table's); `draw` null: undisturbed. True if it ended standing.
+  bool drive_once(PointState& point, SimulatedDrive& sim, const TrialDraw* draw, std::span<Cell> cells) const;
 };
 
 }  // namespace pedilab

@@ -1,7 +1,7 @@
 #pragma once
-// One robustness trial's disturbances, drawn from (seed, trial index) alone: every planner,
-// scenario and mode meets the same push and the same model errors in trial i (paired trials),
-// whatever the thread or rank that runs it.
+// One driven trial's disturbances (a robustness trial, an ensemble's), drawn from (seed, trial
+// index) alone: every planner, scenario and mode meets the same push and the same model errors in
+// trial i (paired trials, common random numbers), whatever the thread or rank that runs it.
 
 #include <cstdint>
 #include <vector>
@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/planning/state.hpp"
-#include "experiments/run/robustness/robustness_spec.hpp"
+#include "experiments/run/trials/trial_distribution.hpp"
 
 namespace pedilab {
 
@@ -41,6 +41,6 @@ struct TrialDraw {
 };
 
 // `links`: the robot model's links (perturbed_link_count).
-TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int links);
+TrialDraw draw_trial(const TrialDistribution& distribution, int trial, int links);
 
 }  // namespace pedilab

@@ -1,4 +1,4 @@
-#include "experiments/run/robustness/trial_draw.hpp"
+#include "experiments/run/trials/trial_draw.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -11,7 +11,7 @@ Eigen::Vector2d TrialDraw::push_force() const {
   return impulse / push_duration * Eigen::Vector2d(std::cos(a), std::sin(a));
 }
 
-TrialDraw draw_trial(const RobustnessSpec& spec, int trial, int links) {
+TrialDraw draw_trial(const TrialDistribution& spec, int trial, int links) {
   // One generator per trial, seeded by the pair: no trial's draws depend on another's.
   std::seed_seq seq{spec.seed, static_cast<unsigned>(trial), 0x7e57u};
   std::mt19937_64 rng(seq);

@@ -1,4 +1,4 @@
-#include "experiments/run/robustness/trial_conditions.hpp"
+#include "experiments/run/trials/trial_conditions.hpp"
 
 #include <algorithm>
 #include <numbers>
@@ -79,6 +79,16 @@ std::optional<FloorStep> floor_step_under(const Scenario& scenario, StepFoot foo
   for (const Rectangle& o : other) clear_of(*box, o);
   if (box->empty()) return std::nullopt;
   return FloorStep{box->min, box->max, height};
+}
+
+double motion_duration(const Scenario& scenario) {
+  double t = 0.0;
+  for (const StepCommand& c : scenario.steps) t += c.T;
+  return t;
+}
+
+Push trial_push(const TrialDraw& draw, const Scenario& scenario) {
+  return Push{draw.push_time_share * motion_duration(scenario), draw.push_duration, draw.push_force()};
 }
 
 void apply_trial_conditions(const TrialDraw* draw, const std::string& estimator, const Scenario& scenario,

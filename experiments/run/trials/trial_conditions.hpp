@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/driver/simulated_drive.hpp"
-#include "experiments/run/robustness/trial_draw.hpp"
+#include "experiments/run/trials/trial_draw.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace pedilab {
@@ -22,6 +22,13 @@ namespace pedilab {
 // other foot never touches it. None if no landing is clear or nothing is left after the shrinking.
 std::optional<FloorStep> floor_step_under(const Scenario& scenario, StepFoot foot, double height,
                                           const SoleGeometry& sole);
+
+// The motion's duration: the sum of its steps' T [s].
+double motion_duration(const Scenario& scenario);
+
+// The trial's one push on the trunk: at its share of `scenario`'s duration, its impulse over its
+// duration along its direction.
+Push trial_push(const TrialDraw& draw, const Scenario& scenario);
 
 // `draw` null: the nominal robot (the push capacity's drives). `scenario`: the trial's, for the
 // floor step's place.

@@ -1,0 +1,44 @@
+# The driven comparison (README "The comparison", "Which planner keeps the robot up?"): every planner
+# but the cross-check solvers, at its defaults and tuned, on the shipped scenarios, every drive as 48
+# paired trials under light pushes and a real robot's model and sensor errors, with the default
+# stabiliser. Measured on 2 cores: see README.
+name: comparison
+description: every planner family at its defaults and tuned, driven on the shipped scenarios as 48 paired trials each (pushes up to 2.5 N s, model and sensor errors), played back and replanned online with the dcm-tracking stabiliser
+planners:
+  - bcr
+  - bcr-adaptive
+  - qp-box
+  - nlp-ipopt
+  - nlp-nlopt
+  - nls-ceres
+  - nlp-qp
+  - preview
+  - mpc
+  - mpc-herdt
+  - dcm
+  # Each family's tuned instance, as in default.yaml (experiments/tuning/<family>.yaml).
+  - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 56.23, weights.x.q2: 0.5623, weights.x.q3: 0.1778, weights.x.q4: 5.623,
+                                               weights.y.q1: 56.23, weights.y.q2: 0.1778, weights.y.q3: 5.623, weights.y.q4: 5.623, beta: 0.7}}
+  - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.7148, candidates_each_side: 1, required_margin: 0.01219, tradeoff: 12.86, goal_slack: 0.003309}}
+  - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.002812, centring: 0.0293, smoothness: 8.660e-06, single_support_share: 0.3648}}
+  - {name: nlp-nlopt-tuned, planner: nlp-nlopt, options: *spline_tuned}
+  - {name: nls-ceres-tuned, planner: nls-ceres, options: *spline_tuned}
+  - {name: nlp-qp-tuned, planner: nlp-qp, options: *spline_tuned}
+  - {name: preview-tuned, planner: preview, options: {weights.r: 2.371e-04, preview_time: 2.2, double_support_share: 0.15}}
+  - {name: mpc-tuned, planner: mpc, options: {weights.jerk: 2.288e-05, horizon_steps: 14, double_support_share: 0.3312, margin: 0.002062}}
+  - {name: dcm-tuned, planner: dcm, options: {double_support_share: 0.4125, switch_share: 0.2188, vrp_offset_x: 0.002188}}
+scenarios:
+  - scenarios/walk-forward.yaml
+  - scenarios/step-variation.yaml
+  - scenarios/start-stop.yaml
+  - scenarios/side-step.yaml
+  - scenarios/walk-long.yaml
+stages: [lipm, whole-body, drive, drive-online]
+stabilisers: [dcm-tracking]
+ensemble:
+  trials: 48
+  seed: 7
+  push: {impulse: [0.0, 2.5], duration: 0.1, direction_deg: [0, 360], time: [0.3, 0.8]}
+  perturb: {mass_scale: 0.05, servo_gain_scale: 0.1, latency: [0.0, 0.002], ft_noise: {force: 1.0, torque: 0.02},
+            imu_noise: {gyro: 0.002, accelerometer: 0.02}}
+dt: 0.005
