@@ -79,6 +79,13 @@ std::vector<GeneratedScenario> generate_motions(const MotionGenerator& g, int bl
     double x = 0.0, y = 0.0, heading = 0.0;
     const double turn_step = turn / steps * std::numbers::pi / 180.0;
     bool left = true;
+    // The stepping foot's landing: half the width to its side of the frame, facing its heading.
+    const auto landing = [&](const char* extra) {
+      const double side_sign = left ? 1.0 : -1.0;
+      const double fx = x - std::sin(heading) * side_sign * 0.5 * width, fy = y + std::cos(heading) * side_sign * 0.5 * width;
+      return fmt::format("  - {{foot: {}, target: [{:.4f}, {:.4f}, 0.0], yaw_deg: {:.3f}{}}}\n", left ? "L" : "R", fx, fy,
+                         heading * 180.0 / std::numbers::pi, extra);
+    };
     for (int k = 0; k < steps; ++k) {
       const bool side = unit(rng) < g.side_kick;
       const double length = uniform(g.step_length);
@@ -89,16 +96,11 @@ std::vector<GeneratedScenario> generate_motions(const MotionGenerator& g, int bl
       x += std::cos(heading) * advance - std::sin(heading) * lateral;
       y += std::sin(heading) * advance + std::cos(heading) * lateral;
       heading += turn_step;
-      const double fx = x - std::sin(heading) * side_sign * 0.5 * width, fy = y + std::cos(heading) * side_sign * 0.5 * width;
-      text += fmt::format("  - {{foot: {}, target: [{:.4f}, {:.4f}, 0.0], yaw_deg: {:.3f}}}\n", left ? "L" : "R", fx, fy,
-                          heading * 180.0 / std::numbers::pi);
+      text += landing("");
       left = !left;
     }
     if (stop) {  // the other foot closes the stance beside the last, then the COM comes to rest between them
-      const double side_sign = left ? 1.0 : -1.0;
-      const double fx = x - std::sin(heading) * side_sign * 0.5 * width, fy = y + std::cos(heading) * side_sign * 0.5 * width;
-      text += fmt::format("  - {{foot: {}, target: [{:.4f}, {:.4f}, 0.0], yaw_deg: {:.3f}, alpha: [0.0, 0.0]}}\n",
-                          left ? "L" : "R", fx, fy, heading * 180.0 / std::numbers::pi);
+      text += landing(", alpha: [0.0, 0.0]");
       text += fmt::format("  - {{foot: S, target: [{:.4f}, {:.4f}], T: 0.4, alpha: [0.0, 0.0]}}\n", x, y);
     }
     s.text = std::move(text);

@@ -1,7 +1,5 @@
 #include "experiments/run/trials/trial_distribution.hpp"
 
-#include <fmt/format.h>
-
 namespace pedilab {
 
 namespace {
