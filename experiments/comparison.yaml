@@ -16,11 +16,12 @@ planners:
   - mpc
   - mpc-herdt
   - dcm
-  # Each family's tuned instance, as in default.yaml (experiments/tuning/<family>.yaml).
+  # Each family's tuned instance, as in default.yaml (the spline family's retuned on the driven
+  # objective on 2026-12-25, after this file's README run: experiments/spline-retuned.yaml drives it).
   - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 56.23, weights.x.q2: 0.5623, weights.x.q3: 0.1778, weights.x.q4: 5.623,
                                                weights.y.q1: 56.23, weights.y.q2: 0.1778, weights.y.q3: 5.623, weights.y.q4: 5.623, beta: 0.7}}
   - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.7148, candidates_each_side: 1, required_margin: 0.01219, tradeoff: 12.86, goal_slack: 0.003309}}
-  - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.002812, centring: 0.0293, smoothness: 8.660e-06, single_support_share: 0.3648}}
+  - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.01594, centring: 0.001133, smoothness: 6.494e-03, single_support_share: 0.5289}}
   - {name: nlp-nlopt-tuned, planner: nlp-nlopt, options: *spline_tuned}
   - {name: nls-ceres-tuned, planner: nls-ceres, options: *spline_tuned}
   - {name: nlp-qp-tuned, planner: nlp-qp, options: *spline_tuned}

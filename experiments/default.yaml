@@ -19,14 +19,17 @@ planners:
   - mpc-herdt
   - dcm
   # ... and beside them each family's tuned instance: the best of the same budget (64 Sobol
-  # candidates on walk-forward, step-variation and side-step; experiments/tuning/<family>.yaml
-  # reproduces each, values rounded to 4 digits). qp-box's tuning kept its defaults (no candidate
-  # beat them), so it has no tuned variant. The spline family was tuned on nlp-qp; its options are
-  # the same problem's for every spline planner.
+  # candidates on walk-forward, step-variation and side-step, values rounded to 4 digits). qp-box's
+  # tuning kept its defaults (no candidate beat them), so it has no tuned variant. The spline family
+  # was tuned on nlp-qp (its options are the same problem's for every spline planner) and retuned on
+  # the driven objective experiments/tuning/spline.yaml now holds (2026-12-25; held out it is worse
+  # than the defaults: docs/results.md "Tuning every family"); the other families' values are from
+  # the plan-level objective the tuning files had before (git show dab9200:experiments/tuning/),
+  # not yet rerun on the driven one.
   - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 56.23, weights.x.q2: 0.5623, weights.x.q3: 0.1778, weights.x.q4: 5.623,
                                                weights.y.q1: 56.23, weights.y.q2: 0.1778, weights.y.q3: 5.623, weights.y.q4: 5.623, beta: 0.7}}
   - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.7148, candidates_each_side: 1, required_margin: 0.01219, tradeoff: 12.86, goal_slack: 0.003309}}
-  - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.002812, centring: 0.0293, smoothness: 8.660e-06, single_support_share: 0.3648}}
+  - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.01594, centring: 0.001133, smoothness: 6.494e-03, single_support_share: 0.5289}}
   - {name: nlp-nlopt-tuned, planner: nlp-nlopt, options: *spline_tuned}
   - {name: nls-ceres-tuned, planner: nls-ceres, options: *spline_tuned}
   - {name: nlp-qp-tuned, planner: nlp-qp, options: *spline_tuned}

@@ -20,6 +20,8 @@ add_library(pedilab_reports
   report/summary_figure.cpp
   report/table_column.cpp
   robustness/trial_capacity.cpp
+  study/cross_validation_report.cpp
+  study/held_out_comparison.cpp
   zmp_figure.cpp
 )
 target_link_libraries(pedilab_reports PUBLIC pedilab_planning PRIVATE pedilab_options)

@@ -1,9 +1,14 @@
 # The paper's family (bcr): the relaxation weights q1..q4 of both axes and beta.
 # The same budget for every family (experiments/tuning/*.yaml): 64 Sobol candidates of the family's
 # own options (plus the reference: its defaults, or the paper's weights), each evaluated on the same
-# three training motions, the same objective (the inverse-dynamics ZMP's integrated violation in
-# mm s, plus 10 x the COM goal gap in m, plus 10 per fall when the motion is played back on the
-# simulated robot), then the best, the reference and the Pareto front on the two held-out motions.
+# three training motions, the same objective, on what the robot does: each candidate's motions
+# driven online with the default stabiliser as an ensemble of 8 paired trials (pushes up to 3 N s,
+# model and sensor errors: weights-heldout.yaml's distribution; under default.yaml's lighter pushes
+# and 4 trials 159 of the spline study's 195 search rows had no fall, too few to rank candidates):
+# the share of trials that did not end standing, plus 10 x the mean touchdown error against the commanded footholds in m, plus 0.1 x the
+# inverse-dynamics ZMP's integrated violation in mm s (default.yaml's study objective; the paper's
+# COM goal gap is no objective: most families do not aim at it), then the best, the reference and
+# the Pareto front on the two held-out motions.
 name: tuning-paper
 description: "bcr: q1..q4 per axis and beta, tuned on three motions, checked on two held out"
 planners: [bcr]
@@ -13,7 +18,14 @@ scenarios:
   - ../scenarios/side-step.yaml
   - ../scenarios/start-stop.yaml
   - ../scenarios/walk-long.yaml
-stages: [lipm, whole-body, drive]
+stages: [lipm, whole-body, drive-online]
+stabilisers: [dcm-tracking]
+ensemble:
+  trials: 8
+  seed: 1
+  push: {impulse: [0.0, 3.0], duration: 0.1, direction_deg: [0, 360], time: [0.3, 0.8]}
+  perturb: {mass_scale: 0.05, servo_gain_scale: 0.1, latency: [0.0, 0.002], ft_noise: {force: 1.0, torque: 0.02},
+            imu_noise: {gyro: 0.002, accelerometer: 0.02}}
 study:
   planner: bcr
   train: [walk-forward, step-variation, side-step]
@@ -25,5 +37,5 @@ study:
   method: sobol
   evaluations: 64
   seed: 1
-  objective: {wb.zmp_violation_integral: 1.0, lipm.com_goal_gap_max: 10.0, drive.fell: 10.0}
-  pareto: [wb.zmp_violation_integral, lipm.com_goal_gap_max]
+  objective: {drive_online.fall_rate: 1.0, drive_online.touchdown_error_mean: 10.0, wb.zmp_violation_integral: 0.1}
+  pareto: [wb.zmp_violation_integral, drive_online.touchdown_error_mean]

@@ -67,7 +67,7 @@ double paired_t_test_p(std::span<const double> a, std::span<const double> b) {
   return student_t_p_value(m.mean / se, static_cast<int>(d.size()) - 1);
 }
 
-MeanInterval mean_interval(std::span<const double> values) {
+MeanInterval mean_interval(std::span<const double> values, double confidence) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   MeanInterval m;
   m.count = static_cast<int>(values.size());
@@ -79,7 +79,7 @@ MeanInterval mean_interval(std::span<const double> values) {
   if (m.count < 2) return m;
   double squares = 0.0;
   for (double v : values) squares += (v - m.mean) * (v - m.mean);
-  const double half = student_t_quantile(0.95, m.count - 1) * std::sqrt(squares / (m.count - 1) / m.count);
+  const double half = student_t_quantile(confidence, m.count - 1) * std::sqrt(squares / (m.count - 1) / m.count);
   m.low = m.mean - half;
   m.high = m.mean + half;
   return m;

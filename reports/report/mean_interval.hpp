@@ -26,7 +26,8 @@ struct MeanInterval {
   double low = 0.0, high = 0.0;  // NaN below two values
 };
 
-// The mean of `values` and its 95 % t interval, mean -/+ t(0.95, n - 1) s / sqrt(n).
-MeanInterval mean_interval(std::span<const double> values);
+// The mean of `values` and its t interval, mean -/+ t(confidence, n - 1) s / sqrt(n) (95 % unless
+// told: a 90 % one is the two one-sided tests' interval of an equivalence test at 5 %).
+MeanInterval mean_interval(std::span<const double> values, double confidence = 0.95);
 
 }  // namespace pedilab

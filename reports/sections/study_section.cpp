@@ -1,7 +1,5 @@
 // The study's section (reports/study/study_outcome.hpp); none without a study.
 #include <algorithm>
-
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -12,6 +10,7 @@
 #include "core/csv/atomic_file.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/report/report_sections.hpp"
+#include "reports/study/cross_validation_report.hpp"
 #include "reports/study/study_outcome.hpp"
 
 namespace pedilab {
@@ -177,7 +176,8 @@ std::optional<ReportSection> tuning_study(const SectionInput& in) {
       study.search_evaluations, study.search_status, study.failure_penalty, fmt::join(terms, " + "),
       fmt::join(study.dimensions, ", "), fmt::join(study.train, ", "),
       study.test.empty() ? "" : " (never seen by the search)",
-      study.test.empty() ? "none" : fmt::format("{}", fmt::join(study.test, ", "))));
+      study.test.empty() ? (study.folds.empty() ? "none" : "each training scenario once, cross-validated below")
+                         : fmt::format("{}", fmt::join(study.test, ", "))));
   std::vector<std::string> header{"candidate", "variables", "train objective", "test objective"};
   for (const auto& [column, weight] : study.objective) {
     header.push_back(column + " (train)");
@@ -185,6 +185,7 @@ std::optional<ReportSection> tuning_study(const SectionInput& in) {
   }
   s.body.table(header, final_rows(study));
   s.body.paragraph(verdict(study));
+  add_cross_validation(study, in.folder, s.body);
   s.body.paragraph(fmt::format("{} candidates are on the training Pareto front; {} of them were evaluated on the test "
                                "scenarios (study_summary.csv).", study.front.size(), study.front.size()));
   s.body.image("figures/study/pareto.png", "Pareto front: the training candidates and the final candidates on the test scenarios");

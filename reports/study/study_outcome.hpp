@@ -22,6 +22,7 @@ struct StudyScores {
   double objective = 0.0;
   std::vector<double> terms;  // per objective column
   std::array<double, 2> pareto{};
+  std::vector<std::string> trials;  // per term: a fall rate's trial outcomes (S/F), else empty
 };
 
 struct StudyCandidateOutcome {
@@ -31,6 +32,20 @@ struct StudyCandidateOutcome {
   std::vector<double> train_by_scenario;  // the objective on each training scenario
   StudyScores train;
   std::optional<StudyScores> test;     // the final candidates only, with test scenarios
+};
+
+// Cross-validation (study: {folds: k}): each fold's choice, made on the other folds.
+struct StudyFoldOutcome {
+  std::vector<std::string> held_out;  // its scenarios
+  std::string best, description;      // the chosen candidate and its variables, said
+  double train_objective = 0.0;       // on the other folds
+};
+
+// A scenario held out once: its fold's choice and the reference on it.
+struct StudyHeldOutOutcome {
+  std::string scenario, tuned;
+  int fold = 0;
+  StudyScores tuned_score, reference_score;
 };
 
 struct StudyOutcome {
@@ -48,6 +63,9 @@ struct StudyOutcome {
   std::vector<std::string> front;                         // ids on the training Pareto front
   std::string search_status;
   int search_evaluations = 0;
+  std::vector<StudyFoldOutcome> folds;         // empty without cross-validation
+  std::vector<StudyHeldOutOutcome> held_out;   // in training-scenario order
+  double equivalence_margin = 0.0;             // 0: no equivalence test
 };
 
 }  // namespace pedilab

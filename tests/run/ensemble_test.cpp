@@ -120,6 +120,10 @@ TEST(EnsembleColumns, CountFallsAndAverageOnlyTheTrialsThatEndedStanding) {
   columns.fill({trials[0], trials[1]}, {true, false}, alone);
   EXPECT_DOUBLE_EQ(std::get<double>(alone[7]), 1.0);
   EXPECT_TRUE(std::holds_alternative<std::monostate>(alone[8]));
+  // A NaN a standing trial measured is not hidden: the mean is NaN (results.csv's "nan").
+  std::vector<Cell> with_nan(columns.specs().size());
+  columns.fill({trials[0], {std::string("completed"), 0.0, std::nan(""), 10.0}}, {true, true}, with_nan);
+  EXPECT_TRUE(std::isnan(std::get<double>(with_nan[7])));
   // None standing: no mean.
   std::vector<Cell> none(columns.specs().size());
   columns.fill({trials[1]}, {false}, none);

@@ -153,6 +153,53 @@ TEST_F(StudyRuns, EveryMethodStaysInItsBoundsAndIsDeterministicForItsSeed) {
             test::read_file(dir_ / "crs2-a" / "study.csv"));
 }
 
+// Cross-validation re-uses every candidate's rows: fold f's choice is the least mean objective
+// over the other folds' scenarios in study.csv, and its held-out objective is its own row there.
+TEST_F(StudyRuns, EachFoldsChoiceIsTheBestOnTheOtherFoldsAndIsScoredOnItsOwn) {
+  std::string text = experiment("sobol", 12);
+  text.replace(text.find("  train: [walk-forward, side-step]\n  test: [start-stop]\n"),
+               std::string("  train: [walk-forward, side-step]\n  test: [start-stop]\n").size(),
+               "  folds: 3\n  equivalence_margin: 0.01\n");
+  const fs::path out = run("folds", text);
+  const ResultsTable study = ResultsTable::from_csv(test::read_file(out / "study.csv"));
+  const ResultsTable cv = ResultsTable::from_csv(test::read_file(out / "cross_validation.csv"));
+  const std::vector<std::string> scenarios{"walk-forward", "side-step", "start-stop"};  // the experiment's order
+  ASSERT_EQ(cv.rows.size(), 3u);
+  for (std::size_t held = 0; held < 3; ++held) {
+    SCOPED_TRACE(scenarios[held]);
+    EXPECT_EQ(cv.text(held, "scenario"), scenarios[held]);
+    EXPECT_EQ(*cv.number(held, "fold"), static_cast<double>(held + 1));
+    std::string best;
+    double least = 1e300;
+    for (std::size_t r = 0; r < study.rows.size(); ++r) {
+      double others = 0.0;
+      for (std::size_t s = 0; s < 3; ++s) {
+        if (s != held) others += *study.number(r, "objective." + scenarios[s]) / 2.0;
+      }
+      if (others < least) {
+        least = others;
+        best = study.text(r, "candidate");
+      }
+    }
+    EXPECT_EQ(cv.text(held, "tuned"), best);
+    for (std::size_t r = 0; r < study.rows.size(); ++r) {
+      const std::string id = study.text(r, "candidate");
+      if (id == best) {
+        EXPECT_EQ(*cv.number(held, "tuned_objective"), *study.number(r, "objective." + scenarios[held]));
+      }
+      if (id == "paper") {
+        EXPECT_EQ(*cv.number(held, "reference_objective"), *study.number(r, "objective." + scenarios[held]));
+      }
+    }
+  }
+  // No test phase: every row is the search's; the report says the held-out comparison.
+  const ResultsTable results = ResultsTable::from_csv(test::read_file(out / "results.csv"));
+  for (std::size_t r = 0; r < results.rows.size(); ++r) EXPECT_EQ(results.text(r, "variation").rfind("study-test:", 0), std::string::npos);
+  const std::string report = test::read_file(out / "report.md");
+  EXPECT_THAT(report, HasSubstr("Cross-validation over 3 folds"));
+  EXPECT_THAT(report, HasSubstr("Equivalence within +/-0.01"));
+}
+
 TEST(StudySection, BadSectionsAreRefusedAtTheirLine) {
   const fs::path dir = fs::temp_directory_path() / ("pedilab-study-bad-" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -178,6 +225,16 @@ TEST(StudySection, BadSectionsAreRefusedAtTheirLine) {
        ":9: study.variables.smoothness.bounds: a log-scale variable needs bounds > 0"},
       {"  planner: bcr\n  train: [walk-forward]\n  variables:\n    beta: {bounds: [0.4, 1], scale: cubic}\n",
        ":9: study.variables.beta.scale: must be log or linear"},
+      {"  planner: bcr\n  folds: 2\n  train: [walk-forward, side-step]\n  test: [side-step]\n  variables:\n"
+       "    beta: {bounds: [0.4, 1]}\n",
+       ":9: study.test: with folds every scenario is held out once: give train only"},
+      {"  planner: bcr\n  folds: 1\n  variables:\n    beta: {bounds: [0.4, 1]}\n", ":7: study.folds: must be >= 2, got 1"},
+      {"  planner: bcr\n  folds: 3\n  variables:\n    beta: {bounds: [0.4, 1]}\n",
+       ":7: study.folds: 3 folds of 2 training scenarios: at most one fold per scenario"},
+      {"  planner: bcr\n  train: [walk-forward]\n  equivalence_margin: 0.1\n  variables:\n    beta: {bounds: [0.4, 1]}\n",
+       ":8: study.equivalence_margin: needs folds"},
+      {"  planner: bcr\n  folds: 2\n  equivalence_margin: -1\n  variables:\n    beta: {bounds: [0.4, 1]}\n",
+       ":8: study.equivalence_margin: must be > 0, got -1"},
   };
   for (const auto& [section, message] : cases) {
     const fs::path file = dir / "bad.yaml";
@@ -187,6 +244,19 @@ TEST(StudySection, BadSectionsAreRefusedAtTheirLine) {
       ADD_FAILURE() << section;
     } catch (const ConfigError& e) {
       EXPECT_THAT(e.what(), HasSubstr(file.string() + message));
+    }
+  }
+  if (optimisers_available()) {  // an optimiser's path depends on its training set: no folds
+    const fs::path file = dir / "bad.yaml";
+    std::string text = head + "  planner: bcr\n  folds: 2\n  variables:\n    beta: {bounds: [0.4, 1]}\n" + tail;
+    text.replace(text.find("method: lhs"), 11, "method: sbplx");
+    text.replace(text.find("evaluations: 4"), 14, "evaluations: 20");
+    std::ofstream(file) << text;
+    try {
+      load_experiment(file, default_registries(), {"lipm"});
+      ADD_FAILURE() << "sbplx with folds";
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(file.string() + ":10: study.method: 'sbplx' cannot cross-validate"));
     }
   }
   fs::remove_all(dir);

@@ -1,7 +1,7 @@
 // The per-family tuning studies (experiments/tuning/*.yaml) load against the registry and the
 // stages as they stand (a renamed option or column fails here, not in a long run), and spend the
-// same budget: the same scenarios and split, method, evaluation count, seed, objective and stages,
-// each tuning only its own planner's options. The comparison's fairness is checked by file.
+// same budget: the same scenarios and split, method, evaluation count, seed, objective, stages,
+// stabilisers and driven trials, each tuning only its own planner's options. The comparison's fairness is checked by file.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -50,6 +50,12 @@ TEST(TuningFiles, EveryFamilySpendsTheSameBudgetOnItsOwnOptions) {
     EXPECT_EQ(s.seed, f.seed);
     EXPECT_EQ(s.objective, f.objective);
     EXPECT_EQ(spec.stages, first.stages);
+    // The same driven trials: the objective is on what the robot does.
+    ASSERT_TRUE(spec.ensemble && first.ensemble);
+    EXPECT_EQ(spec.ensemble->trials, first.ensemble->trials);
+    EXPECT_EQ(spec.ensemble->seed, first.ensemble->seed);
+    ASSERT_EQ(spec.stabilisers.size(), first.stabilisers.size());
+    for (std::size_t i = 0; i < spec.stabilisers.size(); ++i) EXPECT_EQ(spec.stabilisers[i].name, first.stabilisers[i].name);
     EXPECT_EQ(spec.scenario_files, first.scenario_files);
     EXPECT_FALSE(s.variables.empty());
     const PlannerVariant* tuned = spec.variant_named(s.planner);
@@ -75,14 +81,17 @@ TEST(ShippedExperiments, EveryExperimentFileLoads) {
   EXPECT_GE(loaded, 11);
 }
 
-TEST(ShippedExperiments, TheHeldOutStudyKeepsTrainAndTestDisjoint) {
+// The held-out study cross-validates over every scenario (each held out once) on driven trials.
+TEST(ShippedExperiments, TheHeldOutStudyCrossValidatesOnDrivenTrials) {
   const auto file = std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments" / "weights-heldout.yaml";
   const ExperimentSpec spec = load_shipped(file);
   ASSERT_TRUE(spec.study);
-  ASSERT_FALSE(spec.study->test.empty());
-  for (const std::string& t : spec.study->test) {
-    EXPECT_EQ(std::count(spec.study->train.begin(), spec.study->train.end(), t), 0) << t;
-  }
+  EXPECT_GE(spec.study->folds, 2);
+  EXPECT_TRUE(spec.study->test.empty());
+  EXPECT_EQ(spec.study->train.size(), spec.scenarios.size());
+  EXPECT_GT(spec.study->equivalence_margin, 0.0);
+  ASSERT_TRUE(spec.ensemble);
+  EXPECT_GE(spec.ensemble->trials, 2);
 }
 
 }  // namespace

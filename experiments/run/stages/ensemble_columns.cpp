@@ -1,7 +1,6 @@
 #include "experiments/run/stages/ensemble_columns.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -14,8 +13,6 @@
 namespace pedilab {
 
 namespace {
-
-Cell finite_or_empty(double v) { return std::isfinite(v) ? Cell(v) : Cell(); }
 
 // "value: n; ..." most frequent first (ties in the values' order); empty cells are left out.
 std::string counts_of(const std::vector<std::vector<Cell>>& trials, std::size_t column) {
@@ -79,10 +76,12 @@ void EnsembleColumns::fill(const std::vector<std::vector<Cell>>& trials, const s
         const auto* v = std::get_if<double>(&trials[t][column]);
         if (standing[t] && v) values.push_back(*v);
       }
+      // Empty where there is nothing to average or no spread; a NaN a trial measured stays NaN
+      // (results.csv's "nan"), never hidden as an empty cell.
       const MeanInterval m = mean_interval(values);
-      out[k++] = finite_or_empty(m.mean);
-      out[k++] = finite_or_empty(m.low);
-      out[k++] = finite_or_empty(m.high);
+      out[k++] = values.empty() ? Cell() : Cell(m.mean);
+      out[k++] = values.size() < 2 ? Cell() : Cell(m.low);
+      out[k++] = values.size() < 2 ? Cell() : Cell(m.high);
     }
   }
 }

@@ -9,7 +9,8 @@
 //   a word column (status, fall_cause): the counts of its values over the trials ("completed: 5;
 //   fell: 3", most frequent first);
 //   a number column M: S.M, its mean over the trials that ended standing, and the 95 % t interval
-//   of that mean S.M_ci_low, S.M_ci_high (empty below two such trials); a timing column keeps its
+//   of that mean S.M_ci_low, S.M_ci_high (empty below two such trials; a NaN a trial measured
+//   makes them NaN, never an empty cell); a timing column keeps its
 //   unit suffix last (S.wall_us, S.wall_ci_low_us, S.wall_ci_high_us);
 //   an outcome column (fell, fall_time, unfinished): none, the fall rate stands for it.
 

@@ -1,5 +1,6 @@
 #include "experiments/run/study/describe_study.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "experiments/run/study/study_candidates.hpp"
@@ -23,7 +24,7 @@ std::map<std::string, std::map<std::string, double>> objectives_by_scenario(cons
   return out;
 }
 
-StudyScores scores_of(const StudyScore& s) { return {s.objective, s.terms, s.pareto}; }
+StudyScores scores_of(const StudyScore& s) { return {s.objective, s.terms, s.pareto, s.trials}; }
 
 }  // namespace
 
@@ -57,6 +58,15 @@ StudyOutcome study_outcome(const StudySpec& study, const StudyRun& run, const Re
   o.front = run.front;
   o.search_status = run.search_status;
   o.search_evaluations = run.search_evaluations;
+  for (const StudyFold& f : run.folds) {
+    const auto chosen = std::find_if(run.candidates.begin(), run.candidates.end(),
+                                     [&](const auto& c) { return c.first == f.best; });
+    o.folds.push_back({f.held_out, f.best, describe_candidate(study, chosen->second), f.train.objective});
+  }
+  for (const HeldOutScore& h : run.held_out) {
+    o.held_out.push_back({h.scenario, h.tuned, h.fold, scores_of(h.tuned_score), scores_of(h.reference_score)});
+  }
+  o.equivalence_margin = study.equivalence_margin;
   return o;
 }
 

@@ -26,6 +26,14 @@ std::optional<double> cell_number(const std::vector<std::string>& header, const 
 
 }  // namespace
 
+std::string trials_column_of(const std::string& column) {
+  const std::string suffix = ".fall_rate";
+  if (column.size() <= suffix.size() || column.compare(column.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    return {};
+  }
+  return column.substr(0, column.size() - suffix.size()) + ".standing_by_trial";
+}
+
 StudyScore score_row(const StudySpec& study, const std::vector<std::string>& header,
                      const std::vector<std::string>& cells) {
   StudyScore s;
@@ -33,6 +41,10 @@ StudyScore score_row(const StudySpec& study, const std::vector<std::string>& hea
   for (const auto& [column, weight] : study.objective) {
     const auto v = cell_number(header, cells, column);
     s.terms.push_back(v.value_or(kNaN));
+    const std::string trials = trials_column_of(column);
+    const auto at = std::find(header.begin(), header.end(), trials);
+    s.trials.push_back(trials.empty() || at == header.end() ? std::string()
+                                                             : cells[static_cast<std::size_t>(at - header.begin())]);
     if (v) {
       s.objective += weight * *v;
     } else {
@@ -52,7 +64,9 @@ StudyScore mean_score(std::span<const StudyScore> scores) {
   if (scores.empty()) return m;
   const double n = static_cast<double>(scores.size());
   m.terms.assign(scores.front().terms.size(), 0.0);
+  m.trials.assign(scores.front().trials.size(), std::string());
   for (const StudyScore& s : scores) {
+    for (std::size_t i = 0; i < m.trials.size(); ++i) m.trials[i] += s.trials[i];
     m.objective += s.objective / n;
     m.failures += s.failures;
     for (std::size_t i = 0; i < m.terms.size(); ++i) m.terms[i] += s.terms[i] / n;  // NaN propagates

@@ -16,7 +16,15 @@ struct StudyScore {
   std::vector<double> terms;          // each objective column's value (NaN where it failed)
   std::array<double, 2> pareto{};     // the two Pareto columns (NaN where they failed)
   int failures = 0;                   // scenarios that scored the penalty
+  // Per objective term: for an ensemble's fall rate (S.fall_rate) its trials' outcomes
+  // (S.standing_by_trial, one S or F per trial), the pairs of a McNemar test; empty otherwise.
+  // mean_score joins the scenarios' strings in order.
+  std::vector<std::string> trials;
 };
+
+// The column holding a fall-rate term's trial outcomes ("drive_online.standing_by_trial" for
+// "drive_online.fall_rate"); empty for any other column.
+std::string trials_column_of(const std::string& column);
 
 // One results row.
 StudyScore score_row(const StudySpec& study, const std::vector<std::string>& header,

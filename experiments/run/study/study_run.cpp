@@ -27,9 +27,17 @@ class CandidateEvaluator {
     return evaluate_all({{id, candidate}}, scenarios, phase).front();
   }
 
-  // Several candidates at once (in parallel across candidates and scenarios).
+  // Several candidates at once (in parallel across candidates and scenarios): each one's mean.
   std::vector<StudyScore> evaluate_all(const std::vector<std::pair<std::string, Candidate>>& candidates,
                                        const std::vector<std::string>& scenarios, StudyPhase phase) {
+    std::vector<StudyScore> out;
+    for (const auto& per_scenario : evaluate_each(candidates, scenarios, phase)) out.push_back(mean_score(per_scenario));
+    return out;
+  }
+
+  // Each candidate's score on each scenario.
+  std::vector<std::vector<StudyScore>> evaluate_each(const std::vector<std::pair<std::string, Candidate>>& candidates,
+                                                     const std::vector<std::string>& scenarios, StudyPhase phase) {
     std::vector<ExperimentPoint> batch, pending;
     for (const auto& [id, candidate] : candidates) {
       for (ExperimentPoint& p : candidate_points(spec_, candidate, id, scenarios, phase,
@@ -42,14 +50,13 @@ class CandidateEvaluator {
     }
     const auto rows = pool_.evaluate(pending);
     for (std::size_t i = 0; i < pending.size(); ++i) journal_.append(pending[i].key, rows[i]);
-    std::vector<StudyScore> out;
+    std::vector<std::vector<StudyScore>> out;
     for (std::size_t c = 0; c < candidates.size(); ++c) {
-      std::vector<StudyScore> per_scenario;
+      std::vector<StudyScore>& per_scenario = out.emplace_back();
       for (std::size_t s = 0; s < scenarios.size(); ++s) {
         const ExperimentPoint& p = batch[c * scenarios.size() + s];
         per_scenario.push_back(score_row(*spec_.study, header_, journal_.done().at(p.key)));
       }
-      out.push_back(mean_score(per_scenario));
     }
     points_.insert(points_.end(), batch.begin(), batch.end());
     return out;
@@ -106,6 +113,37 @@ std::vector<std::string> pareto_front(const std::map<std::string, StudyScore>& s
 
 }  // namespace
 
+void cross_validate(const StudySpec& study, const std::vector<std::pair<std::string, Candidate>>& order,
+                    const std::map<std::string, std::vector<StudyScore>>& by_scenario, StudyRun& run) {
+  run.folds.assign(static_cast<std::size_t>(study.folds), StudyFold{});
+  for (std::size_t i = 0; i < study.train.size(); ++i) {
+    run.folds[static_cast<std::size_t>(study.fold_of(i))].held_out.push_back(study.train[i]);
+  }
+  for (int f = 0; f < study.folds; ++f) {
+    StudyFold& fold = run.folds[static_cast<std::size_t>(f)];
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& [id, candidate] : order) {  // ties keep the earlier candidate ("paper" first)
+      std::vector<StudyScore> others;
+      const std::vector<StudyScore>& scores = by_scenario.at(id);
+      for (std::size_t i = 0; i < scores.size(); ++i) {
+        if (study.fold_of(i) != f) others.push_back(scores[i]);
+      }
+      const StudyScore mean = mean_score(others);
+      if (mean.objective < least) {
+        least = mean.objective;
+        fold.best = id;
+        fold.train = mean;
+      }
+    }
+  }
+  run.held_out.clear();
+  for (std::size_t i = 0; i < study.train.size(); ++i) {
+    const int f = study.fold_of(i);
+    const std::string& tuned = run.folds[static_cast<std::size_t>(f)].best;
+    run.held_out.push_back({study.train[i], f, tuned, by_scenario.at(tuned)[i], by_scenario.at("paper")[i]});
+  }
+}
+
 std::vector<std::pair<std::string, Candidate>> initial_candidates(const StudySpec& study) {
   std::vector<std::pair<std::string, Candidate>> out{{"paper", reference_candidate(study)}};
   const std::vector<Candidate> sampled = sampled_candidates(study);
@@ -122,9 +160,15 @@ StudyRun run_study(const ExperimentSpec& spec, const EvaluationContext& context,
   // The initial candidates ran with the experiment's points: their rows are in the journal, so
   // this only scores them (and appends their points again: drop those copies).
   const std::size_t before = points.size();
-  const auto scores = evaluator.evaluate_all(run.candidates, study.train, StudyPhase::Search);
+  const auto scores = evaluator.evaluate_each(run.candidates, study.train, StudyPhase::Search);
   points.resize(before);
-  for (std::size_t i = 0; i < run.candidates.size(); ++i) run.train[run.candidates[i].first] = scores[i];
+  std::map<std::string, std::vector<StudyScore>> by_scenario;
+  for (std::size_t i = 0; i < run.candidates.size(); ++i) {
+    run.train[run.candidates[i].first] = mean_score(scores[i]);
+    by_scenario[run.candidates[i].first] = scores[i];
+  }
+  // Cross-validation re-uses these rows: a sampler's candidates are the same for every fold.
+  if (study.folds > 0) cross_validate(study, run.candidates, by_scenario, run);
   run.search_evaluations = static_cast<int>(run.candidates.size()) - 1;
   if (is_sampler(study.method)) {
     run.search_status = fmt::format("{} candidates sampled", run.search_evaluations);

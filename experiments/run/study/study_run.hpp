@@ -16,6 +16,21 @@
 
 namespace pedilab {
 
+// One fold of a cross-validated study: the candidate chosen on the other folds.
+struct StudyFold {
+  std::vector<std::string> held_out;  // the fold's scenarios
+  std::string best;                   // least objective on every other fold's scenarios
+  StudyScore train;                   // its score there
+};
+
+// A scenario held out once: its fold's choice and the reference, scored on it.
+struct HeldOutScore {
+  std::string scenario;
+  int fold = 0;
+  std::string tuned;  // the fold's choice (candidate id)
+  StudyScore tuned_score, reference_score;
+};
+
 struct StudyRun {
   std::vector<std::pair<std::string, Candidate>> candidates;  // in evaluation order, "paper" first
   std::string search_status;                                  // why the search stopped
@@ -23,7 +38,14 @@ struct StudyRun {
   std::vector<std::string> front;                             // ids on the training Pareto front
   std::map<std::string, StudyScore> train, test;              // scores by candidate id
   int search_evaluations = 0;                                 // candidates evaluated (reference excluded)
+  std::vector<StudyFold> folds;                               // with study.folds
+  std::vector<HeldOutScore> held_out;                         // in training-scenario order
 };
+
+// The folds of a cross-validated sampler study from each candidate's score per training scenario
+// (in study.train's order, every candidate of `order`): pure, so it is tested on its own.
+void cross_validate(const StudySpec& study, const std::vector<std::pair<std::string, Candidate>>& order,
+                    const std::map<std::string, std::vector<StudyScore>>& by_scenario, StudyRun& run);
 
 // The reference and a sampler's candidates: those of initial_study_points().
 std::vector<std::pair<std::string, Candidate>> initial_candidates(const StudySpec& study);

@@ -19,6 +19,16 @@
 //     objective: {wb.zmp_violation_integral: 1.0, lipm.com_goal_gap_max: 10.0}   # weighted sum, minimised
 //     pareto: [wb.zmp_violation_integral, lipm.com_goal_gap_max]                # two columns, minimised
 //     failure_penalty: 1000  # optional: a scenario's objective when its point failed
+//     folds: 5               # optional: k-fold cross-validation over `train` (no `test` then)
+//     equivalence_margin: 0.05  # optional, with folds: the objective difference called "equivalent"
+//
+// With `folds: k` the training scenarios (every scenario of the experiment if `train` is left
+// out) are split into k folds, scenario i into fold i mod k; for each fold the candidate with the
+// least objective on the other folds is chosen and scored on that fold, which its choice never
+// saw, beside the reference. Every scenario is so held out once, and the report tests the tuned
+// choice against the reference over those held-out scenarios (paired). Only the samplers (grid,
+// random, lhs, sobol) cross-validate: their candidates do not depend on the training set, so each
+// candidate's rows serve every fold; an optimiser's path would need a search per fold.
 //
 // A candidate's objective is the mean over the training scenarios of each scenario's weighted
 // sum; a scenario whose point failed (no plan, IK failure, a column left empty) counts as
@@ -77,6 +87,11 @@ struct StudySpec {
   std::vector<std::pair<std::string, double>> objective;  // column, weight
   std::array<std::string, 2> pareto;                      // columns minimised jointly
   double failure_penalty = 1e3;
+  int folds = 0;                   // 0: no cross-validation
+  double equivalence_margin = 0.0; // with folds; 0: no equivalence test
+
+  // The fold of the i-th training scenario.
+  int fold_of(std::size_t i) const { return static_cast<int>(i % static_cast<std::size_t>(folds)); }
 
   std::size_t dimensions() const;
   std::vector<std::string> dimension_names() const;

@@ -105,8 +105,10 @@ void read_study_scenarios(const YamlReader& r, const YAML::Node& node, const Exp
   const auto train = r.optional(node, p, "train");
   const auto scenario = r.optional(node, p, "scenario");
   if (train && scenario) r.fail(*scenario, "study.scenario", "give train or scenario, not both");
-  if (!train && !scenario) r.fail(node, "study.train", "missing (the scenarios the study tunes on)");
-  if (train) {
+  if (!train && !scenario && s.folds == 0) r.fail(node, "study.train", "missing (the scenarios the study tunes on)");
+  if (!train && !scenario) {
+    for (const Scenario& sc : spec.scenarios) s.train.push_back(sc.name);  // cross-validated over all
+  } else if (train) {
     s.train = read_scenario_names(r, *train, "study.train", spec);
   } else {
     const std::string name = r.string(*scenario, "study.scenario");
@@ -116,6 +118,7 @@ void read_study_scenarios(const YamlReader& r, const YAML::Node& node, const Exp
     s.train = {name};
   }
   if (auto test = r.optional(node, p, "test")) {
+    if (s.folds > 0) r.fail(*test, "study.test", "with folds every scenario is held out once: give train only");
     s.test = read_scenario_names(r, *test, "study.test", spec);
     for (std::size_t i = 0; i < s.test.size(); ++i) {
       if (std::count(s.train.begin(), s.train.end(), s.test[i])) {
@@ -229,19 +232,55 @@ void read_study_objective(const YamlReader& r, const YAML::Node& node, StudySpec
   }
 }
 
+// folds and equivalence_margin: read before the scenarios, which depend on them.
+void read_study_folds(const YamlReader& r, const YAML::Node& node, StudySpec& s) {
+  const std::string p = "study";
+  const auto folds = r.optional(node, p, "folds");
+  const auto margin = r.optional(node, p, "equivalence_margin");
+  if (!folds) {
+    if (margin) r.fail(*margin, "study.equivalence_margin", "needs folds (it tests the cross-validated choice)");
+    return;
+  }
+  s.folds = r.integer(*folds, "study.folds");
+  if (s.folds < 2) r.fail(*folds, "study.folds", fmt::format("must be >= 2, got {}", s.folds));
+  if (margin) {
+    s.equivalence_margin = r.number(*margin, "study.equivalence_margin");
+    if (!(s.equivalence_margin > 0.0)) {
+      r.fail(*margin, "study.equivalence_margin", fmt::format("must be > 0, got {}", s.equivalence_margin));
+    }
+  }
+}
+
+// With folds: enough training scenarios, and a sampler's candidates (the same for every fold).
+void check_study_folds(const YamlReader& r, const YAML::Node& node, const StudySpec& s) {
+  if (s.folds == 0) return;
+  if (static_cast<std::size_t>(s.folds) > s.train.size()) {
+    r.fail(node["folds"], "study.folds",
+           fmt::format("{} folds of {} training scenarios: at most one fold per scenario", s.folds, s.train.size()));
+  }
+  if (!is_sampler(s.method)) {
+    r.fail(node["method"], "study.method",
+           fmt::format("'{}' cannot cross-validate: an optimiser's candidates depend on the training set; use grid, "
+                       "random, lhs or sobol with folds", to_string(s.method)));
+  }
+}
+
 }  // namespace
 
 StudySpec read_study(const YamlReader& r, const YAML::Node& node, ExperimentSpec& spec, const Registries& registries) {
   r.expect_map(node, "study", {"planner", "train", "test", "variables", "scenario", "axis", "bounds", "method", "count",
-                               "evaluations", "seed", "objective", "pareto", "failure_penalty"});
+                               "evaluations", "seed", "objective", "pareto", "failure_penalty", "folds",
+                               "equivalence_margin"});
   StudySpec s;
   s.planner = r.string(r.required(node, "study", "planner"), "study.planner");
   require_planner(r, node, "study.planner", s.planner, registries, spec);
   const OptionDescriptors& options = registries.planners.at(spec.variant_named(s.planner)->planner).options;
+  read_study_folds(r, node, s);
   read_study_scenarios(r, node, spec, s);
   read_study_variables(r, node, options, s);
   read_study_method(r, node, s);
   read_study_objective(r, node, s);
+  check_study_folds(r, node, s);
   return s;
 }
 
