@@ -46,7 +46,7 @@ std::vector<std::vector<std::string>> fold_rows(const StudyOutcome& study) {
       reference += h.reference_score.objective / static_cast<double>(fold.held_out.size());
     }
     rows.push_back({fmt::format("{}", f + 1), fmt::format("{}", fmt::join(fold.held_out, ", ")),
-                    fmt::format("{} ({})", fold.best, fold.description), shown(fold.train_objective), shown(tuned),
+                    fold.best, shown(fold.train_objective), shown(tuned),
                     shown(reference)});
   }
   return rows;
@@ -99,7 +99,7 @@ void add_cross_validation(const StudyOutcome& study, const std::filesystem::path
       "Cross-validation over {} folds (scenario i in fold i mod {}): each fold's candidate is the one with the least "
       "objective on the other folds' scenarios, scored on its own, which its choice never saw; the reference "
       "(\"paper\") beside it. Per held-out scenario in cross_validation.csv.", study.folds.size(), study.folds.size()));
-  body.table({"fold", "held-out scenarios", "chosen on the other folds", "its objective there", "held-out objective",
+  body.table({"fold", "held-out scenarios", "chosen on the other folds (study.csv)", "its objective there", "held-out objective",
               "reference held out"},
              fold_rows(study));
   body.table({"term", "tuned (held out, mean [95 % t])", "reference", "tuned - reference [95 %]", "paired t p",

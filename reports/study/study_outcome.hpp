@@ -37,7 +37,7 @@ struct StudyCandidateOutcome {
 // Cross-validation (study: {folds: k}): each fold's choice, made on the other folds.
 struct StudyFoldOutcome {
   std::vector<std::string> held_out;  // its scenarios
-  std::string best, description;      // the chosen candidate and its variables, said
+  std::string best;                   // the chosen candidate (its variables: study.csv)
   double train_objective = 0.0;       // on the other folds
 };
 

@@ -1,6 +1,5 @@
 #include "experiments/run/study/describe_study.hpp"
 
-#include <algorithm>
 #include <map>
 
 #include "experiments/run/study/study_candidates.hpp"
@@ -58,11 +57,7 @@ StudyOutcome study_outcome(const StudySpec& study, const StudyRun& run, const Re
   o.front = run.front;
   o.search_status = run.search_status;
   o.search_evaluations = run.search_evaluations;
-  for (const StudyFold& f : run.folds) {
-    const auto chosen = std::find_if(run.candidates.begin(), run.candidates.end(),
-                                     [&](const auto& c) { return c.first == f.best; });
-    o.folds.push_back({f.held_out, f.best, describe_candidate(study, chosen->second), f.train.objective});
-  }
+  for (const StudyFold& f : run.folds) o.folds.push_back({f.held_out, f.best, f.train.objective});
   for (const HeldOutScore& h : run.held_out) {
     o.held_out.push_back({h.scenario, h.tuned, h.fold, scores_of(h.tuned_score), scores_of(h.reference_score)});
   }
