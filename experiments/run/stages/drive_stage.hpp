@@ -24,7 +24,7 @@
 namespace pedilab {
 
 class EnsembleColumns;
-class SimulatedDrive;
+struct SimulatedDrive;
 struct TrialDraw;
 
 class DriveStage final : public Stage {
