@@ -21,6 +21,14 @@ ExperimentSpec load_shipped(const std::filesystem::path& file) {
   return load_experiment(file, default_registries(), default_stages().names(), default_stages().unavailable());
 }
 
+// Whether this build drives (without MuJoCo the drive stages, and the ensembles with them, are skipped).
+bool drives_here() {
+  for (const auto& [name, why] : default_stages().unavailable()) {
+    if (name == "drive-online") return false;
+  }
+  return true;
+}
+
 std::vector<std::filesystem::path> tuning_files() {
   std::vector<std::filesystem::path> out;
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(PEDILAB_SOURCE_DIR) / "experiments" / "tuning")) {
@@ -51,11 +59,15 @@ TEST(TuningFiles, EveryFamilySpendsTheSameBudgetOnItsOwnOptions) {
     EXPECT_EQ(s.objective, f.objective);
     EXPECT_EQ(spec.stages, first.stages);
     // The same driven trials: the objective is on what the robot does.
-    ASSERT_TRUE(spec.ensemble && first.ensemble);
-    EXPECT_EQ(spec.ensemble->trials, first.ensemble->trials);
-    EXPECT_EQ(spec.ensemble->seed, first.ensemble->seed);
-    ASSERT_EQ(spec.stabilisers.size(), first.stabilisers.size());
-    for (std::size_t i = 0; i < spec.stabilisers.size(); ++i) EXPECT_EQ(spec.stabilisers[i].name, first.stabilisers[i].name);
+    if (drives_here()) {
+      ASSERT_TRUE(spec.ensemble && first.ensemble);
+      EXPECT_EQ(spec.ensemble->trials, first.ensemble->trials);
+      EXPECT_EQ(spec.ensemble->seed, first.ensemble->seed);
+      ASSERT_EQ(spec.stabilisers.size(), first.stabilisers.size());
+      for (std::size_t i = 0; i < spec.stabilisers.size(); ++i) {
+        EXPECT_EQ(spec.stabilisers[i].name, first.stabilisers[i].name);
+      }
+    }
     EXPECT_EQ(spec.scenario_files, first.scenario_files);
     EXPECT_FALSE(s.variables.empty());
     const PlannerVariant* tuned = spec.variant_named(s.planner);
@@ -90,8 +102,10 @@ TEST(ShippedExperiments, TheHeldOutStudyCrossValidatesOnDrivenTrials) {
   EXPECT_TRUE(spec.study->test.empty());
   EXPECT_EQ(spec.study->train.size(), spec.scenarios.size());
   EXPECT_GT(spec.study->equivalence_margin, 0.0);
-  ASSERT_TRUE(spec.ensemble);
-  EXPECT_GE(spec.ensemble->trials, 2);
+  if (drives_here()) {
+    ASSERT_TRUE(spec.ensemble);
+    EXPECT_GE(spec.ensemble->trials, 2);
+  }
 }
 
 }  // namespace
