@@ -22,7 +22,7 @@ struct StudyScores {
   double objective = 0.0;
   std::vector<double> terms;  // per objective column
   std::array<double, 2> pareto{};
-  std::vector<std::string> trials;  // per term: a fall rate's trial outcomes (S/F), else empty
+  std::vector<std::string> trials;  // per term, one scenario's score only: a fall rate's trial outcomes (S/F)
 };
 
 struct StudyCandidateOutcome {

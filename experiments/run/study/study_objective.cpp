@@ -64,9 +64,7 @@ StudyScore mean_score(std::span<const StudyScore> scores) {
   if (scores.empty()) return m;
   const double n = static_cast<double>(scores.size());
   m.terms.assign(scores.front().terms.size(), 0.0);
-  m.trials.assign(scores.front().trials.size(), std::string());
   for (const StudyScore& s : scores) {
-    for (std::size_t i = 0; i < m.trials.size(); ++i) m.trials[i] += s.trials[i];
     m.objective += s.objective / n;
     m.failures += s.failures;
     for (std::size_t i = 0; i < m.terms.size(); ++i) m.terms[i] += s.terms[i] / n;  // NaN propagates

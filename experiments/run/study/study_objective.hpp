@@ -17,8 +17,8 @@ struct StudyScore {
   std::array<double, 2> pareto{};     // the two Pareto columns (NaN where they failed)
   int failures = 0;                   // scenarios that scored the penalty
   // Per objective term: for an ensemble's fall rate (S.fall_rate) its trials' outcomes
-  // (S.standing_by_trial, one S or F per trial), the pairs of a McNemar test; empty otherwise.
-  // mean_score joins the scenarios' strings in order.
+  // (S.standing_by_trial, one S or F per trial), the pairs of a McNemar test; empty otherwise,
+  // and in a mean over scenarios (the pairs are per scenario: cross_validate keeps those).
   std::vector<std::string> trials;
 };
 
