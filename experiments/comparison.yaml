@@ -16,18 +16,18 @@ planners:
   - mpc
   - mpc-herdt
   - dcm
-  # Each family's tuned instance, as in default.yaml (the spline family's retuned on the driven
-  # objective on 2026-12-25, after this file's README run: experiments/spline-retuned.yaml drives it).
-  - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 56.23, weights.x.q2: 0.5623, weights.x.q3: 0.1778, weights.x.q4: 5.623,
-                                               weights.y.q1: 56.23, weights.y.q2: 0.1778, weights.y.q3: 5.623, weights.y.q4: 5.623, beta: 0.7}}
-  - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.7148, candidates_each_side: 1, required_margin: 0.01219, tradeoff: 12.86, goal_slack: 0.003309}}
+  # Each family's tuned instance, as in default.yaml (every family tuned on the driven objective,
+  # experiments/tuning/, 2026-12-25).
+  - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 9.306, weights.x.q2: 0.4532, weights.x.q3: 1.075, weights.x.q4: 2.943,
+                                               weights.y.q1: 80.58, weights.y.q2: 0.9306, weights.y.q3: 0.9306, weights.y.q4: 1.655, beta: 0.6375}}
+  - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.3594, candidates_each_side: 4, required_margin: 0.01125, tradeoff: 0.866, goal_slack: 0.004743}}
   - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.01594, centring: 0.001133, smoothness: 6.494e-03, single_support_share: 0.5289}}
   - {name: nlp-nlopt-tuned, planner: nlp-nlopt, options: *spline_tuned}
   - {name: nls-ceres-tuned, planner: nls-ceres, options: *spline_tuned}
   - {name: nlp-qp-tuned, planner: nlp-qp, options: *spline_tuned}
-  - {name: preview-tuned, planner: preview, options: {weights.r: 2.371e-04, preview_time: 2.2, double_support_share: 0.15}}
-  - {name: mpc-tuned, planner: mpc, options: {weights.jerk: 2.288e-05, horizon_steps: 14, double_support_share: 0.3312, margin: 0.002062}}
-  - {name: dcm-tuned, planner: dcm, options: {double_support_share: 0.4125, switch_share: 0.2188, vrp_offset_x: 0.002188}}
+  - {name: preview-tuned, planner: preview, options: {weights.r: 1.486e-07, preview_time: 0.925, double_support_share: 0.2063}}
+  - {name: mpc-tuned, planner: mpc, options: {weights.jerk: 3.278e-05, horizon_steps: 10, double_support_share: 0.2687, margin: 0.006188}}
+  - {name: dcm-tuned, planner: dcm, options: {double_support_share: 0.3125, switch_share: 0.3688, vrp_offset_x: -0.005313}}
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/step-variation.yaml

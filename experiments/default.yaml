@@ -18,24 +18,23 @@ planners:
   - mpc
   - mpc-herdt
   - dcm
-  # ... and beside them each family's tuned instance: the best of the same budget (64 Sobol
-  # candidates on walk-forward, step-variation and side-step, values rounded to 4 digits). qp-box's
-  # tuning kept its defaults (no candidate beat them), so it has no tuned variant. The spline family
-  # was tuned on nlp-qp (its options are the same problem's for every spline planner) and retuned on
-  # the driven objective experiments/tuning/spline.yaml now holds (2026-12-25; held out it is worse
-  # than the defaults: docs/results.md "Tuning every family"); the other families' values are from
-  # the plan-level objective the tuning files had before (git show dab9200:experiments/tuning/),
-  # not yet rerun on the driven one.
-  - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 56.23, weights.x.q2: 0.5623, weights.x.q3: 0.1778, weights.x.q4: 5.623,
-                                               weights.y.q1: 56.23, weights.y.q2: 0.1778, weights.y.q3: 5.623, weights.y.q4: 5.623, beta: 0.7}}
-  - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.7148, candidates_each_side: 1, required_margin: 0.01219, tradeoff: 12.86, goal_slack: 0.003309}}
+  # ... and beside them each family's tuned instance: the tuner's choice from the same budget (64
+  # Sobol candidates on walk-forward, step-variation and side-step, each driven online as 8 paired
+  # pushed trials; experiments/tuning/<family>.yaml, rerun on 2026-12-25; values rounded to 4
+  # digits). qp-box's tuning kept its defaults (no candidate beat them), so it has no tuned variant.
+  # The spline family was tuned on nlp-qp (its options are the same problem's for every spline
+  # planner). Held out, some tuned instances are worse than their defaults (docs/results.md
+  # "Tuning every family"); they are shipped as chosen, so the comparison shows what tuning did.
+  - {name: bcr-tuned, planner: bcr, options: {weights.x.q1: 9.306, weights.x.q2: 0.4532, weights.x.q3: 1.075, weights.x.q4: 2.943,
+                                               weights.y.q1: 80.58, weights.y.q2: 0.9306, weights.y.q3: 0.9306, weights.y.q4: 1.655, beta: 0.6375}}
+  - {name: bcr-adaptive-tuned, planner: bcr-adaptive, options: {span_decades: 0.3594, candidates_each_side: 4, required_margin: 0.01125, tradeoff: 0.866, goal_slack: 0.004743}}
   - {name: nlp-ipopt-tuned, planner: nlp-ipopt, options: &spline_tuned {support_margin: 0.01594, centring: 0.001133, smoothness: 6.494e-03, single_support_share: 0.5289}}
   - {name: nlp-nlopt-tuned, planner: nlp-nlopt, options: *spline_tuned}
   - {name: nls-ceres-tuned, planner: nls-ceres, options: *spline_tuned}
   - {name: nlp-qp-tuned, planner: nlp-qp, options: *spline_tuned}
-  - {name: preview-tuned, planner: preview, options: {weights.r: 2.371e-04, preview_time: 2.2, double_support_share: 0.15}}
-  - {name: mpc-tuned, planner: mpc, options: {weights.jerk: 2.288e-05, horizon_steps: 14, double_support_share: 0.3312, margin: 0.002062}}
-  - {name: dcm-tuned, planner: dcm, options: {double_support_share: 0.4125, switch_share: 0.2188, vrp_offset_x: 0.002188}}
+  - {name: preview-tuned, planner: preview, options: {weights.r: 1.486e-07, preview_time: 0.925, double_support_share: 0.2063}}
+  - {name: mpc-tuned, planner: mpc, options: {weights.jerk: 3.278e-05, horizon_steps: 10, double_support_share: 0.2687, margin: 0.006188}}
+  - {name: dcm-tuned, planner: dcm, options: {double_support_share: 0.3125, switch_share: 0.3688, vrp_offset_x: -0.005313}}
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/step-variation.yaml

@@ -4,6 +4,7 @@
 add_library(pedilab_reports
   gnuplot.cpp
   plan/plan_plots.cpp
+  report/against_defaults_table.cpp
   report/document.cpp
   report/driven_summary_figure.cpp
   report/driven_table.cpp
@@ -11,6 +12,7 @@ add_library(pedilab_reports
   report/fall_statistics.cpp
   report/logistic_fit.cpp
   report/mean_interval.cpp
+  report/paired_drives.cpp
   report/headline_table.cpp
   report/report_sections.cpp
   report/report_writer.cpp

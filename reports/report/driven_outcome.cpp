@@ -24,13 +24,16 @@ bool is_ensemble(const ResultsTable& results, const std::string& stage) {
   return results.column(stage + ".trials").has_value();
 }
 
-bool any_drive_stage(const ResultsTable& results) {
+std::vector<std::string> driven_stages_of(const ResultsTable& results) {
+  std::vector<std::string> out;
   for (const char* stage : kDrivenStages) {
     const std::string s = stage;
-    if (results.column(s + ".trials") || results.column(s + ".unfinished")) return true;
+    if (results.column(s + ".trials") || results.column(s + ".unfinished")) out.push_back(s);
   }
-  return false;
+  return out;
 }
+
+bool any_drive_stage(const ResultsTable& results) { return !driven_stages_of(results).empty(); }
 
 bool any_not_standing(const ResultsTable& results, std::size_t row) {
   for (const char* stage : kDrivenStages) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "reports/report/results_table.hpp"
 
@@ -26,7 +27,10 @@ std::optional<DrivenOutcome> driven_outcome(const ResultsTable& results, std::si
 // Whether `stage`'s columns are an ensemble's.
 bool is_ensemble(const ResultsTable& results, const std::string& stage);
 
-// Whether any drive stage ran (a column of either kind).
+// The drive stages that ran (a column of either kind), in kDrivenStages' order.
+std::vector<std::string> driven_stages_of(const ResultsTable& results);
+
+// Whether any drive stage ran.
 bool any_drive_stage(const ResultsTable& results);
 
 // Some trial of some drive stage at `row` did not end standing.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <optional>
 
 #include <fmt/format.h>
@@ -11,6 +10,7 @@
 #include "reports/report/driven_outcome.hpp"
 #include "reports/report/fall_statistics.hpp"
 #include "reports/report/mean_interval.hpp"
+#include "reports/report/paired_drives.hpp"
 #include "reports/report/row_groups.hpp"
 #include "reports/report/significant.hpp"
 
@@ -20,18 +20,6 @@ namespace {
 
 constexpr double kAlpha = 0.05;
 constexpr double kNormal975 = 1.959963984540054;
-
-// A point's key among a variant's rows: the same key is the same motion (paired across variants).
-std::string point_key(const ResultsTable& t, std::size_t row) {
-  return t.text(row, "scenario") + "|" + t.text(row, "variation");
-}
-
-// One variant's rows by point key (the first row of a key).
-std::map<std::string, std::size_t> rows_by_point(const ResultsTable& t, const std::vector<std::size_t>& rows) {
-  std::map<std::string, std::size_t> out;
-  for (std::size_t r : rows) out.emplace(point_key(t, r), r);
-  return out;
-}
 
 // Whether `best` differs from every other variant by `p_of(best, other)`, Holm-corrected.
 template <class PValue>
@@ -47,7 +35,7 @@ bool differs_from_all(std::size_t best, std::size_t variants, PValue p_of) {
 
 struct Variant {
   std::string label;
-  std::map<std::string, std::size_t> points;
+  PointRows points;
 };
 
 struct FallShare {
@@ -67,19 +55,8 @@ FallShare fall_share(const ResultsTable& t, const Variant& v, const std::string&
 
 // McNemar on the trials two variants share (same point, same trial index).
 double fall_share_p(const ResultsTable& t, const Variant& a, const Variant& b, const std::string& stage) {
-  int a_only = 0, b_only = 0;
-  for (const auto& [key, row] : a.points) {
-    const auto other = b.points.find(key);
-    if (other == b.points.end()) continue;
-    const auto oa = driven_outcome(t, row, stage), ob = driven_outcome(t, other->second, stage);
-    if (!oa || !ob || oa->standing_by_trial.size() != ob->standing_by_trial.size()) continue;
-    for (std::size_t i = 0; i < oa->standing_by_trial.size(); ++i) {
-      const bool fa = oa->standing_by_trial[i] == 'F', fb = ob->standing_by_trial[i] == 'F';
-      a_only += fa && !fb;
-      b_only += fb && !fa;
-    }
-  }
-  return mcnemar_exact_p(a_only, b_only);
+  const DiscordantTrials d = discordant_trials(t, a.points, b.points, stage);
+  return mcnemar_exact_p(d.a_only, d.b_only);
 }
 
 struct MetricMean {
@@ -121,15 +98,7 @@ MetricMean metric_mean(const ResultsTable& t, const Variant& v, const std::strin
 }
 
 double metric_p(const ResultsTable& t, const Variant& a, const Variant& b, const std::string& column) {
-  std::vector<double> va, vb;
-  for (const auto& [key, row] : a.points) {
-    const auto other = b.points.find(key);
-    if (other == b.points.end()) continue;
-    const auto x = t.number(row, column), y = t.number(other->second, column);
-    if (!x || !y) continue;
-    va.push_back(*x);
-    vb.push_back(*y);
-  }
+  const auto [va, vb] = shared_values(t, a.points, b.points, column);
   return va.size() < 2 ? 1.0 : paired_t_test_p(va, vb);
 }
 
@@ -196,11 +165,7 @@ const std::vector<DrivenColumn>& driven_columns() {
 
 DrivenSummary make_driven_summary(const ResultsTable& results) {
   DrivenSummary out;
-  std::vector<std::string> stages;
-  for (const char* stage : kDrivenStages) {
-    const std::string s = stage;
-    if (results.column(s + ".trials") || results.column(s + ".unfinished")) stages.push_back(s);
-  }
+  const std::vector<std::string> stages = driven_stages_of(results);
   if (stages.empty()) return out;
   out.heading = RowGrouping(results).heading();
   std::vector<Variant> variants;

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/report/against_defaults_table.hpp"
 #include "reports/report/driven_summary_figure.hpp"
 #include "reports/report/driven_table.hpp"
 #include "reports/report/headline_table.hpp"
@@ -45,6 +46,18 @@ void add_driven_table(Document& doc, const ResultsTable& results, const std::fil
     doc.image(*image, ensemble ? "The driven robot per variant: each value with its 95 % interval (the table's)."
                                : "The driven robot per variant (one drive per point: no interval for the means).");
   }
+  const HeadlineTable against = make_against_defaults_table(results);
+  if (against.rows.empty()) return;
+  doc.heading(3, "Each variant against its defaults");
+  doc.paragraph(
+      "What a variant's options (a tuned instance's) changed on the robot, against the same planner at its "
+      "registered defaults on the same drives (the same point and trial). The fall-or-stop shares are over every "
+      "drive; the discordant trials are those where only one of the two did not end standing, tested with exact "
+      "McNemar. The capture margin p5's difference is over the points both ran (each point's mean over its trials "
+      "that ended standing), with its 95 % t interval and a paired t-test. Each test column is Holm-corrected over "
+      "the table's rows; bold where the corrected p is below 0.05. Which motions the tuner saw is the tuning "
+      "study's (its report); a difference measured on them is not a held-out one.");
+  doc.table(against.header, against.rows);
 }
 
 }  // namespace

@@ -2,6 +2,13 @@
 pedilab_test(conformance_tests planner_conformance_test.cpp cross_check_plan_test.cpp workspace_ownership_test.cpp
   option_range_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/test_plugins.cpp)
+# The option ranges are thinned under the sanitizers (option_range_test.cpp); 0 or 1, so both
+# branches compile in every build.
+if(PEDILAB_SANITIZE)
+  target_compile_definitions(conformance_tests PRIVATE PEDILAB_SANITIZED=1)
+else()
+  target_compile_definitions(conformance_tests PRIVATE PEDILAB_SANITIZED=0)
+endif()
 if(PEDILAB_WITH_MUJOCO)  # every planner driven on the simulated robot
   pedilab_test(conformance_drive_tests planner_drive_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_plugins.cpp)
 else()

@@ -9,6 +9,8 @@
 // 1/1000 of the way from it to the default (three decades below a weight's default), an unbounded
 // end by the default -/+ 1000 (max(1, |default|)). The middle is geometric for a log-scale range
 // with a positive lower end, arithmetic otherwise; integers round it; flags take false and true.
+// Under the sanitizers (PEDILAB_SANITIZED) the middle is left out: it runs the code the ends run,
+// and the instrumented build's tests are the long pole of CI; the Release build tests all three.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,6 +64,13 @@ std::vector<double> tested_values(const OptionDescriptor& d) {
   for (double v : {lo, mid, hi}) {
     if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
   }
+  return values;
+}
+
+// The values the registry's options are run at in this build (see the file comment).
+std::vector<double> run_values(const OptionDescriptor& d) {
+  std::vector<double> values = tested_values(d);
+  if (PEDILAB_SANITIZED && values.size() == 3) values.erase(values.begin() + 1);
   return values;
 }
 
@@ -138,7 +147,7 @@ TEST_P(OptionRange, PlansWithinTheLegsReachOrReportsUnsolved) {
   const OptionCase& c = GetParam();
   const PlannerRegistry::Entry& entry = default_registries().planners.at(c.planner);
   const OptionDescriptor* option = entry.options.find(c.option);
-  const std::vector<double> values = option ? tested_values(*option) : std::vector<double>{0.0};
+  const std::vector<double> values = option ? run_values(*option) : std::vector<double>{0.0};
   for (const double value : values) {
     OptionValues overrides;
     if (option) overrides.set(option->key, value);
