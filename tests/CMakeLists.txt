@@ -13,11 +13,13 @@ target_compile_definitions(pedilab_test_support INTERFACE
 # one process each).
 option(PEDILAB_TEST_PER_CASE "Register every GoogleTest case as its own CTest test" ON)
 
-# pedilab_test(name [LAYER library] source...): a test executable linking the layer it tests (the
-# whole framework, pedilab_experiments, by default; pedilab_registry for those that need the
-# registered planners, stabilisers and stepping layers but not the runner).
+# pedilab_test(name [LAYER library] [COST seconds] source...): a test executable linking the layer
+# it tests (the whole framework, pedilab_experiments, by default; pedilab_registry for those that
+# need the registered planners, stabilisers and stepping layers but not the runner). COST, the
+# executable's run time under the sanitizers, lets CTest start the longest first when it runs one
+# process per executable (a cold CI run has no timings of its own to schedule by).
 function(pedilab_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LAYER" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LAYER;COST" "")
   if(NOT arg_LAYER)
     set(arg_LAYER pedilab_experiments)
   endif()
@@ -35,6 +37,9 @@ function(pedilab_test name)
   else()
     add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
     set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+    if(arg_COST)
+      set_tests_properties(${name} PROPERTIES COST ${arg_COST})
+    endif()
   endif()
 endfunction()
 

@@ -1,5 +1,5 @@
 # Baseline solver and planner tests.
-pedilab_test(baselines_tests
+pedilab_test(baselines_tests COST 110
   allocation_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   box_qp_test.cpp

@@ -1,5 +1,5 @@
 # Both load the plugins PEDILAB_TEST_PLUGINS names before their suites are instantiated.
-pedilab_test(conformance_tests planner_conformance_test.cpp cross_check_plan_test.cpp workspace_ownership_test.cpp
+pedilab_test(conformance_tests COST 370 planner_conformance_test.cpp cross_check_plan_test.cpp workspace_ownership_test.cpp
   option_range_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/test_plugins.cpp)
 # The option ranges are thinned under the sanitizers (option_range_test.cpp); 0 or 1, so both

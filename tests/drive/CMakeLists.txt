@@ -4,7 +4,7 @@
 # determinism, no allocation per step), the control tick's timing and planning ahead, pushes, the kinematic COM estimator and the COM noise,
 # the ankle force/torque sensors and the IMU, the attitude filter, contact detection and landings,
 # the floor perturbations, `pedilab drive` and the drive stage.
-pedilab_test(drive_tests
+pedilab_test(drive_tests COST 190
   attitude_test.cpp
   balance_metrics_test.cpp
   task_metrics_test.cpp
