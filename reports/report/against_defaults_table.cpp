@@ -48,18 +48,6 @@ std::string shown(double v) { return format_significant(v, 3); }
 
 std::string signed_shown(double v) { return (v > 0 ? "+" : "") + shown(v); }
 
-double fall_percent(const ResultsTable& t, const PointRows& points, const std::string& stage, int& trials) {
-  int not_standing = 0;
-  trials = 0;
-  for (const auto& [key, row] : points) {
-    if (const auto o = driven_outcome(t, row, stage)) {
-      trials += o->trials;
-      not_standing += o->not_standing;
-    }
-  }
-  return trials > 0 ? 100.0 * not_standing / trials : 0.0;
-}
-
 // One test column: its cells' text before the Holm-adjusted p is appended, and their raw p.
 struct TestColumn {
   std::vector<std::string> text;
@@ -112,14 +100,14 @@ HeadlineTable make_against_defaults_table(const ResultsTable& results) {
     TestColumn falls;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const auto& [v, d] = pairs[i];
-      int trials_v = 0, trials_d = 0;
-      const double share_v = fall_percent(results, v->points, stage, trials_v);
-      const double share_d = fall_percent(results, d->points, stage, trials_d);
-      out.rows[i].push_back(trials_v && trials_d ? fmt::format("{} / {} of {}", shown(share_v), shown(share_d), trials_v)
-                                                 : std::string("n/a"));
+      const FallCount fv = fall_count(results, v->points, stage), fd = fall_count(results, d->points, stage);
+      const bool both = fv.trials > 0 && fd.trials > 0;
+      out.rows[i].push_back(both ? fmt::format("{} / {} of {}", shown(100.0 * fv.not_standing / fv.trials),
+                                               shown(100.0 * fd.not_standing / fd.trials), fv.trials)
+                                 : std::string("n/a"));
       const DiscordantTrials dt = discordant_trials(results, v->points, d->points, stage);
       falls.text.push_back(fmt::format("{} / {}", dt.a_only, dt.b_only));
-      falls.p.push_back(trials_v && trials_d ? mcnemar_exact_p(dt.a_only, dt.b_only) : std::nan(""));
+      falls.p.push_back(both ? mcnemar_exact_p(dt.a_only, dt.b_only) : std::nan(""));
     }
     append_holm(falls);
     for (std::size_t i = 0; i < pairs.size(); ++i) out.rows[i].push_back(falls.text[i]);

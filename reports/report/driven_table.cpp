@@ -38,21 +38,6 @@ struct Variant {
   PointRows points;
 };
 
-struct FallShare {
-  int trials = 0, not_standing = 0;
-};
-
-FallShare fall_share(const ResultsTable& t, const Variant& v, const std::string& stage) {
-  FallShare f;
-  for (const auto& [key, row] : v.points) {
-    if (const auto o = driven_outcome(t, row, stage)) {
-      f.trials += o->trials;
-      f.not_standing += o->not_standing;
-    }
-  }
-  return f;
-}
-
 // McNemar on the trials two variants share (same point, same trial index).
 double fall_share_p(const ResultsTable& t, const Variant& a, const Variant& b, const std::string& stage) {
   const DiscordantTrials d = discordant_trials(t, a.points, b.points, stage);
@@ -119,7 +104,7 @@ void mark_best(std::vector<DrivenCell>& cells, Better better, PValue p_of) {
 DrivenColumnValues fall_column(const ResultsTable& t, const std::vector<Variant>& variants, const std::string& stage) {
   DrivenColumnValues c{stage, nullptr, {}};
   for (const Variant& v : variants) {
-    const FallShare f = fall_share(t, v, stage);
+    const FallCount f = fall_count(t, v.points, stage);
     DrivenCell cell;
     cell.trials = f.trials;
     if (f.trials > 0) {

@@ -10,6 +10,17 @@ PointRows rows_by_point(const ResultsTable& results, const std::vector<std::size
   return out;
 }
 
+FallCount fall_count(const ResultsTable& results, const PointRows& points, const std::string& stage) {
+  FallCount f;
+  for (const auto& [key, row] : points) {
+    if (const auto o = driven_outcome(results, row, stage)) {
+      f.trials += o->trials;
+      f.not_standing += o->not_standing;
+    }
+  }
+  return f;
+}
+
 DiscordantTrials discordant_trials(const ResultsTable& results, const PointRows& a, const PointRows& b,
                                    const std::string& stage) {
   DiscordantTrials d;

@@ -17,6 +17,12 @@ namespace pedilab {
 using PointRows = std::map<std::string, std::size_t>;
 PointRows rows_by_point(const ResultsTable& results, const std::vector<std::size_t>& rows);
 
+// A variant's drives of `stage` over its points: how many, and how many did not end standing.
+struct FallCount {
+  int trials = 0, not_standing = 0;
+};
+FallCount fall_count(const ResultsTable& results, const PointRows& points, const std::string& stage);
+
 // The trials of `stage` where only a's drive did not end standing, and where only b's did, over
 // the points and trial indices both ran.
 struct DiscordantTrials {
