@@ -1,16 +1,22 @@
 # The stepping layers against each other (docs/stepping.md "Stepping"): bcr replanned online with the
 # default stabiliser, the commanded footsteps against capture-point (at the boundary, and with the step
-# in flight retargeted every tick: capture-point-swing) and step-timing, on robustness.yaml's push and
+# in flight retargeted every tick: capture-point-swing) and step-timing (at the boundary, and solved
+# every tick of the swing, landing sooner: step-timing-swing), on robustness.yaml's push and
 # model-error distribution (paired trials) and by push capacity in 8 directions.
 name: stepping
-description: push recovery online with the commanded footsteps, capture-point (boundary, in the swing) and step-timing stepping (bcr, dcm-tracking)
+description: push recovery online with the commanded footsteps, capture-point and step-timing stepping, each at the boundary and in the swing (bcr, dcm-tracking)
 planners: [bcr]
 scenarios:
   - scenarios/walk-forward.yaml
   - scenarios/side-step.yaml
 stages: [lipm]
 stabilisers: [dcm-tracking]
-stepping: [none, capture-point, step-timing, {name: capture-point-swing, stepping: capture-point, options: {in_swing: true}}]
+stepping:
+  - none
+  - capture-point
+  - step-timing
+  - {name: capture-point-swing, stepping: capture-point, options: {in_swing: true}}
+  - {name: step-timing-swing, stepping: step-timing, options: {in_swing: true}}
 robustness:
   trials: 96
   seed: 7

@@ -208,10 +208,17 @@ struct OnlineSource final : Drive::Source {
     const StepFoot stance = other_foot(boundary.foot);
     feet.of(stance).head<2>() = observed.soles.of(stance).head<2>();
     StepCommand moved;
-    stepping_->adjust({t, boundary, observed.com, {planned.com, planned.com_velocity}, feet}, moved, signals);
+    stepping_->adjust({t, boundary, observed.com, {planned.com, planned.com_velocity}, feet, tau}, moved, signals);
     const Eigen::Vector2d landing = moved.target.head<2>();
-    if (landing == current.swing.target.head<2>()) return false;
-    current.swing.retarget(tau, landing);
+    // A timing layer's duration moves the touchdown once the foot is in the air: never past the
+    // plan's T (the interval's COM ends there), nor sooner than kSwingRetargetGuard after this tick
+    // (which ends the retargets: a touchdown is not chased from tick to tick); before lift-off the
+    // timing stands.
+    const double touchdown = tau > current.swing.lift_off
+                                 ? std::clamp(moved.T, std::min(tau + kSwingRetargetGuard, current.T), current.T)
+                                 : current.swing.lands_at();
+    if (landing == current.swing.target.head<2>() && touchdown == current.swing.lands_at()) return false;
+    current.swing.retarget(tau, landing, touchdown);
     current.feet_end.of(boundary.foot).head<2>() = landing;
     return true;
   }
@@ -244,7 +251,7 @@ struct OnlineSource final : Drive::Source {
     request.commands = std::span<const StepCommand>(steps_).subspan(k);
     StepCommand& command = steps_[k];
     const StepCommand kept = command;
-    command.T = current.T - tau;
+    command.T = current.ends_at() - tau;
     if (command.foot != StepFoot::Stay) command.target = current.feet_end.of(command.foot);
     const auto start = Clock::now();
     try {
@@ -647,7 +654,7 @@ ComEstimate Drive::observed_for_planning(const Source& source, const DriveSettin
 bool Drive::replan_due(const Source& source, const DriveSettings& settings, const IntervalPlan& plan, int tick) const {
   if (!source.replans() || !settings.replan_every || tick == 0) return false;
   const double dt = driver_.control_period();
-  if (plan.T - tick * dt < kReplanGuard - 1e-9) return false;
+  if (plan.ends_at() - tick * dt < kReplanGuard - 1e-9) return false;
   return (tick - last_replan_tick_) * dt >= *settings.replan_every - 1e-9;
 }
 
@@ -669,7 +676,7 @@ void Drive::replan(Source& source, std::size_t k, int tick, int steps, const Dri
 
 bool Drive::retarget_due(const Source& source, const IntervalPlan& plan, int tick) const {
   if (!source.retargets_swing() || !plan.swing.active || tick == 0) return false;
-  return plan.T - tick * driver_.control_period() >= kSwingRetargetGuard - 1e-9;
+  return plan.ends_at() - tick * driver_.control_period() >= kSwingRetargetGuard - 1e-9;
 }
 
 bool Drive::retarget_swing(Source& source, std::size_t k, int tick, const DriveSettings& settings, bool& moved) {
@@ -690,7 +697,7 @@ bool Drive::retarget_swing(Source& source, std::size_t k, int tick, const DriveS
   if (moved) {
     const IntervalPlan& plan = source.plans()[k];
     record.realised_target = plan.feet_end.of(plan.command.foot);
-    record.stepping_moved = record.realised_target != record.commanded_target;
+    record.stepping_moved = record.realised_target != record.commanded_target || plan.swing.retimed;
     ++record.swing_retargets;
   }
   return true;
@@ -845,7 +852,9 @@ bool Drive::run_closed_loop_interval(Source& source, const IntervalPlan& plan, s
 bool Drive::touched_down_early(const Source& source, const IntervalPlan& plan, int tick) const {
   if (!source.retargets_swing() || !plan.swing.active) return false;
   const double tau = tick * driver_.control_period();
-  const double half_swing = plan.lift_off_time + 0.5 * (plan.T - plan.lift_off_time);
+  // A swing a timing layer shortened ends the interval where it lands, whatever the contacts say.
+  if (plan.swing.retimed && tau >= plan.swing.lands_at() - 1e-9) return true;
+  const double half_swing = plan.lift_off_time + 0.5 * (plan.ends_at() - plan.lift_off_time);
   return tau >= half_swing && contact_detector_.touched_down(plan.swing.foot);
 }
 

@@ -19,6 +19,8 @@
 //             at every tick of an L/R interval until kSwingRetargetGuard before its end, before
 //             any replan of that tick: a moved landing retargets the plan's swing in place
 //             (SwingMotion::retarget) and its landed feet, and a replan plans the rest to it.
+//             A timing layer's duration, once the foot is in the air, moves the touchdown (not
+//             past the plan's T) and the interval ends there.
 //             With such a layer a step also ends where its foot touches down (detected in the
 //             second half of its swing), early or not: the next interval starts there, from the
 //             measured state, the stepping layer's nominal state the plan's at that time.
@@ -100,7 +102,8 @@ class Drive {
   bool retarget_due(const Source& source, const IntervalPlan& plan, int tick) const;
   bool retarget_swing(Source& source, std::size_t k, int tick, const DriveSettings& settings, bool& moved);
   // With a layer that retargets in the swing: the swing foot touched down (ContactDetector) at the
-  // interval's tick, in the second half of its swing; the interval then ends there.
+  // interval's tick, in the second half of its swing, or a swing a timing layer shortened reached
+  // its touchdown (SwingMotion::lands_at); the interval then ends there.
   bool touched_down_early(const Source& source, const IntervalPlan& plan, int tick) const;
   // Ends interval k at its tick (the touchdown): the record's T and realised landing, the source told.
   void end_early(Source& source, const IntervalPlan& plan, std::size_t k, int tick, IntervalRecord& record);

@@ -59,24 +59,43 @@ struct SwingMotion {
   double retarget_time = 0.0;
   Eigen::Matrix<double, 6, 2> retarget_path = Eigen::Matrix<double, 6, 2>::Zero();
   Eigen::Vector2d profile_target = Eigen::Vector2d::Zero();
+  // Set by retarget() with a new touchdown time (a timing layer in flight): the foot lands at
+  // `touchdown` instead of T, and from `retime_time` on its height and yaw are the quintics
+  // `retime_path` (rows: coefficients of (t - retime_time)^0..5, columns z, yaw) to the landing at
+  // rest; the horizontal path is then always a quintic to the landing at `touchdown`.
+  bool retimed = false;
+  double retime_time = 0.0;
+  double touchdown = 0.0;
+  Eigen::Matrix<double, 6, 2> retime_path = Eigen::Matrix<double, 6, 2>::Zero();
 
   Eigen::Vector3d position(double t) const;
   double yaw(double t) const;
   // d/dt position on the swing [Ts, T] (its ends as one-sided limits: the landing speed is
   // velocity(T)); zero before lift-off, after landing and for S intervals.
   Eigen::Vector3d velocity(double t) const;
-  bool airborne(double t) const { return active && t > lift_off && t < duration; }
+  // When the foot lands: T, or the touchdown a timing layer moved it to in flight.
+  double lands_at() const { return retimed ? touchdown : duration; }
+  bool airborne(double t) const { return active && t > lift_off && t < lands_at(); }
   // Moves the landing to `landing` (x, y; its height kept) from local time t in [0, T): before
   // lift-off only the target changes; in the air the horizontal path becomes a quintic from the
-  // path's position, velocity and acceleration at t to the landing at rest at T (continuous to the
+  // path's position, velocity and acceleration at t to the landing at rest at lands_at() (continuous to the
   // acceleration: the joints see no jump), the vertical path and the yaw as they were. Only the
   // latest quintic is kept (fixed size): evaluated before the latest retarget the path is the
   // planned profile, what was driven there only up to the first retarget.
   void retarget(double t, const Eigen::Vector2d& landing);
+  // The same, landing at `new_touchdown` in (t, T] instead (a step shortened in flight; it may be
+  // lengthened back up to T): in the air the height and the yaw become quintics from their
+  // position, velocity and acceleration at t to the landing at rest then (the height never
+  // below the lower of the start's and the target's); before lift-off the timing is kept and only
+  // the target changes. A touchdown equal to the current one is retarget(t, landing).
+  void retarget(double t, const Eigen::Vector2d& landing, double new_touchdown);
 
  private:
   // The horizontal position, velocity and acceleration at t (columns).
   Eigen::Matrix<double, 2, 3> horizontal(double t) const;
+  // The height and the yaw (rows), their position, velocity and acceleration at t (columns), in
+  // the air.
+  Eigen::Matrix<double, 2, 3> height_and_yaw(double t) const;
 };
 
 // Where a diverged plan's COM was farthest from the support region (SolveStatus::Diverged).
@@ -133,6 +152,8 @@ struct IntervalPlan {
   PlanDiagnostics diagnostics;
 
   PlanSample sample(double t) const;
+  // Where the interval ends: T, or the touchdown a timing layer moved its swing to in flight.
+  double ends_at() const { return swing.active ? swing.lands_at() : T; }
   // Double support (hull of both soles) until lift-off, the support sole while the foot swings.
   SupportRegion support_region(double t, const SoleGeometry& sole) const;
   // The COM state and feet the next interval starts from: the planned goal state (xGT, vT per

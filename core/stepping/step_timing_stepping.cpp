@@ -63,7 +63,10 @@ OptionsSchema<StepTimingOptions> step_timing_options_schema() {
       .real("ankle_share", &StepTimingOptions::ankle_share,
             {.lower = 0.0, .upper = 1.0,
              .doc = "share of the stance sole's half-length and half-width the ZMP may move to absorb the DCM "
-                    "offset before the step does (0: the paper's, the CoP held at the sole's centre)"});
+                    "offset before the step does (0: the paper's, the CoP held at the sole's centre)"})
+      .flag("in_swing", &StepTimingOptions::in_swing,
+            "also solve at every control tick of the step in flight (the paper's every control cycle): the "
+            "landing moved and the touchdown brought forward while the foot is in the air");
   return add_step_limit_options(schema);
 }
 
@@ -101,7 +104,8 @@ void StepTimingStepping::move(const SteppingInput& in, StepCommand& out, Steppin
   // In the step frame about the stance sole u0: the grown offset r = delta e^{omega T_n}, the lever
   // G = xi_n(T_n) + r - u0, the commanded landing; then b - b_n = r + G s - e.
   const Eigen::Rotation2Dd frame(limits.yaw);
-  const double growth = std::exp(omega * in.commanded.T);
+  // The time left to the touchdown the boundary chose: T at the boundary, less in the swing.
+  const double growth = std::exp(omega * (in.elapsed > 0.0 ? std::max(in.commanded.T - in.elapsed, 0.0) : in.commanded.T));
   // A ZMP moved by d for the step's whole duration moves the touchdown DCM by d (growth - 1)
   // against the offset: the replanning planner and the stabiliser do that within the sole, so the
   // step answers only what that room leaves (per axis of the step frame).
@@ -124,10 +128,14 @@ void StepTimingStepping::move(const SteppingInput& in, StepCommand& out, Steppin
   const double lateral_low = limits.outward > 0.0 ? limits.min_width : -limits.reach;
   const double lateral_high = limits.outward > 0.0 ? limits.reach : -limits.min_width;
   const double T = in.commanded.T;
-  const Eigen::Vector3d lower(-forward - landing.x(), lateral_low - landing.y(),
-                              std::exp(omega * (options_.min_duration_share - 1.0) * T) - 1.0);
-  const Eigen::Vector3d upper(forward - landing.x(), lateral_high - landing.y(),
-                              std::exp(omega * (options_.max_duration_share - 1.0) * T) - 1.0);
+  // kappa's bounds, as the duration's change: the shares of T; in flight not past T (the
+  // interval's COM plan ends there; the drive keeps the touchdown after the tick).
+  const double shortest = options_.min_duration_share * T;
+  const double longest = in.elapsed > 0.0 ? T : options_.max_duration_share * T;
+  const double sooner = (options_.min_duration_share - 1.0) * T;
+  const double later = in.elapsed > 0.0 ? 0.0 : (options_.max_duration_share - 1.0) * T;
+  const Eigen::Vector3d lower(-forward - landing.x(), lateral_low - landing.y(), std::exp(omega * sooner) - 1.0);
+  const Eigen::Vector3d upper(forward - landing.x(), lateral_high - landing.y(), std::exp(omega * later) - 1.0);
   const Eigen::Vector3d z = box_qp(H, c, lower.cwiseMin(0.0), upper.cwiseMax(0.0));
   // On the plan the QP's answer is zero: a command within the limits stands to the bit. One that
   // is not (the stance foot moved by an earlier step) is clipped, moved or not.
@@ -137,8 +145,7 @@ void StepTimingStepping::move(const SteppingInput& in, StepCommand& out, Steppin
   out.target.head<2>() = target;
   signals.clipped = clipped || (z.head<2>().array() <= lower.head<2>().array() + 1e-12).any() ||
                     (z.head<2>().array() >= upper.head<2>().array() - 1e-12).any();
-  if (z(2) != 0.0) out.T = std::clamp(T + std::log1p(z(2)) / omega, options_.min_duration_share * T,
-                                      options_.max_duration_share * T);
+  if (z(2) != 0.0) out.T = std::clamp(T + std::log1p(z(2)) / omega, shortest, longest);
 }
 
 }  // namespace pedilab

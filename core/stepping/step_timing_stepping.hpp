@@ -21,9 +21,17 @@
 // On the plan (delta = 0, or an offset the room absorbs) nothing moves. Three variables and box
 // bounds: solved exactly by trying every active set (27, fixed-size, no allocation). The landing
 // is then clipped to the step's limits (a command the moved stance foot would cross included).
-// Departures from the paper: it solves once per boundary, before the interval is planned (the
-// stepping contract), not at every control tick during the swing, so it moves the step after the
-// one in flight; the nominal offset is the command's own goal, not a periodic gait's; the ZMP's
+// `in_swing` (off by default): the same QP at every control tick of the step in flight, as the
+// paper solves it every control cycle until touchdown: the offset against the interval's plan at
+// that time, grown over the time left to the boundary's touchdown (T - elapsed), the landing
+// relative to the one chosen at the boundary; the touchdown in [min_duration_share T, T] of the
+// interval (shortened in flight, never lengthened past the interval's plan, whose COM ends at T).
+// The drive retargets the swing to land there, at the soonest kSwingRetargetGuard after the tick
+// (SwingMotion::retarget with a touchdown), and ends the interval at it. Before lift-off only the
+// landing moves.
+// Departures from the paper: without in_swing it solves once per boundary, before the interval is
+// planned (the stepping contract), so it moves the step after the one in flight; in flight it does
+// not lengthen a step; the nominal offset is the command's own goal, not a periodic gait's; the ZMP's
 // room (above) is ours, the paper's CoP stays at u0 (ankle_share 0); the weights are ours.
 
 #include "core/planning/options.hpp"
@@ -44,6 +52,7 @@ struct StepTimingOptions {
   // stabiliser's desired ZMP may use the whole sole; 0.5 moved more steps and lost more of
   // stepping.yaml's side-step pushes (docs/stepping.md "Stepping").
   double ankle_share = 1.0;
+  bool in_swing = false;         // also solve at every control tick of the step in flight
 };
 
 OptionsSchema<StepTimingOptions> step_timing_options_schema();
@@ -52,6 +61,7 @@ class StepTimingStepping final : public SteppingLayer {
  public:
   StepTimingStepping(const SteppingSettings& settings, const StepTimingOptions& options);
   double longest_duration(const StepCommand& commanded) const override;
+  bool retargets_in_swing() const override { return options_.in_swing; }
 
  protected:
   void move(const SteppingInput& input, StepCommand& out, SteppingSignals& signals) const override;

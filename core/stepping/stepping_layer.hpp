@@ -50,6 +50,8 @@ struct SteppingInput {
                                    // interval's plan at t
   Feet feet;                       // the measured sole centres (heights: the plan's); in the swing
                                    // the kicking foot's is where the plan has it at t
+  double elapsed = 0.0;            // the interval's local time: 0 at its boundary, in the swing the
+                                   // time since it began [s] (commanded.T - elapsed: the time left)
 };
 
 // What a layer reports about a boundary (recorded per interval; sim.csv's stepping signals).

@@ -20,6 +20,8 @@
 // (DriveSettings::replan_blend 0.2 s).
 // Tick/bcr/dcm-tracking/walk-long/capture-point-in-swing: the boundary loop with capture-point's
 // in_swing: the layer asked at every tick of every step and the swing retargeted in place.
+// Tick/bcr/dcm-tracking/walk-long/step-timing-in-swing: the same with step-timing's in_swing (its
+// QP every tick of every step; unpushed it moves no touchdown: Swing/retime times one).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -43,7 +45,7 @@ std::size_t ticks_wanted() {
   return text ? static_cast<std::size_t>(std::max(1L, std::atol(text))) : 100000;
 }
 
-enum class TickMode { Boundary, PlanAhead, ReplanEveryTick, Blended, SwingRetarget };
+enum class TickMode { Boundary, PlanAhead, ReplanEveryTick, Blended, SwingRetarget, SwingRetime };
 
 void tick_walk(benchmark::State& state, const std::string& planner_name, const std::string& stabiliser_name,
                TickMode mode, const std::string& scenario) {
@@ -65,8 +67,10 @@ void tick_walk(benchmark::State& state, const std::string& planner_name, const s
     settings.replan_every = 0.0;
   }
   if (mode == TickMode::Blended) settings.replan_blend = 0.2;
-  if (mode == TickMode::SwingRetarget) {  // the layer asked every tick of every step, the swing retargeted
-    stepping = default_registries().stepping.create("capture-point", stepping_settings_for(planner_settings_for(*model)),
+  if (mode == TickMode::SwingRetarget || mode == TickMode::SwingRetime) {
+    // The layer asked every tick of every step, the swing retargeted.
+    stepping = default_registries().stepping.create(mode == TickMode::SwingRetime ? "step-timing" : "capture-point",
+                                                    stepping_settings_for(planner_settings_for(*model)),
                                                     OptionValues({{"in_swing", 1.0}}));
     settings.stepping = stepping.get();
   }
@@ -140,6 +144,10 @@ const bool registered = [] {
           ->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark("Tick/bcr/dcm-tracking/walk-long/capture-point-in-swing", tick_walk, name,
                                    "dcm-tracking", TickMode::SwingRetarget, "walk-long")
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark("Tick/bcr/dcm-tracking/walk-long/step-timing-in-swing", tick_walk, name,
+                                   "dcm-tracking", TickMode::SwingRetime, "walk-long")
           ->Iterations(1)
           ->Unit(benchmark::kMillisecond);
     }

@@ -2,7 +2,8 @@
 // plan nothing moves; an offset whose growth the stance sole's room absorbs (ankle_share of its
 // half-extents) moves nothing either, the same offset moves the step when that room is 0 (the
 // paper's CoP held at the sole's centre); beyond the room the step goes with the offset, outward
-// or forward, and sooner.
+// or forward, and sooner. In flight (in_swing, elapsed > 0): on the plan nothing moves, an offset
+// ahead lands the step sooner and farther, and no step is lengthened past its T.
 #include <gtest/gtest.h>
 
 
@@ -63,6 +64,39 @@ TEST(StepTiming, BeyondTheRoomTheStepGoesWithTheOffsetAndGrowsWithIt) {
   EXPECT_GT(ahead.out.target.x(), 0.10) << "forward, with the offset";
   EXPECT_LT(ahead.out.T, 0.5) << "a DCM running ahead steps sooner";
   EXPECT_GE(ahead.out.T, StepTimingOptions{}.min_duration_share * 0.5 - 1e-12);
+}
+
+Answer adjust_in_flight(const Eigen::Vector2d& offset, double elapsed) {
+  const StepTimingStepping layer(settings(), {.in_swing = true});
+  EXPECT_TRUE(layer.retargets_in_swing());
+  SteppingInput in = right_step(offset);
+  in.elapsed = elapsed;
+  Answer a;
+  SteppingSignals signals;
+  a.moved = layer.adjust(in, a.out, signals);
+  return a;
+}
+
+TEST(StepTimingInFlight, OnThePlanNothingMoves) {
+  const Answer a = adjust_in_flight(Eigen::Vector2d::Zero(), 0.3);
+  EXPECT_FALSE(a.moved);
+  EXPECT_EQ(a.out.T, 0.5);
+}
+
+TEST(StepTimingInFlight, AnOffsetAheadLandsTheStepSoonerAndFartherNeverLater) {
+  const Answer ahead = adjust_in_flight({0.080, 0.0}, 0.2);
+  ASSERT_TRUE(ahead.moved);
+  EXPECT_GT(ahead.out.target.x(), 0.10);
+  EXPECT_LT(ahead.out.T, 0.5);
+  EXPECT_GE(ahead.out.T, StepTimingOptions{}.min_duration_share * 0.5 - 1e-12);
+  // With 0.3 s left the sole's ZMP has less time to answer: 43 mm ahead, which it absorbs from the
+  // boundary (below 48 mm (1 - e^{-omega T}) = 45 mm), moves the step in flight (above 40 mm).
+  EXPECT_FALSE(adjust({0.043, 0.0}).moved);
+  EXPECT_TRUE(adjust_in_flight({0.043, 0.0}, 0.2).moved);
+  // Whatever the offset, in flight a step lands by its T (the interval's COM plan ends there).
+  for (const Eigen::Vector2d& offset : {Eigen::Vector2d(-0.08, 0.0), Eigen::Vector2d(0.0, 0.06), Eigen::Vector2d(0.0, -0.08)}) {
+    EXPECT_LE(adjust_in_flight(offset, 0.2).out.T, 0.5) << offset.transpose();
+  }
 }
 
 }  // namespace

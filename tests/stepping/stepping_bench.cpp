@@ -1,7 +1,8 @@
 // Stepping/<layer>/adjust: one boundary's adjustment by each registered stepping layer (the drive
 // calls it once per interval, in the tick that starts it), on UT-mu2's right step with the capture
 // point 60 mm ahead and 40 mm outward of the plan's: beyond step-timing's ZMP room, so its QP
-// (27 active sets of a 3 x 3 system) is solved, not skipped.
+// (27 active sets of a 3 x 3 system) is solved, not skipped. Stepping/step-timing/adjust-in-flight:
+// the same 0.2 s into the step (in_swing: once per control tick of the swing).
 #include <benchmark/benchmark.h>
 
 #include "core/stepping/stepping_layer.hpp"
@@ -21,6 +22,20 @@ void adjust(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(out);
   }
 }
+
+void BM_StepTimingInFlight(benchmark::State& state) {
+  const auto layer = default_registries().stepping.create("step-timing", test::ut_mu2_stepping_settings(),
+                                                          OptionValues({{"in_swing", 1.0}}));
+  SteppingInput in = test::ut_mu2_right_step({0.06, -0.04});
+  in.elapsed = 0.2;
+  StepCommand out;
+  SteppingSignals signals;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(layer->adjust(in, out, signals));
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_StepTimingInFlight)->Name("Stepping/step-timing/adjust-in-flight");
 
 const bool registered = [] {
   for (const std::string& name : default_registries().stepping.names()) {

@@ -13,6 +13,7 @@
 #include "core/driver/simulated_drive.hpp"
 #include "core/driver/stabiliser_settings_for.hpp"
 #include "core/robot/model_planner_settings.hpp"
+#include "core/stepping/step_timing_stepping.hpp"
 #include "core/stepping/stepping_settings_for.hpp"
 #include "experiments/registry/default_registries.hpp"
 #include "tests/drive/allocation_check.hpp"
@@ -165,6 +166,40 @@ TEST(SteppingDrive, InSwingRetargetsTheStepInFlightAndTheFootLandsThere) {
   const Eigen::Vector3d& sole = r.plans[pushed].command.foot == StepFoot::Left ? after.left_sole : after.right_sole;
   EXPECT_LT((sole.head<2>() - i.realised_target.head<2>()).norm(), 0.03);
   EXPECT_GT(sole.x() - i.commanded_target.x(), 0.01);  // moved forward, as the layer asked
+}
+
+// step-timing with in_swing shortens the step in flight after a push: the swing lands at the
+// touchdown the layer chose (sooner than T), the interval ends there, and the next starts from it.
+TEST(SteppingDrive, StepTimingInFlightLandsTheStepSoonerAndTheIntervalEndsThere) {
+  test::PlannedScenario walk = test::planned("walk-forward");
+  SimulatedDrive sim(test::shipped_robot());
+  const auto dcm = default_registries().stabilisers.create("dcm-tracking", stabiliser_settings_for(sim.robot));
+  const auto timing = default_registries().stepping.create(
+      "step-timing", stepping_settings_for(planner_settings_for(*test::shipped_robot())), OptionValues({{"in_swing", 1.0}}));
+  ASSERT_TRUE(timing->retargets_in_swing());
+  DriveSettings settings;
+  settings.stabiliser = dcm.get();
+  settings.stepping = timing.get();
+  settings.pushes.push_back({1.0, 0.1, {20.0, 0.0}});  // 2 N s forward as the left foot lifts
+  const DriveResult& r = online(sim, walk, settings);
+  const double dt = r.control_period;
+  int retimed = 0;
+  for (std::size_t k = 0; k < r.intervals.size(); ++k) {
+    const IntervalRecord& i = r.intervals[k];
+    const IntervalPlan& plan = r.plans[k];
+    if (!i.finished || !plan.swing.retimed) continue;
+    ++retimed;
+    EXPECT_LT(plan.swing.lands_at(), plan.T) << k;
+    EXPECT_GE(plan.swing.lands_at(), StepTimingOptions{}.min_duration_share * plan.T - 1e-12) << k;
+    // Ended at the touchdown (or a contact a little before it), the foot where the swing was.
+    EXPECT_LE(i.T, plan.swing.lands_at() + 0.5 * dt) << k;
+    EXPECT_GT(i.T, plan.lift_off_time) << k;
+    EXPECT_EQ(i.realised_target.head<2>(), plan.swing.position(i.T).head<2>()) << k;
+    if (k + 1 < r.intervals.size()) {
+      EXPECT_NEAR(r.intervals[k + 1].start_time, i.start_time + i.T, 0.5 * dt) << k;
+    }
+  }
+  EXPECT_GE(retimed, 1) << "the push moved no step's touchdown; ended: " << r.failure;
 }
 
 TEST(SteppingDrive, ASecondOnlineDriveWithCapturePointAllocatesNothing) {
