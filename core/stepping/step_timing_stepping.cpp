@@ -105,7 +105,7 @@ void StepTimingStepping::move(const SteppingInput& in, StepCommand& out, Steppin
   // G = xi_n(T_n) + r - u0, the commanded landing; then b - b_n = r + G s - e.
   const Eigen::Rotation2Dd frame(limits.yaw);
   // The time left to the touchdown the boundary chose: T at the boundary, less in the swing.
-  const double growth = std::exp(omega * (in.elapsed > 0.0 ? std::max(in.commanded.T - in.elapsed, 0.0) : in.commanded.T));
+  const double growth = std::exp(omega * std::max(in.commanded.T - in.elapsed, 0.0));
   // A ZMP moved by d for the step's whole duration moves the touchdown DCM by d (growth - 1)
   // against the offset: the replanning planner and the stabiliser do that within the sole, so the
   // step answers only what that room leaves (per axis of the step frame).
